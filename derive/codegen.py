@@ -1,0 +1,170 @@
+"""Render the kernels of :mod:`derive.kernels` into numba modules with jinja2 (``templates/``).
+
+Output is deterministic: kernels and symbols are visited in declaration order, CSE runs with
+``order="canonical"``, trigonometric atoms are named and sorted by SymPy's default sort key.
+Every file opens with a header naming its template, the generator versions and a hash of the
+symbolic inputs.  Writing also deletes numba's on-disk caches of the generated modules and of
+the runtime that calls them, since numba does not notice a callee changed in another file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+from . import layout
+from .kernels import Kernel, modules
+from .symbols import H, L0, R
+
+ROOT = Path(__file__).resolve().parent.parent
+TEMPLATES = ROOT / "templates"
+GENERATED = ROOT / "generated"
+#: Directories whose numba caches depend on the generated code.
+NUMBA_CACHE_OWNERS = (GENERATED, ROOT / "rollerwalk")
+
+
+class KernelPrinter(PythonCodePrinter):
+    """Python printer that names math functions unqualified (``from math import ...``)."""
+
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": False, "standard": "python3"})
+
+
+@dataclass(frozen=True)
+class RenderedKernel:
+    name: str
+    signature: str
+    summary: str
+    equation: str
+    argument_docs: tuple[str, ...]
+    output_doc: str
+    input_lines: tuple[str, ...]
+    intermediate_lines: tuple[str, ...]
+    output_lines: tuple[str, ...]
+    returns_scalar: bool
+    ops: int
+
+
+def _atom_name(atom: sp.Function) -> str:
+    argument = sp.sstr(atom.args[0])
+    argument = argument.replace(" - ", "_minus_").replace(" + ", "_plus_").replace("*", "")
+    argument = argument.replace("-", "neg_")
+    return f"{type(atom).__name__}_{re.sub(r'[^0-9A-Za-z_]', '', argument)}"
+
+
+def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
+    output = kernel.output
+    flat = [output] if kernel.returns_scalar else list(output)
+    used = set().union(*(sp.sympify(e).free_symbols for e in flat))
+
+    input_lines = []
+    argument_docs = []
+    for argument in kernel.arguments:
+        rows = []
+        for index, (symbol, quantity) in enumerate(zip(argument.symbols, argument.quantities)):
+            rows.append(f"{index}: {quantity.name} ({quantity.unit})")
+            needed = symbol in used or (symbol in (H, R) and L0 in used)
+            if needed:
+                input_lines.append(f"{symbol.name} = {argument.name}[{index}]")
+        argument_docs.append(f"{argument.name}: " + ", ".join(rows))
+    if L0 in used:
+        input_lines.append("L0 = H - R  # spring slack length (m)")
+
+    atoms = sorted(set().union(*(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)),
+                   key=sp.default_sort_key)
+    atom_symbols = {atom: sp.Symbol(_atom_name(atom)) for atom in atoms}
+    intermediate_lines = [f"{atom_symbols[a].name} = {printer.doprint(a)}" for a in atoms]
+    flat = [sp.sympify(e).xreplace(atom_symbols) for e in flat]
+
+    replacements, reduced = sp.cse(flat, symbols=sp.numbered_symbols("w"), order="canonical")
+    intermediate_lines += [f"{s.name} = {printer.doprint(e)}" for s, e in replacements]
+    ops = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
+    ops += len(atoms)
+
+    if kernel.returns_scalar:
+        output_lines = (f"return {printer.doprint(reduced[0])}",)
+        out_arg = ""
+    else:
+        rows, cols = kernel.output.shape
+        output_lines = tuple(
+            f"out[{i}] = {printer.doprint(reduced[i])}" if cols == 1
+            else f"out[{i}, {j}] = {printer.doprint(reduced[i * cols + j])}"
+            for i in range(rows) for j in range(cols))
+        out_arg = ", out"
+    signature = ", ".join(a.name for a in kernel.arguments) + out_arg
+    return RenderedKernel(kernel.name, signature, kernel.summary, kernel.equation,
+                          tuple(argument_docs), kernel.output_doc, tuple(input_lines),
+                          tuple(intermediate_lines), output_lines, kernel.returns_scalar, int(ops))
+
+
+def _environment() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
+                              undefined=jinja2.StrictUndefined, trim_blocks=True,
+                              lstrip_blocks=True, keep_trailing_newline=True)
+
+
+def _header(template: str, digest: str) -> str:
+    return (f"# Generated from templates/{template} by `python -m derive generate`.\n"
+            "# Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.\n"
+            f"# sympy {sp.__version__}, jinja2 {jinja2.__version__}; symbolic inputs sha256 {digest}")
+
+
+def _digest(*items) -> str:
+    return hashlib.sha256("\n".join(sp.srepr(i) if isinstance(i, sp.Basic) else repr(i)
+                                    for i in items).encode()).hexdigest()[:16]
+
+
+def render_all() -> dict[str, str]:
+    """File name (relative to ``generated/``) -> file text."""
+    env = _environment()
+    printer = KernelPrinter()
+    files = {}
+    layout_data = (layout.PARAMETERS, layout.SINGLE_SUPPORT_STATE, layout.DOUBLE_SUPPORT_STATE,
+                   layout.SINGLE_SUPPORT_EVENTS, layout.DOUBLE_SUPPORT_EVENTS)
+    files["layout.py"] = env.get_template("layout.py.jinja").render(
+        header=_header("layout.py.jinja", _digest(*layout_data)), layout=layout)
+    module_docs = {}
+    for module, (doc, kernels) in modules().items():
+        rendered = [_render_kernel(k, printer) for k in kernels]
+        functions = sorted({name for r in rendered for line in r.intermediate_lines + r.output_lines
+                            for name in re.findall(r"\b(sin|cos|tan|atan2|atan|sqrt)\(", line)})
+        files[f"{module}.py"] = env.get_template("kernels.py.jinja").render(
+            header=_header("kernels.py.jinja", _digest(*(k.output for k in kernels))),
+            doc=doc, kernels=rendered, math_functions=functions)
+        module_docs[module] = (doc, [k.name for k in kernels])
+    files["__init__.py"] = env.get_template("package_init.py.jinja").render(
+        header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs)
+    return files
+
+
+def clear_numba_caches(directories=NUMBA_CACHE_OWNERS) -> int:
+    """Delete numba cache files (``*.nbi``, ``*.nbc``) under ``directories``; return the count."""
+    removed = 0
+    for directory in directories:
+        for path in Path(directory).rglob("*.nb[ic]"):
+            path.unlink()
+            removed += 1
+    return removed
+
+
+def write_all(target: Path = GENERATED) -> list[Path]:
+    """Write every generated file into ``target``; remove stale ones; clear numba caches."""
+    target.mkdir(parents=True, exist_ok=True)
+    files = render_all()
+    written = []
+    for name, text in files.items():
+        path = target / name
+        path.write_text(text)
+        written.append(path)
+    for stale in target.glob("*.py"):
+        if stale.name not in files:
+            stale.unlink()
+    if target == GENERATED:
+        clear_numba_caches()
+    return written

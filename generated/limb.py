@@ -1,0 +1,49 @@
+# Generated from templates/kernels.py.jinja by `python -m derive generate`.
+# Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 0429174032b3025d
+"""Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
+
+Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
+``layout``) and either writes its result into ``out`` or returns a float.
+"""
+
+from math import cos, sin
+
+from numba import njit
+
+
+@njit(cache=True, error_model="numpy")
+def limb_outputs(x, p, out):
+    """Mass kinematics, ground reaction and COP through one limb in contact.
+
+    Implements: A.2, B.1-B.5 (reaction along COP -> mass, axial part K (L0 - L)).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (7,): x (m, from roller origin c), y (m), x_dot (m/s), y_dot (m/s), Fx (N), Fy (N), x_cop (m, from roller origin c)
+    Total ops: 22
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = L*sin_theta
+    w1 = R*theta
+    w2 = L*cos_theta
+    w3 = R + w2
+    w4 = K*(-L + L0)/(L + R*cos_theta)
+    # outputs
+    out[0] = w0 + w1
+    out[1] = w3
+    out[2] = L_dot*sin_theta + R*theta_dot + theta_dot*w2
+    out[3] = L_dot*cos_theta - theta_dot*w0
+    out[4] = w0*w4
+    out[5] = w3*w4
+    out[6] = w1

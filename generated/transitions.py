@@ -1,0 +1,240 @@
+# Generated from templates/kernels.py.jinja by `python -m derive generate`.
+# Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 7e2cdadf717362e7
+"""Reset maps at touchdown and lift-off, their Jacobians, and the step length.
+
+Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
+``layout``) and either writes its result into ``out`` or returns a float.
+"""
+
+from math import cos, sin
+
+from numba import njit
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_reset(x, p, out):
+    """Single-support state at touchdown -> double-support state.
+
+    Implements: Fig. 2, touchdown (theta2 = -Theta, L2 = L0).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: double-support state, shape (6,)
+    Total ops: 1
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    L0 = H - R  # spring slack length (m)
+    # outputs
+    out[0] = theta
+    out[1] = L
+    out[2] = theta_dot
+    out[3] = L_dot
+    out[4] = -Theta
+    out[5] = L0
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_reset_jacobian(x, p, out):
+    """Jacobian of touchdown_reset.
+
+    Implements: Fig. 2.
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (6, 4)
+    Total ops: 0
+    """
+    # inputs
+    # outputs
+    out[0, 0] = 1
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 1
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = 1
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 1
+    out[4, 0] = 0
+    out[4, 1] = 0
+    out[4, 2] = 0
+    out[4, 3] = 0
+    out[5, 0] = 0
+    out[5, 1] = 0
+    out[5, 2] = 0
+    out[5, 3] = 0
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_step_length(x, p):
+    """Step length c2 - c1 (m) fixed at touchdown.
+
+    Implements: CONVENTIONS.md geometry.
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    returns: c2 - c1 (m)
+    Total ops: 9
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_theta = sin(theta)
+    # outputs
+    return L*sin_theta + L0*sin_Theta + R*Theta + R*theta
+
+
+@njit(cache=True, error_model="numpy")
+def touchdown_step_length_gradient(x, p, out):
+    """Gradient of touchdown_step_length.
+
+    Implements: CONVENTIONS.md geometry.
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (4,)
+    Total ops: 4
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    R = p[3]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    # outputs
+    out[0] = L*cos_theta + R
+    out[1] = sin_theta
+    out[2] = 0
+    out[3] = 0
+
+
+@njit(cache=True, error_model="numpy")
+def liftoff_reset(x, p, out):
+    """Double-support state at lift-off -> limb-2 single support.
+
+    Implements: Eq. 2 (leading-limb rates).
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: single-support state, shape (4,)
+    Total ops: 30
+    """
+    # inputs
+    theta1 = x[0]
+    L1 = x[1]
+    theta1_dot = x[2]
+    L1_dot = x[3]
+    theta2 = x[4]
+    L2 = x[5]
+    R = p[3]
+    # intermediate terms
+    sin_theta1 = sin(theta1)
+    sin_theta2 = sin(theta2)
+    sin_theta1_minus_theta2 = sin(theta1 - theta2)
+    cos_theta1 = cos(theta1)
+    cos_theta2 = cos(theta2)
+    cos_theta1_minus_theta2 = cos(theta1 - theta2)
+    w0 = R*cos_theta2
+    w1 = 1/(L2 + w0)
+    w2 = L1_dot*w1
+    w3 = theta1_dot*w1
+    # outputs
+    out[0] = theta2
+    out[1] = L2
+    out[2] = sin_theta1_minus_theta2*w2 + w3*(L1*cos_theta1_minus_theta2 + w0)
+    out[3] = w2*(L2*cos_theta1_minus_theta2 + R*cos_theta1) - w3*(L1*L2*sin_theta1_minus_theta2 + L1*R*sin_theta1 - L2*R*sin_theta2)
+
+
+@njit(cache=True, error_model="numpy")
+def liftoff_reset_jacobian(x, p, out):
+    """Jacobian of liftoff_reset.
+
+    Implements: derivative of Eq. 2.
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (4, 6)
+    Total ops: 79
+    """
+    # inputs
+    theta1 = x[0]
+    L1 = x[1]
+    theta1_dot = x[2]
+    L1_dot = x[3]
+    theta2 = x[4]
+    L2 = x[5]
+    R = p[3]
+    # intermediate terms
+    sin_theta1 = sin(theta1)
+    sin_theta2 = sin(theta2)
+    sin_theta1_minus_theta2 = sin(theta1 - theta2)
+    cos_theta1 = cos(theta1)
+    cos_theta2 = cos(theta2)
+    cos_theta1_minus_theta2 = cos(theta1 - theta2)
+    w0 = R*cos_theta2
+    w1 = L2 + w0
+    w2 = 1/w1
+    w3 = cos_theta1_minus_theta2*w2
+    w4 = L1_dot*w3
+    w5 = -w4
+    w6 = sin_theta1_minus_theta2*w2
+    w7 = L1*cos_theta1_minus_theta2
+    w8 = w0 + w7
+    w9 = R*sin_theta2
+    w10 = w1**(-2)
+    w11 = L1_dot*w10
+    w12 = sin_theta1_minus_theta2*w11
+    w13 = L1*sin_theta1_minus_theta2
+    w14 = theta1_dot*w2
+    w15 = w14*(w13 - w9)
+    w16 = theta1_dot*w10
+    w17 = w16*w8
+    w18 = R*sin_theta1
+    w19 = L2*sin_theta1_minus_theta2 + w18
+    w20 = L2*w7
+    w21 = R*cos_theta1
+    w22 = L1*w18 + L2*w13 - L2*w9
+    w23 = L2*cos_theta1_minus_theta2 + w21
+    w24 = w11*w23
+    w25 = w16*w22
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[0, 4] = 1
+    out[0, 5] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 1
+    out[2, 0] = -L1*theta1_dot*w6 - w5
+    out[2, 1] = theta1_dot*w3
+    out[2, 2] = w2*w8
+    out[2, 3] = w6
+    out[2, 4] = w12*w9 + w15 + w17*w9 + w5
+    out[2, 5] = -w12 - w17
+    out[3, 0] = -L1_dot*w19*w2 - w14*(L1*w21 + w20)
+    out[3, 1] = -w14*w19
+    out[3, 2] = -w2*w22
+    out[3, 3] = w2*w23
+    out[3, 4] = L1_dot*L2*w6 - w14*(-L2*w0 - w20) + w24*w9 - w25*w9
+    out[3, 5] = -w15 - w24 + w25 + w4
