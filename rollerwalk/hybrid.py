@@ -1,0 +1,200 @@
+"""One half gait cycle as one compiled call (Fig. 2): SS1 -> touchdown -> DS -> lift-off -> SS2 -> upright.
+
+The start is the upright single-support state x0 = (theta = 0, L, theta_dot, L_dot) of limb 1
+(roller origin c1 = 0).  With ``ncol = 3`` the variational equations carry Phi = dx/du for the
+initial (L, theta_dot, L_dot) through every phase; at each transition the saltation matrix
+
+    Phi+ = DR Phi- + (f+ - DR f-) (grad g . Phi-) / (grad g . f-)
+
+(DR the reset Jacobian, f-/f+ the fields before/after, g the guard) moves them across, and the
+terminal upright section projects them onto theta2 = 0.  This gives the exact Jacobian of the
+half-cycle map used by the shooter and the Floquet analysis.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .generated import layout as lay
+from .generated.double_support import ds_event_gradients, ds_rhs
+from .generated.single_support import ss_event_gradients, ss_rhs
+from .generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
+                                    touchdown_reset_jacobian, touchdown_step_length,
+                                    touchdown_step_length_gradient)
+from .integrator import HIT_TIME_LIMIT, REACHED_EVENT, integrate_phase
+from .outcomes import Outcome
+from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2
+
+#: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot).
+NCOL_FULL = 3
+#: Layout of the ``summary`` output array.
+T_TOUCHDOWN, T_LIFTOFF, T_FINAL, STEP_LENGTH, RHS_EVALUATIONS = range(5)
+N_SUMMARY = 5
+_OK, _INVALID_START, _FALLING_BACKWARD = int(Outcome.OK), int(Outcome.INVALID_START), int(Outcome.FALLING_BACKWARD)
+_TIME_LIMIT, _INTEGRATION_FAILURE = int(Outcome.TIME_LIMIT), int(Outcome.INTEGRATION_FAILURE)
+
+
+@njit(cache=True, error_model="numpy")
+def _pack(x, phi, ncol):
+    """Augmented state [x, Phi row-major]."""
+    n = x.size
+    y = np.empty(n * (1 + ncol))
+    y[:n] = x
+    for k in range(n):
+        for c in range(ncol):
+            y[n + k * ncol + c] = phi[k, c]
+    return y
+
+
+@njit(cache=True, error_model="numpy")
+def _unpack(y, n, ncol):
+    x = y[:n].copy()
+    phi = np.empty((n, ncol))
+    for k in range(n):
+        for c in range(ncol):
+            phi[k, c] = y[n + k * ncol + c]
+    return x, phi
+
+
+@njit(cache=True, error_model="numpy")
+def _event_time_sensitivity(grad, f_minus, phi_minus):
+    """dt_event/du = -(grad g . Phi) / (grad g . f)."""
+    gf = 0.0
+    for k in range(f_minus.size):
+        gf += grad[k] * f_minus[k]
+    ncol = phi_minus.shape[1]
+    dt = np.empty(ncol)
+    for c in range(ncol):
+        acc = 0.0
+        for k in range(f_minus.size):
+            acc += grad[k] * phi_minus[k, c]
+        dt[c] = -acc / gf
+    return dt
+
+
+@njit(cache=True, error_model="numpy")
+def _saltation(phi_minus, f_minus, dt, reset_jac, f_plus):
+    """Phi+ = DR Phi- - (f+ - DR f-) dt/du."""
+    n_new, n_old = reset_jac.shape
+    ncol = phi_minus.shape[1]
+    phi_plus = np.empty((n_new, ncol))
+    for i in range(n_new):
+        mapped_f = 0.0
+        for k in range(n_old):
+            mapped_f += reset_jac[i, k] * f_minus[k]
+        for c in range(ncol):
+            acc = 0.0
+            for k in range(n_old):
+                acc += reset_jac[i, k] * phi_minus[k, c]
+            phi_plus[i, c] = acc - (f_plus[i] - mapped_f) * dt[c]
+    return phi_plus
+
+
+@njit(cache=True, error_model="numpy")
+def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
+    i = rec_count[0]
+    if i < rec_t.size:
+        rec_t[i] = t
+        rec_phase[i] = phase
+        for j in range(x.size):
+            rec_y[i, j] = x[j]
+        rec_count[0] += 1
+
+
+@njit(cache=True, error_model="numpy")
+def start_is_valid(x0, p):
+    """0 < L < L0 and the swing roller above the ground at the upright start."""
+    L = x0[lay.SS_L]
+    L0 = p[lay.P_H] - p[lay.P_R]
+    return 0.0 < L < L0 and L * np.cos(x0[lay.SS_THETA]) > L0 * np.cos(p[lay.P_THETA])
+
+
+@njit(cache=True, error_model="numpy")
+def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, rec_count,
+               summary, x_final, phi_final, step_grad, t_final_grad):
+    """Run one half cycle from the upright state ``x0`` of limb 1.
+
+    Writes ``summary`` (T_TOUCHDOWN, T_LIFTOFF, T_FINAL in s, STEP_LENGTH in m,
+    RHS_EVALUATIONS), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
+    sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
+    respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
+    """
+    summary[:] = np.nan
+    if not start_is_valid(x0, p):
+        return _INVALID_START, SS1
+    if x0[lay.SS_THETA_DOT] <= 0.0:
+        return _FALLING_BACKWARD, SS1
+    phi = np.zeros((lay.N_SS, ncol))
+    for c in range(ncol):
+        phi[lay.SS_L + c, c] = 1.0
+    x = x0.copy()
+    y = _pack(x, phi, ncol)
+    t = 0.0
+    h = -1.0
+    nfev = 0
+    grad_ss = np.empty((lay.N_SS_EVENTS, lay.N_SS))
+    grad_ds = np.empty((lay.N_DS_EVENTS, lay.N_DS))
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, t, SS1, x)
+    for phase in (SS1, DS, SS2):
+        status, event, t, y, h, n_calls = integrate_phase(
+            phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count)
+        nfev += n_calls
+        summary[RHS_EVALUATIONS] = nfev
+        if status != REACHED_EVENT:
+            return (_TIME_LIMIT if status == HIT_TIME_LIMIT else _INTEGRATION_FAILURE), phase
+        if event != GOAL_EVENT[phase]:
+            return EVENT_OUTCOME[phase, event], phase
+        n = lay.N_DS if phase == DS else lay.N_SS
+        x, phi = _unpack(y, n, ncol)
+        f_minus = np.empty(n)
+        if phase == DS:
+            ds_rhs(x, p, f_minus)
+            ds_event_gradients(x, p, grad_ds)
+            grad = grad_ds[GOAL_EVENT[phase]]
+        else:
+            ss_rhs(x, p, f_minus)
+            ss_event_gradients(x, p, grad_ss)
+            grad = grad_ss[GOAL_EVENT[phase]]
+        dt = _event_time_sensitivity(grad, f_minus, phi)
+        if dt_out > 0.0:
+            _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
+        if phase == SS1:
+            summary[T_TOUCHDOWN] = t
+            summary[STEP_LENGTH] = touchdown_step_length(x, p)
+            step_gradient = np.empty(lay.N_SS)
+            touchdown_step_length_gradient(x, p, step_gradient)
+            for c in range(ncol):
+                acc = 0.0
+                for k in range(lay.N_SS):
+                    acc += step_gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
+                step_grad[c] = acc
+            x_new = np.empty(lay.N_DS)
+            touchdown_reset(x, p, x_new)
+            reset_jac = np.empty((lay.N_DS, lay.N_SS))
+            touchdown_reset_jacobian(x, p, reset_jac)
+            f_plus = np.empty(lay.N_DS)
+            ds_rhs(x_new, p, f_plus)
+        elif phase == DS:
+            summary[T_LIFTOFF] = t
+            x_new = np.empty(lay.N_SS)
+            liftoff_reset(x, p, x_new)
+            reset_jac = np.empty((lay.N_SS, lay.N_DS))
+            liftoff_reset_jacobian(x, p, reset_jac)
+            f_plus = np.empty(lay.N_SS)
+            ss_rhs(x_new, p, f_plus)
+        else:
+            summary[T_FINAL] = t
+            x_final[:] = x
+            for c in range(ncol):
+                t_final_grad[c] = dt[c]
+                for k in range(lay.N_SS):
+                    phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
+            return _OK, phase
+        phi = _saltation(phi, f_minus, dt, reset_jac, f_plus)
+        x = x_new
+        y = _pack(x, phi, ncol)
+        if dt_out > 0.0:
+            _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x)
+    return _INTEGRATION_FAILURE, SS2

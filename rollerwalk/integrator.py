@@ -1,0 +1,278 @@
+"""Compiled adaptive DOP853 (Dormand-Prince 8(5,3)) with dense output and event location.
+
+A port of SciPy's ``DOP853`` (same Hairer coefficients, error norm and step-size control) to
+numba, integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
+its direction.  The crossing is located on the 7th-order dense output by the Illinois method
+to better than ``EVENT_TIME_TOL`` seconds.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from scipy.integrate._ivp import dop853_coefficients as _coef
+
+from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, phase_events, phase_rhs
+
+N_STAGES = _coef.N_STAGES                    # 12 stages of the 8th-order step
+N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  # + 3 stages for the dense output
+A = np.ascontiguousarray(_coef.A)
+B = np.ascontiguousarray(_coef.B)
+C = np.ascontiguousarray(_coef.C)
+E3 = np.ascontiguousarray(_coef.E3)
+E5 = np.ascontiguousarray(_coef.E5)
+D = np.ascontiguousarray(_coef.D)
+INTERPOLATOR_POWER = _coef.INTERPOLATOR_POWER
+
+SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
+ERROR_EXPONENT = -1.0 / 8.0                  # -1 / (error estimator order 7 + 1)
+EVENT_TIME_TOL = 1e-13                       # s
+MAX_STEPS = 100_000
+
+# status of integrate_phase
+REACHED_EVENT, HIT_TIME_LIMIT, STEP_FAILED = 0, 1, 2
+
+
+@njit(cache=True, error_model="numpy")
+def _scaled_rms(v, scale):
+    acc = 0.0
+    for i in range(v.size):
+        acc += (v[i] / scale[i]) ** 2
+    return np.sqrt(acc / v.size)
+
+
+@njit(cache=True, error_model="numpy")
+def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
+    """Hairer's starting step estimate (as SciPy's ``select_initial_step``)."""
+    scale = atol + np.abs(y) * rtol
+    d0 = _scaled_rms(y, scale)
+    d1 = _scaled_rms(f, scale)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    y1 = y + h0 * f
+    phase_rhs(phase, y1, p, ncol, work, jac)
+    d2 = _scaled_rms(work - f, scale) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
+    return min(100.0 * h0, h1)
+
+
+@njit(cache=True, error_model="numpy")
+def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
+    n = y.size
+    for i in range(n):
+        K[0, i] = f[i]
+    for s in range(1, N_STAGES):
+        for i in range(n):
+            acc = 0.0
+            for j in range(s):
+                acc += A[s, j] * K[j, i]
+            work[i] = y[i] + h * acc
+        phase_rhs(phase, work, p, ncol, K[s], jac)
+    for i in range(n):
+        acc = 0.0
+        for j in range(N_STAGES):
+            acc += B[j] * K[j, i]
+        y_new[i] = y[i] + h * acc
+    phase_rhs(phase, y_new, p, ncol, f_new, jac)
+    for i in range(n):
+        K[N_STAGES, i] = f_new[i]
+
+
+@njit(cache=True, error_model="numpy")
+def _error_norm(K, h, y, y_new, rtol, atol):
+    n = y.size
+    err5 = 0.0
+    err3 = 0.0
+    for i in range(n):
+        scale = atol + max(abs(y[i]), abs(y_new[i])) * rtol
+        e5 = 0.0
+        e3 = 0.0
+        for j in range(N_STAGES + 1):
+            e5 += K[j, i] * E5[j]
+            e3 += K[j, i] * E3[j]
+        err5 += (e5 / scale) ** 2
+        err3 += (e3 / scale) ** 2
+    if err5 == 0.0 and err3 == 0.0:
+        return 0.0
+    return abs(h) * err5 / np.sqrt((err5 + 0.01 * err3) * n)
+
+
+@njit(cache=True, error_model="numpy")
+def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, work, jac):
+    """Fill F (7 x n): coefficients of the 7th-order interpolant on the last step."""
+    n = y_old.size
+    for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
+        for i in range(n):
+            acc = 0.0
+            for j in range(s):
+                acc += A[s, j] * K[j, i]
+            work[i] = y_old[i] + h * acc
+        phase_rhs(phase, work, p, ncol, K[s], jac)
+    for i in range(n):
+        delta = y_new[i] - y_old[i]
+        F[0, i] = delta
+        F[1, i] = h * f_old[i] - delta
+        F[2, i] = 2.0 * delta - h * (f_new[i] + f_old[i])
+        for k in range(INTERPOLATOR_POWER - 3):
+            acc = 0.0
+            for j in range(N_STAGES_EXTENDED):
+                acc += D[k, j] * K[j, i]
+            F[3 + k, i] = h * acc
+
+
+@njit(cache=True, error_model="numpy")
+def dense_eval(F, y_old, x, out):
+    """Interpolated state at fraction ``x`` in [0, 1] of the last step."""
+    for i in range(y_old.size):
+        v = 0.0
+        for r in range(INTERPOLATOR_POWER):
+            v += F[INTERPOLATOR_POWER - 1 - r, i]
+            v *= x if r % 2 == 0 else 1.0 - x
+        out[i] = v + y_old[i]
+
+
+@njit(cache=True, error_model="numpy")
+def _crossed(direction, g_old, g_new):
+    if direction > 0:
+        return g_old < 0.0 <= g_new
+    return g_old > 0.0 >= g_new
+
+
+@njit(cache=True, error_model="numpy")
+def _locate(phase, event, F, y_old, h, p, g_old, g_new, work, g_work):
+    """Fraction x in (0, 1] of the step where guard ``event`` is zero (Illinois method)."""
+    a, b = 0.0, 1.0
+    ga, gb = g_old, g_new
+    tol = EVENT_TIME_TOL / abs(h)
+    side = 0
+    x = 1.0
+    x_previous = -1.0
+    for _ in range(100):
+        x = b - gb * (b - a) / (gb - ga)
+        if not (a < x < b):
+            x = 0.5 * (a + b)
+        dense_eval(F, y_old, x, work)
+        phase_events(phase, work, p, g_work)
+        gx = g_work[event]
+        if gx == 0.0 or abs(x - x_previous) < tol:
+            break
+        x_previous = x
+        if (gx > 0.0) == (gb > 0.0):
+            b, gb = x, gx
+            if side == -1:
+                ga *= 0.5
+            side = -1
+        else:
+            a, ga = x, gx
+            if side == 1:
+                gb *= 0.5
+            side = 1
+    return x
+
+
+@njit(cache=True, error_model="numpy")
+def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
+                    dt_out, rec_t, rec_y, rec_phase, rec_count):
+    """Integrate ``phase`` from (t0, y0) to the first armed event.
+
+    Returns (status, event index, t_event, y_event, next step size, RHS evaluations).  When
+    ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays.
+    """
+    n = y0.size
+    nx = 6 if phase == 1 else 4
+    jac = np.empty((nx, nx))
+    K = np.empty((N_STAGES_EXTENDED, n))
+    F = np.empty((INTERPOLATOR_POWER, n))
+    work = np.empty(n)
+    y = y0.copy()
+    y_new = np.empty(n)
+    f = np.empty(n)
+    f_new = np.empty(n)
+    g_old = np.empty(N_EVENTS_MAX)
+    g_new = np.empty(N_EVENTS_MAX)
+    g_work = np.empty(N_EVENTS_MAX)
+    phase_rhs(phase, y, p, ncol, f, jac)
+    nfev = 1
+    phase_events(phase, y, p, g_old)
+    h = h_start
+    if h <= 0.0:
+        h = initial_step(phase, y, f, p, ncol, rtol, atol, work, jac)
+        nfev += 1
+    t = t0
+    rejected = False
+    for _ in range(MAX_STEPS):
+        if t >= t_max:
+            return HIT_TIME_LIMIT, -1, t, y, h, nfev
+        min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+        if h < min_step:
+            return STEP_FAILED, -1, t, y, h, nfev
+        _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac)
+        nfev += N_STAGES
+        err = _error_norm(K, h, y, y_new, rtol, atol)
+        if not np.isfinite(err):
+            h *= MIN_FACTOR
+            rejected = True
+            continue
+        if err >= 1.0:
+            h *= max(MIN_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+            rejected = True
+            continue
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+        if rejected:
+            factor = min(1.0, factor)
+        rejected = False
+
+        phase_events(phase, y_new, p, g_new)
+        first_event = -1
+        x_event = 2.0
+        dense_ready = False
+        for e in range(N_EVENTS_MAX):
+            if EVENT_ARMED[phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
+                if not dense_ready:
+                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac)
+                    nfev += 3
+                    dense_ready = True
+                x = _locate(phase, e, F, y, h, p, g_old[e], g_new[e], work, g_work)
+                if x < x_event:
+                    x_event, first_event = x, e
+        x_end = x_event if first_event >= 0 else 1.0
+        if dt_out > 0.0:
+            if not dense_ready:
+                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac)
+                nfev += 3
+                dense_ready = True
+            _record(phase, t, h, x_end, dt_out, F, y, nx, rec_t, rec_y, rec_phase, rec_count, work)
+        if first_event >= 0:
+            y_event = np.empty(n)
+            dense_eval(F, y, x_event, y_event)
+            return REACHED_EVENT, first_event, t + x_event * h, y_event, h, nfev
+        t = t + h
+        for i in range(n):
+            y[i] = y_new[i]
+            f[i] = f_new[i]
+        for e in range(N_EVENTS_MAX):
+            g_old[e] = g_new[e]
+        h *= factor
+        if t + h > t_max:
+            h = max(t_max - t, 1e-12)
+    return HIT_TIME_LIMIT, -1, t, y, h, nfev
+
+
+@njit(cache=True, error_model="numpy")
+def _record(phase, t, h, x_end, dt_out, F, y_old, nx, rec_t, rec_y, rec_phase, rec_count, work):
+    """Append dense samples at multiples of dt_out inside (t, t + x_end h]."""
+    k = np.floor(t / dt_out) + 1.0
+    while True:
+        ts = k * dt_out
+        if ts > t + x_end * h or rec_count[0] >= rec_t.size:
+            break
+        dense_eval(F, y_old, (ts - t) / h, work)
+        i = rec_count[0]
+        rec_t[i] = ts
+        rec_phase[i] = phase
+        for j in range(nx):
+            rec_y[i, j] = work[j]
+        rec_count[0] += 1
+        k += 1.0

@@ -1,0 +1,140 @@
+"""Limit-cycle shooting: find L1(0), theta1_dot(0) (with L1_dot(0) = 0) of a periodic gait.
+
+Residual of the half-cycle map (CONVENTIONS.md), for unknowns u = (L, theta_dot) at the
+upright start of limb 1:
+
+    r = [L2(tf) - L,  theta2_dot(tf) - theta_dot,  L2_dot(tf),  (c2 - c1)/tf - v]
+
+Four equations in two unknowns: energy conservation and the time-reversal symmetry of the
+model make them consistent, so a limit cycle is a zero of r.  Levenberg-Marquardt runs in
+compiled code with the exact Jacobian of r from the variational equations (hybrid.py).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .generated import layout as lay
+from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _OK, half_cycle
+
+N_RESIDUALS = 4
+N_UNKNOWNS = 2
+MAX_ITERATIONS = 40
+#: Largest Newton step allowed per iteration: (m, rad/s).
+MAX_STEP = np.array([0.02, 0.3])
+
+
+@njit(cache=True, error_model="numpy")
+def residual(u, p, speed, rtol, atol, t_max, ncol):
+    """(outcome, r (4,), dr/du (4, 2), summary, x_final, phi_final) for unknowns u."""
+    x0 = np.array([0.0, u[0], u[1], 0.0])
+    rec_t = np.empty(0)
+    rec_y = np.empty((0, 6))
+    rec_phase = np.empty(0, dtype=np.int64)
+    rec_count = np.zeros(1, dtype=np.int64)
+    summary = np.empty(N_SUMMARY)
+    x_final = np.empty(lay.N_SS)
+    phi_final = np.empty((lay.N_SS, ncol))
+    step_grad = np.empty(ncol)
+    t_final_grad = np.empty(ncol)
+    outcome, _ = half_cycle(x0, p, rtol, atol, t_max, ncol, 0.0, rec_t, rec_y, rec_phase,
+                            rec_count, summary, x_final, phi_final, step_grad, t_final_grad)
+    r = np.full(N_RESIDUALS, np.nan)
+    jac = np.full((N_RESIDUALS, N_UNKNOWNS), np.nan)
+    if outcome != _OK:
+        return outcome, r, jac, summary, x_final, phi_final
+    tf = summary[T_FINAL]
+    step = summary[STEP_LENGTH]
+    r[0] = x_final[lay.SS_L] - u[0]
+    r[1] = x_final[lay.SS_THETA_DOT] - u[1]
+    r[2] = x_final[lay.SS_L_DOT]
+    r[3] = step / tf - speed
+    for c in range(min(ncol, N_UNKNOWNS)):
+        jac[0, c] = phi_final[lay.SS_L, c] - (1.0 if c == 0 else 0.0)
+        jac[1, c] = phi_final[lay.SS_THETA_DOT, c] - (1.0 if c == 1 else 0.0)
+        jac[2, c] = phi_final[lay.SS_L_DOT, c]
+        jac[3, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
+    return outcome, r, jac, summary, x_final, phi_final
+
+
+@njit(cache=True, error_model="numpy")
+def _norm(r):
+    return np.sqrt(np.sum(r * r))
+
+
+@njit(cache=True, error_model="numpy")
+def shoot(u0, p, speed, rtol, atol, t_max, tol):
+    """Levenberg-Marquardt from u0.
+
+    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
+    """
+    u = u0.copy()
+    outcome, r, jac, _, _, _ = residual(u, p, speed, rtol, atol, t_max, N_UNKNOWNS)
+    if outcome != _OK:
+        return False, u, np.inf, 0, outcome
+    r_norm = _norm(r)
+    damping = 1e-3
+    last_failure = _OK
+    for iteration in range(1, MAX_ITERATIONS + 1):
+        if r_norm < tol:
+            return True, u, r_norm, iteration - 1, _OK
+        jtj = jac.T @ jac
+        jtr = jac.T @ r
+        accepted = False
+        while damping < 1e12:
+            a = jtj[0, 0] * (1.0 + damping)
+            b = jtj[0, 1]
+            d = jtj[1, 1] * (1.0 + damping)
+            det = a * d - b * b
+            step = np.array([-(d * jtr[0] - b * jtr[1]) / det, -(a * jtr[1] - b * jtr[0]) / det])
+            scale = 1.0
+            for k in range(N_UNKNOWNS):
+                if abs(step[k]) > MAX_STEP[k]:
+                    scale = min(scale, MAX_STEP[k] / abs(step[k]))
+            trial = u + scale * step
+            t_outcome, t_r, t_jac, _, _, _ = residual(trial, p, speed, rtol, atol, t_max, N_UNKNOWNS)
+            if t_outcome == _OK and _norm(t_r) < r_norm:
+                u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
+                damping = max(damping / 10.0, 1e-12)
+                accepted = True
+                break
+            if t_outcome != _OK:
+                last_failure = t_outcome
+            elif _norm(step) * scale < 1e-14 * (1.0 + _norm(u)):
+                break  # no representable progress: the residual is at its floor
+            damping *= 10.0
+        if not accepted:
+            return r_norm < tol, u, r_norm, iteration, last_failure
+    return r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure
+
+
+#: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R).
+GUESS_COMPRESSION = np.array([1.0, 0.7, 1.3, 0.5, 1.7, 0.35, 2.2, 3.0])
+GUESS_RATE = np.array([1.0, 0.9, 1.1, 0.8, 1.2, 0.7])
+
+
+@njit(cache=True, error_model="numpy")
+def default_guesses(p, speed, rtol, atol, t_max):
+    """Starting points ranked by residual norm (failed starts last), with their outcomes.
+
+    Returns (guesses (n, 2), residual norms (n,), outcomes (n,)), n = len(grid).
+    """
+    L0 = p[lay.P_H] - p[lay.P_R]
+    static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
+    n = GUESS_COMPRESSION.size * GUESS_RATE.size
+    guesses = np.empty((n, N_UNKNOWNS))
+    norms = np.empty(n)
+    outcomes = np.empty(n, dtype=np.int64)
+    k = 0
+    for compression in GUESS_COMPRESSION:
+        for rate in GUESS_RATE:
+            L = L0 - compression * static
+            u = np.array([L, rate * speed / (L + p[lay.P_R])])
+            outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+            guesses[k] = u
+            outcomes[k] = outcome
+            norms[k] = _norm(r) if outcome == _OK else np.inf
+            k += 1
+    order = np.argsort(norms, kind="mergesort")
+    return guesses[order], norms[order], outcomes[order]
