@@ -32,6 +32,12 @@ def mass_velocity(limb: Limb) -> sp.Matrix:
     return limb.to_symbols(position_t.diff(t))
 
 
+def mass_acceleration_kinematic(limb: Limb) -> sp.Matrix:
+    """Cartesian mass acceleration (m/s^2) in terms of the limb's q, q', q''."""
+    velocity_t = limb.to_functions(mass_velocity(limb))
+    return limb.to_symbols(velocity_t.diff(t))
+
+
 def limb_frame(limb: Limb) -> tuple[sp.Matrix, sp.Matrix]:
     """Unit vectors (e_theta, e_L) perpendicular and parallel to the limb (Fig. A1)."""
     th = limb.theta

@@ -29,8 +29,8 @@ from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot).
 NCOL_FULL = 3
 #: Layout of the ``summary`` output array.
-T_TOUCHDOWN, T_LIFTOFF, T_FINAL, STEP_LENGTH, RHS_EVALUATIONS = range(5)
-N_SUMMARY = 5
+T_TOUCHDOWN, T_LIFTOFF, T_FINAL, STEP_LENGTH, RHS_EVALUATIONS, THETA1_LIFTOFF = range(6)
+N_SUMMARY = 6
 _OK, _INVALID_START, _FALLING_BACKWARD = int(Outcome.OK), int(Outcome.INVALID_START), int(Outcome.FALLING_BACKWARD)
 _TIME_LIMIT, _INTEGRATION_FAILURE = int(Outcome.TIME_LIMIT), int(Outcome.INTEGRATION_FAILURE)
 
@@ -116,7 +116,7 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
     """Run one half cycle from the upright state ``x0`` of limb 1.
 
     Writes ``summary`` (T_TOUCHDOWN, T_LIFTOFF, T_FINAL in s, STEP_LENGTH in m,
-    RHS_EVALUATIONS), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
+    RHS_EVALUATIONS, THETA1_LIFTOFF in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
     sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
     respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
     """
@@ -178,6 +178,7 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
             ds_rhs(x_new, p, f_plus)
         elif phase == DS:
             summary[T_LIFTOFF] = t
+            summary[THETA1_LIFTOFF] = x[lay.DS_THETA1]
             x_new = np.empty(lay.N_SS)
             liftoff_reset(x, p, x_new)
             reset_jac = np.empty((lay.N_SS, lay.N_DS))

@@ -109,27 +109,31 @@ def shoot(u0, p, speed, rtol, atol, t_max, tol):
     return r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure
 
 
-#: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R).
+#: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R) ...
 GUESS_COMPRESSION = np.array([1.0, 0.7, 1.3, 0.5, 1.7, 0.35, 2.2, 3.0])
 GUESS_RATE = np.array([1.0, 0.9, 1.1, 0.8, 1.2, 0.7])
+#: ... plus starts spread over the admissible interval L0 cos(Theta) < L < L0.
+GUESS_INTERVAL = np.array([0.1, 0.3, 0.5, 0.7, 0.9])
 
 
 @njit(cache=True, error_model="numpy")
 def default_guesses(p, speed, rtol, atol, t_max):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
-    Returns (guesses (n, 2), residual norms (n,), outcomes (n,)), n = len(grid).
+    Returns (guesses (n, 2), residual norms (n,), outcomes (n,)).
     """
     L0 = p[lay.P_H] - p[lay.P_R]
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
-    n = GUESS_COMPRESSION.size * GUESS_RATE.size
+    lowest = L0 * np.cos(p[lay.P_THETA])
+    lengths = np.concatenate((L0 - GUESS_COMPRESSION * static,
+                              lowest + GUESS_INTERVAL * (L0 - lowest)))
+    n = lengths.size * GUESS_RATE.size
     guesses = np.empty((n, N_UNKNOWNS))
     norms = np.empty(n)
     outcomes = np.empty(n, dtype=np.int64)
     k = 0
-    for compression in GUESS_COMPRESSION:
+    for L in lengths:
         for rate in GUESS_RATE:
-            L = L0 - compression * static
             u = np.array([L, rate * speed / (L + p[lay.P_R])])
             outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
             guesses[k] = u

@@ -14,6 +14,7 @@ class Outcome(IntEnum):
     TIME_LIMIT = 5
     INTEGRATION_FAILURE = 6
     INVALID_START = 7
+    NOT_CONVERGED = 8
 
     @property
     def message(self) -> str:
@@ -33,4 +34,6 @@ _MESSAGES = {
     Outcome.INTEGRATION_FAILURE: "integration failed (step size underflow or non-finite state)",
     Outcome.INVALID_START: "invalid start: the stance spring must be compressed (0 < L < L0) and "
                            "the swing roller above the ground (L cos(theta) > L0 cos(Theta))",
+    Outcome.NOT_CONVERGED: "no periodic gait: the shooter's residual stalled above tolerance "
+                           "from every start",
 }

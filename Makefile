@@ -1,0 +1,45 @@
+# rollerwalk: every target sets up .venv itself on a fresh machine (Python 3.11, pip, gcc).
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed-stamp
+# derivation output must not depend on Python's hash seed
+DERIVE := PYTHONHASHSEED=0 $(PY) -m derive
+
+.PHONY: run test test-fast derive check bench figures clean-cache
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[dev]"
+	touch $(STAMP)
+
+## solve and print the paper's preferred-speed gait (Table 1: R 0.3 m, K 22 kN/m, 25.25 deg, 1.35 m/s)
+run: $(STAMP)
+	$(PY) -m rollerwalk.shoot
+
+## the whole test suite (what CI runs)
+test: $(STAMP)
+	$(PY) -m pytest
+
+## the suite without the slow symbolic checks
+test-fast: $(STAMP)
+	$(PY) -m pytest -m "not slow"
+
+## regenerate generated/ and docs/audit.md from the symbolic model (on purpose)
+derive: $(STAMP)
+	$(DERIVE) generate
+	$(DERIVE) audit --markdown docs/audit.md
+
+## fail when generated/ or docs/audit.md no longer match the symbolic model
+check: $(STAMP)
+	$(PY) -m pytest tests/test_codegen_fresh.py
+
+bench: $(STAMP)
+	$(PY) -m benchmarks.run
+
+figures: $(STAMP)
+	$(PY) -m rollerwalk.figures --out figures
+
+clean-cache:
+	find . -name '*.nb[ic]' -not -path './$(VENV)/*' -delete

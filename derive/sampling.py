@@ -1,0 +1,52 @@
+"""Random admissible states and parameters for numeric cross-checks (seeded, reproducible).
+
+Admissible: a walking-like stance, 0 <= R <= 0.4 m, springs compressed (L < L0 = H - R),
+trailing limb ahead of its roller (theta1 > 0), leading limb behind (theta2 < 0) and the
+closed loop satisfied in height (L1 cos theta1 = L2 cos theta2).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from .symbols import LEADING, STANCE, TRAILING, H, K, L0, M, R, Theta, g
+
+
+def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
+    """``n`` admissible samples of every model symbol (both limbs, the stance limb, params)."""
+    rng = np.random.default_rng(seed)
+    u = lambda lo, hi: rng.uniform(lo, hi, n)  # noqa: E731
+    values = {M: u(50, 100), g: np.full(n, 9.81), H: u(0.9, 1.1), R: u(0.0, 0.4),
+              K: u(1.0e4, 4.0e4), Theta: u(0.2, 0.6)}
+    values[L0] = values[H] - values[R]
+    theta1, theta2 = u(0.0, 0.5), u(-0.5, -0.05)
+    L1 = values[L0] * u(0.85, 0.99)
+    L2 = L1 * np.cos(theta1) / np.cos(theta2)
+    for limb, th, L in ((TRAILING, theta1, L1), (LEADING, theta2, L2), (STANCE, u(-0.5, 0.5),
+                                                                       values[L0] * u(0.85, 0.99))):
+        values.update({limb.theta: th, limb.L: L, limb.theta_dot: u(0.5, 2.5),
+                       limb.L_dot: u(-0.5, 0.5), limb.theta_ddot: u(-5, 5), limb.L_ddot: u(-5, 5)})
+    return values
+
+
+def evaluate(expr, values: dict[sp.Symbol, np.ndarray]) -> np.ndarray:
+    """Evaluate ``expr`` (scalar or matrix) at every sample; result shape (n,) or (n, rows, cols)."""
+    n = len(next(iter(values.values())))
+    if isinstance(expr, sp.MatrixBase):
+        out = np.empty((n, *expr.shape))
+        for (i, j), element in np.ndenumerate(np.array(expr.tolist(), dtype=object)):
+            out[:, i, j] = evaluate(element, values)
+        return out
+    expr = sp.sympify(expr)
+    symbols = sorted(expr.free_symbols, key=sp.default_sort_key)
+    function = sp.lambdify(symbols, expr, "numpy")
+    return np.broadcast_to(np.asarray(function(*(values[s] for s in symbols)), dtype=float), (n,))
+
+
+def max_relative_difference(a, b, values) -> float:
+    """max |a - b| over the samples, relative to the largest |a| or |b| of the same element."""
+    va, vb = evaluate(a, values), evaluate(b, values)
+    scale = np.maximum(np.abs(va).max(axis=0), np.abs(vb).max(axis=0))
+    error = np.abs(va - vb).max(axis=0)
+    return float(np.max(np.where(scale > 0, error / np.where(scale > 0, scale, 1.0), error)))

@@ -1,0 +1,244 @@
+"""Python API: simulate a half cycle, solve for the periodic gait, measure it.
+
+>>> from rollerwalk import ModelParameters, solve
+>>> gait = solve(ModelParameters(radius=0.3, stiffness=22000, angle=25.25), speed=1.35)
+>>> round(gait.step_length, 2), round(gait.cadence, 2)
+(0.7, 1.92)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .generated import layout as lay
+from .hybrid import (N_SUMMARY, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
+                     THETA1_LIFTOFF, half_cycle)
+from .limit_cycle import default_guesses, residual, shoot
+from .outcomes import Outcome
+from .parameters import ModelParameters, check_rtol, check_speed
+from .phases import PHASE_NAMES
+from .stability import floquet_multipliers, is_stable
+from .trajectory import C_F1, C_F2, C_COP1, C_COP2, C_T, Trajectory, evaluate_samples
+
+#: Absolute tolerance as a fraction of rtol (states are O(1) in SI units).
+ATOL_PER_RTOL = 1e-2
+#: Longest half cycle simulated before giving up (s).
+T_MAX = 10.0
+#: Shooter convergence: Euclidean norm of the residual (mixed SI units: m, rad/s, m/s).
+RESIDUAL_TOL = 1e-9
+#: How many ranked default starts the shooter tries before reporting no limit cycle.
+MAX_STARTS = 8
+
+
+@dataclass(frozen=True)
+class HalfCycle:
+    """One simulated half cycle from the upright state (L, theta_dot, L_dot) of limb 1."""
+
+    params: ModelParameters
+    initial_state: tuple[float, float, float]
+    outcome: Outcome
+    phase_reached: str
+    touchdown_time: float
+    liftoff_time: float
+    half_period: float
+    step_length: float
+    theta1_liftoff: float
+    final_state: np.ndarray
+    rhs_evaluations: int
+    trajectory: Trajectory | None
+
+
+def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float = 0.0, *,
+             rtol: float = 1e-10, dt_out: float = 1e-3, t_max: float = T_MAX) -> HalfCycle:
+    """Simulate one half cycle; sample the trajectory every ``dt_out`` s (0: no samples)."""
+    rtol = check_rtol(rtol)
+    p = params.to_array()
+    x0 = np.array([0.0, float(L), float(theta_dot), float(L_dot)])
+    capacity = int(t_max / dt_out) + 16 if dt_out > 0 else 0
+    rec_t = np.empty(capacity)
+    rec_y = np.empty((capacity, lay.N_DS))
+    rec_phase = np.empty(capacity, dtype=np.int64)
+    rec_count = np.zeros(1, dtype=np.int64)
+    summary = np.empty(N_SUMMARY)
+    x_final = np.full(lay.N_SS, np.nan)
+    empty = np.empty((lay.N_SS, 0))
+    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, 0, dt_out, rec_t,
+                                rec_y, rec_phase, rec_count, summary, x_final, empty,
+                                np.empty(0), np.empty(0))
+    trajectory = None
+    if dt_out > 0:
+        n = int(rec_count[0])
+        step = summary[STEP_LENGTH] if np.isfinite(summary[STEP_LENGTH]) else 0.0
+        trajectory = Trajectory(evaluate_samples(rec_t, rec_y, rec_phase, n, p, step),
+                                params.body_weight)
+    return HalfCycle(params, (float(L), float(theta_dot), float(L_dot)), Outcome(outcome),
+                     PHASE_NAMES[phase], summary[T_TOUCHDOWN], summary[T_LIFTOFF],
+                     summary[T_FINAL], summary[STEP_LENGTH], summary[THETA1_LIFTOFF], x_final,
+                     int(summary[RHS_EVALUATIONS]) if np.isfinite(summary[RHS_EVALUATIONS]) else 0,
+                     trajectory)
+
+
+def _typical_failure(outcomes: np.ndarray) -> Outcome:
+    """Most common failure of the default starts, preferring a physical one to INVALID_START."""
+    counts = np.bincount(outcomes, minlength=len(Outcome))
+    counts[int(Outcome.OK)] = 0
+    if counts.sum() > counts[int(Outcome.INVALID_START)]:
+        counts[int(Outcome.INVALID_START)] = 0
+    return Outcome(int(counts.argmax()))
+
+
+@dataclass(frozen=True)
+class Gait:
+    """Result of :func:`solve`: a periodic gait, or why none was found (``failure``)."""
+
+    params: ModelParameters
+    speed_requested: float
+    converged: bool
+    failure: Outcome | None
+    initial_L: float
+    initial_theta_dot: float
+    residual_norm: float
+    iterations: int
+    half: HalfCycle | None = None
+    multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
+
+    # --- gait measures (CONVENTIONS.md) ---
+    @property
+    def step_length(self) -> float:
+        """c2 - c1 in m."""
+        return self.half.step_length
+
+    @property
+    def half_period(self) -> float:
+        """t_f in s."""
+        return self.half.half_period
+
+    @property
+    def cadence(self) -> float:
+        """Steps per second, 1 / t_f."""
+        return 1.0 / self.half.half_period
+
+    @property
+    def speed(self) -> float:
+        """Mean forward speed of the solved gait, m/s."""
+        return self.step_length / self.half_period
+
+    @property
+    def double_support_time(self) -> float:
+        return self.half.liftoff_time - self.half.touchdown_time
+
+    @property
+    def stance_time(self) -> float:
+        """Touchdown to lift-off of one limb: t_f + double-support time (s)."""
+        return self.half_period + self.double_support_time
+
+    @property
+    def cop_excursion(self) -> float:
+        """Distance the contact point rolls in one stance, R (theta_liftoff + Theta), m."""
+        return self.params.radius * (self.half.theta1_liftoff + math.radians(self.params.angle))
+
+    @property
+    def total_energy(self) -> float:
+        """Eq. 4 in J (constant over the cycle)."""
+        return float(self.half.trajectory["total_energy"][0])
+
+    @property
+    def failure_message(self) -> str | None:
+        """Why no gait was found, with the closest attempt where there was one."""
+        if self.failure is None:
+            return None
+        if not math.isfinite(self.residual_norm):
+            return self.failure.message
+        return (f"{self.failure.message}; closest attempt: residual {self.residual_norm:.3g} at "
+                f"L1(0) = {self.initial_L:.6g} m, theta1_dot(0) = {self.initial_theta_dot:.6g} rad/s")
+
+    @property
+    def stable(self) -> bool | None:
+        return is_stable(self.multipliers) if self.multipliers.size else None
+
+    def stance(self) -> dict[str, np.ndarray]:
+        """One full stance of a limb by periodicity: time (s) and % stance from its touchdown,
+        Fx, Fy (N) and COP (m, from the limb's roller origin)."""
+        data = self.half.trajectory.data
+        t = data[:, C_T]
+        td, lo, tf = self.half.touchdown_time, self.half.liftoff_time, self.half_period
+        early = t >= td          # leading limb 2 from its touchdown to the end
+        late = t <= lo           # the same stance continued: limb 1 from t = 0 to lift-off
+        time = np.concatenate([t[early] - td, t[late] + tf - td])
+        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
+        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
+        cop = np.concatenate([data[early, C_COP2] - self.step_length, data[late, C_COP1]])
+        order = np.argsort(time, kind="mergesort")
+        time = time[order]
+        return dict(time=time, percent=100.0 * time / self.stance_time, fx=fx[order],
+                    fy=fy[order], cop=cop[order])
+
+    def peak_forces_bw(self) -> dict[str, float]:
+        """Peak Fy, peak Fx (propulsive) and min Fx (braking) of one stance, in body weights."""
+        s = self.stance()
+        bw = self.params.body_weight
+        return dict(peak_fy_bw=float(s["fy"].max() / bw), peak_fx_bw=float(s["fx"].max() / bw),
+                    min_fx_bw=float(s["fx"].min() / bw))
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary (SI units, forces in body weights)."""
+        out = dict(converged=self.converged,
+                   failure=None if self.failure is None else self.failure.name.lower(),
+                   failure_message=None if self.failure is None else self.failure_message,
+                   parameters=dict(radius=self.params.radius, stiffness=self.params.stiffness,
+                                   angle=self.params.angle, mass=self.params.mass,
+                                   height=self.params.height, gravity=self.params.gravity),
+                   speed_requested=self.speed_requested,
+                   initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
+                   residual_norm=self.residual_norm, iterations=self.iterations)
+        if not self.converged:
+            return out
+        out.update(step_length=self.step_length, cadence=self.cadence,
+                   half_period=self.half_period, speed=self.speed,
+                   double_support_time=self.double_support_time, stance_time=self.stance_time,
+                   total_energy=self.total_energy, cop_excursion=self.cop_excursion,
+                   **self.peak_forces_bw(),
+                   floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.multipliers],
+                   stable=self.stable)
+        return out
+
+
+def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
+          guess: tuple[float, float] | None = None, dt_out: float = 1e-3) -> Gait:
+    """Find the symmetric period-one gait of ``params`` at mean ``speed`` (m/s).
+
+    ``guess`` = (L1(0) in m, theta1_dot(0) in rad/s); by default a ranked grid of starts is
+    tried.  Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
+    """
+    speed = check_speed(speed)
+    rtol = check_rtol(rtol)
+    atol = rtol * ATOL_PER_RTOL
+    p = params.to_array()
+    if guess is not None:
+        starts = np.array([guess], dtype=float)
+    else:
+        starts, norms, grid_outcomes = default_guesses(p, speed, rtol, atol, T_MAX)
+        if not np.isfinite(norms).any():
+            return Gait(params, speed, False, _typical_failure(grid_outcomes), math.nan, math.nan,
+                        math.inf, 0)
+        starts = starts[np.isfinite(norms)][:MAX_STARTS]
+    best = None
+    for start in starts:
+        attempt = shoot(start, p, speed, rtol, atol, T_MAX, RESIDUAL_TOL)
+        if best is None or attempt[2] < best[2]:
+            best = attempt
+        if attempt[0]:
+            break
+    converged, u, r_norm, iterations, start_failure = best
+    if not converged:
+        # a start that could not be simulated reports why; a stalled search reports no gait
+        failure = Outcome(int(start_failure)) if not np.isfinite(r_norm) else Outcome.NOT_CONVERGED
+        return Gait(params, speed, False, failure, float(u[0]), float(u[1]), float(r_norm),
+                    int(iterations))
+    outcome, _, _, _, _, phi_final = residual(u, p, speed, rtol, atol, T_MAX, 3)
+    half = simulate(params, u[0], u[1], rtol=rtol, dt_out=dt_out)
+    return Gait(params, speed, True, None, float(u[0]), float(u[1]), float(r_norm),
+                int(iterations), half, floquet_multipliers(phi_final))

@@ -1,0 +1,93 @@
+"""Model parameters as users give them (SI units, impact angle in degrees), validated.
+
+Defaults come from the generated layout (derive/layout.py, CONVENTIONS.md); the flat array
+handed to the compiled kernels is built with the generated index constants.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .generated import layout as lay
+
+
+class ParameterError(ValueError):
+    """A user-supplied value is outside the model's domain; the message says which and why."""
+
+
+_DEFAULTS = dict(zip(lay.PARAM_NAMES, lay.PARAM_DEFAULTS))
+
+
+@dataclass(frozen=True)
+class ModelParameters:
+    """Roller-foot spring-mass walker.
+
+    radius R (m), stiffness K (N/m), angle Theta (degrees from vertical), mass M (kg),
+    height H (m, upright unstretched; spring slack length L0 = H - R), gravity g (m/s^2).
+    """
+
+    radius: float = _DEFAULTS["R"]
+    stiffness: float = _DEFAULTS["K"]
+    angle: float = math.degrees(_DEFAULTS["Theta"])
+    mass: float = _DEFAULTS["M"]
+    height: float = _DEFAULTS["H"]
+    gravity: float = _DEFAULTS["g"]
+
+    def __post_init__(self):
+        for name, value in asdict(self).items():
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+                raise ParameterError(f"{name} must be a number, got {value!r}")
+            if not math.isfinite(value):
+                raise ParameterError(f"{name} must be finite, got {value!r}")
+        positive = {"stiffness": "N/m", "mass": "kg", "height": "m", "gravity": "m/s^2"}
+        for name, unit in positive.items():
+            if getattr(self, name) <= 0:
+                raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)!r}")
+        if self.radius < 0:
+            raise ParameterError(f"radius must be >= 0 m, got {self.radius!r}")
+        if self.radius >= self.height:
+            raise ParameterError(f"radius ({self.radius} m) must be smaller than height "
+                                 f"({self.height} m): the spring slack length L0 = H - R must be > 0")
+        if not 0 < self.angle < 90:
+            raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
+
+    @property
+    def slack_length(self) -> float:
+        """L0 = H - R in m."""
+        return self.height - self.radius
+
+    @property
+    def body_weight(self) -> float:
+        """M g in N."""
+        return self.mass * self.gravity
+
+    def to_array(self) -> np.ndarray:
+        """Flat float64 parameter array in generated layout order (Theta in radians)."""
+        p = np.empty(lay.N_PARAMS)
+        p[lay.P_M] = self.mass
+        p[lay.P_G] = self.gravity
+        p[lay.P_H] = self.height
+        p[lay.P_R] = self.radius
+        p[lay.P_K] = self.stiffness
+        p[lay.P_THETA] = math.radians(self.angle)
+        return p
+
+
+def check_speed(speed) -> float:
+    """A walking speed in m/s: finite and > 0."""
+    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.floating, np.integer)):
+        raise ParameterError(f"speed must be a number, got {speed!r}")
+    if not math.isfinite(speed) or speed <= 0:
+        raise ParameterError(f"speed must be > 0 m/s, got {speed!r}")
+    return float(speed)
+
+
+def check_rtol(rtol) -> float:
+    """Relative integration tolerance in [1e-14, 1e-3]."""
+    if isinstance(rtol, bool) or not isinstance(rtol, (int, float, np.floating)) or not (
+            1e-14 <= rtol <= 1e-3):
+        raise ParameterError(f"rtol must be a number in [1e-14, 1e-3], got {rtol!r}")
+    return float(rtol)
