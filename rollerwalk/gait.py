@@ -30,7 +30,7 @@ T_MAX = 10.0
 #: Shooter convergence: Euclidean norm of the residual (mixed SI units: m, rad/s, m/s).
 RESIDUAL_TOL = 1e-9
 #: How many ranked default starts the shooter tries before reporting no limit cycle.
-MAX_STARTS = 8
+MAX_STARTS = 12
 
 
 @dataclass(frozen=True)

@@ -110,10 +110,10 @@ def shoot(u0, p, speed, rtol, atol, t_max, tol):
 
 
 #: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R) ...
-GUESS_COMPRESSION = np.array([1.0, 0.7, 1.3, 0.5, 1.7, 0.35, 2.2, 3.0])
+GUESS_COMPRESSION = np.array([1.0, 0.7, 1.3, 0.5, 1.7, 0.35, 2.2, 3.0, 0.2, 0.1])
 GUESS_RATE = np.array([1.0, 0.9, 1.1, 0.8, 1.2, 0.7])
 #: ... plus starts spread over the admissible interval L0 cos(Theta) < L < L0.
-GUESS_INTERVAL = np.array([0.1, 0.3, 0.5, 0.7, 0.9])
+GUESS_INTERVAL = np.array([0.1, 0.3, 0.5, 0.7, 0.9, 0.95, 0.98])
 
 
 @njit(cache=True, error_model="numpy")

@@ -1,0 +1,79 @@
+"""The command line: readable output, JSON keys, files written, and no traceback for user errors."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+CLI = [sys.executable, "-m", "rollerwalk.shoot"]
+JSON_KEYS = {"converged", "failure", "initial_state", "step_length", "cadence", "half_period",
+             "speed", "double_support_time", "stance_time", "total_energy", "cop_excursion",
+             "peak_fy_bw", "peak_fx_bw", "min_fx_bw", "floquet_multipliers", "stable",
+             "residual_norm", "iterations"}
+
+
+def run(*args):
+    return subprocess.run(CLI + list(args), capture_output=True, text=True, timeout=300)
+
+
+def test_json_output_has_the_documented_keys():
+    out = run("--json", "--speed", "1.07", "--stiffness", "21000", "--angle", "23.5")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    assert JSON_KEYS <= result.keys()
+    assert result["converged"] and result["failure"] is None
+    assert set(result["initial_state"]) >= {"L", "theta_dot"}
+    assert len(result["floquet_multipliers"]) == 3 and all(len(z) == 2 for z in result["floquet_multipliers"])
+
+
+def test_default_run_prints_the_preferred_gait_table():
+    out = run()
+    assert out.returncode == 0
+    assert "step length" in out.stdout and "0.7031" in out.stdout
+    assert "Floquet multipliers" in out.stdout
+
+
+def test_csv_and_plot_are_written(tmp_path):
+    pandas = pytest.importorskip("pandas")
+    csv, png = tmp_path / "traj.csv", tmp_path / "gait.png"
+    out = run("--csv", str(csv), "--plot", str(png))
+    assert out.returncode == 0, out.stderr
+    frame = pandas.read_csv(csv)
+    assert {"t", "fx1", "fy1", "fx2_bw", "total_energy"} <= set(frame.columns)
+    assert len(frame) > 100 and png.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["--stiffness", "-5"], "stiffness must be > 0"),
+    (["--stiffness", "0"], "stiffness must be > 0"),
+    (["--radius", "1.2"], "must be smaller than height"),
+    (["--radius", "1.0"], "must be smaller than height"),
+    (["--angle", "0"], "angle must be in (0, 90)"),
+    (["--angle", "90"], "angle must be in (0, 90)"),
+    (["--angle", "abc"], "not a number"),
+    (["--speed", "0"], "speed must be > 0"),
+    (["--speed", "-1"], "speed must be > 0"),
+    (["--mass", "nan"], "must be finite"),
+    (["--rtol", "1"], "rtol must be"),
+    (["--bogus"], "unrecognized arguments"),
+])
+def test_bad_input_exits_2_with_one_line(args, fragment):
+    out = run(*args)
+    assert out.returncode == 2
+    assert "Traceback" not in out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0]
+
+
+def test_no_limit_cycle_exits_1_with_reason():
+    out = run("--stiffness", "15000", "--angle", "20", "--speed", "1.0")
+    assert out.returncode == 1
+    assert "Traceback" not in out.stderr
+    assert "no limit cycle" in out.stderr and "no periodic gait" in out.stderr
+
+
+def test_unwritable_output_path_is_reported(tmp_path):
+    out = run("--csv", str(tmp_path / "missing-dir" / "x.csv"))
+    assert out.returncode == 2 and "cannot write output" in out.stderr
+    assert "Traceback" not in out.stderr

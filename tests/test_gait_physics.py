@@ -1,0 +1,119 @@
+"""Physics invariants of solved gaits, each checked by a route independent of the shooter."""
+
+import numpy as np
+import pytest
+
+from derive.reference import lambdified_half_cycle
+from rollerwalk import ModelParameters, simulate
+from rollerwalk.limit_cycle import residual
+
+
+def test_energy_conserved_over_half_cycle(table1_gaits):
+    """Eq. 4 total energy is constant to 1e-9 relative through all three phases."""
+    for gait in table1_gaits:
+        energy = gait.half.trajectory["total_energy"]
+        assert np.ptp(energy) / energy.mean() < 1e-9
+
+
+def test_energy_partition_sums_to_total(preferred_gait):
+    """Kinetic + spring + gravitational (from mass kinematics) equals the generated Eq. 4 kernel."""
+    tr = preferred_gait.half.trajectory
+    parts = tr["kinetic_energy"] + tr["spring_energy"] + tr["gravitational_energy"]
+    np.testing.assert_allclose(parts, tr["total_energy"], rtol=1e-12)
+
+
+def test_closed_loop_constraint_holds_in_double_support(table1_gaits):
+    """The mass computed through limb 1 and through limb 2 coincide to 1e-10 m."""
+    for gait in table1_gaits:
+        tr = gait.half.trajectory
+        ds = tr["phase"] == 1
+        assert ds.sum() > 10
+        assert np.abs(tr["constraint_x"][ds]).max() < 1e-10
+        assert np.abs(tr["constraint_y"][ds]).max() < 1e-10
+
+
+def test_limit_cycle_is_periodic(table1_gaits):
+    """End state equals start state: L2(tf) = L1(0), theta2_dot(tf) = theta1_dot(0), L2_dot = 0."""
+    for gait in table1_gaits:
+        final = gait.half.final_state
+        assert final[1] == pytest.approx(gait.initial_L, abs=1e-9)
+        assert final[2] == pytest.approx(gait.initial_theta_dot, abs=1e-9)
+        assert abs(final[3]) < 1e-9
+
+
+def test_time_reversal_symmetry(preferred_gait):
+    """A symmetric gait's stance is mirror symmetric about mid-stance: Fy(t) = Fy(T - t),
+    Fx(t) = -Fx(T - t), COP(t) - COP(T/2) odd.  Checked on the interpolated stance curve."""
+    s = preferred_gait.stance()
+    t, T = s["time"], preferred_gait.stance_time
+    probe = np.linspace(0.02, 0.98, 49) * T
+    fy = np.interp(probe, t, s["fy"])
+    fy_mirror = np.interp(T - probe, t, s["fy"])
+    fx = np.interp(probe, t, s["fx"])
+    fx_mirror = np.interp(T - probe, t, s["fx"])
+    bw = preferred_gait.params.body_weight
+    # sampled at 1 ms: linear interpolation error bounds the agreement
+    assert np.abs(fy - fy_mirror).max() / bw < 2e-3
+    assert np.abs(fx + fx_mirror).max() / bw < 2e-3
+    peaks = preferred_gait.peak_forces_bw()
+    assert peaks["peak_fx_bw"] == pytest.approx(-peaks["min_fx_bw"], rel=1e-3)
+
+
+def test_map_jacobian_matches_finite_differences(preferred_gait):
+    """Variational equations + saltation matrices vs central differences of the half-cycle map."""
+    params = preferred_gait.params
+    p = params.to_array()
+    u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot])
+    _, _, _, _, _, phi = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 3)
+
+    def final(z):
+        return simulate(params, *z, rtol=1e-13, dt_out=0).final_state[1:]
+
+    z0 = np.array([u[0], u[1], 0.0])
+    h = 1e-6
+    fd = np.column_stack([(final(z0 + h * e) - final(z0 - h * e)) / (2 * h) for e in np.eye(3)])
+    np.testing.assert_allclose(phi[1:, :], fd, atol=1e-6 * np.abs(fd).max())
+
+
+def test_residual_jacobian_matches_finite_differences(preferred_gait):
+    """The shooter's exact 4x2 residual Jacobian (incl. the speed row) vs central differences."""
+    p = preferred_gait.params.to_array()
+    u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot]) * (1 + 1e-3)
+    _, _, jac, _, _, _ = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2)
+    h = 1e-6
+    fd = np.column_stack([(residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
+                           - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]) / (2 * h)
+                          for e in np.eye(2)])
+    np.testing.assert_allclose(jac, fd, atol=1e-6 * np.abs(fd).max())
+
+
+def test_trivial_floquet_multiplier_is_one(table1_gaits):
+    """Energy conservation makes one multiplier exactly 1 (up to integration accuracy)."""
+    for gait in table1_gaits:
+        assert abs(gait.multipliers[0] - 1.0) < 1e-7
+
+
+def test_half_cycle_matches_scipy_baseline(preferred_gait):
+    """Compiled DOP853 + dense-output events vs solve_ivp(DOP853) on the lambdified model."""
+    ref = lambdified_half_cycle(preferred_gait.params.to_array(), preferred_gait.initial_L,
+                                preferred_gait.initial_theta_dot, rtol=1e-12, atol=1e-14)
+    ours = simulate(preferred_gait.params, preferred_gait.initial_L,
+                    preferred_gait.initial_theta_dot, rtol=1e-12, dt_out=0)
+    assert ours.step_length == pytest.approx(ref.step_length, rel=1e-10)
+    assert ours.half_period == pytest.approx(ref.half_period, rel=1e-10)
+    assert ours.touchdown_time == pytest.approx(ref.touchdown_time, rel=1e-10)
+    assert ours.liftoff_time == pytest.approx(ref.liftoff_time, rel=1e-10)
+    np.testing.assert_allclose(ours.final_state, ref.final_state, atol=1e-9)
+
+
+def test_event_located_on_guard(preferred_gait):
+    """At the located touchdown the guard L1 cos(theta1) - L0 cos(Theta) is zero to 1e-12 m."""
+    tr = preferred_gait.half.trajectory
+    t = tr["t"]
+    at_touchdown = np.flatnonzero(np.isclose(t, preferred_gait.half.touchdown_time, atol=0))
+    assert at_touchdown.size == 2          # recorded just before and just after the reset
+    params = preferred_gait.params
+    i = at_touchdown[0]
+    guard = tr["L1"][i] * np.cos(tr["theta1"][i]) - params.slack_length * np.cos(
+        np.radians(params.angle))
+    assert abs(guard) < 1e-12
