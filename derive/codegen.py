@@ -143,6 +143,17 @@ def render_all() -> dict[str, str]:
     return files
 
 
+def stale_files(directory: Path = GENERATED) -> list[str]:
+    """Names of generated files in ``directory`` that differ from a fresh rendering (or are
+    missing or extra).  Empty when the directory matches the symbolic model byte for byte."""
+    files = render_all()
+    present = {p.name for p in Path(directory).glob("*.py")}
+    stale = sorted(present ^ set(files))
+    stale += sorted(name for name in files.keys() & present
+                    if (Path(directory) / name).read_text() != files[name])
+    return stale
+
+
 def clear_numba_caches(directories=NUMBA_CACHE_OWNERS) -> int:
     """Delete numba cache files (``*.nbi``, ``*.nbc``) under ``directories``; return the count."""
     removed = 0

@@ -35,7 +35,7 @@ def ground_reaction(limb: Limb) -> sp.Matrix:
     d = cop_to_mass(limb)
     _, e_L = limb_frame(limb)
     along = sp.trigsimp(sp.expand(d.dot(e_L)))          # = L + R cos(theta)
-    return (spring_force(limb) / along * d).applyfunc(sp.factor)
+    return spring_force(limb) / along * d
 
 
 def perpendicular_force(limb: Limb) -> sp.Expr:

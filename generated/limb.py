@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 e36906709bdc56ff
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 0429174032b3025d
 """Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
@@ -20,7 +20,7 @@ def limb_outputs(x, p, out):
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (7,): x (m, from roller origin c), y (m), x_dot (m/s), y_dot (m/s), Fx (N), Fy (N), x_cop (m, from roller origin c)
-    Total ops: 24
+    Total ops: 22
     """
     # inputs
     theta = x[0]
@@ -38,12 +38,12 @@ def limb_outputs(x, p, out):
     w1 = R*theta
     w2 = L*cos_theta
     w3 = R + w2
-    w4 = K*(L - L0)/(L + R*cos_theta)
+    w4 = K*(-L + L0)/(L + R*cos_theta)
     # outputs
     out[0] = w0 + w1
     out[1] = w3
     out[2] = L_dot*sin_theta + R*theta_dot + theta_dot*w2
     out[3] = L_dot*cos_theta - theta_dot*w0
-    out[4] = -w0*w4
-    out[5] = -w3*w4
+    out[4] = w0*w4
+    out[5] = w3*w4
     out[6] = w1

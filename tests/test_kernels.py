@@ -1,0 +1,74 @@
+"""Generated numba kernels against the SymPy expressions they came from, and Jacobians
+against central differences of the generated kernels."""
+
+import importlib
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from derive.kernels import all_kernels, modules
+from derive.sampling import random_values
+
+N_STATES = 1000
+RTOL = 1e-12
+VALUES = random_values(N_STATES, seed=7)
+
+
+def _inputs(kernel, i):
+    return [np.array([VALUES[s][i] for s in arg.symbols]) for arg in kernel.arguments]
+
+
+def _compiled(name):
+    for module, (_, kernels) in modules().items():
+        if any(k.name == name for k in kernels):
+            return getattr(importlib.import_module(f"rollerwalk.generated.{module}"), name)
+    raise KeyError(name)
+
+
+def _call(kernel, function, args):
+    if kernel.returns_scalar:
+        return np.array([function(*args)])
+    out = np.empty(kernel.output.shape if kernel.output.shape[1] > 1 else kernel.output.shape[0])
+    function(*args, out)
+    return out.ravel()
+
+
+@pytest.mark.parametrize("name", sorted(all_kernels()))
+def test_kernel_equals_lambdified_sympy(name):
+    kernel = all_kernels()[name]
+    expr = kernel.in_parameters()
+    symbols = [s for arg in kernel.arguments for s in arg.symbols]
+    reference = sp.lambdify(symbols, list(expr) if not kernel.returns_scalar else [expr], "math")
+    function = _compiled(name)
+    got = np.array([_call(kernel, function, _inputs(kernel, i)) for i in range(N_STATES)])
+    want = np.array([reference(*np.concatenate(_inputs(kernel, i))) for i in range(N_STATES)],
+                    dtype=float)
+    scale = np.maximum(np.abs(want).max(axis=0), 1e-300)
+    assert np.all(np.abs(got - want) <= RTOL * scale), np.max(np.abs(got - want) / scale)
+
+
+JACOBIAN_PAIRS = [("ss_jacobian", "ss_rhs"), ("ds_jacobian", "ds_rhs"),
+                  ("ss_event_gradients", "ss_events"), ("ds_event_gradients", "ds_events"),
+                  ("touchdown_reset_jacobian", "touchdown_reset"),
+                  ("liftoff_reset_jacobian", "liftoff_reset"),
+                  ("touchdown_step_length_gradient", "touchdown_step_length")]
+
+
+@pytest.mark.parametrize("jacobian_name, function_name", JACOBIAN_PAIRS)
+def test_jacobian_matches_central_differences(jacobian_name, function_name):
+    kernels = all_kernels()
+    jac_kernel, fun_kernel = kernels[jacobian_name], kernels[function_name]
+    jac_fn, fun_fn = _compiled(jacobian_name), _compiled(function_name)
+    for i in range(0, N_STATES, 10):
+        x, p = _inputs(fun_kernel, i)
+        exact = _call(jac_kernel, jac_fn, [x, p]).reshape(-1, x.size)
+        numeric = np.empty_like(exact)
+        for k in range(x.size):
+            h = 1e-6 * (1.0 + abs(x[k]))
+            plus, minus = x.copy(), x.copy()
+            plus[k] += h
+            minus[k] -= h
+            numeric[:, k] = (_call(fun_kernel, fun_fn, [plus, p])
+                             - _call(fun_kernel, fun_fn, [minus, p])) / (2 * h)
+        np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * np.abs(exact).max())
