@@ -14,9 +14,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .generated import layout as lay
-from .hybrid import (N_SUMMARY, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
+from .hybrid import (N_SUMMARY, NCOL_FULL, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
                      THETA1_LIFTOFF, half_cycle)
-from .limit_cycle import default_guesses, residual, shoot
+from .limit_cycle import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
+                          GUESS_INTERVAL, GUESS_RATE, default_guesses, shoot)
 from .outcomes import Outcome
 from .parameters import ModelParameters, check_rtol, check_speed
 from .phases import PHASE_NAMES
@@ -49,11 +50,17 @@ class HalfCycle:
     final_state: np.ndarray
     rhs_evaluations: int
     trajectory: Trajectory | None
+    #: d(final state)/d(initial L, theta_dot, L_dot), (4, 3), when simulated with variational=True
+    sensitivity: np.ndarray | None = None
 
 
 def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float = 0.0, *,
-             rtol: float = 1e-10, dt_out: float = 1e-3, t_max: float = T_MAX) -> HalfCycle:
-    """Simulate one half cycle; sample the trajectory every ``dt_out`` s (0: no samples)."""
+             rtol: float = 1e-10, dt_out: float = 1e-3, t_max: float = T_MAX,
+             variational: bool = False) -> HalfCycle:
+    """Simulate one half cycle; sample the trajectory every ``dt_out`` s (0: no samples).
+
+    ``variational=True`` also integrates the sensitivities of the final state to the initial
+    (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
     rtol = check_rtol(rtol)
     p = params.to_array()
     x0 = np.array([0.0, float(L), float(theta_dot), float(L_dot)])
@@ -64,10 +71,11 @@ def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float =
     rec_count = np.zeros(1, dtype=np.int64)
     summary = np.empty(N_SUMMARY)
     x_final = np.full(lay.N_SS, np.nan)
-    empty = np.empty((lay.N_SS, 0))
-    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, 0, dt_out, rec_t,
-                                rec_y, rec_phase, rec_count, summary, x_final, empty,
-                                np.empty(0), np.empty(0))
+    ncol = NCOL_FULL if variational else 0
+    phi_final = np.full((lay.N_SS, ncol), np.nan)
+    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, ncol, dt_out, rec_t,
+                                rec_y, rec_phase, rec_count, summary, x_final, phi_final,
+                                np.empty(ncol), np.empty(ncol))
     trajectory = None
     if dt_out > 0:
         n = int(rec_count[0])
@@ -78,7 +86,7 @@ def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float =
                      PHASE_NAMES[phase], summary[T_TOUCHDOWN], summary[T_LIFTOFF],
                      summary[T_FINAL], summary[STEP_LENGTH], summary[THETA1_LIFTOFF], x_final,
                      int(summary[RHS_EVALUATIONS]) if np.isfinite(summary[RHS_EVALUATIONS]) else 0,
-                     trajectory)
+                     trajectory, phi_final if variational else None)
 
 
 def _typical_failure(outcomes: np.ndarray) -> Outcome:
@@ -207,11 +215,14 @@ class Gait:
 
 
 def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
-          guess: tuple[float, float] | None = None, dt_out: float = 1e-3) -> Gait:
+          guess: tuple[float, float] | None = None, dt_out: float = 1e-3,
+          max_starts: int = MAX_STARTS, coarse: bool = False) -> Gait:
     """Find the symmetric period-one gait of ``params`` at mean ``speed`` (m/s).
 
-    ``guess`` = (L1(0) in m, theta1_dot(0) in rad/s); by default a ranked grid of starts is
-    tried.  Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
+    ``guess`` = (L1(0) in m, theta1_dot(0) in rad/s); by default the ``max_starts`` best of a
+    ranked grid of starts are tried (``coarse``: a smaller grid, for sweeps that mostly
+    warm-start).  ``dt_out`` is the trajectory sampling interval (s).
+    Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
     """
     speed = check_speed(speed)
     rtol = check_rtol(rtol)
@@ -220,11 +231,13 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
     if guess is not None:
         starts = np.array([guess], dtype=float)
     else:
-        starts, norms, grid_outcomes = default_guesses(p, speed, rtol, atol, T_MAX)
+        grid = ((COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL) if coarse
+                else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL))
+        starts, norms, grid_outcomes = default_guesses(p, speed, T_MAX, *grid)
         if not np.isfinite(norms).any():
             return Gait(params, speed, False, _typical_failure(grid_outcomes), math.nan, math.nan,
                         math.inf, 0)
-        starts = starts[np.isfinite(norms)][:MAX_STARTS]
+        starts = starts[np.isfinite(norms)][:max_starts]
     best = None
     for start in starts:
         attempt = shoot(start, p, speed, rtol, atol, T_MAX, RESIDUAL_TOL)
@@ -238,7 +251,6 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
         failure = Outcome(int(start_failure)) if not np.isfinite(r_norm) else Outcome.NOT_CONVERGED
         return Gait(params, speed, False, failure, float(u[0]), float(u[1]), float(r_norm),
                     int(iterations))
-    outcome, _, _, _, _, phi_final = residual(u, p, speed, rtol, atol, T_MAX, 3)
-    half = simulate(params, u[0], u[1], rtol=rtol, dt_out=dt_out)
+    half = simulate(params, u[0], u[1], rtol=rtol, dt_out=dt_out, variational=True)
     return Gait(params, speed, True, None, float(u[0]), float(u[1]), float(r_norm),
-                int(iterations), half, floquet_multipliers(phi_final))
+                int(iterations), half, floquet_multipliers(half.sensitivity))

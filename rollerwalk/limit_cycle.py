@@ -21,6 +21,8 @@ from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _OK, half_cycle
 N_RESIDUALS = 4
 N_UNKNOWNS = 2
 MAX_ITERATIONS = 40
+#: A search whose residual has not halved over this many iterations, far from tolerance, stalled.
+STALL_WINDOW = 6
 #: Largest Newton step allowed per iteration: (m, rad/s).
 MAX_STEP = np.array([0.02, 0.3])
 
@@ -63,9 +65,31 @@ def _norm(r):
     return np.sqrt(np.sum(r * r))
 
 
+#: Coarse stage of the shooter: find the gait (or give up) at this tolerance first.
+COARSE_RTOL = 1e-6
+COARSE_TOL = 1e-5
+
+
 @njit(cache=True, error_model="numpy")
 def shoot(u0, p, speed, rtol, atol, t_max, tol):
-    """Levenberg-Marquardt from u0.
+    """Find a zero of the residual from u0: a coarse search at COARSE_RTOL decides whether there
+    is a gait nearby (cheaply), then the requested rtol refines it to ``tol``.
+
+    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
+    """
+    iterations = 0
+    if rtol < COARSE_RTOL and tol < COARSE_TOL:
+        found, u0, r_norm, iterations, failure = levenberg_marquardt(
+            u0, p, speed, COARSE_RTOL, COARSE_RTOL * 1e-2, t_max, COARSE_TOL)
+        if not found:
+            return False, u0, r_norm, iterations, failure
+    converged, u, r_norm, more, failure = levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol)
+    return converged, u, r_norm, iterations + more, failure
+
+
+@njit(cache=True, error_model="numpy")
+def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
+    """Levenberg-Marquardt from u0 with the exact residual Jacobian.
 
     Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
     """
@@ -76,9 +100,14 @@ def shoot(u0, p, speed, rtol, atol, t_max, tol):
     r_norm = _norm(r)
     damping = 1e-3
     last_failure = _OK
+    history = np.full(MAX_ITERATIONS + 1, np.inf)
     for iteration in range(1, MAX_ITERATIONS + 1):
+        history[iteration] = r_norm
         if r_norm < tol:
             return True, u, r_norm, iteration - 1, _OK
+        if iteration > STALL_WINDOW and r_norm > 1e3 * tol and \
+                r_norm > 0.5 * history[iteration - STALL_WINDOW]:
+            return False, u, r_norm, iteration - 1, last_failure
         jtj = jac.T @ jac
         jtr = jac.T @ r
         accepted = False
@@ -114,28 +143,35 @@ GUESS_COMPRESSION = np.array([1.0, 0.7, 1.3, 0.5, 1.7, 0.35, 2.2, 3.0, 0.2, 0.1]
 GUESS_RATE = np.array([1.0, 0.9, 1.1, 0.8, 1.2, 0.7])
 #: ... plus starts spread over the admissible interval L0 cos(Theta) < L < L0.
 GUESS_INTERVAL = np.array([0.1, 0.3, 0.5, 0.7, 0.9, 0.95, 0.98])
+#: A coarser grid for sweeps, where most points are warm-started from a neighbour instead.
+COARSE_COMPRESSION = np.array([1.0, 0.5, 2.0, 0.2])
+COARSE_RATE = np.array([1.0, 0.9, 1.1])
+COARSE_INTERVAL = np.array([0.5, 0.9, 0.98])
+#: Starts are ranked by their residual at this (looser) integration tolerance.
+RANKING_RTOL = 1e-6
 
 
 @njit(cache=True, error_model="numpy")
-def default_guesses(p, speed, rtol, atol, t_max):
+def default_guesses(p, speed, t_max, compression, rates, interval):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
-    Returns (guesses (n, 2), residual norms (n,), outcomes (n,)).
+    Lengths L = L0 - compression * M g / K and L0 cos(Theta) + interval * (L0 - L0 cos(Theta)),
+    rates theta_dot = rates * v / (L + R).  Returns (guesses (n, 2), norms (n,), outcomes (n,)).
     """
     L0 = p[lay.P_H] - p[lay.P_R]
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
     lowest = L0 * np.cos(p[lay.P_THETA])
-    lengths = np.concatenate((L0 - GUESS_COMPRESSION * static,
-                              lowest + GUESS_INTERVAL * (L0 - lowest)))
-    n = lengths.size * GUESS_RATE.size
+    lengths = np.concatenate((L0 - compression * static, lowest + interval * (L0 - lowest)))
+    n = lengths.size * rates.size
     guesses = np.empty((n, N_UNKNOWNS))
     norms = np.empty(n)
     outcomes = np.empty(n, dtype=np.int64)
     k = 0
     for L in lengths:
-        for rate in GUESS_RATE:
+        for rate in rates:
             u = np.array([L, rate * speed / (L + p[lay.P_R])])
-            outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+            outcome, r, _, _, _, _ = residual(u, p, speed, RANKING_RTOL, RANKING_RTOL * 1e-2,
+                                              t_max, 0)
             guesses[k] = u
             outcomes[k] = outcome
             norms[k] = _norm(r) if outcome == _OK else np.inf

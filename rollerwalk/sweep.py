@@ -1,0 +1,274 @@
+"""Map the gait space: limit cycles over grids of (R, K, Theta, v), in parallel, resumable.
+
+    python -m rollerwalk.sweep --radius 0.3 --stiffness 15000:35000:60 --angle 20:30:60 \\
+        --speed 1.35 --out map.csv
+
+An axis is one value, a comma list, or ``start:stop:count`` (inclusive, evenly spaced).  The
+grid is cut into *lines* along the last axis that has more than one value; each line is solved
+by continuation (each point warm-started from its converged neighbour, falling back to the
+default guess).  Lines run on all cores (or on a Dask cluster with ``--scheduler``); finished
+rows are appended to the CSV as each line completes, so an interrupted sweep resumes where it
+stopped and never repeats or loses a point.  A point without a gait is a row with its reason.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import math
+import os
+import sys
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+from .parameters import ModelParameters, ParameterError, check_speed
+
+AXES = ("radius", "stiffness", "angle", "speed")
+#: Columns of a result row (one per grid point), in file order.
+COLUMNS = (
+    "index", "radius", "stiffness", "angle", "speed", "converged", "failure",
+    "L_initial", "theta_dot_initial", "step_length", "cadence", "half_period",
+    "double_support_time", "stance_time", "total_energy", "cop_excursion",
+    "peak_fy_bw", "peak_fx_bw", "min_fx_bw",
+    "multiplier_0_re", "multiplier_0_im", "multiplier_1_re", "multiplier_1_im",
+    "multiplier_2_re", "multiplier_2_im", "max_nontrivial_multiplier", "stable",
+    "residual_norm", "iterations",
+)
+#: Default starts tried when a warm start fails (fewer than a single solve, for speed).
+SWEEP_STARTS = 2
+#: Trajectory sampling for the peak forces of a sweep row (s).
+SWEEP_DT_OUT = 2e-3
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Axis values; the grid is their Cartesian product in AXES order (last axis fastest)."""
+
+    radius: tuple[float, ...]
+    stiffness: tuple[float, ...]
+    angle: tuple[float, ...]
+    speed: tuple[float, ...]
+    mass: float = ModelParameters().mass
+    height: float = ModelParameters().height
+    gravity: float = ModelParameters().gravity
+    rtol: float = 1e-10
+    axes_values: tuple = field(init=False, repr=False)
+
+    def __post_init__(self):
+        values = tuple(tuple(float(v) for v in getattr(self, a)) for a in AXES)
+        if any(len(v) == 0 for v in values):
+            raise ParameterError("every axis needs at least one value")
+        object.__setattr__(self, "axes_values", values)
+        for r, k, a, v in itertools.product(*({min(x), max(x)} for x in values)):
+            self.params(r, k, a)          # validates the corners (the domain is a box)
+            check_speed(v)
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(len(v) for v in self.axes_values)
+
+    @property
+    def size(self) -> int:
+        return math.prod(self.shape)
+
+    def params(self, radius, stiffness, angle) -> ModelParameters:
+        return ModelParameters(radius=radius, stiffness=stiffness, angle=angle, mass=self.mass,
+                               height=self.height, gravity=self.gravity)
+
+    def point(self, index: int) -> tuple[float, float, float, float]:
+        multi = np.unravel_index(index, self.shape)
+        return tuple(self.axes_values[a][i] for a, i in enumerate(multi))
+
+    def lines(self) -> list[list[int]]:
+        """Point indices grouped into continuation lines along the last varying axis."""
+        varying = [a for a, n in enumerate(self.shape) if n > 1]
+        axis = varying[-1] if varying else len(AXES) - 1
+        indices = np.arange(self.size).reshape(self.shape)
+        moved = np.moveaxis(indices, axis, -1)
+        return [list(map(int, line)) for line in moved.reshape(-1, self.shape[axis])]
+
+
+def _row(index, point, gait) -> dict:
+    radius, stiffness, angle, speed = point
+    row = dict.fromkeys(COLUMNS, "")
+    row.update(index=index, radius=radius, stiffness=stiffness, angle=angle, speed=speed,
+               converged=gait.converged, failure="" if gait.failure is None else gait.failure.name.lower(),
+               L_initial=gait.initial_L, theta_dot_initial=gait.initial_theta_dot,
+               residual_norm=gait.residual_norm, iterations=gait.iterations)
+    if gait.converged:
+        row.update(step_length=gait.step_length, cadence=gait.cadence,
+                   half_period=gait.half_period, double_support_time=gait.double_support_time,
+                   stance_time=gait.stance_time, total_energy=gait.total_energy,
+                   cop_excursion=gait.cop_excursion, **gait.peak_forces_bw(), stable=gait.stable)
+        for k, z in enumerate(gait.multipliers):
+            row[f"multiplier_{k}_re"], row[f"multiplier_{k}_im"] = float(z.real), float(z.imag)
+        row["max_nontrivial_multiplier"] = float(np.abs(gait.multipliers[1:]).max())
+    return row
+
+
+def solve_line(grid: Grid, line: list[int]) -> list[dict]:
+    """Solve one continuation line; returns one row per index, in order."""
+    from .gait import solve
+
+    rows = []
+    guess = None
+    for index in line:
+        point = grid.point(index)
+        params = grid.params(*point[:3])
+        gait = None
+        if guess is not None:
+            gait = solve(params, point[3], rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT)
+        if gait is None or not gait.converged:
+            gait = solve(params, point[3], rtol=grid.rtol, dt_out=SWEEP_DT_OUT,
+                         max_starts=SWEEP_STARTS, coarse=True)
+        guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
+        rows.append(_row(index, point, gait))
+    return rows
+
+
+def finished_indices(path: Path) -> set[int]:
+    """Indices already in the CSV at ``path``; a torn last line (from a kill) is removed."""
+    if not path.exists():
+        return set()
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        data = data[: data.rfind(b"\n") + 1]
+        path.write_bytes(data)
+    lines = data.decode().splitlines()
+    if not lines:
+        return set()
+    if lines[0].split(",") != list(COLUMNS):
+        raise ParameterError(f"{path} exists but is not a rollerwalk sweep table")
+    return {int(line.split(",", 1)[0]) for line in lines[1:] if line}
+
+
+def _solve_line_remote(args):
+    grid, line = args
+    return solve_line(grid, line)
+
+
+def run(grid: Grid, out: Path, *, workers: int | None = None, scheduler: str | None = None,
+        progress: bool = True) -> Path:
+    """Solve every grid point not already in ``out`` (CSV), appending rows as lines finish."""
+    out = Path(out)
+    done = finished_indices(out)
+    todo = [[i for i in line if i not in done] for line in grid.lines()]
+    todo = [line for line in todo if line]
+    new_file = not out.exists() or out.stat().st_size == 0
+    with open(out, "a", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        if new_file:
+            writer.writeheader()
+            handle.flush()
+        bar = _progress(grid.size, len(done), progress)
+        for rows in _execute(grid, todo, workers, scheduler):
+            writer.writerows(rows)
+            handle.flush()
+            os.fsync(handle.fileno())
+            bar.update(len(rows))
+        bar.close()
+    return out
+
+
+def _progress(total, initial, enabled):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="gait", disable=not enabled,
+                desc="limit cycles", file=sys.stderr)
+
+
+def _execute(grid, lines, workers, scheduler):
+    """Yield each line's rows as it completes: Dask if a scheduler is given, else processes."""
+    if not lines:
+        return
+    if scheduler:
+        try:
+            from dask.distributed import Client, as_completed as dask_completed
+        except ImportError:
+            raise ParameterError("--scheduler needs the dask extra: pip install 'rollerwalk[dask]'") from None
+        with Client(scheduler) as client:
+            futures = client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False)
+            for future in dask_completed(futures):
+                yield future.result()
+        return
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        for line in lines:
+            yield solve_line(grid, line)
+        return
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("fork")) as pool:
+        futures = [pool.submit(solve_line, grid, line) for line in lines]
+        for future in as_completed(futures):
+            yield future.result()
+
+
+def parse_axis(text: str) -> tuple[float, ...]:
+    """``0.3`` | ``0.1,0.2,0.3`` | ``start:stop:count`` (inclusive linspace)."""
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            count = int(count)
+            if count < 1:
+                raise ValueError
+            return tuple(float(v) for v in np.linspace(float(start), float(stop), count))
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"not an axis: {text!r} (use a number, a comma list, or start:stop:count)") from None
+
+
+def build_parser():
+    from .shoot import _Parser
+
+    defaults = ModelParameters()
+    parser = _Parser(prog="python -m rollerwalk.sweep", description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    add = parser.add_argument
+    add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
+    add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
+    add("--angle", type=parse_axis, default=(25.25,), help="impact angle Theta (degrees)")
+    add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
+    add("--mass", type=float, default=defaults.mass)
+    add("--height", type=float, default=defaults.height)
+    add("--gravity", type=float, default=defaults.gravity)
+    add("--rtol", type=float, default=1e-10)
+    add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
+    add("--workers", type=int, default=None, help="processes (default: all cores)")
+    add("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
+    add("--no-progress", action="store_true", help="no progress bar")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    table = out.with_suffix(".partial.csv") if out.suffix == ".parquet" else out
+    try:
+        grid = Grid(args.radius, args.stiffness, args.angle, args.speed, mass=args.mass,
+                    height=args.height, gravity=args.gravity, rtol=args.rtol)
+        if args.workers is not None and args.workers < 1:
+            raise ParameterError("--workers must be >= 1")
+        run(grid, table, workers=args.workers, scheduler=args.scheduler,
+            progress=not args.no_progress)
+    except (ParameterError, OSError) as error:
+        parser.error(str(error))
+    if out.suffix == ".parquet":
+        import pandas as pd
+
+        try:
+            pd.read_csv(table).sort_values("index").to_parquet(out, index=False)
+        except ImportError:
+            parser.error("writing Parquet needs pyarrow (pip install pyarrow); the CSV is at "
+                         f"{table}")
+        table.unlink()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
