@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import jinja2
+import numpy as np
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
@@ -60,7 +61,9 @@ def _atom_name(atom: sp.Function) -> str:
 
 def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     output = kernel.output
-    flat = [output] if kernel.returns_scalar else list(output)
+    # products of sin/cos of the state angles instead of sin(2 theta), sin(theta1 - theta2): fewer
+    # transcendental calls per evaluation
+    flat = [sp.expand_trig(e) for e in ([output] if kernel.returns_scalar else list(output))]
     used = set().union(*(sp.sympify(e).free_symbols for e in flat))
 
     input_lines = []
@@ -138,9 +141,29 @@ def render_all() -> dict[str, str]:
             header=_header("kernels.py.jinja", _digest(*(k.output for k in kernels))),
             doc=doc, kernels=rendered, math_functions=functions)
         module_docs[module] = (doc, [k.name for k in kernels])
+    files["dop853_tableau.py"] = _render_tableau(env)
     files["__init__.py"] = env.get_template("package_init.py.jinja").render(
         header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs)
     return files
+
+
+def _render_tableau(env) -> str:
+    """The DOP853 coefficients as exact float literals (repr round-trips every double)."""
+    import scipy
+    from scipy.integrate._ivp import dop853_coefficients as coef
+
+    def rows(array):
+        array = np.asarray(array, dtype=float)
+        if array.ndim == 1:
+            return [", ".join(repr(float(v)) for v in array)]
+        return ["[" + ", ".join(repr(float(v)) for v in row) + "]" for row in array]
+
+    arrays = [(name, rows(getattr(coef, name))) for name in ("A", "B", "C", "D", "E3", "E5")]
+    return env.get_template("dop853_tableau.py.jinja").render(
+        header=_header("dop853_tableau.py.jinja", _digest(*(repr(a) for a in arrays))),
+        scipy_version=scipy.__version__, n_stages=coef.N_STAGES,
+        n_stages_extended=coef.N_STAGES_EXTENDED, interpolator_power=coef.INTERPOLATOR_POWER,
+        arrays=arrays)
 
 
 def stale_files(directory: Path = GENERATED) -> list[str]:

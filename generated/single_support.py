@@ -20,7 +20,7 @@ def ss_rhs(x, p, out):
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: dx/dt, shape (4,)
-    Total ops: 57
+    Total ops: 55
     """
     # inputs
     theta = x[0]
@@ -35,7 +35,6 @@ def ss_rhs(x, p, out):
     L0 = H - R  # spring slack length (m)
     # intermediate terms
     sin_theta = sin(theta)
-    sin_2theta = sin(2*theta)
     cos_theta = cos(theta)
     w0 = K*L
     w1 = R*sin_theta
@@ -43,17 +42,17 @@ def ss_rhs(x, p, out):
     w3 = g*sin_theta
     w4 = L_dot*theta_dot
     w5 = 2*w4
-    w6 = M*g
-    w7 = R*cos_theta
-    w8 = w5*w7
-    w9 = 1/(M*(L + w7)**2)
+    w6 = R*cos_theta
+    w7 = M*g
+    w8 = w5*w6
+    w9 = 1/(M*(L + w6)**2)
     w10 = 2*L
     w11 = theta_dot**2
     # outputs
     out[0] = theta_dot
     out[1] = L_dot
-    out[2] = w9*(-K*L0*w1 - M*w8 + (1/2)*R*sin_2theta*w6 + w0*w1 + w2*w3 - w2*w5)
-    out[3] = w9*(M*w1*(-L*w1*w11 - L*w3 + w10*w4 + w8) + (L**2 + R**2 + w10*w7)*(K*L0 + L*M*w11 - cos_theta*w6 - w0))
+    out[2] = w9*(-K*L0*w1 - M*w8 + sin_theta*w6*w7 + w0*w1 + w2*w3 - w2*w5)
+    out[3] = w9*(M*w1*(-L*w1*w11 - L*w3 + w10*w4 + w8) + (L**2 + R**2 + w10*w6)*(K*L0 + L*M*w11 - cos_theta*w7 - w0))
 
 
 @njit(cache=True, error_model="numpy")
@@ -79,43 +78,40 @@ def ss_jacobian(x, p, out):
     L0 = H - R  # spring slack length (m)
     # intermediate terms
     sin_theta = sin(theta)
-    sin_2theta = sin(2*theta)
     cos_theta = cos(theta)
-    cos_2theta = cos(2*theta)
     w0 = R*cos_theta
     w1 = K*L
     w2 = cos_theta*g
     w3 = L*w2
-    w4 = M*R*g
-    w5 = K*L0
-    w6 = R*sin_theta
-    w7 = L_dot*theta_dot
-    w8 = 2*w7
-    w9 = M*w8
-    w10 = 1/M
-    w11 = L + w0
-    w12 = w11**(-2)
-    w13 = w10*w12
-    w14 = g*sin_theta
-    w15 = M*w14
-    w16 = 2*L
-    w17 = w16*w7
-    w18 = 2*w0
-    w19 = w18*w7
-    w20 = 2*w10/w11**3
-    w21 = w20*(L*w15 - M*w17 - M*w19 + (1/2)*sin_2theta*w4 + w1*w6 - w5*w6)
-    w22 = L_dot*w16
-    w23 = L_dot*w18
-    w24 = theta_dot*w16
-    w25 = M*w24
-    w26 = theta_dot*w18
-    w27 = theta_dot**2
-    w28 = w27*w6
-    w29 = M*(-L*w14 - L*w28 + w17 + w19)
-    w30 = L**2 + R**2 + w0*w16
-    w31 = K*L0 + L*M*w27 - M*w2 - w1
-    w32 = w20*(w29*w6 + w30*w31)
-    w33 = M*w6
+    w4 = K*L0
+    w5 = R*sin_theta
+    w6 = L_dot*theta_dot
+    w7 = 2*w6
+    w8 = M*w7
+    w9 = 1/M
+    w10 = L + w0
+    w11 = w10**(-2)
+    w12 = w11*w9
+    w13 = g*sin_theta
+    w14 = M*w13
+    w15 = 2*L
+    w16 = w15*w6
+    w17 = 2*w0
+    w18 = w17*w6
+    w19 = 2*w9/w10**3
+    w20 = w19*(L*w14 - M*w16 - M*w18 + w0*w14 + w1*w5 - w4*w5)
+    w21 = L_dot*w15
+    w22 = L_dot*w17
+    w23 = theta_dot*w15
+    w24 = M*w23
+    w25 = theta_dot*w17
+    w26 = theta_dot**2
+    w27 = w26*w5
+    w28 = M*(-L*w13 - L*w27 + w16 + w18)
+    w29 = L**2 + R**2 + w0*w15
+    w30 = K*L0 + L*M*w26 - M*w2 - w1
+    w31 = w19*(w28*w5 + w29*w30)
+    w32 = M*w5
     # outputs
     out[0, 0] = 0
     out[0, 1] = 0
@@ -125,14 +121,14 @@ def ss_jacobian(x, p, out):
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 1
-    out[2, 0] = w13*(M*w3 + cos_2theta*w4 + w0*w1 - w0*w5 + w6*w9) + w21*w6
-    out[2, 1] = w13*(K*w6 + w15 - w9) - w21
-    out[2, 2] = w13*(-M*w22 - M*w23)
-    out[2, 3] = w13*(-M*w26 - w25)
-    out[3, 0] = w13*(w0*w29 + w15*w30 - w16*w31*w6 + w33*(-L*w0*w27 - w3 - w6*w8)) + w32*w6
-    out[3, 1] = w13*(w30*(-K + M*w27) + w31*(w16 + w18) + w33*(2*L_dot*theta_dot - w14 - w28)) - w32
-    out[3, 2] = w13*(w25*w30 + w33*(w22 + w23 - w24*w6))
-    out[3, 3] = w12*w6*(w24 + w26)
+    out[2, 0] = w12*(M*R*g*(2*cos_theta**2 - 1) + M*w3 + w0*w1 - w0*w4 + w5*w8) + w20*w5
+    out[2, 1] = w12*(K*w5 + w14 - w8) - w20
+    out[2, 2] = w12*(-M*w21 - M*w22)
+    out[2, 3] = w12*(-M*w25 - w24)
+    out[3, 0] = w12*(w0*w28 + w14*w29 - w15*w30*w5 + w32*(-L*w0*w26 - w3 - w5*w7)) + w31*w5
+    out[3, 1] = w12*(w29*(-K + M*w26) + w30*(w15 + w17) + w32*(2*L_dot*theta_dot - w13 - w27)) - w31
+    out[3, 2] = w12*(w24*w29 + w32*(w21 + w22 - w23*w5))
+    out[3, 3] = w11*w5*(w23 + w25)
 
 
 @njit(cache=True, error_model="numpy")

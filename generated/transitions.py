@@ -134,7 +134,7 @@ def liftoff_reset(x, p, out):
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: single-support state, shape (4,)
-    Total ops: 30
+    Total ops: 34
     """
     # inputs
     theta1 = x[0]
@@ -147,19 +147,19 @@ def liftoff_reset(x, p, out):
     # intermediate terms
     sin_theta1 = sin(theta1)
     sin_theta2 = sin(theta2)
-    sin_theta1_minus_theta2 = sin(theta1 - theta2)
     cos_theta1 = cos(theta1)
     cos_theta2 = cos(theta2)
-    cos_theta1_minus_theta2 = cos(theta1 - theta2)
-    w0 = R*cos_theta2
-    w1 = 1/(L2 + w0)
-    w2 = L1_dot*w1
-    w3 = theta1_dot*w1
+    w0 = -cos_theta1*sin_theta2 + cos_theta2*sin_theta1
+    w1 = R*cos_theta2
+    w2 = 1/(L2 + w1)
+    w3 = L1_dot*w2
+    w4 = cos_theta1*cos_theta2 + sin_theta1*sin_theta2
+    w5 = theta1_dot*w2
     # outputs
     out[0] = theta2
     out[1] = L2
-    out[2] = sin_theta1_minus_theta2*w2 + w3*(L1*cos_theta1_minus_theta2 + w0)
-    out[3] = w2*(L2*cos_theta1_minus_theta2 + R*cos_theta1) - w3*(L1*L2*sin_theta1_minus_theta2 + L1*R*sin_theta1 - L2*R*sin_theta2)
+    out[2] = w0*w3 + w5*(L1*w4 + w1)
+    out[3] = w3*(L2*w4 + R*cos_theta1) - w5*(L1*L2*w0 + L1*R*sin_theta1 - L2*R*sin_theta2)
 
 
 @njit(cache=True, error_model="numpy")
@@ -170,7 +170,7 @@ def liftoff_reset_jacobian(x, p, out):
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4, 6)
-    Total ops: 79
+    Total ops: 83
     """
     # inputs
     theta1 = x[0]
@@ -183,36 +183,36 @@ def liftoff_reset_jacobian(x, p, out):
     # intermediate terms
     sin_theta1 = sin(theta1)
     sin_theta2 = sin(theta2)
-    sin_theta1_minus_theta2 = sin(theta1 - theta2)
     cos_theta1 = cos(theta1)
     cos_theta2 = cos(theta2)
-    cos_theta1_minus_theta2 = cos(theta1 - theta2)
-    w0 = R*cos_theta2
-    w1 = L2 + w0
-    w2 = 1/w1
-    w3 = cos_theta1_minus_theta2*w2
-    w4 = L1_dot*w3
-    w5 = -w4
-    w6 = sin_theta1_minus_theta2*w2
-    w7 = L1*cos_theta1_minus_theta2
-    w8 = w0 + w7
-    w9 = R*sin_theta2
-    w10 = w1**(-2)
-    w11 = L1_dot*w10
-    w12 = sin_theta1_minus_theta2*w11
-    w13 = L1*sin_theta1_minus_theta2
-    w14 = theta1_dot*w2
-    w15 = w14*(w13 - w9)
-    w16 = theta1_dot*w10
-    w17 = w16*w8
-    w18 = R*sin_theta1
-    w19 = L2*sin_theta1_minus_theta2 + w18
-    w20 = L2*w7
-    w21 = R*cos_theta1
-    w22 = L1*w18 + L2*w13 - L2*w9
-    w23 = L2*cos_theta1_minus_theta2 + w21
-    w24 = w11*w23
-    w25 = w16*w22
+    w0 = cos_theta1*cos_theta2 + sin_theta1*sin_theta2
+    w1 = R*cos_theta2
+    w2 = L2 + w1
+    w3 = 1/w2
+    w4 = w0*w3
+    w5 = L1_dot*w4
+    w6 = -w5
+    w7 = -cos_theta1*sin_theta2 + cos_theta2*sin_theta1
+    w8 = w3*w7
+    w9 = L1*w0
+    w10 = w1 + w9
+    w11 = R*sin_theta2
+    w12 = w2**(-2)
+    w13 = L1_dot*w12
+    w14 = w13*w7
+    w15 = L1*w7
+    w16 = theta1_dot*w3
+    w17 = w16*(-w11 + w15)
+    w18 = theta1_dot*w12
+    w19 = w10*w18
+    w20 = R*sin_theta1
+    w21 = L2*w7 + w20
+    w22 = R*cos_theta1
+    w23 = L2*w9
+    w24 = L1*w20 - L2*w11 + L2*w15
+    w25 = L2*w0 + w22
+    w26 = w13*w25
+    w27 = w18*w24
     # outputs
     out[0, 0] = 0
     out[0, 1] = 0
@@ -226,15 +226,15 @@ def liftoff_reset_jacobian(x, p, out):
     out[1, 3] = 0
     out[1, 4] = 0
     out[1, 5] = 1
-    out[2, 0] = -L1*theta1_dot*w6 - w5
-    out[2, 1] = theta1_dot*w3
-    out[2, 2] = w2*w8
-    out[2, 3] = w6
-    out[2, 4] = w12*w9 + w15 + w17*w9 + w5
-    out[2, 5] = -w12 - w17
-    out[3, 0] = -L1_dot*w19*w2 - w14*(L1*w21 + w20)
-    out[3, 1] = -w14*w19
-    out[3, 2] = -w2*w22
-    out[3, 3] = w2*w23
-    out[3, 4] = L1_dot*L2*w6 - w14*(-L2*w0 - w20) + w24*w9 - w25*w9
-    out[3, 5] = -w15 - w24 + w25 + w4
+    out[2, 0] = -L1*theta1_dot*w8 - w6
+    out[2, 1] = theta1_dot*w4
+    out[2, 2] = w10*w3
+    out[2, 3] = w8
+    out[2, 4] = w11*w14 + w11*w19 + w17 + w6
+    out[2, 5] = -w14 - w19
+    out[3, 0] = -L1_dot*w21*w3 - w16*(L1*w22 + w23)
+    out[3, 1] = -w16*w21
+    out[3, 2] = -w24*w3
+    out[3, 3] = w25*w3
+    out[3, 4] = L1_dot*L2*w8 + w11*w26 - w11*w27 - w16*(-L2*w1 - w23)
+    out[3, 5] = -w17 - w26 + w27 + w5

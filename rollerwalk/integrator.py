@@ -1,7 +1,7 @@
 """Compiled adaptive DOP853 (Dormand-Prince 8(5,3)) with dense output and event location.
 
 A port of SciPy's ``DOP853`` (same Hairer coefficients, error norm and step-size control) to
-numba, integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
+numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``), integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
 its direction.  The crossing is located on the 7th-order dense output by the Illinois method
 to better than ``EVENT_TIME_TOL`` seconds.
 """
@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from scipy.integrate._ivp import dop853_coefficients as _coef
-
+from .generated import dop853_tableau as _coef
 from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, phase_events, phase_rhs
 
 N_STAGES = _coef.N_STAGES                    # 12 stages of the 8th-order step

@@ -61,6 +61,19 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
 
 
 @njit(cache=True, error_model="numpy")
+def _normal_equations(jac, r):
+    """J^T J (2 x 2) and J^T r (2,), written out: no BLAS for a 4 x 2 product."""
+    jtj = np.zeros((N_UNKNOWNS, N_UNKNOWNS))
+    jtr = np.zeros(N_UNKNOWNS)
+    for i in range(N_RESIDUALS):
+        for a in range(N_UNKNOWNS):
+            jtr[a] += jac[i, a] * r[i]
+            for b in range(N_UNKNOWNS):
+                jtj[a, b] += jac[i, a] * jac[i, b]
+    return jtj, jtr
+
+
+@njit(cache=True, error_model="numpy")
 def _norm(r):
     return np.sqrt(np.sum(r * r))
 
@@ -108,8 +121,7 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
         if iteration > STALL_WINDOW and r_norm > 1e3 * tol and \
                 r_norm > 0.5 * history[iteration - STALL_WINDOW]:
             return False, u, r_norm, iteration - 1, last_failure
-        jtj = jac.T @ jac
-        jtr = jac.T @ r
+        jtj, jtr = _normal_equations(jac, r)
         accepted = False
         while damping < 1e12:
             a = jtj[0, 0] * (1.0 + damping)

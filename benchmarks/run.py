@@ -1,0 +1,236 @@
+"""Benchmarks, each side by side with the obvious alternative in one run (``make bench``).
+
+Writes ``benchmarks/results.json`` and ``docs/benchmarks.md``.  Times are medians of repeated
+runs after a warm-up; what matters is the ratio, measured in the same run on the same (noisy,
+shared) machine.
+
+1. Half cycle: rollerwalk's compiled half cycle vs the same model lambdified from SymPy and
+   integrated by scipy's solve_ivp (DOP853, same rtol, terminal events per phase).
+2. Limit cycle: rollerwalk's shooter (exact Jacobian, with Floquet multipliers) vs MINPACK's
+   Levenberg-Marquardt (``scipy.optimize.root(method="lm")``, finite-difference Jacobian) over
+   the baseline simulator, from the same start.  ``fsolve`` itself needs as many equations as
+   unknowns; the 4-equation residual needs its least-squares sibling from the same library.
+3. Maps: limit cycles per second (with multipliers) for a 50 x 50 (K, Theta) map.
+4. Start-up: ``python -m rollerwalk.shoot --json`` wall time, warm and cold numba cache.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import root
+
+from derive.reference import lambdified_half_cycle
+from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.gait import T_MAX
+from rollerwalk.hybrid import N_SUMMARY, RHS_EVALUATIONS, half_cycle
+from rollerwalk.limit_cycle import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
+                                    default_guesses)
+from rollerwalk.sweep import Grid, run
+
+ROOT = Path(__file__).resolve().parent.parent
+RTOL = 1e-10
+TABLE1 = ((1.07, 21000.0, 23.5), (1.35, 22000.0, 25.25), (1.59, 24000.0, 27.5))
+MAP = dict(radius=(0.3,), stiffness=tuple(np.linspace(15000, 35000, 50)),
+           angle=tuple(np.linspace(20, 30, 50)), speed=(1.35,))
+TARGETS = dict(half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0,
+               warm_start_s=1.0)
+
+
+def median_time(function, repeats, warmup=2):
+    for _ in range(warmup):
+        function()
+    samples = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        samples.append(time.perf_counter() - start)
+    return statistics.median(samples)
+
+
+def bench_half_cycle():
+    params = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+    gait = solve(params, 1.35)
+    L, rate = gait.initial_L, gait.initial_theta_dot
+    p = params.to_array()
+    x0 = np.array([0.0, L, rate, 0.0])
+    buffers = (np.empty(0), np.empty((0, 6)), np.empty(0, np.int64), np.zeros(1, np.int64))
+    summary, x_final = np.empty(N_SUMMARY), np.empty(4)
+
+    def core():
+        half_cycle(x0, p, RTOL, RTOL * 1e-2, T_MAX, 0, 0.0, *buffers, summary, x_final,
+                   np.empty((4, 0)), np.empty(0), np.empty(0))
+
+    ours = simulate(params, L, rate, rtol=RTOL, dt_out=0)
+    baseline = lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2)
+    agree = (abs(ours.step_length - baseline.step_length) / baseline.step_length,
+             abs(ours.half_period - baseline.half_period) / baseline.half_period)
+    t_core = median_time(core, 200)
+    t_api = median_time(lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0), 200)
+    t_base = median_time(lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2), 15)
+    core()
+    nfev_ours = int(summary[RHS_EVALUATIONS])
+    return dict(
+        rollerwalk_core_s=t_core, rollerwalk_api_s=t_api, baseline_s=t_base,
+        speedup_core=t_base / t_core, speedup_api=t_base / t_api,
+        rhs_evaluations_rollerwalk=nfev_ours, rhs_evaluations_baseline=baseline.rhs_evaluations,
+        ns_per_rhs_rollerwalk=t_core / nfev_ours * 1e9,
+        ns_per_rhs_baseline=t_base / baseline.rhs_evaluations * 1e9,
+        step_length_relative_difference=agree[0], half_period_relative_difference=agree[1],
+        agree_to_1e8=bool(max(agree) < 1e-8))
+
+
+def _baseline_residual(p, speed):
+    def residual(u):
+        ref = lambdified_half_cycle(p, u[0], u[1], rtol=RTOL, atol=RTOL * 1e-2)
+        if ref is None:
+            return np.full(4, 1e3)
+        return np.array([ref.final_state[1] - u[0], ref.final_state[2] - u[1], ref.final_state[3],
+                         ref.step_length / ref.half_period - speed])
+    return residual
+
+
+def bench_limit_cycles():
+    rows = []
+    for speed, stiffness, angle in TABLE1:
+        params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
+        p = params.to_array()
+        starts, _, _ = default_guesses(p, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE,
+                                       GUESS_INTERVAL)
+        start = tuple(starts[0])
+        ours = solve(params, speed, guess=start, dt_out=0)
+        t_ours = median_time(lambda: solve(params, speed, guess=start, dt_out=0), 30)
+        t_full = median_time(lambda: solve(params, speed, dt_out=0), 10)
+        residual = _baseline_residual(p, speed)
+        t0 = time.perf_counter()
+        base = root(residual, np.array(start), method="lm", options=dict(xtol=1e-12, ftol=1e-12))
+        t_base = time.perf_counter() - t0
+        rows.append(dict(
+            speed=speed, stiffness=stiffness, angle=angle, start=list(start),
+            rollerwalk_s=t_ours, rollerwalk_default_guess_s=t_full, baseline_s=t_base,
+            speedup=t_base / t_ours, baseline_converged=bool(np.linalg.norm(base.fun) < 1e-8),
+            baseline_residual_evaluations=int(base.nfev),
+            initial_state_difference=float(np.abs(base.x - [ours.initial_L,
+                                                            ours.initial_theta_dot]).max())))
+    return rows
+
+
+def bench_map():
+    grid = Grid(**MAP)
+    out = {}
+    for workers in (1, os.cpu_count() or 1):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "map.csv"
+            t0 = time.perf_counter()
+            run(grid, path, workers=workers, progress=False)
+            elapsed = time.perf_counter() - t0
+            import pandas as pd
+
+            table = pd.read_csv(path)
+        converged = int(table["converged"].sum())
+        out[f"workers_{workers}"] = dict(
+            workers=workers, wall_s=elapsed, points=grid.size, limit_cycles=converged,
+            points_per_s=grid.size / elapsed, limit_cycles_per_s=converged / elapsed,
+            coverage=converged / grid.size)
+    return out
+
+
+def bench_startup():
+    command = [sys.executable, "-m", "rollerwalk.shoot", "--json"]
+    env = dict(os.environ)
+    subprocess.run(command, check=True, capture_output=True, env=env)
+    warm = []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True, env=env)
+        warm.append(time.perf_counter() - t0)
+    with tempfile.TemporaryDirectory() as cache:
+        t0 = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache))
+        cold = time.perf_counter() - t0
+    return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
+
+
+def _ops(module, kernel):
+    text = (ROOT / "generated" / f"{module}.py").read_text()
+    block = text[text.index(f"def {kernel}("):]
+    return int(block[block.index("Total ops:") + 10:].split()[0])
+
+
+def markdown(results) -> str:
+    h = results["half_cycle"]
+    m = results["map"]
+    s = results["startup"]
+    best_map = max(m.values(), key=lambda r: r["limit_cycles_per_s"])
+    lines = [
+        "# Benchmarks", "",
+        f"Generated by `make bench` on {results['machine']}; medians after warm-up. "
+        "Ratios, not absolute times, are the result (the machine is shared and noisy).", "",
+        "## Half cycle (Table 1, 1.35 m/s, rtol 1e-10)", "",
+        "| | time per half cycle | RHS evaluations | ns per RHS evaluation |", "|---|---|---|---|",
+        f"| rollerwalk compiled core | {h['rollerwalk_core_s'] * 1e6:.1f} us | "
+        f"{h['rhs_evaluations_rollerwalk']} | {h['ns_per_rhs_rollerwalk']:.0f} |",
+        f"| rollerwalk `simulate()` (Python API) | {h['rollerwalk_api_s'] * 1e6:.1f} us | | |",
+        f"| SymPy lambdify + solve_ivp(DOP853) | {h['baseline_s'] * 1e3:.2f} ms | "
+        f"{h['rhs_evaluations_baseline']} | {h['ns_per_rhs_baseline']:.0f} |", "",
+        f"Speed-up: **{h['speedup_core']:.0f}x** (core), {h['speedup_api']:.0f}x (API); target "
+        f">= {TARGETS['half_cycle_speedup']:.0f}x. Step length and period agree to "
+        f"{h['step_length_relative_difference']:.1e} and {h['half_period_relative_difference']:.1e} "
+        "relative. The generated single-support RHS has "
+        f"{_ops('single_support', 'ss_rhs')} operations and the double-support RHS "
+        f"{_ops('double_support', 'ds_rhs')}; the rest of an evaluation is the 12-stage "
+        "Runge-Kutta combination and the event checks.", "",
+        "## Limit cycle (from the same start)", "",
+        "| speed | rollerwalk (incl. Floquet) | rollerwalk from its default guess | "
+        "scipy root(lm) over the baseline | speed-up | baseline converged | same gait |",
+        "|---|---|---|---|---|---|---|"]
+    for r in results["limit_cycle"]:
+        lines.append(f"| {r['speed']} | {r['rollerwalk_s'] * 1e3:.2f} ms | "
+                     f"{r['rollerwalk_default_guess_s'] * 1e3:.2f} ms | {r['baseline_s']:.2f} s "
+                     f"({r['baseline_residual_evaluations']} evaluations) | **{r['speedup']:.0f}x** | "
+                     f"{'yes' if r['baseline_converged'] else 'no'} | "
+                     f"{r['initial_state_difference']:.1e} |")
+    lines += ["", f"Target >= {TARGETS['limit_cycle_speedup']:.0f}x.", "",
+              "## 50 x 50 (K, Theta) map, R = 0.3 m, v = 1.35 m/s, K 15-35 kN/m, Theta 20-30 deg", "",
+              "| workers | wall time | points/s | limit cycles found | limit cycles/s (with multipliers) |",
+              "|---|---|---|---|---|"]
+    for r in m.values():
+        lines.append(f"| {r['workers']} | {r['wall_s']:.2f} s | {r['points_per_s']:.0f} | "
+                     f"{r['limit_cycles']} ({100 * r['coverage']:.0f} %) | {r['limit_cycles_per_s']:.0f} |")
+    verdict = ("met" if best_map["limit_cycles_per_s"] >= TARGETS["map_cycles_per_s"] else
+               f"missed by {100 * (1 - best_map['limit_cycles_per_s'] / TARGETS['map_cycles_per_s']):.0f} %")
+    lines += ["", f"Target >= {TARGETS['map_cycles_per_s']:.0f} limit cycles/s on all cores: "
+              f"**{verdict}**. Points without a gait still cost a search (warm start, then a "
+              "coarse default search) and count in the wall time but not in the limit cycles; "
+              "see `docs/results.md` for the profile.", "",
+              "## Start-up of `python -m rollerwalk.shoot --json`", "",
+              f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s); "
+              f"cold cache (numba compiles everything): {s['cold_cache_s']:.1f} s.", ""]
+    return "\n".join(lines)
+
+
+def main() -> int:
+    results = dict(machine=f"{platform.machine()}, {os.cpu_count()} cores, Python "
+                           f"{platform.python_version()}", rtol=RTOL, targets=TARGETS)
+    for name, function in (("half_cycle", bench_half_cycle), ("limit_cycle", bench_limit_cycles),
+                           ("map", bench_map), ("startup", bench_startup)):
+        print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
+        results[name] = function()
+    (ROOT / "benchmarks" / "results.json").write_text(json.dumps(results, indent=2) + "\n")
+    (ROOT / "docs" / "benchmarks.md").write_text(markdown(results))
+    print(markdown(results))
+    return 0 if math.isfinite(results["half_cycle"]["speedup_core"]) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
