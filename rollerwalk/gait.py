@@ -254,3 +254,26 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
     half = simulate(params, u[0], u[1], rtol=rtol, dt_out=dt_out, variational=True)
     return Gait(params, speed, True, None, float(u[0]), float(u[1]), float(r_norm),
                 int(iterations), half, floquet_multipliers(half.sensitivity))
+
+
+def continuation(start: ModelParameters, end: ModelParameters, speed: float, *,
+                 steps: int = 20, rtol: float = 1e-10) -> Gait:
+    """Follow the gait of ``start`` to ``end`` in ``steps`` straight-line parameter steps, each
+    warm-started from the last: an independent search that finds gaits a default guess misses,
+    and loses the gait where its family ends (the returned Gait then says why)."""
+    gait = solve(start, speed, rtol=rtol)
+    if not gait.converged:
+        return gait
+    a, b = np.array(_as_vector(start)), np.array(_as_vector(end))
+    for s in np.linspace(0.0, 1.0, steps + 1)[1:]:
+        params = ModelParameters(*(a + s * (b - a)))
+        gait = solve(params, speed, rtol=rtol, guess=(gait.initial_L, gait.initial_theta_dot),
+                     dt_out=0.01)
+        if not gait.converged:
+            return gait
+    return gait
+
+
+def _as_vector(params: ModelParameters) -> tuple[float, ...]:
+    return (params.radius, params.stiffness, params.angle, params.mass, params.height,
+            params.gravity)

@@ -1,32 +1,18 @@
 """The shooter's default guess on a 75-point (K, Theta) grid around the three Table 1 rows.
 
 A point where the default guess finds no gait passes only if an independent search also finds
-none: natural-parameter continuation in 20 small steps from the Table 1 row's converged gait,
-each step warm-started from the last.  The measured rate is reported in docs/results.md.
+none: natural-parameter continuation (rollerwalk.gait.continuation) in 20 small steps from the
+Table 1 row's converged gait, each step warm-started from the last.  The measured rate is reported in docs/results.md.
 """
 
-import numpy as np
 import pytest
 
 from conftest import TABLE1
 from rollerwalk import ModelParameters, solve
+from rollerwalk.gait import continuation
 
 K_OFFSETS = (-2000.0, -1000.0, 0.0, 1000.0, 2000.0)
 ANGLE_OFFSETS = (-1.0, -0.5, 0.0, 0.5, 1.0)
-
-
-def _continuation_finds_gait(speed, start, target, steps=20):
-    gait = solve(ModelParameters(radius=0.3, stiffness=start[0], angle=start[1]), speed)
-    guess = (gait.initial_L, gait.initial_theta_dot)
-    for s in np.linspace(0, 1, steps + 1)[1:]:
-        K = start[0] + s * (target[0] - start[0])
-        angle = start[1] + s * (target[1] - start[1])
-        gait = solve(ModelParameters(radius=0.3, stiffness=K, angle=angle), speed, guess=guess,
-                     dt_out=0.01)
-        if not gait.converged:
-            return False
-        guess = (gait.initial_L, gait.initial_theta_dot)
-    return True
 
 
 @pytest.mark.parametrize("row", range(3))
@@ -39,5 +25,6 @@ def test_default_guess_on_grid_around_table1_row(row):
             if gait.converged:
                 assert gait.speed == pytest.approx(speed, rel=1e-9)
             else:
-                assert not _continuation_finds_gait(speed, (K0, angle0), (K, angle)), \
-                    f"default guess missed a gait at K={K}, Theta={angle}"
+                path = continuation(ModelParameters(radius=0.3, stiffness=K0, angle=angle0),
+                                    ModelParameters(radius=0.3, stiffness=K, angle=angle), speed)
+                assert not path.converged, f"default guess missed a gait at K={K}, Theta={angle}"
