@@ -1,0 +1,343 @@
+"""Measured human walking: per-limb ground reactions over % stance, ensemble mean +- SD.
+
+Three sources, one result type (:class:`GaitData`, forces in body weights, fore-aft positive
+forward):
+
+* C3D files with force plates (``rollerwalk[c3d]``, via ezc3d): stances are found from the
+  foot-strike / foot-off events when the file has them (a stance is kept only when its plate's
+  contact starts and ends with the foot's events and the other plate is unloaded while the
+  other foot swings: the foot stood wholly on one plate), else by a force threshold.
+* Whitespace or comma separated force tables (time, fore-aft force, vertical force, optional
+  moment about the plate's transverse axis for the COP) with one foot at a time on the plate.
+* The averaged CSV format of :meth:`GaitData.to_csv` for data that arrive already averaged.
+
+COP excursions are measured in the belt frame (treadmill): lab COP + speed x time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+#: Vertical force above which a foot counts as on the plate, as a fraction of body weight.
+CONTACT_THRESHOLD_BW = 0.05
+#: Plausible stance durations (s); shorter or longer contact intervals are rejected.
+STANCE_RANGE_S = (0.3, 1.6)
+#: % stance grid of every ensemble (0, 1, ..., 100).
+PERCENT = np.linspace(0.0, 100.0, 101)
+#: How close (s) a plate's contact edges must be to the foot's strike / off events.
+EVENT_TOLERANCE_S = 0.03
+G = 9.81
+
+
+class DataError(ValueError):
+    """A file that cannot be used: the message names the problem."""
+
+
+@dataclass
+class GaitData:
+    """Ensemble of one limb's stance ground reactions and the gait's spatio-temporal measures."""
+
+    fx_mean: np.ndarray          # BW, forward positive, on PERCENT
+    fx_sd: np.ndarray
+    fy_mean: np.ndarray          # BW, up positive
+    fy_sd: np.ndarray
+    speed: float                 # m/s
+    cadence: float               # steps/s
+    cadence_sd: float
+    step_length: float           # m
+    step_length_sd: float
+    body_mass: float             # kg
+    stance_time: float = math.nan
+    stance_time_sd: float = math.nan
+    cop_excursion: float = math.nan
+    cop_excursion_sd: float = math.nan
+    n_stances: int = 0
+    source: str = ""
+    percent: np.ndarray = field(default_factory=lambda: PERCENT.copy())
+
+    def to_csv(self, path) -> None:
+        """Write the documented averaged format (see :func:`load_averaged_csv`)."""
+        meta = dict(speed=self.speed, cadence=self.cadence, cadence_sd=self.cadence_sd,
+                    step_length=self.step_length, step_length_sd=self.step_length_sd,
+                    body_mass=self.body_mass, stance_time=self.stance_time,
+                    stance_time_sd=self.stance_time_sd, cop_excursion=self.cop_excursion,
+                    cop_excursion_sd=self.cop_excursion_sd, n_stances=self.n_stances)
+        header = "\n".join([CSV_MAGIC] + [f"# {k} = {v!r}" for k, v in meta.items()]
+                           + [",".join(CSV_COLUMNS)])
+        np.savetxt(path, np.column_stack([self.percent, self.fx_mean, self.fx_sd, self.fy_mean,
+                                          self.fy_sd]), delimiter=",", header=header,
+                   comments="", fmt="%.6g")
+
+
+CSV_MAGIC = "# rollerwalk gait data v1"
+CSV_COLUMNS = ("percent_stance", "fx_mean_bw", "fx_sd_bw", "fy_mean_bw", "fy_sd_bw")
+CSV_REQUIRED = ("speed", "cadence", "cadence_sd", "step_length", "step_length_sd")
+
+
+def load_averaged_csv(path) -> GaitData:
+    """Read the averaged format::
+
+        # rollerwalk gait data v1
+        # speed = 1.35            (m/s; also cadence, cadence_sd in steps/s, step_length,
+        # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
+        # ...                      stance_time_sd, cop_excursion, cop_excursion_sd)
+        percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
+        0,-0.01,0.02,0.05,0.03
+        ...
+    """
+    path = Path(path)
+    lines = _read_text(path).splitlines()
+    if not lines or lines[0].strip() != CSV_MAGIC:
+        raise DataError(f"{path}: not a rollerwalk gait CSV (first line must be '{CSV_MAGIC}')")
+    meta, body = {}, []
+    for line in lines[1:]:
+        if line.startswith("#"):
+            key, _, value = line[1:].partition("=")
+            try:
+                meta[key.strip()] = float(value)
+            except ValueError:
+                raise DataError(f"{path}: header line {line!r} is not 'key = number'") from None
+        elif line.strip():
+            body.append(line)
+    missing = [k for k in CSV_REQUIRED if k not in meta]
+    if missing:
+        raise DataError(f"{path}: header lacks {', '.join(missing)}")
+    if not body or body[0].split(",") != list(CSV_COLUMNS):
+        raise DataError(f"{path}: column header must be {','.join(CSV_COLUMNS)}")
+    try:
+        table = np.array([[float(v) for v in row.split(",")] for row in body[1:]])
+    except ValueError:
+        raise DataError(f"{path}: a data row is not numeric") from None
+    if table.ndim != 2 or table.shape[0] < 10 or table.shape[1] != 5:
+        raise DataError(f"{path}: need at least 10 rows of 5 columns")
+    if np.nanmax(table[:, 3]) > 5:
+        raise DataError(f"{path}: vertical force peaks at {np.nanmax(table[:, 3]):.3g}: forces "
+                        "must be in body weights, not newtons")
+    percent = table[:, 0]
+    resample = (lambda y: np.interp(PERCENT, percent, y))
+    return GaitData(resample(table[:, 1]), resample(table[:, 2]), resample(table[:, 3]),
+                    resample(table[:, 4]), meta["speed"], meta["cadence"], meta["cadence_sd"],
+                    meta["step_length"], meta["step_length_sd"], meta.get("body_mass", math.nan),
+                    meta.get("stance_time", math.nan), meta.get("stance_time_sd", math.nan),
+                    meta.get("cop_excursion", math.nan), meta.get("cop_excursion_sd", math.nan),
+                    int(meta.get("n_stances", 0)), str(path))
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text()
+    except (OSError, UnicodeDecodeError) as error:
+        raise DataError(f"{path}: cannot read ({error})") from None
+
+
+@dataclass
+class _Trial:
+    """Raw force data of one trial, forces in N, forward positive."""
+
+    rate: float                     # Hz
+    forward: list[np.ndarray]       # per plate
+    vertical: list[np.ndarray]
+    cop_forward: list[np.ndarray | None]   # m, per plate (lab frame)
+    events: list[tuple[float, str, str]]   # (time s, side, "strike" | "off")
+
+
+def _contacts(vertical: np.ndarray, threshold: float, rate: float) -> list[tuple[int, int]]:
+    """Sample ranges [a, b) where the plate is loaded above ``threshold``, complete on both ends."""
+    on = vertical > threshold
+    edges = np.flatnonzero(np.diff(on.astype(np.int8))) + 1
+    starts = [e for e in edges if on[e]]
+    ends = [e for e in edges if not on[e]]
+    out = []
+    for a in starts:
+        later = [b for b in ends if b > a]
+        if later:
+            out.append((a, later[0]))
+    return [(a, b) for a, b in out if STANCE_RANGE_S[0] <= (b - a) / rate <= STANCE_RANGE_S[1]]
+
+
+def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int, int]], int]:
+    """(plate, start, end) of stances wholly on one plate, and how many were rejected."""
+    rate = trial.rate
+    plates = range(len(trial.vertical))
+    contacts = {k: _contacts(trial.vertical[k], threshold, rate) for k in plates}
+    if not trial.events:
+        return [(k, a, b) for k in plates for a, b in contacts[k]], 0
+    strikes = sorted((t, s) for t, s, kind in trial.events if kind == "strike")
+    offs = sorted((t, s) for t, s, kind in trial.events if kind == "off")
+    kept, rejected = [], 0
+    for t_strike, side in strikes:
+        t_off = next((t for t, s in offs if s == side and t > t_strike), None)
+        if t_off is None:
+            continue
+        match = [(k, a, b) for k in plates for a, b in contacts[k]
+                 if abs(a / rate - t_strike) <= EVENT_TOLERANCE_S
+                 and abs(b / rate - t_off) <= EVENT_TOLERANCE_S]
+        if len(match) != 1:
+            rejected += 1
+            continue
+        k, a, b = match[0]
+        other_off = next((t for t, s in offs if s != side and t_strike < t < t_off), None)
+        other_strike = next((t for t, s in strikes if s != side and t_strike < t < t_off), None)
+        if other_off is not None and other_strike is not None:
+            margin = EVENT_TOLERANCE_S
+            swing = slice(int((other_off + margin) * rate), int((other_strike - margin) * rate))
+            loaded = [np.max(trial.vertical[j][swing], initial=0.0) > threshold
+                      for j in plates if j != k]
+            if any(loaded):
+                rejected += 1
+                continue
+        kept.append((k, a, b))
+    return kept, rejected
+
+
+def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> GaitData:
+    """Normalise clean stances to body weight and % stance; mean +- SD; gait measures."""
+    weight = body_mass * G
+    peak = max(float(np.max(v)) for v in trial.vertical)
+    if not 0.5 * weight < peak < 4.0 * weight:
+        raise DataError(f"{source}: peak vertical force {peak:.4g} is not 0.5-4 body weights of "
+                        f"{weight:.4g} N: wrong units, wrong body mass, or an empty plate")
+    stances, rejected = _clean_stances(trial, CONTACT_THRESHOLD_BW * weight)
+    if not stances:
+        raise DataError(f"{source}: no usable stance found ({rejected} crossed onto another plate "
+                        "or did not match the foot events)")
+    fx, fy, durations, cop = [], [], [], []
+    for k, a, b in stances:
+        t = np.arange(a, b) / trial.rate
+        pct = 100.0 * (t - t[0]) / (t[-1] - t[0])
+        fx.append(np.interp(PERCENT, pct, trial.forward[k][a:b] / weight))
+        fy.append(np.interp(PERCENT, pct, trial.vertical[k][a:b] / weight))
+        durations.append((b - a) / trial.rate)
+        if trial.cop_forward[k] is not None:
+            loaded = trial.vertical[k][a:b] > 0.2 * weight
+            belt = trial.cop_forward[k][a:b][loaded] + speed * t[loaded]
+            cop.append(float(belt[-1] - belt[0]))
+    fx, fy = np.array(fx), np.array(fy)
+    step_times = _step_times(trial, stances)
+    if len(step_times) < 1:
+        raise DataError(f"{source}: cannot estimate cadence (need two consecutive foot strikes "
+                        "or two stances on one plate)")
+    cadence = 1.0 / step_times
+    sd = lambda x: float(np.std(x, ddof=1)) if len(x) > 1 else math.nan  # noqa: E731
+    return GaitData(fx.mean(0), fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(101),
+                    fy.mean(0), fy.std(0, ddof=1) if len(fy) > 1 else np.zeros(101), speed,
+                    float(cadence.mean()), sd(cadence), float(speed * step_times.mean()),
+                    sd(speed * step_times), body_mass, float(np.mean(durations)), sd(durations),
+                    float(np.mean(cop)) if cop else math.nan, sd(cop) if cop else math.nan,
+                    len(stances), source)
+
+
+def _step_times(trial: _Trial, stances) -> np.ndarray:
+    """Step times (s): between alternating foot strikes, or half the same-plate stride time."""
+    strikes = sorted(t for t, _, kind in trial.events if kind == "strike")
+    if len(strikes) >= 2:
+        return np.diff(strikes)
+    starts = sorted(a / trial.rate for _, a, _ in stances)
+    return np.diff(starts) / 2.0
+
+
+def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:
+    """C3D with force plates (forward = the direction of travel, see ``forward_axis``)."""
+    try:
+        import ezc3d
+    except ImportError:
+        raise DataError("reading C3D needs the c3d extra: pip install 'rollerwalk[c3d]'") from None
+    path = Path(path)
+    if not path.is_file():
+        raise DataError(f"{path}: no such file")
+    try:
+        c3d = ezc3d.c3d(str(path), extract_forceplat_data=True)
+    except Exception as error:  # ezc3d raises bare exceptions for corrupt files
+        raise DataError(f"{path}: not a readable C3D file ({error})") from None
+    plates = c3d["data"].get("platform", [])
+    if not plates:
+        raise DataError(f"{path}: the file has no force plates")
+    body_mass = body_mass or _c3d_body_mass(c3d)
+    if not body_mass:
+        raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
+    if not speed:
+        raise DataError(f"{path}: walking speed is not in the file: give --speed (m/s)")
+    rate = float(c3d["header"]["analogs"]["frame_rate"])
+    scale = {"N": 1.0, "kN": 1000.0}.get(plates[0].get("unit_force", "N"), 1.0)
+    position_scale = {"mm": 1e-3, "m": 1.0}.get(plates[0].get("unit_position", "mm"), 1e-3)
+    forward = [-np.asarray(p["force"][1]) * scale for p in plates]       # forward is -y
+    vertical = [np.asarray(p["force"][2]) * scale for p in plates]
+    cop = [-np.asarray(p["center_of_pressure"][1]) * position_scale for p in plates]
+    # event times count from the start of the recording, samples from the first stored frame
+    start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
+    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d)]
+    return ensemble(_Trial(rate, forward, vertical, cop, events), body_mass, speed, str(path))
+
+
+def _c3d_body_mass(c3d) -> float | None:
+    for group in ("PROCESSING", "SUBJECTS"):
+        params = c3d["parameters"].get(group, {})
+        for key in ("Bodymass", "BODYMASS", "MASS"):
+            if key in params:
+                return float(np.ravel(params[key]["value"])[0])
+    return None
+
+
+def _c3d_events(c3d) -> list[tuple[float, str, str]]:
+    events = c3d["parameters"].get("EVENT", {})
+    if "LABELS" not in events:
+        return []
+    times = np.asarray(events["TIMES"]["value"])[1]
+    out = []
+    for t, label, side in zip(times, events["LABELS"]["value"], events["CONTEXTS"]["value"]):
+        kind = "strike" if "strike" in label.lower() else "off" if "off" in label.lower() else None
+        if kind:
+            out.append((float(t), side.strip().lower(), kind))
+    return out
+
+
+def load_force_table(path, body_mass: float, speed: float, *, time="TimeStamp",
+                     forward="FP2.ForX", vertical="FP2.ForY", moment="FP2.MomZ") -> GaitData:
+    """A table of one plate with one foot at a time (e.g. GaitAnalysisToolKit's rawdata.txt):
+    header row of names (a leading '%' is ignored), forces in N; COP = moment / vertical."""
+    path = Path(path)
+    lines = [line for line in _read_text(path).splitlines() if line.strip()]
+    if not lines:
+        raise DataError(f"{path}: empty file")
+    names = lines[0].lstrip("%#").replace(",", " ").split()
+    missing = [c for c in (time, forward, vertical) if c not in names]
+    if missing:
+        raise DataError(f"{path}: no column {', '.join(missing)} (columns: {', '.join(names[:8])} ...)")
+    try:
+        data = np.array([[float(v) for v in line.replace(",", " ").split()] for line in lines[1:]])
+    except ValueError:
+        raise DataError(f"{path}: a data row is not numeric") from None
+    if data.ndim != 2 or data.shape[1] != len(names):
+        raise DataError(f"{path}: rows do not have {len(names)} columns")
+    t = data[:, names.index(time)]
+    rate = 1.0 / float(np.median(np.diff(t)))
+    fy = data[:, names.index(vertical)]
+    cop = None
+    if moment in names:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            cop = np.where(np.abs(fy) > 1.0, data[:, names.index(moment)] / fy, 0.0)
+    return ensemble(_Trial(rate, [data[:, names.index(forward)]], [fy], [cop], []), body_mass,
+                    speed, str(path))
+
+
+def load(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:
+    """Pick the loader from the file: C3D by extension, averaged CSV by its first line, else a
+    force table (which needs ``body_mass`` and ``speed``)."""
+    path = Path(path)
+    if not path.exists():
+        raise DataError(f"{path}: no such file")
+    if path.suffix.lower() == ".c3d":
+        return load_c3d(path, body_mass, speed)
+    head = _read_text(path).split("\n", 1)[0].strip()
+    if head == CSV_MAGIC:
+        data = load_averaged_csv(path)
+        if body_mass:
+            data.body_mass = body_mass
+        return data
+    if not body_mass or not speed:
+        raise DataError(f"{path}: a force table needs --mass (kg) and --speed (m/s)")
+    return load_force_table(path, body_mass, speed)
