@@ -56,6 +56,15 @@ def _stance_rows(label_values, gait):
             for pct, fx, fy, cop in zip(s["percent"], s["fx"], s["fy"], s["cop"])]
 
 
+def _plot_stance(axes, gait, label, fy_over_time=False):
+    """Plot one limb's Fx and Fy (BW) over % stance (Fy over time from touchdown if asked)."""
+    s = gait.stance()
+    bw = gait.params.body_weight
+    axes[0].plot(s["percent"], s["fx"] / bw, label=label)
+    axes[1].plot(s["time"] if fy_over_time else s["percent"], s["fy"] / bw, label=label)
+    return s
+
+
 def figure3(out: Path) -> dict:
     """Energy partition over a half cycle (R = 0.3 m, 1.35 m/s, Table 1 parameters)."""
     gait = _solve()
@@ -87,14 +96,11 @@ def figure4(out: Path) -> dict:
     for R, gait in gaits.items():
         if not gait.converged:
             continue
-        s = gait.stance()
-        bw = gait.params.body_weight
-        axes[0].plot(s["percent"], s["fx"] / bw, label=f"R = {R} m")
-        axes[1].plot(s["percent"], s["fy"] / bw, label=f"R = {R} m")
+        _plot_stance(axes, gait, f"R = {R} m")
         rows += _stance_rows((R,), gait)
         summary.append((R, gait.cop_excursion, *gait.peak_forces_bw().values()))
     summary = np.array(summary)
-    slope, intercept = np.polyfit(summary[:, 0], summary[:, 1], 1)
+    slope, _ = np.polyfit(summary[:, 0], summary[:, 1], 1)
     axes[2].plot(summary[:, 0], summary[:, 1], "o-", label="model")
     axes[2].plot(summary[:, 0], 2 * summary[:, 0] * math.radians(PREFERRED["angle"]), "k:",
                  label="2 R Theta")
@@ -186,10 +192,7 @@ def _series(out: Path, name: str, label: str, values, key: str) -> dict:
         gait = _solve(**{key: value})
         if not gait.converged:
             continue
-        s = gait.stance()
-        bw = gait.params.body_weight
-        axes[0].plot(s["percent"], s["fx"] / bw, label=f"{label} = {value:g}")
-        axes[1].plot(s["time"], s["fy"] / bw, label=f"{label} = {value:g}")
+        _plot_stance(axes, gait, f"{label} = {value:g}", fy_over_time=True)
         rows += _stance_rows((value,), gait)
         stance_times[value] = gait.stance_time
         peaks[value] = gait.peak_forces_bw()
@@ -216,11 +219,8 @@ def figure7_and_table1(out: Path) -> list[dict]:
     for pct, speed, K, angle, *_ in TABLE1:
         gait = _solve(stiffness=K, angle=angle, speed=speed)
         results.append(gait)
-        s = gait.stance()
-        bw = gait.params.body_weight
         label = f"{pct} %: {speed} m/s, K {K / 1000:g} kN/m, {angle} deg"
-        axes[0].plot(s["percent"], s["fx"] / bw, label=label)
-        axes[1].plot(s["percent"], s["fy"] / bw, label=label)
+        s = _plot_stance(axes, gait, label)
         axes[2].plot(s["percent"], s["cop"], label=label)
         rows += _stance_rows((speed,), gait)
     for ax, ylabel in zip(axes, ("Fx (BW)", "Fy (BW)", "COP from roller origin (m)")):
@@ -245,6 +245,30 @@ def figure7_and_table1(out: Path) -> list[dict]:
                           multipliers=gait.multipliers, stable=gait.stable))
     (out / "table1.md").write_text("\n".join(lines) + "\n")
     return table
+
+
+#: The shipped human trials (data/README.md): (file, body mass kg, belt speed m/s).
+HUMAN_TRIALS = (("data/gaitalytics-SI02/treadmill_events.c3d", 55.3, 1.08),
+                ("data/gatk-subject7/rawdata.txt", 67.2, 0.98))
+
+
+def human_fits(out: Path) -> list[dict]:
+    """Fit R = 0.3 m models to the shipped real trials; figures fit_<trial>.png."""
+    from .fit import FitError, fit, fit_figure
+    from .human import DataError, load
+
+    results = []
+    for path, mass, speed in HUMAN_TRIALS:
+        name = Path(path).parent.name
+        try:
+            result = fit(load(path, mass, speed))
+        except (DataError, FitError) as error:
+            results.append(dict(trial=name, error=str(error)))
+            continue
+        fit_figure(result).savefig(out / f"fit_{name}.png", dpi=110)
+        plt.close("all")
+        results.append(dict(trial=name, **result.to_dict()))
+    return results
 
 
 GRID_K_OFFSETS = (-2000.0, -1000.0, 0.0, 1000.0, 2000.0)
@@ -278,7 +302,28 @@ def _describe_multipliers(multipliers) -> str:
     return f"a real multiplier {worst.real:+.2f}"
 
 
-def results_markdown(fig3, fig4, fig5, fig6, table, grid) -> str:
+def _fit_lines(fits) -> list[str]:
+    lines = ["## Fitting measured walking (python -m rollerwalk.fit, R = 0.3 m)", "",
+             "| trial | stances | speed | K (N/m) | Theta (deg) | rms Fx (% BW) | rms Fy (% BW) | "
+             "cadence model / data | step model / data (m) | stable |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for f in fits:
+        if "error" in f:
+            lines.append(f"| {f['trial']} | no fit: {f['error']} | | | | | | | | |")
+            continue
+        lines.append(f"| {f['trial']} | {f['n_stances']} | {f['speed']} | {f['stiffness']:.0f} | "
+                     f"{f['angle']:.2f} | {f['rms_fx_percent_bw']:.1f} | {f['rms_fy_percent_bw']:.1f} | "
+                     f"{f['cadence_model']:.3f} / {f['cadence_data']:.3f} | "
+                     f"{f['step_length_model']:.3f} / {f['step_length_data']:.3f} | "
+                     f"{'yes' if f['stable'] else 'no'} |")
+    lines += ["", "The paper's rms errors (Table 1, ensemble of 20 subjects): Fx 2.8 / 4.1 / 5.5 % BW "
+              "and Fy 6.7 / 10.8 / 19.3 % BW at slow / preferred / fast speed. Our trials are single "
+              "subjects with few clean stances (a narrow SD band), H = 1 m and M = the subject's "
+              "mass; figures `figures/fit_*.png`.", ""]
+    return lines
+
+
+def results_markdown(fig3, fig4, fig5, fig6, table, grid, fits) -> str:
     lines = ["# Results", "", "Generated by `make figures` (`python -m rollerwalk.figures`); "
              "figures and their data are in `figures/`.", "",
              "## Table 1 (R = 0.3 m)", "",
@@ -327,6 +372,7 @@ def results_markdown(fig3, fig4, fig5, fig6, table, grid) -> str:
               f"{grid['total'] - grid['converged']}, continuation from the converged Table 1 gait "
               f"also loses the gait before reaching {grid['confirmed_absent']} (a fold or a "
               "take-off boundary), so those gaits do not exist (tests/test_shooter_grid.py).", ""]
+    lines += _fit_lines(fits)
     return "\n".join(lines)
 
 
@@ -343,8 +389,9 @@ def main(argv=None) -> int:
     fig6 = figure6(args.out)
     table = figure7_and_table1(args.out)
     grid = shooter_grid()
+    fits = human_fits(args.out)
     args.results.parent.mkdir(parents=True, exist_ok=True)
-    args.results.write_text(results_markdown(fig3, fig4, fig5, fig6, table, grid))
+    args.results.write_text(results_markdown(fig3, fig4, fig5, fig6, table, grid, fits))
     print(f"wrote figures to {args.out}/ and {args.results}")
     return 0
 

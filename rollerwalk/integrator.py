@@ -58,16 +58,22 @@ def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
 
 
 @njit(cache=True, error_model="numpy")
+def _stage_state(s, y, h, K, work):
+    """work = y + h sum_j A[s, j] K[j]: the state at which stage s is evaluated."""
+    for i in range(y.size):
+        acc = 0.0
+        for j in range(s):
+            acc += A[s, j] * K[j, i]
+        work[i] = y[i] + h * acc
+
+
+@njit(cache=True, error_model="numpy")
 def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
     n = y.size
     for i in range(n):
         K[0, i] = f[i]
     for s in range(1, N_STAGES):
-        for i in range(n):
-            acc = 0.0
-            for j in range(s):
-                acc += A[s, j] * K[j, i]
-            work[i] = y[i] + h * acc
+        _stage_state(s, y, h, K, work)
         phase_rhs(phase, work, p, ncol, K[s], jac)
     for i in range(n):
         acc = 0.0
@@ -103,11 +109,7 @@ def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, wor
     """Fill F (7 x n): coefficients of the 7th-order interpolant on the last step."""
     n = y_old.size
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
-        for i in range(n):
-            acc = 0.0
-            for j in range(s):
-                acc += A[s, j] * K[j, i]
-            work[i] = y_old[i] + h * acc
+        _stage_state(s, y_old, h, K, work)
         phase_rhs(phase, work, p, ncol, K[s], jac)
     for i in range(n):
         delta = y_new[i] - y_old[i]
