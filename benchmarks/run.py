@@ -161,6 +161,63 @@ def bench_startup():
     return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
 
 
+def bench_profile():
+    """Where the time goes, for the targets that are missed."""
+    from numba import njit
+
+    from rollerwalk import gait as gait_module
+    from rollerwalk.generated.double_support import ds_rhs
+    from rollerwalk.generated.single_support import ss_rhs
+    from rollerwalk.sweep import solve_line
+
+    @njit
+    def loop_ss(x, p, out, n):
+        for _ in range(n):
+            ss_rhs(x, p, out)
+
+    @njit
+    def loop_ds(x, p, out, n):
+        for _ in range(n):
+            ds_rhs(x, p, out)
+
+    p = ModelParameters().to_array()
+    n = 200_000
+    x4, x6, out = np.array([0.1, 0.68, 1.3, 0.1]), np.array([0.3, 0.68, 1.4, 0.3, -0.3, 0.69]), np.empty(6)
+    t_ss = median_time(lambda: loop_ss(x4, p, out, n), 5) / n
+    t_ds = median_time(lambda: loop_ds(x6, p, out, n), 5) / n
+
+    grid = Grid(**MAP)
+    original = gait_module.solve
+    spent = {True: [], False: []}
+
+    def timed(*args, **kwargs):
+        start = time.perf_counter()
+        result = original(*args, **kwargs)
+        spent[result.converged].append(time.perf_counter() - start)
+        return result
+
+    gait_module.solve = timed
+    try:
+        for line in grid.lines()[::5]:
+            solve_line(grid, line)
+    finally:
+        gait_module.solve = original
+    total = sum(spent[True]) + sum(spent[False])
+
+    probe = ("import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
+             "rollerwalk.solve(rollerwalk.ModelParameters(), 1.35); t2 = time.perf_counter(); "
+             "print(t1 - t0, t2 - t1)")
+    runs = [tuple(map(float, subprocess.run([sys.executable, "-c", probe], check=True,
+                                            capture_output=True, text=True).stdout.split()))
+            for _ in range(3)]
+    return dict(ss_rhs_ns=t_ss * 1e9, ds_rhs_ns=t_ds * 1e9,
+                map_converged_ms=1e3 * float(np.mean(spent[True])),
+                map_failed_ms=1e3 * float(np.mean(spent[False])),
+                map_failed_share=sum(spent[False]) / total,
+                import_s=statistics.median(r[0] for r in runs),
+                first_solve_s=statistics.median(r[1] for r in runs))
+
+
 def _ops(module, kernel):
     text = (ROOT / "generated" / f"{module}.py").read_text()
     block = text[text.index(f"def {kernel}("):]
@@ -211,11 +268,27 @@ def markdown(results) -> str:
                f"missed by {100 * (1 - best_map['limit_cycles_per_s'] / TARGETS['map_cycles_per_s']):.0f} %")
     lines += ["", f"Target >= {TARGETS['map_cycles_per_s']:.0f} limit cycles/s on all cores: "
               f"**{verdict}**. Points without a gait still cost a search (warm start, then a "
-              "coarse default search) and count in the wall time but not in the limit cycles; "
-              "see `docs/results.md` for the profile.", "",
+              "coarse default search) and count in the wall time but not in the limit cycles "
+              "(profile below).", "",
               "## Start-up of `python -m rollerwalk.shoot --json`", "",
               f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s); "
               f"cold cache (numba compiles everything): {s['cold_cache_s']:.1f} s.", ""]
+    prof = results["profile"]
+    lines += ["## Where the time goes", "",
+              f"* Half cycle: the generated RHS alone costs {prof['ss_rhs_ns']:.0f} ns (single "
+              f"support) and {prof['ds_rhs_ns']:.0f} ns (double support) per call in a compiled "
+              f"loop, against {h['ns_per_rhs_rollerwalk']:.0f} ns per RHS evaluation inside the "
+              "integrator: the rest is the Runge-Kutta stage combinations, error norm, guard "
+              "evaluation every step, dense output and event location, and per-phase allocations.",
+              f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve "
+              f"(warm-started LM, then one variational half cycle for the multipliers and one "
+              f"sampled trajectory for the forces); a point without one costs "
+              f"{prof['map_failed_ms']:.2f} ms and those take {100 * prof['map_failed_share']:.0f} % "
+              "of the time on this 40 %-empty plane.",
+              f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s (numba and numpy "
+              f"imports) and the first solve {prof['first_solve_s']:.2f} s, nearly all of it "
+              "numba loading its cached machine code and initialising its CPU target on first use; "
+              "the solve itself takes a few milliseconds.", ""]
     return "\n".join(lines)
 
 
@@ -223,7 +296,8 @@ def main() -> int:
     results = dict(machine=f"{platform.machine()}, {os.cpu_count()} cores, Python "
                            f"{platform.python_version()}", rtol=RTOL, targets=TARGETS)
     for name, function in (("half_cycle", bench_half_cycle), ("limit_cycle", bench_limit_cycles),
-                           ("map", bench_map), ("startup", bench_startup)):
+                           ("map", bench_map), ("startup", bench_startup),
+                           ("profile", bench_profile)):
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
         results[name] = function()
     (ROOT / "benchmarks" / "results.json").write_text(json.dumps(results, indent=2) + "\n")
