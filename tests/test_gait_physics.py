@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from derive.reference import lambdified_half_cycle
-from rollerwalk import ModelParameters, simulate
+from rollerwalk import simulate
 from rollerwalk.limit_cycle import residual
 
 
