@@ -135,6 +135,7 @@ def _map(out: Path, workers) -> "object":
     run(grid, path, workers=workers, progress=True)
     elapsed = time.perf_counter() - start
     table = pd.read_csv(path).sort_values("index")
+    table.to_csv(path, index=False)        # streamed in completion order; stored in grid order
     return grid, table, elapsed
 
 
