@@ -206,6 +206,7 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
     for _ in range(MAX_STEPS):
         if t >= t_max:
             return HIT_TIME_LIMIT, -1, t, y, h, nfev
+        h = min(h, t_max - t)                   # never step past the time limit
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < min_step:
             return STEP_FAILED, -1, t, y, h, nfev
@@ -256,8 +257,6 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
         for e in range(N_EVENTS_MAX):
             g_old[e] = g_new[e]
         h *= factor
-        if t + h > t_max:
-            h = max(t_max - t, 1e-12)
     return HIT_TIME_LIMIT, -1, t, y, h, nfev
 
 

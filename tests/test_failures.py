@@ -60,3 +60,19 @@ def test_no_limit_cycle_is_an_outcome_not_an_exception():
     assert gait.failure is Outcome.NOT_CONVERGED
     assert gait.residual_norm > 0.1 and "closest attempt" in gait.failure_message
     assert solve(ModelParameters(radius=0.3, stiffness=15000, angle=20), 1.3).converged
+
+
+
+def test_time_limit_is_not_overshot():
+    """A first step longer than the time limit is cut at t_max, so nothing after it is seen."""
+    import numpy as np
+
+    from rollerwalk.integrator import HIT_TIME_LIMIT, integrate_phase
+    from rollerwalk.phases import SS1
+
+    p = ModelParameters().to_array()
+    x0 = np.array([0.0, 0.6789, 1.283, 0.0])
+    no_recording = (np.empty(0), np.empty((0, 6)), np.empty(0, np.int64), np.zeros(1, np.int64))
+    status, _, t, _, _, _ = integrate_phase(SS1, 0.0, x0, p, 0, 1e-10, 1e-12, 0.01, 0.05, 0.0,
+                                            *no_recording)
+    assert status == HIT_TIME_LIMIT and t == pytest.approx(0.01, abs=1e-15)
