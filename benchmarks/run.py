@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import root
 
 from derive.reference import lambdified_half_cycle
-from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk import ModelParameters, paper, simulate, solve
 from rollerwalk.gait import T_MAX
 from rollerwalk.hybrid import N_SUMMARY, RHS_EVALUATIONS, half_cycle
 from rollerwalk.limit_cycle import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
@@ -40,7 +40,7 @@ from rollerwalk.sweep import Grid, run
 
 ROOT = Path(__file__).resolve().parent.parent
 RTOL = 1e-10
-TABLE1 = ((1.07, 21000.0, 23.5), (1.35, 22000.0, 25.25), (1.59, 24000.0, 27.5))
+TABLE1 = tuple((row.speed, row.stiffness, row.angle) for row in paper.TABLE1)
 MAP = dict(radius=(0.3,), stiffness=tuple(np.linspace(15000, 35000, 50)),
            angle=tuple(np.linspace(20, 30, 50)), speed=(1.35,))
 TARGETS = dict(half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0,

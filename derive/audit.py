@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import asdict, dataclass
+from functools import lru_cache
 
 import sympy as sp
 
@@ -65,10 +66,9 @@ def _is_zero(expr) -> bool:
 
 
 def _compare(equation, printed_form, derived_form, dims_form, note, *, corrected="",
-             symbolic=True, impact="", values=None, display=None, difference=None) -> Finding:
+             symbolic=True, impact="", display=None, difference=None) -> Finding:
     """Decide matches/differs by a symbolic zero (if ``symbolic``) and random-state numerics."""
-    values = values if values is not None else _SAMPLES
-    numeric = max_relative_difference(printed_form, derived_form, values)
+    numeric = max_relative_difference(printed_form, derived_form, _samples())
     zero = _is_zero(printed_form - derived_form) if symbolic else False
     matches = zero or numeric < MATCH_TOL
     how = "symbolically zero difference" if zero else "no symbolic zero attempted" if not symbolic \
@@ -114,7 +114,11 @@ def _latex_names():
 _LATEX_NAMES = _latex_names()
 
 
-_SAMPLES = None
+@lru_cache(maxsize=None)
+def _samples():
+    return random_values(N_SAMPLES)
+
+
 _OPERATOR_LATEX = (r"\frac{{d}}{{dt}}\frac{{\partial \mathcal{{L}}}}{{\partial \dot {q}}} - "
                    r"\left[\frac{{\partial \mathcal{{L}}}}{{\partial {q}}} + "
                    r"\frac{{\partial \mathcal{{L}}}}{{\partial L_2}}"
@@ -138,8 +142,6 @@ def _newton_projection(coordinate):
 
 def run_audit() -> list[Finding]:
     """All findings, in the paper's order."""
-    global _SAMPLES
-    _SAMPLES = random_values(N_SAMPLES)
     th1, L1, th1d, L1d = TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot
     jac = velocity_jacobian()
     el_L, el_theta = euler_lagrange_residuals()

@@ -122,12 +122,8 @@ _SS = (SS_STATE, PARAMETERS)
 _DS = (DS_STATE, PARAMETERS)
 
 
-def _ss_events_doc() -> str:
-    return ", ".join(f"{e.name} ({e.direction:+d})" for e in layout.SINGLE_SUPPORT_EVENTS)
-
-
-def _ds_events_doc() -> str:
-    return ", ".join(f"{e.name} ({e.direction:+d})" for e in layout.DOUBLE_SUPPORT_EVENTS)
+def _events_doc(events) -> str:
+    return ", ".join(f"{e.name} ({e.direction:+d})" for e in events)
 
 
 @lru_cache(maxsize=None)
@@ -152,7 +148,7 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                    _SS, total_energy(STANCE), "returns: TE (J)"),
             Kernel("ss_events", "Guard values of single support.", "CONVENTIONS.md events",
                    _SS, ss_events, f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)},): "
-                   + _ss_events_doc()),
+                   + _events_doc(layout.SINGLE_SUPPORT_EVENTS)),
             Kernel("ss_event_gradients", "Gradients of the single-support guards.",
                    "CONVENTIONS.md events", _SS, _event_gradients(ss_events, SS_STATE),
                    f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)}, 4)"),
@@ -169,7 +165,7 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                    "Eq. 4", _DS, total_energy(TRAILING, LEADING.L), "returns: TE (J)"),
             Kernel("ds_events", "Guard values of double support.", "CONVENTIONS.md events",
                    _DS, ds_events, f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)},): "
-                   + _ds_events_doc()),
+                   + _events_doc(layout.DOUBLE_SUPPORT_EVENTS)),
             Kernel("ds_event_gradients", "Gradients of the double-support guards.",
                    "CONVENTIONS.md events", _DS, _event_gradients(ds_events, DS_STATE),
                    f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)}, 6)"),

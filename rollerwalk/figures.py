@@ -17,14 +17,14 @@ from pathlib import Path
 
 import numpy as np
 
+from . import paper
 from .parameters import ModelParameters
 from .plotting import plt
 
-PREFERRED = dict(radius=0.3, stiffness=22000.0, angle=25.25)
-SPEED = 1.35
-TABLE1 = ((80, 1.07, 21000.0, 23.5, 0.64, 1.66, 1.06, 0.11, 0.66, 0.05, 1.62, 0.16),
-          (100, 1.35, 22000.0, 25.25, 0.70, 1.94, 1.35, 0.13, 0.74, 0.07, 1.83, 0.14),
-          (120, 1.59, 24000.0, 27.5, 0.77, 2.06, 1.59, 0.14, 0.81, 0.06, 1.96, 0.16))
+PREFERRED = dict(radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness,
+                 angle=paper.PREFERRED.angle)
+SPEED = paper.PREFERRED.speed
+TABLE1 = paper.TABLE1
 RADII = (0.0, 0.1, 0.2, 0.3, 0.4)
 FIG6_STIFFNESS = (18000.0, 20000.0, 22000.0, 24000.0, 26000.0)
 FIG6_ANGLES = (23.0, 24.0, 25.25, 26.5, 27.5)

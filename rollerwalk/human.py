@@ -22,6 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .generated.layout import PARAM_DEFAULTS, PARAM_NAMES
+
+
 #: Vertical force above which a foot counts as on the plate, as a fraction of body weight.
 CONTACT_THRESHOLD_BW = 0.05
 #: Plausible stance durations (s); shorter or longer contact intervals are rejected.
@@ -30,7 +33,8 @@ STANCE_RANGE_S = (0.3, 1.6)
 PERCENT = np.linspace(0.0, 100.0, 101)
 #: How close (s) a plate's contact edges must be to the foot's strike / off events.
 EVENT_TOLERANCE_S = 0.03
-G = 9.81
+#: Gravity for body weight (N), the model's default (derive/layout.py).
+G = dict(zip(PARAM_NAMES, PARAM_DEFAULTS))["g"]
 
 
 class DataError(ValueError):

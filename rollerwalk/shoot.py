@@ -12,10 +12,12 @@ import json
 import math
 import sys
 
+from . import paper
 from .parameters import ModelParameters, ParameterError
 
 EXIT_OK, EXIT_NO_GAIT, EXIT_USAGE = 0, 1, 2
-PAPER_PREFERRED = dict(radius=0.3, stiffness=22000.0, angle=25.25, speed=1.35)  # Table 1, 100 %
+PAPER_PREFERRED = dict(radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness,
+                       angle=paper.PREFERRED.angle, speed=paper.PREFERRED.speed)  # Table 1, 100 %
 
 
 class _Parser(argparse.ArgumentParser):

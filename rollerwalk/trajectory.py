@@ -35,9 +35,11 @@ UNITS = dict(t="s", phase="0 SS1, 1 DS, 2 SS2", theta1="rad", L1="m", theta1_dot
              kinetic_energy="J", spring_energy="J", gravitational_energy="J", total_energy="J",
              constraint_x="m", constraint_y="m")
 _COL = {name: i for i, name in enumerate(COLUMNS)}
-C_T, C_PHASE, C_LIMB1, C_LIMB2, C_MASS = 0, 1, 2, 6, 10
-C_F1, C_F2, C_COP1, C_COP2 = 14, 16, 18, 19
-C_KINETIC, C_SPRING, C_GRAVITY, C_TOTAL, C_CONSTRAINT = 20, 21, 22, 23, 24
+# first column of each group (groups are contiguous in COLUMNS)
+C_T, C_PHASE, C_LIMB1, C_LIMB2, C_MASS = (_COL[n] for n in ("t", "phase", "theta1", "theta2", "x"))
+C_F1, C_F2, C_COP1, C_COP2 = (_COL[n] for n in ("fx1", "fx2", "cop1", "cop2"))
+C_KINETIC, C_SPRING, C_GRAVITY, C_TOTAL, C_CONSTRAINT = (_COL[n] for n in (
+    "kinetic_energy", "spring_energy", "gravitational_energy", "total_energy", "constraint_x"))
 
 
 @njit(cache=True, error_model="numpy")
