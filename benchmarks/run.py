@@ -210,12 +210,22 @@ def bench_profile():
     runs = [tuple(map(float, subprocess.run([sys.executable, "-c", probe], check=True,
                                             capture_output=True, text=True).stdout.split()))
             for _ in range(3)]
+    # numba's own fixed start-up: importing it, and the target initialisation that its first
+    # cached load triggers (it imports numba's implementation registries, scipy.linalg included)
+    numba_probe = ("import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
+                   "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
+                   "print(t1 - t0, time.perf_counter() - t1)")
+    numba_runs = [tuple(map(float, subprocess.run([sys.executable, "-c", numba_probe], check=True,
+                                                  capture_output=True, text=True).stdout.split()))
+                  for _ in range(3)]
     return dict(ss_rhs_ns=t_ss * 1e9, ds_rhs_ns=t_ds * 1e9,
                 map_converged_ms=1e3 * float(np.mean(spent[True])),
                 map_failed_ms=1e3 * float(np.mean(spent[False])),
                 map_failed_share=sum(spent[False]) / total,
                 import_s=statistics.median(r[0] for r in runs),
-                first_solve_s=statistics.median(r[1] for r in runs))
+                first_solve_s=statistics.median(r[1] for r in runs),
+                numba_import_s=statistics.median(r[0] for r in numba_runs),
+                numba_target_init_s=statistics.median(r[1] for r in numba_runs))
 
 
 def _ops(module, kernel):
@@ -279,16 +289,26 @@ def markdown(results) -> str:
               f"support) and {prof['ds_rhs_ns']:.0f} ns (double support) per call in a compiled "
               f"loop, against {h['ns_per_rhs_rollerwalk']:.0f} ns per RHS evaluation inside the "
               "integrator: the rest is the Runge-Kutta stage combinations, error norm, guard "
-              "evaluation every step, dense output and event location, and per-phase allocations.",
+              "evaluation every step, dense output and event location, and per-phase allocations. "
+              "Compiling one step loop per support kind (the phase dispatch folded away, "
+              "`integrator.PHASE_SPECIALISED`) took ~15 % off; a loop per phase, inlining the "
+              "stage and error-norm helpers, and literal dispatch on the phase gained nothing "
+              "more in side-by-side runs. Specialising the loop to a fixed number of sensitivity "
+              "columns took another ~15 % off in an experiment but multiplies compile time; not kept.",
               f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve "
               f"(warm-started LM, then one variational half cycle for the multipliers and one "
               f"sampled trajectory for the forces); a point without one costs "
               f"{prof['map_failed_ms']:.2f} ms and those take {100 * prof['map_failed_share']:.0f} % "
-              "of the time on this 40 %-empty plane.",
-              f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s (numba and numpy "
-              f"imports) and the first solve {prof['first_solve_s']:.2f} s, nearly all of it "
-              "numba loading its cached machine code and initialising its CPU target on first use; "
-              "the solve itself takes a few milliseconds.", ""]
+              "of the time on this 40 %-empty plane (most are beyond the walking region: the "
+              "searches stall at |r| ~ 0.05-0.15 with trials that would need the leg to pull). A "
+              "search is abandoned when |r| has not halved in `limit_cycle.STALL_WINDOW` = 4 "
+              "iterations (6 before: the same 1501 gaits on this map, ~10 % less time).",
+              f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
+              f"{prof['first_solve_s']:.2f} s; the solve itself takes a few milliseconds. Of "
+              f"that, numba's fixed cost before any of our code runs is {prof['numba_import_s']:.2f} s "
+              f"to import numba and {prof['numba_target_init_s']:.2f} s to initialise its CPU target "
+              "on the first cached load (it imports its implementation registries, scipy.linalg "
+              "included), so the 1 s target leaves little for loading our cached machine code.", ""]
     return "\n".join(lines)
 
 

@@ -22,7 +22,7 @@ from .generated.single_support import ss_event_gradients, ss_rhs
 from .generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
                                     touchdown_reset_jacobian, touchdown_step_length,
                                     touchdown_step_length_gradient)
-from .integrator import HIT_TIME_LIMIT, REACHED_EVENT, integrate_phase
+from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
 from .outcomes import Outcome
 from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2
 
@@ -128,74 +128,91 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
     phi = np.zeros((lay.N_SS, ncol))
     for c in range(ncol):
         phi[lay.SS_L + c, c] = 1.0
-    x = x0.copy()
-    y = _pack(x, phi, ncol)
-    t = 0.0
-    h = -1.0
-    nfev = 0
-    grad_ss = np.empty((lay.N_SS_EVENTS, lay.N_SS))
-    grad_ds = np.empty((lay.N_DS_EVENTS, lay.N_DS))
+    y = _pack(x0, phi, ncol)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, SS1, x)
+        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
+    state = (0.0, y, -1.0, 0)
     for phase in (SS1, DS, SS2):
-        status, event, t, y, h, n_calls = integrate_phase(
-            phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count)
-        nfev += n_calls
-        summary[RHS_EVALUATIONS] = nfev
-        if status != REACHED_EVENT:
-            return (_TIME_LIMIT if status == HIT_TIME_LIMIT else _INTEGRATION_FAILURE), phase
-        if event != GOAL_EVENT[phase]:
-            return EVENT_OUTCOME[phase, event], phase
-        n = lay.N_DS if phase == DS else lay.N_SS
-        x, phi = _unpack(y, n, ncol)
-        f_minus = np.empty(n)
+        # two call sites, so two compiled copies of the phase loop: one specialised to double
+        # support, one shared by the single-support phases (phase != DS is known in it)
         if phase == DS:
-            ds_rhs(x, p, f_minus)
-            ds_event_gradients(x, p, grad_ds)
-            grad = grad_ds[GOAL_EVENT[phase]]
+            code, state = _run_phase(DS, state, p, rtol, atol, t_max, ncol, dt_out, rec_t,
+                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final,
+                                     step_grad, t_final_grad)
         else:
-            ss_rhs(x, p, f_minus)
-            ss_event_gradients(x, p, grad_ss)
-            grad = grad_ss[GOAL_EVENT[phase]]
-        dt = _event_time_sensitivity(grad, f_minus, phi)
-        if dt_out > 0.0:
-            _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
-        if phase == SS1:
-            summary[T_TOUCHDOWN] = t
-            summary[STEP_LENGTH] = touchdown_step_length(x, p)
-            step_gradient = np.empty(lay.N_SS)
-            touchdown_step_length_gradient(x, p, step_gradient)
-            for c in range(ncol):
-                acc = 0.0
-                for k in range(lay.N_SS):
-                    acc += step_gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
-                step_grad[c] = acc
-            x_new = np.empty(lay.N_DS)
-            touchdown_reset(x, p, x_new)
-            reset_jac = np.empty((lay.N_DS, lay.N_SS))
-            touchdown_reset_jacobian(x, p, reset_jac)
-            f_plus = np.empty(lay.N_DS)
-            ds_rhs(x_new, p, f_plus)
-        elif phase == DS:
-            summary[T_LIFTOFF] = t
-            summary[THETA1_LIFTOFF] = x[lay.DS_THETA1]
-            x_new = np.empty(lay.N_SS)
-            liftoff_reset(x, p, x_new)
-            reset_jac = np.empty((lay.N_SS, lay.N_DS))
-            liftoff_reset_jacobian(x, p, reset_jac)
-            f_plus = np.empty(lay.N_SS)
-            ss_rhs(x_new, p, f_plus)
-        else:
-            summary[T_FINAL] = t
-            x_final[:] = x
-            for c in range(ncol):
-                t_final_grad[c] = dt[c]
-                for k in range(lay.N_SS):
-                    phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
-            return _OK, phase
-        phi = _saltation(phi, f_minus, dt, reset_jac, f_plus)
-        x = x_new
-        y = _pack(x, phi, ncol)
-        if dt_out > 0.0:
-            _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x)
-    return _INTEGRATION_FAILURE, SS2
+            code, state = _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t,
+                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final,
+                                     step_grad, t_final_grad)
+        if code != _OK:
+            return code, phase
+    return code, SS2
+
+
+@njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
+def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+               rec_count, summary, x_final, phi_final, step_grad, t_final_grad):
+    """Integrate ``phase`` from ``state`` = (t, augmented y, next step size, RHS evaluations)
+    to its goal event and carry state and sensitivities across the transition (or, after SS2,
+    write the outputs).  Returns (Outcome code, state at the start of the next phase)."""
+    t, y, h, nfev = state
+    status, event, t, y, h, n_calls = integrate_phase(
+        phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count)
+    nfev += n_calls
+    summary[RHS_EVALUATIONS] = nfev
+    if status != REACHED_EVENT:
+        return (_TIME_LIMIT if status == HIT_TIME_LIMIT else _INTEGRATION_FAILURE), (t, y, h, nfev)
+    if event != GOAL_EVENT[phase]:
+        return EVENT_OUTCOME[phase, event], (t, y, h, nfev)
+    n = lay.N_DS if phase == DS else lay.N_SS
+    x, phi = _unpack(y, n, ncol)
+    f_minus = np.empty(n)
+    if phase == DS:
+        grad_ds = np.empty((lay.N_DS_EVENTS, lay.N_DS))
+        ds_rhs(x, p, f_minus)
+        ds_event_gradients(x, p, grad_ds)
+        grad = grad_ds[GOAL_EVENT[phase]]
+    else:
+        grad_ss = np.empty((lay.N_SS_EVENTS, lay.N_SS))
+        ss_rhs(x, p, f_minus)
+        ss_event_gradients(x, p, grad_ss)
+        grad = grad_ss[GOAL_EVENT[phase]]
+    dt = _event_time_sensitivity(grad, f_minus, phi)
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
+    if phase == SS1:
+        summary[T_TOUCHDOWN] = t
+        summary[STEP_LENGTH] = touchdown_step_length(x, p)
+        step_gradient = np.empty(lay.N_SS)
+        touchdown_step_length_gradient(x, p, step_gradient)
+        for c in range(ncol):
+            acc = 0.0
+            for k in range(lay.N_SS):
+                acc += step_gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
+            step_grad[c] = acc
+        x_new = np.empty(lay.N_DS)
+        touchdown_reset(x, p, x_new)
+        reset_jac = np.empty((lay.N_DS, lay.N_SS))
+        touchdown_reset_jacobian(x, p, reset_jac)
+        f_plus = np.empty(lay.N_DS)
+        ds_rhs(x_new, p, f_plus)
+    elif phase == DS:
+        summary[T_LIFTOFF] = t
+        summary[THETA1_LIFTOFF] = x[lay.DS_THETA1]
+        x_new = np.empty(lay.N_SS)
+        liftoff_reset(x, p, x_new)
+        reset_jac = np.empty((lay.N_SS, lay.N_DS))
+        liftoff_reset_jacobian(x, p, reset_jac)
+        f_plus = np.empty(lay.N_SS)
+        ss_rhs(x_new, p, f_plus)
+    else:
+        summary[T_FINAL] = t
+        x_final[:] = x
+        for c in range(ncol):
+            t_final_grad[c] = dt[c]
+            for k in range(lay.N_SS):
+                phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
+        return _OK, (t, y, h, nfev)
+    phi = _saltation(phi, f_minus, dt, reset_jac, f_plus)
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x_new)
+    return _OK, (t, _pack(x_new, phi, ncol), h, nfev)

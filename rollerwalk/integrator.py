@@ -28,6 +28,13 @@ ERROR_EXPONENT = -1.0 / 8.0                  # -1 / (error estimator order 7 + 1
 EVENT_TIME_TOL = 1e-13                       # s
 MAX_STEPS = 100_000
 
+#: The step loop (integrate_phase, _rk_step) is inlined into its caller at numba-IR level, so
+#: each call site compiles to its own loop in which the phase dispatch folds away
+#: (:func:`rollerwalk.hybrid.half_cycle` has one site for double support and one for single
+#: support).  Measured side by side: ~15 % less time per half cycle, for ~40 % more compile
+#: time of the half cycle (a third copy, one per phase, gained nothing more).
+PHASE_SPECIALISED = "always"
+
 # status of integrate_phase
 REACHED_EVENT, HIT_TIME_LIMIT, STEP_FAILED = 0, 1, 2
 
@@ -67,7 +74,7 @@ def _stage_state(s, y, h, K, work):
         work[i] = y[i] + h * acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
 def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
     n = y.size
     for i in range(n):
@@ -173,7 +180,7 @@ def _locate(phase, event, F, y_old, h, p, g_old, g_new, work, g_work):
     return x
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
 def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
                     dt_out, rec_t, rec_y, rec_phase, rec_count):
     """Integrate ``phase`` from (t0, y0) to the first armed event.

@@ -22,7 +22,7 @@ N_RESIDUALS = 4
 N_UNKNOWNS = 2
 MAX_ITERATIONS = 40
 #: A search whose residual has not halved over this many iterations, far from tolerance, stalled.
-STALL_WINDOW = 6
+STALL_WINDOW = 4
 #: Largest Newton step allowed per iteration: (m, rad/s).
 MAX_STEP = np.array([0.02, 0.3])
 

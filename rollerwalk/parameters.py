@@ -7,7 +7,7 @@ handed to the compiled kernels is built with the generated index constants.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -37,7 +37,8 @@ class ModelParameters:
     gravity: float = _DEFAULTS["g"]
 
     def __post_init__(self):
-        for name, value in asdict(self).items():
+        for name in (f.name for f in fields(self)):
+            value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
                 raise ParameterError(f"{name} must be a number, got {value!r}")
             if not math.isfinite(value):

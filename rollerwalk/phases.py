@@ -3,7 +3,9 @@
 Phase codes: SS1 = single support on limb 1 until touchdown, DS = double support until the
 trailing limb lifts off, SS2 = single support on limb 2 until it is upright.  The compiled
 integrator calls :func:`phase_rhs` and :func:`phase_events`, which dispatch to the generated
-kernels (numba does not cache functions passed as arguments, so dispatch is by code).
+kernels (numba does not cache functions passed as arguments, so dispatch is by code).  Both
+are inlined into their callers (``inline="always"``) so that, where the phase is known, the
+dispatch folds away (see ``integrator.PHASE_SPECIALISED``).
 
 An augmented state is ``[x, Phi]``: the phase state x (4 or 6) followed, when ``ncol > 0``,
 by the row-major sensitivity matrix Phi = dx/du (n x ncol) of the variational equations.
@@ -53,7 +55,7 @@ def _event_tables():
 EVENT_ARMED, EVENT_DIRECTION, EVENT_OUTCOME = _event_tables()
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def phase_rhs(phase, y, p, ncol, out, jac):
     """d/dt of the augmented state ``y`` of ``phase``; ``jac`` is an (n, n) work array."""
     if phase == DS:
@@ -74,7 +76,7 @@ def phase_rhs(phase, y, p, ncol, out, jac):
             out[n + i * ncol + c] = acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def phase_events(phase, y, p, out):
     """Guard values of ``phase`` at state ``y`` (only the first n entries are read)."""
     if phase == DS:
