@@ -161,6 +161,14 @@ def bench_startup():
     return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
 
 
+def _median_probe(code, repeats=3):
+    """Run ``code`` in fresh interpreters; medians of the numbers it prints, one per column."""
+    runs = [tuple(map(float, subprocess.run([sys.executable, "-c", code], check=True,
+                                            capture_output=True, text=True).stdout.split()))
+            for _ in range(repeats)]
+    return tuple(statistics.median(column) for column in zip(*runs))
+
+
 def bench_profile():
     """Where the time goes, for the targets that are missed."""
     from numba import njit
@@ -204,28 +212,22 @@ def bench_profile():
         gait_module.solve = original
     total = sum(spent[True]) + sum(spent[False])
 
-    probe = ("import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
-             "rollerwalk.solve(rollerwalk.ModelParameters(), 1.35); t2 = time.perf_counter(); "
-             "print(t1 - t0, t2 - t1)")
-    runs = [tuple(map(float, subprocess.run([sys.executable, "-c", probe], check=True,
-                                            capture_output=True, text=True).stdout.split()))
-            for _ in range(3)]
+    imports, first_solve = _median_probe(
+        "import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
+        "rollerwalk.solve(rollerwalk.ModelParameters(), 1.35); t2 = time.perf_counter(); "
+        "print(t1 - t0, t2 - t1)")
     # numba's own fixed start-up: importing it, and the target initialisation that its first
     # cached load triggers (it imports numba's implementation registries, scipy.linalg included)
-    numba_probe = ("import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
-                   "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
-                   "print(t1 - t0, time.perf_counter() - t1)")
-    numba_runs = [tuple(map(float, subprocess.run([sys.executable, "-c", numba_probe], check=True,
-                                                  capture_output=True, text=True).stdout.split()))
-                  for _ in range(3)]
+    numba_import, numba_target_init = _median_probe(
+        "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
+        "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
+        "print(t1 - t0, time.perf_counter() - t1)")
     return dict(ss_rhs_ns=t_ss * 1e9, ds_rhs_ns=t_ds * 1e9,
                 map_converged_ms=1e3 * float(np.mean(spent[True])),
                 map_failed_ms=1e3 * float(np.mean(spent[False])),
                 map_failed_share=sum(spent[False]) / total,
-                import_s=statistics.median(r[0] for r in runs),
-                first_solve_s=statistics.median(r[1] for r in runs),
-                numba_import_s=statistics.median(r[0] for r in numba_runs),
-                numba_target_init_s=statistics.median(r[1] for r in numba_runs))
+                import_s=imports, first_solve_s=first_solve, numba_import_s=numba_import,
+                numba_target_init_s=numba_target_init)
 
 
 def _ops(module, kernel):
