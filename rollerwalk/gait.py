@@ -17,9 +17,9 @@ from .generated import layout as lay
 from .hybrid import (N_SUMMARY, NCOL_FULL, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
                      THETA1_LIFTOFF, half_cycle)
 from .limit_cycle import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
-                          GUESS_INTERVAL, GUESS_RATE, default_guesses, shoot)
+                          GUESS_INTERVAL, GUESS_RATE, solve_periodic)
 from .outcomes import Outcome
-from .parameters import ModelParameters, check_rtol, check_speed
+from .parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from .phases import PHASE_NAMES
 from .stability import floquet_multipliers, is_stable
 from .trajectory import C_F1, C_F2, C_COP1, C_COP2, C_T, Trajectory, evaluate_samples
@@ -64,38 +64,45 @@ def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float =
     rtol = check_rtol(rtol)
     p = params.to_array()
     x0 = np.array([0.0, float(L), float(theta_dot), float(L_dot)])
-    capacity = int(t_max / dt_out) + 16 if dt_out > 0 else 0
-    rec_t = np.empty(capacity)
-    rec_y = np.empty((capacity, lay.N_DS))
-    rec_phase = np.empty(capacity, dtype=np.int64)
-    rec_count = np.zeros(1, dtype=np.int64)
-    summary = np.empty(N_SUMMARY)
-    x_final = np.full(lay.N_SS, np.nan)
     ncol = NCOL_FULL if variational else 0
-    phi_final = np.full((lay.N_SS, ncol), np.nan)
-    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, ncol, dt_out, rec_t,
-                                rec_y, rec_phase, rec_count, summary, x_final, phi_final,
-                                np.empty(ncol), np.empty(ncol))
-    trajectory = None
-    if dt_out > 0:
-        n = int(rec_count[0])
-        step = summary[STEP_LENGTH] if np.isfinite(summary[STEP_LENGTH]) else 0.0
-        trajectory = Trajectory(evaluate_samples(rec_t, rec_y, rec_phase, n, p, step),
-                                params.body_weight)
-    return HalfCycle(params, (float(L), float(theta_dot), float(L_dot)), Outcome(outcome),
-                     PHASE_NAMES[phase], summary[T_TOUCHDOWN], summary[T_LIFTOFF],
-                     summary[T_FINAL], summary[STEP_LENGTH], summary[THETA1_LIFTOFF], x_final,
-                     int(summary[RHS_EVALUATIONS]) if np.isfinite(summary[RHS_EVALUATIONS]) else 0,
-                     trajectory, phi_final if variational else None)
+    out = _Outputs(dt_out, t_max, ncol)
+    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, ncol, dt_out,
+                                *out.arrays(), np.empty(ncol), np.empty(ncol))
+    return out.half_cycle(params, p, x0[1:], outcome, phase, dt_out)
 
 
-def _typical_failure(outcomes: np.ndarray) -> Outcome:
-    """Most common failure of the default starts, preferring a physical one to INVALID_START."""
-    counts = np.bincount(outcomes, minlength=len(Outcome))
-    counts[int(Outcome.OK)] = 0
-    if counts.sum() > counts[int(Outcome.INVALID_START)]:
-        counts[int(Outcome.INVALID_START)] = 0
-    return Outcome(int(counts.argmax()))
+class _Outputs:
+    """Arrays a compiled half cycle writes into (samples, summary, final state and
+    sensitivities), and the :class:`HalfCycle` they describe."""
+
+    def __init__(self, dt_out: float, t_max: float, ncol: int):
+        capacity = int(t_max / dt_out) + 16 if dt_out > 0 else 0
+        self.rec_t = np.empty(capacity)
+        self.rec_y = np.empty((capacity, lay.N_DS))
+        self.rec_phase = np.empty(capacity, dtype=np.int64)
+        self.rec_count = np.zeros(1, dtype=np.int64)
+        self.summary = np.empty(N_SUMMARY)
+        self.x_final = np.full(lay.N_SS, np.nan)
+        self.phi_final = np.full((lay.N_SS, ncol), np.nan)
+
+    def arrays(self):
+        return (self.rec_t, self.rec_y, self.rec_phase, self.rec_count, self.summary,
+                self.x_final, self.phi_final)
+
+    def half_cycle(self, params, p, initial_state, outcome, phase, dt_out) -> HalfCycle:
+        summary = self.summary
+        trajectory = None
+        if dt_out > 0:
+            step = summary[STEP_LENGTH] if np.isfinite(summary[STEP_LENGTH]) else 0.0
+            trajectory = Trajectory(evaluate_samples(self.rec_t, self.rec_y, self.rec_phase,
+                                                     int(self.rec_count[0]), p, step),
+                                    params.body_weight)
+        evaluations = summary[RHS_EVALUATIONS]
+        return HalfCycle(params, tuple(float(v) for v in initial_state), Outcome(outcome),
+                         PHASE_NAMES[phase], summary[T_TOUCHDOWN], summary[T_LIFTOFF],
+                         summary[T_FINAL], summary[STEP_LENGTH], summary[THETA1_LIFTOFF],
+                         self.x_final, int(evaluations) if np.isfinite(evaluations) else 0,
+                         trajectory, self.phi_final if self.phi_final.shape[1] else None)
 
 
 @dataclass(frozen=True)
@@ -226,34 +233,34 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
     """
     speed = check_speed(speed)
     rtol = check_rtol(rtol)
-    atol = rtol * ATOL_PER_RTOL
     p = params.to_array()
-    if guess is not None:
-        starts = np.array([guess], dtype=float)
-    else:
-        grid = ((COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL) if coarse
-                else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL))
-        starts, norms, grid_outcomes = default_guesses(p, speed, T_MAX, *grid)
-        if not np.isfinite(norms).any():
-            return Gait(params, speed, False, _typical_failure(grid_outcomes), math.nan, math.nan,
-                        math.inf, 0)
-        starts = starts[np.isfinite(norms)][:max_starts]
-    best = None
-    for start in starts:
-        attempt = shoot(start, p, speed, rtol, atol, T_MAX, RESIDUAL_TOL)
-        if best is None or attempt[2] < best[2]:
-            best = attempt
-        if attempt[0]:
-            break
-    converged, u, r_norm, iterations, start_failure = best
+    start = np.full(2, np.nan) if guess is None else _check_guess(guess)
+    grid = ((COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL) if coarse
+            else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL))
+    out = _Outputs(dt_out, T_MAX, NCOL_FULL)
+    converged, u, r_norm, iterations, failure, outcome, phase = solve_periodic(
+        p, speed, rtol, rtol * ATOL_PER_RTOL, T_MAX, RESIDUAL_TOL, start, *grid, max_starts,
+        dt_out, *out.arrays())
+    if converged and outcome != Outcome.OK:
+        # the search converged on residuals alone, but the final run with sensitivities
+        # ended otherwise: a gait grazing a guard (e.g. the spring just reaching slack length)
+        converged, failure = False, outcome
     if not converged:
-        # a start that could not be simulated reports why; a stalled search reports no gait
-        failure = Outcome(int(start_failure)) if not np.isfinite(r_norm) else Outcome.NOT_CONVERGED
-        return Gait(params, speed, False, failure, float(u[0]), float(u[1]), float(r_norm),
-                    int(iterations))
-    half = simulate(params, u[0], u[1], rtol=rtol, dt_out=dt_out, variational=True)
+        return Gait(params, speed, False, Outcome(int(failure)), float(u[0]), float(u[1]),
+                    float(r_norm), int(iterations))
+    half = out.half_cycle(params, p, (u[0], u[1], 0.0), outcome, phase, dt_out)
     return Gait(params, speed, True, None, float(u[0]), float(u[1]), float(r_norm),
                 int(iterations), half, floquet_multipliers(half.sensitivity))
+
+
+def _check_guess(guess) -> np.ndarray:
+    try:
+        start = np.array(guess, dtype=float).reshape(2)
+    except (TypeError, ValueError):
+        raise ParameterError(f"guess must be (L1(0) in m, theta1_dot(0) in rad/s), got {guess!r}") from None
+    if not np.isfinite(start).all():
+        raise ParameterError(f"guess must be finite, got {guess!r}")
+    return start
 
 
 def continuation(start: ModelParameters, end: ModelParameters, speed: float, *,

@@ -65,9 +65,9 @@ def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
 
 
 @njit(cache=True, error_model="numpy")
-def _stage_state(s, y, h, K, work):
-    """work = y + h sum_j A[s, j] K[j]: the state at which stage s is evaluated."""
-    for i in range(y.size):
+def _stage_state(s, y, h, K, work, m):
+    """work[:m] = (y + h sum_j A[s, j] K[j])[:m]: the state at which stage s is evaluated."""
+    for i in range(m):
         acc = 0.0
         for j in range(s):
             acc += A[s, j] * K[j, i]
@@ -80,7 +80,7 @@ def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
     for i in range(n):
         K[0, i] = f[i]
     for s in range(1, N_STAGES):
-        _stage_state(s, y, h, K, work)
+        _stage_state(s, y, h, K, work, n)
         phase_rhs(phase, work, p, ncol, K[s], jac)
     for i in range(n):
         acc = 0.0
@@ -112,13 +112,15 @@ def _error_norm(K, h, y, y_new, rtol, atol):
 
 
 @njit(cache=True, error_model="numpy")
-def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, work, jac):
-    """Fill F (7 x n): coefficients of the 7th-order interpolant on the last step."""
-    n = y_old.size
+def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, work, jac, m):
+    """Fill F[:, :m] (7 x m): coefficients of the 7th-order interpolant of the first m state
+    components on the last step.  m = nx (the state without sensitivities, whose derivative
+    does not depend on them) needs only the plain RHS for the three extra stages."""
+    ncol_stages = ncol if m == y_old.size else 0
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
-        _stage_state(s, y_old, h, K, work)
-        phase_rhs(phase, work, p, ncol, K[s], jac)
-    for i in range(n):
+        _stage_state(s, y_old, h, K, work, m)
+        phase_rhs(phase, work, p, ncol_stages, K[s], jac)
+    for i in range(m):
         delta = y_new[i] - y_old[i]
         F[0, i] = delta
         F[1, i] = h * f_old[i] - delta
@@ -131,9 +133,10 @@ def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, wor
 
 
 @njit(cache=True, error_model="numpy")
-def dense_eval(F, y_old, x, out):
-    """Interpolated state at fraction ``x`` in [0, 1] of the last step."""
-    for i in range(y_old.size):
+def dense_eval(F, y_old, x, out, m):
+    """First m components of the interpolated state at fraction ``x`` in [0, 1] of the last
+    step."""
+    for i in range(m):
         v = 0.0
         for r in range(INTERPOLATOR_POWER):
             v += F[INTERPOLATOR_POWER - 1 - r, i]
@@ -149,7 +152,7 @@ def _crossed(direction, g_old, g_new):
 
 
 @njit(cache=True, error_model="numpy")
-def _locate(phase, event, F, y_old, h, p, g_old, g_new, work, g_work):
+def _locate(phase, event, F, y_old, nx, h, p, g_old, g_new, work, g_work):
     """Fraction x in (0, 1] of the step where guard ``event`` is zero (Illinois method)."""
     a, b = 0.0, 1.0
     ga, gb = g_old, g_new
@@ -161,7 +164,7 @@ def _locate(phase, event, F, y_old, h, p, g_old, g_new, work, g_work):
         x = b - gb * (b - a) / (gb - ga)
         if not (a < x < b):
             x = 0.5 * (a + b)
-        dense_eval(F, y_old, x, work)
+        dense_eval(F, y_old, x, work, nx)
         phase_events(phase, work, p, g_work)
         gx = g_work[event]
         if gx == 0.0 or abs(x - x_previous) < tol:
@@ -236,26 +239,27 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
         phase_events(phase, y_new, p, g_new)
         first_event = -1
         x_event = 2.0
-        dense_ready = False
+        dense_ready = False       # an event step interpolates the whole augmented state
         for e in range(N_EVENTS_MAX):
             if EVENT_ARMED[phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
                 if not dense_ready:
-                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac)
+                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac,
+                                        n)
                     nfev += 3
                     dense_ready = True
-                x = _locate(phase, e, F, y, h, p, g_old[e], g_new[e], work, g_work)
+                x = _locate(phase, e, F, y, nx, h, p, g_old[e], g_new[e], work, g_work)
                 if x < x_event:
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0
         if dt_out > 0.0:
-            if not dense_ready:
-                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac)
+            if not dense_ready:       # samples need the state only, not its sensitivities
+                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac,
+                                    nx)
                 nfev += 3
-                dense_ready = True
             _record(phase, t, h, x_end, dt_out, F, y, nx, rec_t, rec_y, rec_phase, rec_count, work)
         if first_event >= 0:
             y_event = np.empty(n)
-            dense_eval(F, y, x_event, y_event)
+            dense_eval(F, y, x_event, y_event, n)
             return REACHED_EVENT, first_event, t + x_event * h, y_event, h, nfev
         t = t + h
         for i in range(n):
@@ -275,7 +279,7 @@ def _record(phase, t, h, x_end, dt_out, F, y_old, nx, rec_t, rec_y, rec_phase, r
         ts = k * dt_out
         if ts > t + x_end * h or rec_count[0] >= rec_t.size:
             break
-        dense_eval(F, y_old, (ts - t) / h, work)
+        dense_eval(F, y_old, (ts - t) / h, work, nx)
         i = rec_count[0]
         rec_t[i] = ts
         rec_phase[i] = phase

@@ -16,8 +16,11 @@ import numpy as np
 from numba import njit
 
 from .generated import layout as lay
-from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _OK, half_cycle
+from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _INVALID_START, _OK, half_cycle
+from .outcomes import Outcome
 
+N_OUTCOMES = len(Outcome)
+_NOT_CONVERGED = int(Outcome.NOT_CONVERGED)
 N_RESIDUALS = 4
 N_UNKNOWNS = 2
 MAX_ITERATIONS = 40
@@ -86,30 +89,70 @@ COARSE_TOL = 1e-5
 @njit(cache=True, error_model="numpy")
 def shoot(u0, p, speed, rtol, atol, t_max, tol):
     """Find a zero of the residual from u0: a coarse search at COARSE_RTOL decides whether there
-    is a gait nearby (cheaply), then the requested rtol refines it to ``tol``.
+    is a gait nearby (cheaply), then the requested rtol refines it to ``tol``: first by chord
+    steps with the coarse search's Jacobian (residuals only, no variational equations), and by a
+    full search if they do not converge.
 
     Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
     """
     iterations = 0
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
-        found, u0, r_norm, iterations, failure = levenberg_marquardt(
+        found, u0, r_norm, iterations, failure, jac = levenberg_marquardt(
             u0, p, speed, COARSE_RTOL, COARSE_RTOL * 1e-2, t_max, COARSE_TOL)
         if not found:
             return False, u0, r_norm, iterations, failure
-    converged, u, r_norm, more, failure = levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol)
+        converged, u, r_norm, more = chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol)
+        iterations += more
+        if converged:
+            return True, u, r_norm, iterations, _OK
+    converged, u, r_norm, more, failure, _ = levenberg_marquardt(u0, p, speed, rtol, atol, t_max,
+                                                                 tol)
     return converged, u, r_norm, iterations + more, failure
+
+
+#: Chord steps tried before the refinement falls back to a full search; each must shrink |r|
+#: by CHORD_CONTRACTION (the coarse Jacobian is accurate to ~COARSE_RTOL, so a step gains
+#: several digits).
+CHORD_ITERATIONS = 4
+CHORD_CONTRACTION = 0.1
+
+
+@njit(cache=True, error_model="numpy")
+def chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol):
+    """Gauss-Newton steps with a fixed Jacobian ``jac`` from u0 (residual evaluations only).
+
+    Returns (converged, u, |r|, steps taken).
+    """
+    u = u0.copy()
+    jtj, _ = _normal_equations(jac, np.zeros(N_RESIDUALS))
+    det = jtj[0, 0] * jtj[1, 1] - jtj[0, 1] * jtj[0, 1]
+    previous = np.inf
+    for steps in range(CHORD_ITERATIONS + 1):
+        outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+        if outcome != _OK:
+            return False, u, np.inf, steps
+        r_norm = _norm(r)
+        if r_norm < tol:
+            return True, u, r_norm, steps
+        if r_norm > CHORD_CONTRACTION * previous or steps == CHORD_ITERATIONS:
+            return False, u, r_norm, steps
+        previous = r_norm
+        _, jtr = _normal_equations(jac, r)
+        u = u - np.array([jtj[1, 1] * jtr[0] - jtj[0, 1] * jtr[1],
+                          jtj[0, 0] * jtr[1] - jtj[0, 1] * jtr[0]]) / det
+    return False, u, np.inf, CHORD_ITERATIONS
 
 
 @njit(cache=True, error_model="numpy")
 def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
     """Levenberg-Marquardt from u0 with the exact residual Jacobian.
 
-    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
+    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK, dr/du).
     """
     u = u0.copy()
     outcome, r, jac, _, _, _ = residual(u, p, speed, rtol, atol, t_max, N_UNKNOWNS)
     if outcome != _OK:
-        return False, u, np.inf, 0, outcome
+        return False, u, np.inf, 0, outcome, jac
     r_norm = _norm(r)
     damping = 1e-3
     last_failure = _OK
@@ -117,10 +160,10 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
     for iteration in range(1, MAX_ITERATIONS + 1):
         history[iteration] = r_norm
         if r_norm < tol:
-            return True, u, r_norm, iteration - 1, _OK
+            return True, u, r_norm, iteration - 1, _OK, jac
         if iteration > STALL_WINDOW and r_norm > 1e3 * tol and \
                 r_norm > 0.5 * history[iteration - STALL_WINDOW]:
-            return False, u, r_norm, iteration - 1, last_failure
+            return False, u, r_norm, iteration - 1, last_failure, jac
         jtj, jtr = _normal_equations(jac, r)
         accepted = False
         while damping < 1e12:
@@ -146,8 +189,8 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
                 break  # no representable progress: the residual is at its floor
             damping *= 10.0
         if not accepted:
-            return r_norm < tol, u, r_norm, iteration, last_failure
-    return r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure
+            return r_norm < tol, u, r_norm, iteration, last_failure, jac
+    return r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure, jac
 
 
 #: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R) ...
@@ -190,3 +233,71 @@ def default_guesses(p, speed, t_max, compression, rates, interval):
             k += 1
     order = np.argsort(norms, kind="mergesort")
     return guesses[order], norms[order], outcomes[order]
+
+
+@njit(cache=True, error_model="numpy")
+def typical_failure(outcomes):
+    """Most common failure among start outcomes, preferring a physical one to INVALID_START."""
+    counts = np.zeros(N_OUTCOMES, dtype=np.int64)
+    for code in outcomes:
+        counts[code] += 1
+    counts[_OK] = 0
+    if counts.sum() > counts[_INVALID_START]:
+        counts[_INVALID_START] = 0
+    return np.argmax(counts)
+
+
+@njit(cache=True, error_model="numpy")
+def find_limit_cycle(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
+                     max_starts):
+    """Shoot from ``guess`` (L, theta_dot) or, when it is NaN, from the ``max_starts`` best of
+    the ranked default starts; the first converged search wins, else the closest one.
+
+    Returns (converged, u, |r|, iterations, failure: OK, the starts' typical outcome when no
+    start simulates, the failed search's last outcome when its |r| is infinite, or
+    NOT_CONVERGED).
+    """
+    if np.isfinite(guess[0]):
+        starts = guess.reshape(1, N_UNKNOWNS).copy()
+    else:
+        ranked, norms, outcomes = default_guesses(p, speed, t_max, compression, rates, interval)
+        n_finite = 0
+        for norm in norms:
+            n_finite += np.isfinite(norm)
+        if n_finite == 0:
+            return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, typical_failure(outcomes)
+        starts = ranked[:min(n_finite, max_starts)].copy()
+    best_r = np.inf
+    best = (False, starts[0].copy(), np.inf, 0, _OK)
+    for k in range(starts.shape[0]):
+        attempt = shoot(starts[k], p, speed, rtol, atol, t_max, tol)
+        if k == 0 or attempt[2] < best_r:
+            best, best_r = attempt, attempt[2]
+        if attempt[0]:
+            break
+    converged, u, r_norm, iterations, failure = best
+    if not converged:
+        failure = failure if not np.isfinite(r_norm) else _NOT_CONVERGED
+    return converged, u, r_norm, iterations, failure
+
+
+@njit(cache=True, error_model="numpy")
+def solve_periodic(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
+                   max_starts, dt_out, rec_t, rec_y, rec_phase, rec_count, summary, x_final,
+                   phi_final):
+    """find_limit_cycle, then the gait's half cycle with sensitivities (ncol = NCOL_FULL) and
+    samples, in one compiled call (one cached library loads for a whole solve).
+
+    Returns (converged, u, |r|, iterations, failure, final half-cycle outcome, phase reached);
+    the half-cycle outputs are written as by :func:`hybrid.half_cycle`.
+    """
+    converged, u, r_norm, iterations, failure = find_limit_cycle(
+        p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts)
+    if not converged:
+        return converged, u, r_norm, iterations, failure, _OK, 0
+    x0 = np.array([0.0, u[0], u[1], 0.0])
+    ncol = phi_final.shape[1]
+    outcome, phase = half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+                                rec_count, summary, x_final, phi_final, np.empty(ncol),
+                                np.empty(ncol))
+    return converged, u, r_norm, iterations, failure, outcome, phase

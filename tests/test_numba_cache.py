@@ -39,10 +39,14 @@ def test_user_choice_is_respected(clean_cache_env, tmp_path):
 
 
 CACHE_PROBE = """
-import rollerwalk, rollerwalk.hybrid as h, rollerwalk.limit_cycle as lc
+import sys
+from numba.core.registry import CPUDispatcher
+import rollerwalk
 rollerwalk.solve(rollerwalk.ModelParameters(), 1.35)
-stats = [f.stats for f in (h.half_cycle, lc.shoot, lc.default_guesses)]
-print(all(s.cache_hits and not s.cache_misses for s in stats))
+used = [f.stats for m in list(sys.modules.values()) if m and m.__name__.startswith("rollerwalk")
+        for f in vars(m).values() if isinstance(f, CPUDispatcher) and f.stats.cache_path]
+used = [s for s in used if s.cache_hits or s.cache_misses]
+print(len(used) >= 3 and all(s.cache_hits and not s.cache_misses for s in used))
 """
 
 
