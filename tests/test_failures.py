@@ -76,3 +76,27 @@ def test_time_limit_is_not_overshot():
     status, _, t, _, _, _ = integrate_phase(SS1, 0.0, x0, p, 0, 1e-10, 1e-12, 0.01, 0.05, 0.0,
                                             *no_recording)
     assert status == HIT_TIME_LIMIT and t == pytest.approx(0.01, abs=1e-15)
+
+
+def test_gait_grazing_takeoff_is_reported_not_crashed():
+    """Here the residual converges (|r| ~ 2e-10) on half cycles without sensitivities, but the
+    spring grazes its slack length in single support: the final run with sensitivities steps
+    differently and detects the take-off.  solve() must say so (it used to raise in eigvals).
+    The graze is decided in the last bits, so a machine whose compiled code rounds otherwise
+    may find the gait instead; either way the answer must be consistent."""
+    params = ModelParameters(radius=0.3, stiffness=32241.37931034483, angle=25.25)
+    gait = solve(params, 1.1724137931034484, guess=(0.6631638720932581, 1.0755636544092104),
+                 dt_out=2e-3)
+    if gait.converged:
+        assert gait.half.outcome is Outcome.OK and gait.multipliers.size == 3
+    else:
+        assert gait.failure is Outcome.TAKEOFF and gait.residual_norm < 1e-9
+        assert "take-off" in gait.failure_message
+
+
+@pytest.mark.parametrize("guess", [(0.6,), (0.6, float("nan")), "ab"])
+def test_bad_guess_is_a_parameter_error(guess):
+    from rollerwalk import ParameterError
+
+    with pytest.raises(ParameterError, match="guess"):
+        solve(ModelParameters(), 1.35, guess=guess)
