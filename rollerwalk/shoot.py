@@ -8,6 +8,7 @@ Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import math
 import sys
@@ -25,6 +26,16 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def exit_cli(status: int):
+    """sys.exit(status) without the interpreter's last full garbage collection.
+
+    numba's type and target registries stay alive to the end of a run, and the collection
+    over them at interpreter shutdown took ~0.3 s of a ~1 s CLI run here.  Frozen objects are
+    still freed by reference counting; only reference cycles are left to the OS at exit."""
+    gc.freeze()
+    sys.exit(status)
 
 
 def _number(text: str) -> float:
@@ -125,4 +136,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_cli(main())
