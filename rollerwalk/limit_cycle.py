@@ -24,8 +24,12 @@ _NOT_CONVERGED = int(Outcome.NOT_CONVERGED)
 N_RESIDUALS = 4
 N_UNKNOWNS = 2
 MAX_ITERATIONS = 40
-#: A search whose residual has not halved over this many iterations, far from tolerance, stalled.
+#: A search whose residual has not halved over this many iterations, far from tolerance
+#: (|r| > 1e3 tol), stalled; so has one whose residual has not dropped by CREEP_FACTOR over
+#: as many iterations at |r| > 10 tol (it creeps along a bound of the admissible starts,
+#: e.g. L -> L0, towards a minimum of |r| that is not a zero).
 STALL_WINDOW = 4
+CREEP_FACTOR = 0.9
 #: Largest Newton step allowed per iteration: (m, rad/s).
 MAX_STEP = np.array([0.02, 0.3])
 
@@ -161,8 +165,9 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
         history[iteration] = r_norm
         if r_norm < tol:
             return True, u, r_norm, iteration - 1, _OK, jac
-        if iteration > STALL_WINDOW and r_norm > 1e3 * tol and \
-                r_norm > 0.5 * history[iteration - STALL_WINDOW]:
+        if iteration > STALL_WINDOW and (
+                (r_norm > 1e3 * tol and r_norm > 0.5 * history[iteration - STALL_WINDOW]) or
+                (r_norm > 10.0 * tol and r_norm > CREEP_FACTOR * history[iteration - STALL_WINDOW])):
             return False, u, r_norm, iteration - 1, last_failure, jac
         jtj, jtr = _normal_equations(jac, r)
         accepted = False
