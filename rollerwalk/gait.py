@@ -174,15 +174,20 @@ class Gait:
     def stable(self) -> bool | None:
         return is_stable(self.multipliers) if self.multipliers.size else None
 
+    def _stance_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample masks of one full stance of a limb, by periodicity: the leading limb 2 from
+        its touchdown to the end, then the same stance continued as limb 1 from t = 0 to
+        lift-off."""
+        t = self.half.trajectory.data[:, C_T]
+        return t >= self.half.touchdown_time, t <= self.half.liftoff_time
+
     def stance(self) -> dict[str, np.ndarray]:
-        """One full stance of a limb by periodicity: time (s) and % stance from its touchdown,
-        Fx, Fy (N) and COP (m, from the limb's roller origin)."""
+        """One full stance of a limb: time (s) and % stance from its touchdown, Fx, Fy (N) and
+        COP (m, from the limb's roller origin)."""
         data = self.half.trajectory.data
-        t = data[:, C_T]
-        td, lo, tf = self.half.touchdown_time, self.half.liftoff_time, self.half_period
-        early = t >= td          # leading limb 2 from its touchdown to the end
-        late = t <= lo           # the same stance continued: limb 1 from t = 0 to lift-off
-        time = np.concatenate([t[early] - td, t[late] + tf - td])
+        early, late = self._stance_rows()
+        time = np.concatenate([data[early, C_T] - self.half.touchdown_time,
+                               data[late, C_T] + self.half_period - self.half.touchdown_time])
         fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
         fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
         cop = np.concatenate([data[early, C_COP2] - self.step_length, data[late, C_COP1]])
@@ -193,10 +198,13 @@ class Gait:
 
     def peak_forces_bw(self) -> dict[str, float]:
         """Peak Fy, peak Fx (propulsive) and min Fx (braking) of one stance, in body weights."""
-        s = self.stance()
+        data = self.half.trajectory.data
+        early, late = self._stance_rows()
+        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
+        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
         bw = self.params.body_weight
-        return dict(peak_fy_bw=float(s["fy"].max() / bw), peak_fx_bw=float(s["fx"].max() / bw),
-                    min_fx_bw=float(s["fx"].min() / bw))
+        return dict(peak_fy_bw=float(fy.max() / bw), peak_fx_bw=float(fx.max() / bw),
+                    min_fx_bw=float(fx.min() / bw))
 
     def to_dict(self) -> dict:
         """JSON-ready summary (SI units, forces in body weights)."""
