@@ -125,23 +125,26 @@ def bench_limit_cycles():
     return rows
 
 
-def bench_map():
+def bench_map(repeats=3):
+    """The sweep CLI's own path (sweep.run: CSV, process pool), median wall time of repeats."""
+    import pandas as pd
+
     grid = Grid(**MAP)
     out = {}
     for workers in (1, os.cpu_count() or 1):
-        with tempfile.TemporaryDirectory() as tmp:
-            path = Path(tmp) / "map.csv"
-            t0 = time.perf_counter()
-            run(grid, path, workers=workers, progress=False)
-            elapsed = time.perf_counter() - t0
-            import pandas as pd
-
-            table = pd.read_csv(path)
-        converged = int(table["converged"].sum())
+        walls = []
+        for _ in range(repeats):
+            with tempfile.TemporaryDirectory() as tmp:
+                path = Path(tmp) / "map.csv"
+                t0 = time.perf_counter()
+                run(grid, path, workers=workers, progress=False)
+                walls.append(time.perf_counter() - t0)
+                converged = int(pd.read_csv(path)["converged"].sum())
+        elapsed = statistics.median(walls)
         out[f"workers_{workers}"] = dict(
-            workers=workers, wall_s=elapsed, points=grid.size, limit_cycles=converged,
-            points_per_s=grid.size / elapsed, limit_cycles_per_s=converged / elapsed,
-            coverage=converged / grid.size)
+            workers=workers, wall_s=elapsed, wall_s_runs=walls, points=grid.size,
+            limit_cycles=converged, points_per_s=grid.size / elapsed,
+            limit_cycles_per_s=converged / elapsed, coverage=converged / grid.size)
     return out
 
 

@@ -49,22 +49,25 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
     t_final_grad = np.empty(ncol)
     outcome, _ = half_cycle(x0, p, rtol, atol, t_max, ncol, 0.0, rec_t, rec_y, rec_phase,
                             rec_count, summary, x_final, phi_final, step_grad, t_final_grad)
-    r = np.full(N_RESIDUALS, np.nan)
     jac = np.full((N_RESIDUALS, N_UNKNOWNS), np.nan)
     if outcome != _OK:
-        return outcome, r, jac, summary, x_final, phi_final
+        return outcome, np.full(N_RESIDUALS, np.nan), jac, summary, x_final, phi_final
+    r = residual_of_run(u, speed, summary, x_final)
     tf = summary[T_FINAL]
     step = summary[STEP_LENGTH]
-    r[0] = x_final[lay.SS_L] - u[0]
-    r[1] = x_final[lay.SS_THETA_DOT] - u[1]
-    r[2] = x_final[lay.SS_L_DOT]
-    r[3] = step / tf - speed
     for c in range(min(ncol, N_UNKNOWNS)):
         jac[0, c] = phi_final[lay.SS_L, c] - (1.0 if c == 0 else 0.0)
         jac[1, c] = phi_final[lay.SS_THETA_DOT, c] - (1.0 if c == 1 else 0.0)
         jac[2, c] = phi_final[lay.SS_L_DOT, c]
         jac[3, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
     return outcome, r, jac, summary, x_final, phi_final
+
+
+@njit(cache=True, error_model="numpy")
+def residual_of_run(u, speed, summary, x_final):
+    """r (4,) of a completed half cycle from the upright start (0, u[0], u[1], 0)."""
+    return np.array([x_final[lay.SS_L] - u[0], x_final[lay.SS_THETA_DOT] - u[1],
+                     x_final[lay.SS_L_DOT], summary[STEP_LENGTH] / summary[T_FINAL] - speed])
 
 
 @njit(cache=True, error_model="numpy")
@@ -128,8 +131,6 @@ def chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol):
     Returns (converged, u, |r|, steps taken).
     """
     u = u0.copy()
-    jtj, _ = _normal_equations(jac, np.zeros(N_RESIDUALS))
-    det = jtj[0, 0] * jtj[1, 1] - jtj[0, 1] * jtj[0, 1]
     previous = np.inf
     for steps in range(CHORD_ITERATIONS + 1):
         outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
@@ -141,10 +142,17 @@ def chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol):
         if r_norm > CHORD_CONTRACTION * previous or steps == CHORD_ITERATIONS:
             return False, u, r_norm, steps
         previous = r_norm
-        _, jtr = _normal_equations(jac, r)
-        u = u - np.array([jtj[1, 1] * jtr[0] - jtj[0, 1] * jtr[1],
-                          jtj[0, 0] * jtr[1] - jtj[0, 1] * jtr[0]]) / det
+        u = u - _gauss_newton_step(jac, r)
     return False, u, np.inf, CHORD_ITERATIONS
+
+
+@njit(cache=True, error_model="numpy")
+def _gauss_newton_step(jac, r):
+    """(J^T J)^-1 J^T r for the 4 x 2 Jacobian J."""
+    jtj, jtr = _normal_equations(jac, r)
+    det = jtj[0, 0] * jtj[1, 1] - jtj[0, 1] * jtj[0, 1]
+    return np.array([jtj[1, 1] * jtr[0] - jtj[0, 1] * jtr[1],
+                     jtj[0, 0] * jtr[1] - jtj[0, 1] * jtr[0]]) / det
 
 
 @njit(cache=True, error_model="numpy")
@@ -253,6 +261,30 @@ def typical_failure(outcomes):
 
 
 @njit(cache=True, error_model="numpy")
+def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
+    """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
+    of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
+    when none of them simulates: then n = 0)."""
+    if np.isfinite(guess[0]):
+        return guess.reshape(1, N_UNKNOWNS).copy(), _OK
+    ranked, norms, outcomes = default_guesses(p, speed, t_max, compression, rates, interval)
+    n_finite = 0
+    for norm in norms:
+        n_finite += np.isfinite(norm)
+    if n_finite == 0:
+        return ranked[:0].copy(), typical_failure(outcomes)
+    return ranked[:min(n_finite, max_starts)].copy(), _OK
+
+
+@njit(cache=True, error_model="numpy")
+def _no_gait(closest):
+    """Report of the closest failed search: a start that could not be simulated says why,
+    a stalled search says NOT_CONVERGED."""
+    converged, u, r_norm, iterations, failure = closest
+    return False, u, r_norm, iterations, failure if not np.isfinite(r_norm) else _NOT_CONVERGED
+
+
+@njit(cache=True, error_model="numpy")
 def find_limit_cycle(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
                      max_starts):
     """Shoot from ``guess`` (L, theta_dot) or, when it is NaN, from the ``max_starts`` best of
@@ -262,47 +294,75 @@ def find_limit_cycle(p, speed, rtol, atol, t_max, tol, guess, compression, rates
     start simulates, the failed search's last outcome when its |r| is infinite, or
     NOT_CONVERGED).
     """
-    if np.isfinite(guess[0]):
-        starts = guess.reshape(1, N_UNKNOWNS).copy()
-    else:
-        ranked, norms, outcomes = default_guesses(p, speed, t_max, compression, rates, interval)
-        n_finite = 0
-        for norm in norms:
-            n_finite += np.isfinite(norm)
-        if n_finite == 0:
-            return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, typical_failure(outcomes)
-        starts = ranked[:min(n_finite, max_starts)].copy()
-    best_r = np.inf
-    best = (False, starts[0].copy(), np.inf, 0, _OK)
+    starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval, max_starts)
+    if failure != _OK:
+        return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, failure
+    closest = (False, starts[0].copy(), np.inf, 0, _OK)
     for k in range(starts.shape[0]):
         attempt = shoot(starts[k], p, speed, rtol, atol, t_max, tol)
-        if k == 0 or attempt[2] < best_r:
-            best, best_r = attempt, attempt[2]
         if attempt[0]:
-            break
-    converged, u, r_norm, iterations, failure = best
-    if not converged:
-        failure = failure if not np.isfinite(r_norm) else _NOT_CONVERGED
-    return converged, u, r_norm, iterations, failure
+            return attempt
+        if k == 0 or attempt[2] < closest[2]:
+            closest = attempt
+    return _no_gait(closest)
 
 
 @njit(cache=True, error_model="numpy")
 def solve_periodic(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
                    max_starts, dt_out, rec_t, rec_y, rec_phase, rec_count, summary, x_final,
                    phi_final):
-    """find_limit_cycle, then the gait's half cycle with sensitivities (ncol = NCOL_FULL) and
-    samples, in one compiled call (one cached library loads for a whole solve).
+    """find_limit_cycle, then the gait's half cycle with sensitivities (ncol = phi_final's
+    columns) and samples, in one compiled call (one cached library loads for a whole solve).
+
+    Fast path (it is what find_limit_cycle does, minus one half cycle): the coarse searches
+    over the starts; from the first that converges, one chord step at ``rtol``, and the final
+    half cycle itself checks |r| < tol.  If that check fails, find_limit_cycle repeats the
+    whole search with every refinement checked, so the answer is the same as its own.
 
     Returns (converged, u, |r|, iterations, failure, final half-cycle outcome, phase reached);
     the half-cycle outputs are written as by :func:`hybrid.half_cycle`.
     """
+    ncol = phi_final.shape[1]
+    if rtol < COARSE_RTOL and tol < COARSE_TOL:
+        starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval,
+                                  max_starts)
+        if failure != _OK:
+            return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, failure, _OK, 0
+        closest = (False, starts[0].copy(), np.inf, 0, _OK)
+        found = False
+        for k in range(starts.shape[0]):
+            found, u, r_norm, iterations, failure, jac = levenberg_marquardt(
+                starts[k], p, speed, COARSE_RTOL, COARSE_RTOL * 1e-2, t_max, COARSE_TOL)
+            if found:
+                outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+                if outcome == _OK:
+                    u = u - _gauss_newton_step(jac, r)
+                    outcome, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out,
+                                                       rec_t, rec_y, rec_phase, rec_count,
+                                                       summary, x_final, phi_final)
+                    if outcome == _OK:
+                        r_norm = _norm(residual_of_run(u, speed, summary, x_final))
+                        if r_norm < tol:
+                            return True, u, r_norm, iterations + 1, _OK, outcome, phase
+                break       # not refined this way: the checked search below decides
+            if k == 0 or r_norm < closest[2]:
+                closest = (found, u, r_norm, iterations, failure)
+        if not found:
+            converged, u, r_norm, iterations, failure = _no_gait(closest)
+            return converged, u, r_norm, iterations, failure, _OK, 0
     converged, u, r_norm, iterations, failure = find_limit_cycle(
         p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts)
     if not converged:
         return converged, u, r_norm, iterations, failure, _OK, 0
-    x0 = np.array([0.0, u[0], u[1], 0.0])
-    ncol = phi_final.shape[1]
-    outcome, phase = half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-                                rec_count, summary, x_final, phi_final, np.empty(ncol),
-                                np.empty(ncol))
+    rec_count[0] = 0
+    outcome, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y,
+                                       rec_phase, rec_count, summary, x_final, phi_final)
     return converged, u, r_norm, iterations, failure, outcome, phase
+
+
+@njit(cache=True, error_model="numpy")
+def _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+                      rec_count, summary, x_final, phi_final):
+    x0 = np.array([0.0, u[0], u[1], 0.0])
+    return half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+                      rec_count, summary, x_final, phi_final, np.empty(ncol), np.empty(ncol))
