@@ -17,17 +17,18 @@ from .generated import layout as lay
 
 #: How far outside the unit circle a non-trivial multiplier may lie and still count as stable.
 STABILITY_TOL = 1e-6
+_ROWS = [lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT]
 
 
 def floquet_multipliers(phi_final: np.ndarray) -> np.ndarray:
-    """Eigenvalues of d(L, theta_dot, L_dot)(tf) / d(L, theta_dot, L_dot)(0), trivial one first."""
-    rows = [lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT]
-    monodromy = phi_final[rows, :3]
-    values = np.linalg.eigvals(monodromy)
+    """Eigenvalues of d(L, theta_dot, L_dot)(tf) / d(L, theta_dot, L_dot)(0): the trivial one
+    (closest to 1) first, then the others by decreasing modulus (ties: increasing imaginary
+    part)."""
+    values = np.linalg.eigvals(phi_final[_ROWS, :3]).astype(complex)
     trivial = int(np.argmin(np.abs(values - 1.0)))
-    rest = np.delete(values, trivial)
-    rest = rest[np.lexsort((rest.imag, -np.abs(rest)))]
-    return np.concatenate([[values[trivial]], rest])
+    rest = sorted((values[(trivial + 1) % 3], values[(trivial + 2) % 3]),
+                  key=lambda z: (-abs(z), z.imag))
+    return np.array([values[trivial], *rest])
 
 
 def is_stable(multipliers: np.ndarray, tol: float = STABILITY_TOL) -> bool:
