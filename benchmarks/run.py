@@ -274,6 +274,8 @@ def markdown(results) -> str:
                      f"{r['initial_state_difference']:.1e} |")
     lines += ["", f"Target >= {TARGETS['limit_cycle_speedup']:.0f}x.", "",
               "## 50 x 50 (K, Theta) map, R = 0.3 m, v = 1.35 m/s, K 15-35 kN/m, Theta 20-30 deg", "",
+              "Each row is the median wall time of 3 runs of `sweep.run` (CSV output, process "
+              "pool), each point with its Floquet multipliers and peak forces.", "",
               "| workers | wall time | points/s | limit cycles found | limit cycles/s (with multipliers) |",
               "|---|---|---|---|---|"]
     for r in m.values():
@@ -286,7 +288,9 @@ def markdown(results) -> str:
               "coarse default search) and count in the wall time but not in the limit cycles "
               "(profile below).", "",
               "## Start-up of `python -m rollerwalk.shoot --json`", "",
-              f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s); "
+              f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
+              f"**{'met' if s['warm_cache_s'] <= TARGETS['warm_start_s'] else 'missed, %.0f %% over' % (100 * (s['warm_cache_s'] / TARGETS['warm_start_s'] - 1))}**; "
+              "median of 5 runs); "
               f"cold cache (numba compiles everything): {s['cold_cache_s']:.1f} s.", ""]
     prof = results["profile"]
     lines += ["## Where the time goes", "",
@@ -301,19 +305,30 @@ def markdown(results) -> str:
               "more in side-by-side runs. Specialising the loop to a fixed number of sensitivity "
               "columns took another ~15 % off in an experiment but multiplies compile time; not kept.",
               f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve "
-              f"(warm-started LM, then one variational half cycle for the multipliers and one "
-              f"sampled trajectory for the forces); a point without one costs "
-              f"{prof['map_failed_ms']:.2f} ms and those take {100 * prof['map_failed_share']:.0f} % "
-              "of the time on this 40 %-empty plane (most are beyond the walking region: the "
-              "searches stall at |r| ~ 0.05-0.15 with trials that would need the leg to pull). A "
+              "(a warm-started coarse LM at rtol 1e-6, one chord step at the final rtol with that "
+              "search's Jacobian, checked by the final half cycle, which also carries the "
+              "sensitivities for the multipliers and the samples for the forces); a point without "
+              f"one costs {prof['map_failed_ms']:.2f} ms and those take "
+              f"{100 * prof['map_failed_share']:.0f} % of the time on this 40 %-empty plane: each "
+              "is a ranked coarse default search (21 half cycles) and two searches that stall. A "
               "search is abandoned when |r| has not halved in `limit_cycle.STALL_WINDOW` = 4 "
-              "iterations (6 before: the same 1501 gaits on this map, ~10 % less time).",
+              "iterations (at |r| > 1e3 tol) or has dropped by less than 10 % in as many (at "
+              "|r| > 10 tol: searches creeping along L -> L0 used to run all 40 iterations). This "
+              "session's changes, each checked to find the same gaits on this map and on five "
+              "other planes: the chord refinement instead of a second variational LM, the final "
+              "half cycle doubling as the check, samples interpolating the state only (not its "
+              "sensitivities), and the creep stop. Rejected: fewer default starts or rates (loses "
+              "gaits on other planes), a looser coarse tolerance (slower), residual-only LM "
+              "retries (slower).",
               f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
               f"{prof['first_solve_s']:.2f} s; the solve itself takes a few milliseconds. Of "
               f"that, numba's fixed cost before any of our code runs is {prof['numba_import_s']:.2f} s "
               f"to import numba and {prof['numba_target_init_s']:.2f} s to initialise its CPU target "
               "on the first cached load (it imports its implementation registries, scipy.linalg "
-              "included), so the 1 s target leaves little for loading our cached machine code.", ""]
+              "included). A whole solve is one compiled call (`limit_cycle.solve_periodic`), so "
+              "one cached library loads instead of four. The interpreter's final garbage "
+              "collection over numba's registries cost ~0.3 s at exit; the CLIs now skip it "
+              "(`shoot.exit_cli`: `gc.freeze()` before `sys.exit`).", ""]
     return "\n".join(lines)
 
 
