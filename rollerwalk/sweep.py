@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import itertools
 import math
 import os
@@ -101,10 +102,12 @@ def _row(index, point, gait) -> dict:
                L_initial=gait.initial_L, theta_dot_initial=gait.initial_theta_dot,
                residual_norm=gait.residual_norm, iterations=gait.iterations)
     if gait.converged:
-        row.update(step_length=gait.step_length, cadence=gait.cadence,
-                   half_period=gait.half_period, double_support_time=gait.double_support_time,
-                   stance_time=gait.stance_time, total_energy=gait.total_energy,
-                   cop_excursion=gait.cop_excursion, **gait.peak_forces_bw(), stable=gait.stable)
+        measures = dict(step_length=gait.step_length, cadence=gait.cadence,
+                        half_period=gait.half_period,
+                        double_support_time=gait.double_support_time,
+                        stance_time=gait.stance_time, total_energy=gait.total_energy,
+                        cop_excursion=gait.cop_excursion, **gait.peak_forces_bw())
+        row.update({k: float(v) for k, v in measures.items()}, stable=gait.stable)
         for k, z in enumerate(gait.multipliers):
             row[f"multiplier_{k}_re"], row[f"multiplier_{k}_im"] = float(z.real), float(z.imag)
         row["max_nontrivial_multiplier"] = float(np.abs(gait.multipliers[1:]).max())
@@ -147,9 +150,18 @@ def finished_indices(path: Path) -> set[int]:
     return {int(line.split(",", 1)[0]) for line in lines[1:] if line}
 
 
+def solve_line_csv(grid: Grid, line: list[int]) -> tuple[int, str]:
+    """(number of rows, their CSV lines): what a worker sends back, so that the process
+    writing the file does no per-row work while the workers compute."""
+    text = io.StringIO()
+    rows = solve_line(grid, line)
+    csv.DictWriter(text, fieldnames=COLUMNS).writerows(rows)
+    return len(rows), text.getvalue()
+
+
 def _solve_line_remote(args):
     grid, line = args
-    return solve_line(grid, line)
+    return solve_line_csv(grid, line)
 
 
 def run(grid: Grid, out: Path, *, workers: int | None = None, scheduler: str | None = None,
@@ -161,16 +173,15 @@ def run(grid: Grid, out: Path, *, workers: int | None = None, scheduler: str | N
     todo = [line for line in todo if line]
     new_file = not out.exists() or out.stat().st_size == 0
     with open(out, "a", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
         if new_file:
-            writer.writeheader()
+            csv.DictWriter(handle, fieldnames=COLUMNS).writeheader()
             handle.flush()
         bar = _progress(grid.size, len(done), progress)
-        for rows in _execute(grid, todo, workers, scheduler):
-            writer.writerows(rows)
+        for count, text in _execute(grid, todo, workers, scheduler):
+            handle.write(text)
             handle.flush()
             os.fsync(handle.fileno())
-            bar.update(len(rows))
+            bar.update(count)
         bar.close()
     return out
 
@@ -183,7 +194,8 @@ def _progress(total, initial, enabled):
 
 
 def _execute(grid, lines, workers, scheduler):
-    """Yield each line's rows as it completes: Dask if a scheduler is given, else processes."""
+    """Yield each line's (row count, CSV text) as it completes: Dask if a scheduler is given,
+    else processes."""
     if not lines:
         return
     if scheduler:
@@ -199,10 +211,10 @@ def _execute(grid, lines, workers, scheduler):
     workers = workers or os.cpu_count() or 1
     if workers == 1:
         for line in lines:
-            yield solve_line(grid, line)
+            yield solve_line_csv(grid, line)
         return
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("fork")) as pool:
-        futures = [pool.submit(solve_line, grid, line) for line in lines]
+        futures = [pool.submit(solve_line_csv, grid, line) for line in lines]
         for future in as_completed(futures):
             yield future.result()
 
