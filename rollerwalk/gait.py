@@ -174,22 +174,24 @@ class Gait:
     def stable(self) -> bool | None:
         return is_stable(self.multipliers) if self.multipliers.size else None
 
-    def _stance_rows(self) -> tuple[np.ndarray, np.ndarray]:
-        """Sample masks of one full stance of a limb, by periodicity: the leading limb 2 from
-        its touchdown to the end, then the same stance continued as limb 1 from t = 0 to
-        lift-off."""
-        t = self.half.trajectory.data[:, C_T]
-        return t >= self.half.touchdown_time, t <= self.half.liftoff_time
+    def _stance_forces(self):
+        """One full stance of a limb by periodicity, unsorted: the leading limb 2 from its
+        touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
+        Returns the two sample masks and Fx, Fy (N) in that order."""
+        data = self.half.trajectory.data
+        early = data[:, C_T] >= self.half.touchdown_time
+        late = data[:, C_T] <= self.half.liftoff_time
+        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
+        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
+        return early, late, fx, fy
 
     def stance(self) -> dict[str, np.ndarray]:
         """One full stance of a limb: time (s) and % stance from its touchdown, Fx, Fy (N) and
         COP (m, from the limb's roller origin)."""
         data = self.half.trajectory.data
-        early, late = self._stance_rows()
+        early, late, fx, fy = self._stance_forces()
         time = np.concatenate([data[early, C_T] - self.half.touchdown_time,
                                data[late, C_T] + self.half_period - self.half.touchdown_time])
-        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
-        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
         cop = np.concatenate([data[early, C_COP2] - self.step_length, data[late, C_COP1]])
         order = np.argsort(time, kind="mergesort")
         time = time[order]
@@ -198,10 +200,7 @@ class Gait:
 
     def peak_forces_bw(self) -> dict[str, float]:
         """Peak Fy, peak Fx (propulsive) and min Fx (braking) of one stance, in body weights."""
-        data = self.half.trajectory.data
-        early, late = self._stance_rows()
-        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
-        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
+        _, _, fx, fy = self._stance_forces()
         bw = self.params.body_weight
         return dict(peak_fy_bw=float(fy.max() / bw), peak_fx_bw=float(fx.max() / bw),
                     min_fx_bw=float(fx.min() / bw))
