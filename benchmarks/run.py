@@ -47,6 +47,29 @@ TARGETS = dict(half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_p
                warm_start_s=1.0)
 
 
+def _cpu_ticks():
+    """(steal, total) jiffies of all CPUs from /proc/stat; None where it is not readable."""
+    try:
+        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]
+    except OSError:
+        return None
+    ticks = [int(v) for v in fields[:8]]     # user nice system idle iowait irq softirq steal
+    return ticks[7], sum(ticks)
+
+
+def host_state(function):
+    """Run ``function``; return (its result, the host during it): the share of CPU time the
+    hypervisor gave to other guests (steal) and the 1-minute load average at its end.  The
+    absolute targets depend on these; the ratios much less."""
+    before = _cpu_ticks()
+    result = function()
+    after = _cpu_ticks()
+    steal = None
+    if before and after and after[1] > before[1]:
+        steal = (after[0] - before[0]) / (after[1] - before[1])
+    return result, dict(steal_fraction=steal, load_average_1min=os.getloadavg()[0])
+
+
 def median_time(function, repeats, warmup=2):
     for _ in range(warmup):
         function()
@@ -173,13 +196,14 @@ def _median_probe(code, repeats=3):
 
 
 def bench_profile():
-    """Where the time goes, for the targets that are missed."""
+    """Where the time goes: the RHS kernels alone, the map's points by kind (with the Python
+    around a solve), and the fixed start-up costs."""
     from numba import njit
 
     from rollerwalk import gait as gait_module
+    from rollerwalk import sweep as sweep_module
     from rollerwalk.generated.double_support import ds_rhs
     from rollerwalk.generated.single_support import ss_rhs
-    from rollerwalk.sweep import solve_line
 
     @njit
     def loop_ss(x, p, out, n):
@@ -198,21 +222,37 @@ def bench_profile():
     t_ds = median_time(lambda: loop_ds(x6, p, out, n), 5) / n
 
     grid = Grid(**MAP)
-    original = gait_module.solve
-    spent = {True: [], False: []}
+    spent = {True: [], False: []}     # solve() per point, by whether it found a gait
+    python = []                       # of a converged solve(): the time outside compiled code
+    rows = []                         # sweep._row per point
+    compiled = []
 
-    def timed(*args, **kwargs):
-        start = time.perf_counter()
-        result = original(*args, **kwargs)
-        spent[result.converged].append(time.perf_counter() - start)
-        return result
+    def timer(function, record):
+        def timed(*args, **kwargs):
+            start = time.perf_counter()
+            result = function(*args, **kwargs)
+            record(result, time.perf_counter() - start)
+            return result
+        return timed
 
-    gait_module.solve = timed
+    def record_solve(gait, elapsed):
+        spent[gait.converged].append(elapsed)
+        if gait.converged:
+            python.append(elapsed - sum(compiled))
+        compiled.clear()
+
+    patches = [(gait_module, "solve", record_solve),
+               (gait_module, "solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
+               (sweep_module, "_row", lambda _, elapsed: rows.append(elapsed))]
+    originals = [getattr(module, name) for module, name, _ in patches]
+    for (module, name, record), original in zip(patches, originals):
+        setattr(module, name, timer(original, record))
     try:
         for line in grid.lines()[::5]:
-            solve_line(grid, line)
+            sweep_module.solve_line(grid, line)
     finally:
-        gait_module.solve = original
+        for (module, name, _), original in zip(patches, originals):
+            setattr(module, name, original)
     total = sum(spent[True]) + sum(spent[False])
 
     imports, first_solve = _median_probe(
@@ -229,6 +269,8 @@ def bench_profile():
                 map_converged_ms=1e3 * float(np.mean(spent[True])),
                 map_failed_ms=1e3 * float(np.mean(spent[False])),
                 map_failed_share=sum(spent[False]) / total,
+                map_converged_python_ms=1e3 * float(np.mean(python)),
+                map_row_ms=1e3 * float(np.mean(rows)),
                 import_s=imports, first_solve_s=first_solve, numba_import_s=numba_import,
                 numba_target_init_s=numba_target_init)
 
@@ -237,6 +279,17 @@ def _ops(module, kernel):
     text = (ROOT / "generated" / f"{module}.py").read_text()
     block = text[text.index(f"def {kernel}("):]
     return int(block[block.index("Total ops:") + 10:].split()[0])
+
+
+def _host_line(host) -> str:
+    parts = []
+    for name, state in host.items():
+        steal = state["steal_fraction"]
+        steal = "n/a" if steal is None else f"{100 * steal:.1f} %"
+        parts.append(f"{name.replace('_', ' ')} {steal} / {state['load_average_1min']:.1f}")
+    return ("Host during each part (CPU steal, the share of time the hypervisor ran other "
+            "guests / 1-minute load average at its end): " + "; ".join(parts) + ". The absolute "
+            "targets (map, start-up) hold only while these are low.")
 
 
 def markdown(results) -> str:
@@ -248,6 +301,7 @@ def markdown(results) -> str:
         "# Benchmarks", "",
         f"Generated by `make bench` on {results['machine']}; medians after warm-up. "
         "Ratios, not absolute times, are the result (the machine is shared and noisy).", "",
+        _host_line(results["host"]), "",
         "## Half cycle (Table 1, 1.35 m/s, rtol 1e-10)", "",
         "| | time per half cycle | RHS evaluations | ns per RHS evaluation |", "|---|---|---|---|",
         f"| rollerwalk compiled core | {h['rollerwalk_core_s'] * 1e6:.1f} us | "
@@ -298,12 +352,18 @@ def markdown(results) -> str:
               f"support) and {prof['ds_rhs_ns']:.0f} ns (double support) per call in a compiled "
               f"loop, against {h['ns_per_rhs_rollerwalk']:.0f} ns per RHS evaluation inside the "
               "integrator: the rest is the Runge-Kutta stage combinations, error norm, guard "
-              "evaluation every step, dense output and event location, and per-phase allocations. "
-              "Compiling one step loop per support kind (the phase dispatch folded away, "
-              "`integrator.PHASE_SPECIALISED`) took ~15 % off; a loop per phase, inlining the "
-              "stage and error-norm helpers, and literal dispatch on the phase gained nothing "
-              "more in side-by-side runs. Specialising the loop to a fixed number of sensitivity "
-              "columns took another ~15 % off in an experiment but multiplies compile time; not kept.",
+              "evaluation every step, dense output and event location, and per-phase allocations "
+              "(sin and cos in libm take about a quarter of a half cycle, by perf). The largest "
+              "cost used to be numba's atomic reference counting: perf put 55 % of a half cycle "
+              "in NRT_incref/NRT_decref, four pairs per stage evaluation; compiling the step "
+              "loop's helpers and the generated kernels without it (`integrator.REFCOUNT_FREE`, "
+              "`_nrt=False`) made the half cycle 1.7x faster with bit-identical results. One step "
+              "loop per support kind (the phase dispatch folded away, "
+              "`integrator.PHASE_SPECIALISED`) now takes ~3 % off; a loop per phase, inlining the "
+              "stage and error-norm helpers, and literal dispatch on the phase gained nothing in "
+              "side-by-side runs. Specialising the loop to a fixed number of sensitivity columns "
+              "took ~15 % off in an experiment (before the reference-counting change) but "
+              "multiplies compile time; not kept.",
               f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve "
               "(a warm-started coarse LM at rtol 1e-6, one chord step at the final rtol with that "
               "search's Jacobian, checked by the final half cycle, which also carries the "
@@ -320,10 +380,11 @@ def markdown(results) -> str:
               "to find the same gaits on this map and on five other planes (R 0-0.5 m, v "
               "0.8-2.0 m/s). Rejected after measuring: fewer default starts or rates (loses gaits "
               "on other planes), a looser coarse tolerance or ranking tolerance (no faster), "
-              "residual-only LM retries and fastmath in the integrator (slower). To close the gap: "
-              "the Python around each solve (dataclasses, eigvals, the row) is ~0.24 ms of a "
-              "gait's ~0.9 ms; a compiled per-line solver returning arrays would remove most "
-              "of it.",
+              "residual-only LM retries and fastmath in the integrator (slower). Headroom left: "
+              f"of a converged solve, {prof['map_converged_python_ms']:.3f} ms is Python around "
+              "the compiled call (result objects, force samples to a trajectory, eigvals), and "
+              f"its CSV row costs another {prof['map_row_ms']:.3f} ms; a compiled per-line "
+              "solver returning arrays would remove most of both.",
               f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
               f"{prof['first_solve_s']:.2f} s; the solve itself takes a few milliseconds. Of "
               f"that, numba's fixed cost before any of our code runs is {prof['numba_import_s']:.2f} s "
@@ -338,12 +399,12 @@ def markdown(results) -> str:
 
 def main() -> int:
     results = dict(machine=f"{platform.machine()}, {os.cpu_count()} cores, Python "
-                           f"{platform.python_version()}", rtol=RTOL, targets=TARGETS)
+                           f"{platform.python_version()}", rtol=RTOL, targets=TARGETS, host={})
     for name, function in (("half_cycle", bench_half_cycle), ("limit_cycle", bench_limit_cycles),
                            ("map", bench_map), ("startup", bench_startup),
                            ("profile", bench_profile)):
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
-        results[name] = function()
+        results[name], results["host"][name] = host_state(function)
     (ROOT / "benchmarks" / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     (ROOT / "docs" / "benchmarks.md").write_text(markdown(results))
     print(markdown(results))

@@ -4,7 +4,8 @@
 """Double support: trailing limb states plus the leading limb's configuration, closed loop by Eq. 2.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.
+``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
 from math import cos, sin
@@ -12,7 +13,7 @@ from math import cos, sin
 from numba import njit
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_rhs(x, p, out):
     """Right-hand side dx/dt of double support.
 
@@ -72,7 +73,7 @@ def ds_rhs(x, p, out):
     out[5] = w21*(w3 + w8) - w22*(-L2*w16 + w15 + w18)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_jacobian(x, p, out):
     """State Jacobian d(dx/dt)/dx of double support.
 
@@ -235,7 +236,7 @@ def ds_jacobian(x, p, out):
     out[5, 5] = w82 - w88 - w94 + w95
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_energy(x, p):
     """Total energy TE in J (kinetic + both springs + gravity).
 
@@ -270,7 +271,7 @@ def ds_energy(x, p):
     return L1**2*w4 + L1_dot**2*w0 + L1_dot*sin_theta1*theta1_dot*w1 + M*g*(R + w2) + R**2*w4 + w1*w2*w3 + w5*(L0 - L1)**2 + w5*(L0 - L2)**2
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_events(x, p, out):
     """Guard values of double support.
 
@@ -297,7 +298,7 @@ def ds_events(x, p, out):
     out[3] = L1*cos_theta1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_event_gradients(x, p, out):
     """Gradients of the double-support guards.
 

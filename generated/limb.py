@@ -4,7 +4,8 @@
 """Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.
+``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
 from math import cos, sin
@@ -12,7 +13,7 @@ from math import cos, sin
 from numba import njit
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def limb_outputs(x, p, out):
     """Mass kinematics, ground reaction and COP through one limb in contact.
 

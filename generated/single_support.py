@@ -4,7 +4,8 @@
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.
+``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
 from math import cos, sin
@@ -12,7 +13,7 @@ from math import cos, sin
 from numba import njit
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_rhs(x, p, out):
     """Right-hand side dx/dt of single support.
 
@@ -55,7 +56,7 @@ def ss_rhs(x, p, out):
     out[3] = w9*(M*w1*(-L*w1*w11 - L*w3 + w10*w4 + w8) + (L**2 + R**2 + w10*w6)*(K*L0 + L*M*w11 - cos_theta*w7 - w0))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_jacobian(x, p, out):
     """State Jacobian d(dx/dt)/dx of single support.
 
@@ -131,7 +132,7 @@ def ss_jacobian(x, p, out):
     out[3, 3] = w11*w5*(w23 + w25)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_energy(x, p):
     """Total energy TE in J (kinetic + springs + gravity).
 
@@ -164,7 +165,7 @@ def ss_energy(x, p):
     return (1/2)*K*(-L + L0)**2 + L**2*w4 + L_dot**2*w0 + L_dot*sin_theta*theta_dot*w1 + M*g*(R + w2) + R**2*w4 + w1*w2*w3
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_events(x, p, out):
     """Guard values of single support.
 
@@ -194,7 +195,7 @@ def ss_events(x, p, out):
     out[4] = w0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_event_gradients(x, p, out):
     """Gradients of the single-support guards.
 

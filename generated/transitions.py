@@ -4,7 +4,8 @@
 """Reset maps at touchdown and lift-off, their Jacobians, and the step length.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.
+``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
 from math import cos, sin
@@ -12,7 +13,7 @@ from math import cos, sin
 from numba import njit
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def touchdown_reset(x, p, out):
     """Single-support state at touchdown -> double-support state.
 
@@ -40,7 +41,7 @@ def touchdown_reset(x, p, out):
     out[5] = L0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def touchdown_reset_jacobian(x, p, out):
     """Jacobian of touchdown_reset.
 
@@ -78,7 +79,7 @@ def touchdown_reset_jacobian(x, p, out):
     out[5, 3] = 0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def touchdown_step_length(x, p):
     """Step length c2 - c1 (m) fixed at touchdown.
 
@@ -102,7 +103,7 @@ def touchdown_step_length(x, p):
     return L*sin_theta + L0*sin_Theta + R*Theta + R*theta
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def touchdown_step_length_gradient(x, p, out):
     """Gradient of touchdown_step_length.
 
@@ -126,7 +127,7 @@ def touchdown_step_length_gradient(x, p, out):
     out[3] = 0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def liftoff_reset(x, p, out):
     """Double-support state at lift-off -> limb-2 single support.
 
@@ -162,7 +163,7 @@ def liftoff_reset(x, p, out):
     out[3] = w3*(L2*w4 + R*cos_theta1) - w5*(L1*L2*w0 + L1*R*sin_theta1 - L2*R*sin_theta2)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", _nrt=False)
 def liftoff_reset_jacobian(x, p, out):
     """Jacobian of liftoff_reset.
 

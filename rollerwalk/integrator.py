@@ -4,6 +4,12 @@ A port of SciPy's ``DOP853`` (same Hairer coefficients, error norm and step-size
 numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``), integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
 its direction.  The crossing is located on the 7th-order dense output by the Illinois method
 to better than ``EVENT_TIME_TOL`` seconds.
+
+The helpers of the step loop only read and write arrays they are given, and are compiled
+without numba's reference counting (``REFCOUNT_FREE``): numba increments and decrements an
+array's reference count, atomically, at every binding of it (an argument, an inlined call), and
+in the stage loop that cost more than the arithmetic.  Measured side by side on the same
+inputs, bit-identical results: the half cycle took 1.7x as long with reference counting.
 """
 
 from __future__ import annotations
@@ -28,12 +34,15 @@ ERROR_EXPONENT = -1.0 / 8.0                  # -1 / (error estimator order 7 + 1
 EVENT_TIME_TOL = 1e-13                       # s
 MAX_STEPS = 100_000
 
-#: The step loop (integrate_phase, _rk_step) is inlined into its caller at numba-IR level, so
-#: each call site compiles to its own loop in which the phase dispatch folds away
+#: The step loop (integrate_phase) is inlined into its caller at numba-IR level, so each call
+#: site compiles to its own loop in which the phase dispatch folds away
 #: (:func:`rollerwalk.hybrid.half_cycle` has one site for double support and one for single
-#: support).  Measured side by side: ~15 % less time per half cycle, for ~40 % more compile
-#: time of the half cycle (a third copy, one per phase, gained nothing more).
+#: support).  Measured side by side: ~3 % less time per half cycle and per solve, at no
+#: measurable compile-time cost (~15 % while the stage loop was inlined too, before it became
+#: a reference-count-free function; a third copy, one per phase, gained nothing more).
 PHASE_SPECIALISED = "always"
+#: Options of the step-loop helpers: no allocation inside, so no reference counting needed.
+REFCOUNT_FREE = dict(cache=True, error_model="numpy", _nrt=False)
 
 # status of integrate_phase
 REACHED_EVENT, HIT_TIME_LIMIT, STEP_FAILED = 0, 1, 2
@@ -64,7 +73,7 @@ def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
     return min(100.0 * h0, h1)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _stage_state(s, y, h, K, work, m):
     """work[:m] = (y + h sum_j A[s, j] K[j])[:m]: the state at which stage s is evaluated."""
     for i in range(m):
@@ -74,7 +83,7 @@ def _stage_state(s, y, h, K, work, m):
         work[i] = y[i] + h * acc
 
 
-@njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
+@njit(**REFCOUNT_FREE)
 def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
     n = y.size
     for i in range(n):
@@ -92,7 +101,7 @@ def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
         K[N_STAGES, i] = f_new[i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _error_norm(K, h, y, y_new, rtol, atol):
     n = y.size
     err5 = 0.0
@@ -111,7 +120,7 @@ def _error_norm(K, h, y, y_new, rtol, atol):
     return abs(h) * err5 / np.sqrt((err5 + 0.01 * err3) * n)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, work, jac, m):
     """Fill F[:, :m] (7 x m): coefficients of the 7th-order interpolant of the first m state
     components on the last step.  m = nx (the state without sensitivities, whose derivative
@@ -132,7 +141,7 @@ def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, wor
             F[3 + k, i] = h * acc
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def dense_eval(F, y_old, x, out, m):
     """First m components of the interpolated state at fraction ``x`` in [0, 1] of the last
     step."""
@@ -144,14 +153,14 @@ def dense_eval(F, y_old, x, out, m):
         out[i] = v + y_old[i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _crossed(direction, g_old, g_new):
     if direction > 0:
         return g_old < 0.0 <= g_new
     return g_old > 0.0 >= g_new
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _locate(phase, event, F, y_old, nx, h, p, g_old, g_new, work, g_work):
     """Fraction x in (0, 1] of the step where guard ``event`` is zero (Illinois method)."""
     a, b = 0.0, 1.0
@@ -271,7 +280,7 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
     return HIT_TIME_LIMIT, -1, t, y, h, nfev
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**REFCOUNT_FREE)
 def _record(phase, t, h, x_end, dt_out, F, y_old, nx, rec_t, rec_y, rec_phase, rec_count, work):
     """Append dense samples at multiples of dt_out inside (t, t + x_end h]."""
     k = np.floor(t / dt_out) + 1.0

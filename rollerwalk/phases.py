@@ -5,7 +5,8 @@ trailing limb lifts off, SS2 = single support on limb 2 until it is upright.  Th
 integrator calls :func:`phase_rhs` and :func:`phase_events`, which dispatch to the generated
 kernels (numba does not cache functions passed as arguments, so dispatch is by code).  Both
 are inlined into their callers (``inline="always"``) so that, where the phase is known, the
-dispatch folds away (see ``integrator.PHASE_SPECIALISED``).
+dispatch folds away (see ``integrator.PHASE_SPECIALISED``); inside the integrator's
+reference-count-free Runge-Kutta step the phase is a run-time argument (a branch per stage).
 
 An augmented state is ``[x, Phi]``: the phase state x (4 or 6) followed, when ``ncol > 0``,
 by the row-major sensitivity matrix Phi = dx/du (n x ncol) of the variational equations.
