@@ -345,7 +345,7 @@ def markdown(results) -> str:
               f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
               f"**{'met' if s['warm_cache_s'] <= TARGETS['warm_start_s'] else 'missed, %.0f %% over' % (100 * (s['warm_cache_s'] / TARGETS['warm_start_s'] - 1))}**; "
               "median of 5 runs); "
-              f"cold cache (numba compiles everything): {s['cold_cache_s']:.1f} s.", ""]
+              f"cold cache (numba compiles everything; one run): {s['cold_cache_s']:.1f} s.", ""]
     prof = results["profile"]
     lines += ["## Where the time goes", "",
               f"* Half cycle: the generated RHS alone costs {prof['ss_rhs_ns']:.0f} ns (single "
