@@ -2,11 +2,20 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 EXPECTED = ["fig3_energy", "fig4_radius", "fig5_map", "stability_map", "fig6_stiffness",
             "fig6_angle", "fig7_table1"]
+COMMITTED = Path(__file__).resolve().parent.parent / "figures"
+#: Two correct solves of one gait agree to the shooter's tolerance (|r| < 1e-9): gait measures
+#: and curves to far better than 1e-6 of their range, Floquet multipliers to ~3e-5 where the
+#: family is sensitive (measured between solver versions).  The search path itself (iteration
+#: counts, the closest attempt where there is no gait) may differ and is not compared.
+MEASURE_TOL, MULTIPLIER_TOL = 1e-6, 1e-3
+NOT_COMPARED = ["residual_norm", "iterations"]
 
 
 def test_figures_pipeline(tmp_path):
@@ -21,3 +30,24 @@ def test_figures_pipeline(tmp_path):
     assert "rollerwalk" in (out / "table1.md").read_text()
     text = results.read_text()
     assert "Table 1" in text and "limit cycles at" in text
+    assert_committed_data_current(out)
+
+
+def assert_committed_data_current(fresh: Path):
+    """Every CSV in figures/ matches a fresh `make figures` (same points, same gaits found)."""
+    committed = sorted(COMMITTED.glob("*.csv"))
+    assert committed
+    for path in committed:
+        old, new = pd.read_csv(path), pd.read_csv(fresh / path.name)
+        assert list(new.columns) == list(old.columns) and len(new) == len(old), path.name
+        rows = np.ones(len(old), dtype=bool)
+        if "converged" in old:
+            assert (new["converged"] == old["converged"]).all(), path.name
+            assert (new["failure"].fillna("") == old["failure"].fillna("")).all(), path.name
+            rows = old["converged"].to_numpy(bool)
+        for column in old.select_dtypes("number").columns.difference(NOT_COMPARED):
+            a, b = old.loc[rows, column].to_numpy(float), new.loc[rows, column].to_numpy(float)
+            tol = (MULTIPLIER_TOL if "multiplier" in column
+                   else MEASURE_TOL * max(np.nanmax(np.abs(a), initial=0.0), 1e-12))
+            np.testing.assert_allclose(b, a, rtol=0, atol=tol, err_msg=f"{path.name}: {column} "
+                                       "differs from a fresh `make figures`; regenerate figures/")
