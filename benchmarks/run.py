@@ -31,12 +31,13 @@ import numpy as np
 from scipy.optimize import root
 
 from derive.reference import lambdified_half_cycle
-from rollerwalk import ModelParameters, paper, simulate, solve
-from rollerwalk.gait import T_MAX
-from rollerwalk.hybrid import N_SUMMARY, RHS_EVALUATIONS, half_cycle
-from rollerwalk.limit_cycle import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
+from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.model import paper
+from rollerwalk.solve.gait import T_MAX
+from rollerwalk.core.hybrid import N_SUMMARY, RHS_EVALUATIONS, half_cycle
+from rollerwalk.core.shooting import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
                                     default_guesses)
-from rollerwalk.sweep import Grid, run
+from rollerwalk.solve.sweep import Grid, run
 
 ROOT = Path(__file__).resolve().parent.parent
 RTOL = 1e-10
@@ -200,8 +201,8 @@ def bench_profile():
     around a solve), and the fixed start-up costs."""
     from numba import njit
 
-    from rollerwalk import gait as gait_module
-    from rollerwalk import sweep as sweep_module
+    from rollerwalk.solve import gait as gait_module
+    from rollerwalk.solve import sweep as sweep_module
     from rollerwalk.generated.double_support import ds_rhs
     from rollerwalk.generated.single_support import ss_rhs
 

@@ -67,8 +67,8 @@ def test_time_limit_is_not_overshot():
     """A first step longer than the time limit is cut at t_max, so nothing after it is seen."""
     import numpy as np
 
-    from rollerwalk.integrator import HIT_TIME_LIMIT, integrate_phase
-    from rollerwalk.phases import SS1
+    from rollerwalk.core.integrator import HIT_TIME_LIMIT, integrate_phase
+    from rollerwalk.core.phases import SS1
 
     p = ModelParameters().to_array()
     x0 = np.array([0.0, 0.6789, 1.283, 0.0])

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, solve
-from rollerwalk.fit import FitError, fit, model_curves
-from rollerwalk.human import GaitData
+from rollerwalk.data.fit import FitError, fit, model_curves
+from rollerwalk.data.human import GaitData
 
 ROOT = Path(__file__).resolve().parent.parent
 C3D = ROOT / "data" / "gaitalytics-SI02" / "treadmill_events.c3d"

@@ -5,7 +5,7 @@ import pytest
 
 from derive.reference import lambdified_half_cycle
 from rollerwalk import simulate
-from rollerwalk.limit_cycle import residual
+from rollerwalk.core.shooting import residual
 
 
 def test_energy_conserved_over_half_cycle(table1_gaits):

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from rollerwalk.human import (CSV_MAGIC, DataError, PERCENT, load, load_averaged_csv,
+from rollerwalk.data.human import (CSV_MAGIC, DataError, PERCENT, load, load_averaged_csv,
                               load_force_table)
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent

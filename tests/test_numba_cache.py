@@ -1,15 +1,25 @@
-"""numba cache configuration: one cache per version of the compiled sources (numba itself
-misses edits to called functions in other files), a per-user directory for read-only installs,
-and a second process loads the compiled kernels from disk instead of recompiling."""
+"""numba cache configuration: one cache per version of the compiled core (numba itself misses
+edits to called functions in other files), a per-user directory for read-only installs, and a
+second process loads the compiled kernels from disk instead of recompiling.
 
+The digest covers rollerwalk/core/ and generated/; that is enough only while every jitted
+function lives there and the core imports nothing else of ours: both are checked here."""
+
+import ast
 import os
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from numba.core import config
 
-from rollerwalk import numba_cache
+import rollerwalk
+from rollerwalk.core import cache
+
+PACKAGE = Path(rollerwalk.__file__).resolve().parent
+ROOT = PACKAGE.parent
 
 
 @pytest.fixture
@@ -21,53 +31,94 @@ def clean_cache_env(monkeypatch):
 
 
 @pytest.fixture
-def fake_package(tmp_path, clean_cache_env):
-    """A package with a jitted module importing a constant module, a pure-Python front end,
-    and a generated directory; configure() looks at it instead of rollerwalk."""
+def fake_package(tmp_path):
+    """A package with a core (one sub-package deep), a front end, and a generated folder."""
     package, generated = tmp_path / "pkg", tmp_path / "gen"
-    package.mkdir()
+    (package / "core" / "deep").mkdir(parents=True)
     generated.mkdir()
-    (package / "kernels.py").write_text("from .consts import A\nfrom .generated.k import k\n\n"
-                                        "@njit\ndef f():\n    return A\n")
-    (package / "consts.py").write_text("A = 1\n")
-    (package / "front.py").write_text("from .kernels import f\nprint(f())\n")
+    (package / "core" / "kernels.py").write_text("from .consts import A\n\n@njit\ndef f():\n    return A\n")
+    (package / "core" / "consts.py").write_text("A = 1\n")
+    (package / "core" / "deep" / "inner.py").write_text("B = 1\n")
+    (package / "front.py").write_text("from .core.kernels import f\nprint(f())\n")
     (generated / "k.py").write_text("@njit\ndef k():\n    return 0\n")
-    clean_cache_env.setattr(numba_cache, "_PACKAGE", package)
-    clean_cache_env.setattr(numba_cache, "_source_dirs", lambda: [package, generated])
     return package, generated
 
 
-def test_compiled_sources_follow_imports_of_jitted_modules(fake_package):
+def _modules(folder: Path):
+    for path in sorted(folder.rglob("*.py")):
+        if "__pycache__" not in path.parts:
+            yield path, ast.parse(path.read_text())
+
+
+def _jitted(tree) -> list[str]:
+    names = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef):
+            for deco in node.decorator_list:
+                target = deco.func if isinstance(deco, ast.Call) else deco
+                if getattr(target, "id", getattr(target, "attr", "")) in ("njit", "jit", "vectorize",
+                                                                         "guvectorize", "cfunc"):
+                    names.append(node.name)
+    return names
+
+
+def test_every_jitted_function_lives_in_core_or_generated():
+    outside = [f"{path.relative_to(ROOT)}:{name}" for path, tree in _modules(PACKAGE)
+               if not path.is_relative_to(PACKAGE / "core") for name in _jitted(tree)]
+    assert not outside, f"jitted outside rollerwalk/core/: {outside}"
+    assert sum(len(_jitted(tree)) for _, tree in _modules(PACKAGE / "core")) >= 20
+
+
+def test_core_imports_only_core_generated_numpy_numba():
+    """A core module that imported a front-end module would freeze its constants into machine
+    code that the digest does not cover."""
+    allowed_absolute = {"numpy", "numba", "math", "__future__", "collections", "enum", "typing",
+                        "hashlib", "os", "shutil", "pathlib", "importlib"}
+    bad = []
+    for path, tree in _modules(PACKAGE / "core"):
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                target = "." * node.level + (node.module or "")
+                if node.level > 2 or (node.level == 2 and not (node.module or "").startswith("generated")):
+                    bad.append(f"{path.name}: from {target}")
+            elif isinstance(node, (ast.Import, ast.ImportFrom)):
+                names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
+                bad += [f"{path.name}: {n}" for n in names if n.split(".")[0] not in allowed_absolute]
+    assert not bad, bad
+
+
+def test_compiled_sources_cover_core_subfolders_and_generated(fake_package):
     package, generated = fake_package
-    names = {p.name for p in numba_cache.compiled_sources(package, generated)}
-    assert names == {"kernels.py", "consts.py", "k.py"}
+    names = {p.name for p in cache.compiled_sources(package / "core", generated)}
+    assert names == {"kernels.py", "consts.py", "inner.py", "k.py"}
 
 
 def test_rollerwalk_compiled_sources():
-    package, generated = numba_cache._source_dirs()
-    names = {p.name for p in numba_cache.compiled_sources(package, generated)}
-    # phases.py is inlined into the integrator, outcomes.py's codes are frozen into hybrid.py
-    assert {"integrator.py", "phases.py", "hybrid.py", "outcomes.py", "layout.py",
-            "single_support.py"} <= names
-    assert not names & {"figures.py", "shoot.py", "gait.py", "sweep.py"}
+    names = {p.relative_to(ROOT).as_posix() for p in cache.compiled_sources()}
+    assert {"rollerwalk/core/integrator.py", "rollerwalk/core/phases.py",
+            "rollerwalk/core/hybrid.py", "generated/layout.py",
+            "generated/single_support.py"} <= names
+    assert not [n for n in names if n.startswith("rollerwalk/") and "/core/" not in n]
 
 
 def test_digest_changes_with_compiled_code_only(fake_package):
     package, generated = fake_package
-    before = numba_cache.source_digest(package, generated)
+    before = cache.source_digest(package / "core", generated)
     (package / "front.py").write_text("print('a different front end')\n")
-    assert numba_cache.source_digest(package, generated) == before
-    (package / "consts.py").write_text("A = 2\n")
-    assert numba_cache.source_digest(package, generated) != before
+    assert cache.source_digest(package / "core", generated) == before
+    (package / "core" / "deep" / "inner.py").write_text("B = 2\n")
+    changed = cache.source_digest(package / "core", generated)
+    assert changed != before
+    (generated / "k.py").write_text("@njit\ndef k():\n    return 1\n")
+    assert cache.source_digest(package / "core", generated) not in (before, changed)
 
 
 def test_writable_install_caches_by_digest_inside_package(fake_package, clean_cache_env):
     package, generated = fake_package
     older = package / "__pycache__" / "numba" / "0123456789abcdef"
     older.mkdir(parents=True)
-    clean_cache_env.setattr(numba_cache, "_writable", lambda d: True)
-    chosen = numba_cache.configure()
-    digest = numba_cache.source_digest(package, generated)
+    chosen = cache.configure(package, generated)
+    digest = cache.source_digest(package / "core", generated)
     assert chosen == str(package / "__pycache__" / "numba" / digest)
     assert os.environ["NUMBA_CACHE_DIR"] == chosen and config.CACHE_DIR == chosen
     assert not older.exists()
@@ -76,16 +127,16 @@ def test_writable_install_caches_by_digest_inside_package(fake_package, clean_ca
 def test_read_only_install_uses_user_cache(fake_package, clean_cache_env, tmp_path):
     package, generated = fake_package
     clean_cache_env.setenv("XDG_CACHE_HOME", str(tmp_path / "home"))
-    clean_cache_env.setattr(numba_cache, "_writable", lambda d: False)
-    chosen = numba_cache.configure()
-    digest = numba_cache.source_digest(package, generated)
+    clean_cache_env.setattr(cache, "_writable", lambda d: False)
+    chosen = cache.configure(package, generated)
+    digest = cache.source_digest(package / "core", generated)
     assert chosen == str(tmp_path / "home" / "rollerwalk" / "numba" / digest)
     assert os.environ["NUMBA_CACHE_DIR"] == chosen and config.CACHE_DIR == chosen
 
 
 def test_user_choice_is_respected(clean_cache_env, tmp_path):
     clean_cache_env.setenv("NUMBA_CACHE_DIR", str(tmp_path))
-    assert numba_cache.configure() is None
+    assert cache.configure() is None
 
 
 CACHE_PROBE = """
@@ -96,14 +147,40 @@ rollerwalk.solve(rollerwalk.ModelParameters(), 1.35)
 used = [f.stats for m in list(sys.modules.values()) if m and m.__name__.startswith("rollerwalk")
         for f in vars(m).values() if isinstance(f, CPUDispatcher) and f.stats.cache_path]
 used = [s for s in used if s.cache_hits or s.cache_misses]
-print(len(used) >= 3 and all(s.cache_hits and not s.cache_misses for s in used))
+print(sum(bool(s.cache_hits) for s in used), sum(bool(s.cache_misses) for s in used),
+      __import__("os").environ["NUMBA_CACHE_DIR"])
 """
 
 
-def test_second_start_does_not_compile():
+def _probe(root: Path) -> tuple[int, int, str]:
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
-    subprocess.run([sys.executable, "-c", CACHE_PROBE], check=True, capture_output=True,
-                   timeout=600, env=env)
+    env["PYTHONPATH"] = str(root)
     out = subprocess.run([sys.executable, "-c", CACHE_PROBE], capture_output=True, text=True,
-                         timeout=600, env=env)
-    assert out.stdout.strip() == "True", out.stderr
+                         timeout=900, env=env, cwd=root, check=True)
+    hits, misses, directory = out.stdout.split()
+    return int(hits), int(misses), directory
+
+
+def test_second_start_does_not_compile():
+    _probe(ROOT)
+    hits, misses, _ = _probe(ROOT)
+    assert hits >= 3 and misses == 0
+
+
+@pytest.mark.slow
+def test_editing_a_core_file_recompiles(tmp_path):
+    """In a copy of the package: an edit to a core module (here only a comment in phases.py,
+    which numba inlines into the integrator) moves the cache to a new, empty directory, so the
+    next start compiles everything afresh instead of loading stale machine code."""
+    copy = tmp_path / "tree"
+    for name in ("rollerwalk", "generated"):
+        shutil.copytree(ROOT / name, copy / name, ignore=shutil.ignore_patterns("__pycache__"))
+    (copy / "rollerwalk" / "generated").symlink_to(copy / "generated")
+    hits, misses, first = _probe(copy)
+    assert misses >= 3 and hits == 0 and first.startswith(str(copy))
+    hits, misses, again = _probe(copy)
+    assert (hits, misses, again) == (hits, 0, first) and hits >= 3
+    phases = copy / "rollerwalk" / "core" / "phases.py"
+    phases.write_text(phases.read_text() + "# an edit\n")
+    hits, misses, moved = _probe(copy)
+    assert moved != first and misses >= 3 and hits == 0

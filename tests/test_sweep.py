@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from rollerwalk import ModelParameters, solve
-from rollerwalk.sweep import COLUMNS, Grid, finished_indices, run
+from rollerwalk.solve.sweep import COLUMNS, Grid, finished_indices, run
 
 SMALL = Grid(radius=(0.3,), stiffness=(20000.0, 22000.0, 24000.0), angle=(24.0, 25.25, 26.5),
              speed=(1.35,))

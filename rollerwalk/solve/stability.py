@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .generated import layout as lay
+from ..generated import layout as lay
 
 #: How far outside the unit circle a non-trivial multiplier may lie and still count as stable.
 STABILITY_TOL = 1e-6

@@ -1,4 +1,5 @@
-"""Sampled half-cycle trajectories: both limbs, the mass, ground reactions, COP and energy.
+"""Compiled evaluation of recorded half-cycle samples: both limbs, the mass, ground reactions,
+COP and energy, one row per sample (columns :data:`COLUMNS`).
 
 Ground x is measured from roller 1's origin c1 = 0 (the mass is over it at t = 0); roller 2's
 origin is c2 = step length.  A limb not in contact is the massless swing limb held at
@@ -7,17 +8,15 @@ theta = -Theta, L = L0 with zero reaction and no COP (NaN).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from numba import njit
 
-from .generated import layout as lay
-from .generated.double_support import ds_energy
-from .generated.limb import limb_outputs
-from .generated.single_support import ss_energy
-from .generated.transitions import liftoff_reset
-from .phases import DS, PHASE_NAMES, SS1
+from ..generated import layout as lay
+from ..generated.double_support import ds_energy
+from ..generated.limb import limb_outputs
+from ..generated.single_support import ss_energy
+from ..generated.transitions import liftoff_reset
+from .phases import DS, SS1
 
 #: Columns of :attr:`Trajectory.data` (units in brackets).
 COLUMNS = (
@@ -98,36 +97,3 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         out[i, C_GRAVITY] = p[lay.P_M] * p[lay.P_G] * out[i, C_MASS + 1]
         out[i, C_TOTAL] = total
     return out
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    """A sampled half cycle.  ``data[:, k]`` is column ``COLUMNS[k]``; forces in N."""
-
-    data: np.ndarray
-    body_weight: float
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.data[:, _COL[name]]
-
-    @property
-    def columns(self) -> tuple[str, ...]:
-        return COLUMNS
-
-    def to_dataframe(self):
-        """pandas DataFrame with one column per quantity plus forces in body weights."""
-        import pandas as pd
-
-        frame = pd.DataFrame(self.data, columns=list(COLUMNS))
-        frame["phase"] = frame["phase"].astype(int)
-        frame["phase_name"] = [PHASE_NAMES[k] for k in frame["phase"]]
-        for name in ("fx1", "fy1", "fx2", "fy2"):
-            frame[f"{name}_bw"] = frame[name] / self.body_weight
-        return frame
-
-    def to_csv(self, path) -> None:
-        """Write the table as CSV (header row; units in the module's UNITS)."""
-        header = ",".join(COLUMNS) + ",fx1_bw,fy1_bw,fx2_bw,fy2_bw"
-        forces = self.data[:, [C_F1, C_F1 + 1, C_F2, C_F2 + 1]] / self.body_weight
-        np.savetxt(path, np.hstack([self.data, forces]), delimiter=",", header=header,
-                   comments="", fmt="%.10g")

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from .generated import dop853_tableau as _coef
+from ..generated import dop853_tableau as _coef
 from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, phase_events, phase_rhs
 
 N_STAGES = _coef.N_STAGES                    # 12 stages of the 8th-order step

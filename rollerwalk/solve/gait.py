@@ -13,16 +13,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .generated import layout as lay
-from .hybrid import (N_SUMMARY, NCOL_FULL, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
+from ..generated import layout as lay
+from ..core.hybrid import (N_SUMMARY, NCOL_FULL, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
                      THETA1_LIFTOFF, half_cycle)
-from .limit_cycle import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
+from ..core.shooting import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
                           GUESS_INTERVAL, GUESS_RATE, solve_periodic)
-from .outcomes import Outcome
-from .parameters import ModelParameters, ParameterError, check_rtol, check_speed
-from .phases import PHASE_NAMES
+from ..core.outcomes import Outcome
+from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from ..core.phases import PHASE_NAMES
 from .stability import floquet_multipliers, is_stable
-from .trajectory import C_F1, C_F2, C_COP1, C_COP2, C_T, Trajectory, evaluate_samples
+from ..core.samples import C_COP1, C_COP2, C_F1, C_F2, C_T, evaluate_samples
+from .trajectory import Trajectory
 
 #: Absolute tolerance as a fraction of rtol (states are O(1) in SI units).
 ATOL_PER_RTOL = 1e-2

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .generated import layout as lay
+from ..generated import layout as lay
 from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _INVALID_START, _OK, half_cycle
 from .outcomes import Outcome
 

@@ -17,9 +17,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .generated import layout as lay
-from .generated.double_support import ds_events, ds_jacobian, ds_rhs
-from .generated.single_support import ss_events, ss_jacobian, ss_rhs
+from ..generated import layout as lay
+from ..generated.double_support import ds_events, ds_jacobian, ds_rhs
+from ..generated.single_support import ss_events, ss_jacobian, ss_rhs
 from .outcomes import Outcome
 
 SS1, DS, SS2 = 0, 1, 2

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .generated.layout import PARAM_DEFAULTS, PARAM_NAMES
+from ..generated.layout import PARAM_DEFAULTS, PARAM_NAMES
 
 
 #: Vertical force above which a foot counts as on the plate, as a fraction of body weight.

@@ -11,7 +11,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .generated import layout as lay
+from ..generated import layout as lay
 
 
 class ParameterError(ValueError):

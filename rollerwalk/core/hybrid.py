@@ -16,10 +16,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .generated import layout as lay
-from .generated.double_support import ds_event_gradients, ds_rhs
-from .generated.single_support import ss_event_gradients, ss_rhs
-from .generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
+from ..generated import layout as lay
+from ..generated.double_support import ds_event_gradients, ds_rhs
+from ..generated.single_support import ss_event_gradients, ss_rhs
+from ..generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
                                     touchdown_reset_jacobian, touchdown_step_length,
                                     touchdown_step_length_gradient)
 from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase

@@ -1,0 +1,5 @@
+"""``python -m rollerwalk COMMAND``: the ``rollerwalk`` command."""
+
+from .cli.main import run
+
+run()

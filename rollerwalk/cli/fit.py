@@ -1,0 +1,62 @@
+"""Fit the model to measured walking from the command line.
+
+    python -m rollerwalk.fit data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3 --speed 1.08
+
+Exit status: 0 fitted, 1 no fit, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
+from ..data.human import DataError, load
+from ..model.parameters import ParameterError
+from .common import Parser, exit_cli
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
+    parser = Parser(prog=prog, description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    add = parser.add_argument
+    add("file", help="C3D with force plates, a force table, or a rollerwalk gait CSV")
+    add("--mass", type=float, default=None, help="body mass (kg) if the file lacks it")
+    add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
+    add("--radius", type=float, default=0.3, help="roller radius R (m), fixed unless --fit-radius")
+    add("--fit-radius", action="store_true", help="fit R in 0-0.4 m too")
+    add("--height", type=float, default=1.0, help="model height H (m)")
+    add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
+    add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
+    add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
+    add("--json", action="store_true", help="print the fit as JSON")
+    args = parser.parse_args(argv)
+    try:
+        if args.mass is not None and not args.mass > 0:
+            raise ParameterError(f"--mass must be > 0 kg, got {args.mass}")
+        if args.speed is not None and not args.speed > 0:
+            raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
+        if args.grid < 3:
+            raise ParameterError("--grid must be >= 3")
+        data = load(args.file, args.mass, args.speed)
+        if args.export_csv:
+            data.to_csv(args.export_csv)
+        result = fit(data, radius=args.radius, fit_radius=args.fit_radius, height=args.height,
+                     grid_points=args.grid)
+    except (DataError, ParameterError, OSError) as error:
+        parser.error(str(error))
+    except FitError as error:
+        print(f"{parser.prog}: no fit: {error}", file=sys.stderr)
+        return 1
+    plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
+    fit_figure(result).savefig(plot, dpi=110)
+    print(json.dumps(result.to_dict(), indent=2) if args.json else format_report(result))
+    if not args.json:
+        print(f"  figure: {plot}")
+    return 0
+
+
+if __name__ == "__main__":
+    exit_cli(main())

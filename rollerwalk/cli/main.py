@@ -1,0 +1,56 @@
+"""The ``rollerwalk`` command: ``rollerwalk {shoot,sweep,fit,figures} [options]``.
+
+Each subcommand is the command line of the same name (``rollerwalk shoot --help`` is
+``python -m rollerwalk.shoot --help``).
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+from .. import __version__
+from .common import EXIT_USAGE, exit_cli
+
+#: Subcommand -> (module of rollerwalk.cli, one-line description).
+COMMANDS = {
+    "shoot": ("shoot", "solve one periodic gait and print its measures and stability"),
+    "sweep": ("sweep", "map limit cycles over a grid of parameters (parallel, resumable)"),
+    "fit": ("fit", "fit the model to measured walking (C3D, force table, averaged CSV)"),
+    "figures": ("figures", "regenerate the paper's figures, our maps and docs/results.md"),
+}
+
+
+def usage() -> str:
+    width = max(map(len, COMMANDS))
+    lines = ["usage: rollerwalk {" + ",".join(COMMANDS) + "} [options]", "",
+             "The roller-foot spring-mass walking model (J Biomech Eng 2009, 131:011013).", "",
+             "commands:"]
+    lines += [f"  {name:<{width}}  {text}" for name, (_, text) in COMMANDS.items()]
+    lines += ["", "rollerwalk COMMAND --help shows the options of one command."]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if not argv or argv[0] in ("-h", "--help"):
+        print(usage())
+        return 0 if argv else EXIT_USAGE
+    if argv[0] == "--version":
+        print(f"rollerwalk {__version__}")
+        return 0
+    if argv[0] not in COMMANDS:
+        print(f"rollerwalk: error: unknown command {argv[0]!r} (choose from "
+              f"{', '.join(COMMANDS)})", file=sys.stderr)
+        return EXIT_USAGE
+    module = importlib.import_module(f"rollerwalk.cli.{COMMANDS[argv[0]][0]}")
+    return module.main(argv[1:], prog=f"rollerwalk {argv[0]}")
+
+
+def run() -> None:
+    """Console-script entry point."""
+    exit_cli(main())
+
+
+if __name__ == "__main__":
+    run()

@@ -1,0 +1,110 @@
+"""Solve a periodic roller-foot gait from the command line.
+
+    python -m rollerwalk.shoot --radius 0.3 --stiffness 22000 --angle 25.25 --speed 1.35
+
+Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..model import paper
+from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number
+from ..model.parameters import ModelParameters, ParameterError
+
+PAPER_PREFERRED = dict(radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness,
+                       angle=paper.PREFERRED.angle, speed=paper.PREFERRED.speed)  # Table 1, 100 %
+
+
+def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentParser:
+    defaults = ModelParameters()
+    parser = Parser(prog=prog, description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    add = parser.add_argument
+    add("--radius", type=number, default=PAPER_PREFERRED["radius"], help="roller radius R (m)")
+    add("--stiffness", type=number, default=PAPER_PREFERRED["stiffness"], help="limb stiffness K (N/m)")
+    add("--angle", type=number, default=PAPER_PREFERRED["angle"], help="impact angle Theta (degrees)")
+    add("--speed", type=number, default=PAPER_PREFERRED["speed"], help="mean walking speed v (m/s)")
+    add("--mass", type=number, default=defaults.mass, help="point mass M (kg)")
+    add("--height", type=number, default=defaults.height, help="upright unstretched height H (m)")
+    add("--gravity", type=number, default=defaults.gravity, help="gravity g (m/s^2)")
+    add("--rtol", type=number, default=1e-10, help="integrator relative tolerance")
+    add("--json", action="store_true", help="print one JSON object instead of a table")
+    add("--csv", metavar="PATH", help="write the half-cycle trajectory as CSV")
+    add("--plot", metavar="PATH", help="write a GRF / COP / energy figure (PNG, PDF, SVG)")
+    return parser
+
+
+def format_table(result: dict) -> str:
+    """Readable plain-text summary of :meth:`Gait.to_dict`."""
+    prm = result["parameters"]
+    lines = [f"roller-foot spring-mass walker: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
+             f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m",
+             f"requested speed {result['speed_requested']} m/s"]
+    if not result["converged"]:
+        lines.append(f"no limit cycle: {result['failure_message']}")
+        return "\n".join(lines)
+    init = result["initial_state"]
+    rows = [
+        ("initial L1(0)", init["L"], "m"),
+        ("initial theta1_dot(0)", init["theta_dot"], "rad/s"),
+        ("step length", result["step_length"], "m"),
+        ("cadence", result["cadence"], "steps/s"),
+        ("half period t_f", result["half_period"], "s"),
+        ("mean speed", result["speed"], "m/s"),
+        ("double-support time", result["double_support_time"], "s"),
+        ("stance time", result["stance_time"], "s"),
+        ("COP excursion", result["cop_excursion"], "m"),
+        ("total energy", result["total_energy"], "J"),
+        ("peak Fy", result["peak_fy_bw"], "BW"),
+        ("peak Fx (propulsive)", result["peak_fx_bw"], "BW"),
+        ("min Fx (braking)", result["min_fx_bw"], "BW"),
+        ("shooter residual", result["residual_norm"], ""),
+        ("shooter iterations", result["iterations"], ""),
+    ]
+    width = max(len(r[0]) for r in rows)
+    lines += [f"  {name:<{width}}  {value:>12.6g} {unit}" for name, value, unit in rows]
+    multipliers = ", ".join(f"{re:+.4f}{im:+.4f}j" for re, im in result["floquet_multipliers"])
+    lines.append(f"  {'Floquet multipliers':<{width}}  {multipliers}  (first: trivial, energy)")
+    lines.append(f"  {'stable':<{width}}  {'yes' if result['stable'] else 'no'}")
+    return "\n".join(lines)
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
+    parser = build_parser(prog)
+    args = parser.parse_args(argv)
+    try:
+        params = ModelParameters(radius=args.radius, stiffness=args.stiffness, angle=args.angle,
+                                 mass=args.mass, height=args.height, gravity=args.gravity)
+        from ..solve.gait import solve
+
+        gait = solve(params, args.speed, rtol=args.rtol)
+    except ParameterError as error:
+        parser.error(str(error))
+    result = gait.to_dict()
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(format_table(result))
+    if not gait.converged:
+        if not args.json:
+            print(f"error: no limit cycle: {gait.failure_message}", file=sys.stderr)
+        return EXIT_NO_GAIT
+    try:
+        if args.csv:
+            gait.half.trajectory.to_csv(args.csv)
+        if args.plot:
+            from ..report.plotting import gait_figure
+
+            gait_figure(gait).savefig(args.plot, dpi=120)
+    except OSError as error:
+        print(f"{parser.prog}: error: cannot write output: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    return EXIT_OK
+
+
+if __name__ == "__main__":
+    exit_cli(main())

@@ -1,0 +1,85 @@
+"""Map the gait space from the command line: limit cycles over grids of (R, K, Theta, v).
+
+    python -m rollerwalk.sweep --radius 0.3 --stiffness 15000:35000:60 --angle 20:30:60 \\
+        --speed 1.35 --out map.csv
+
+An axis is one value, a comma list, or ``start:stop:count`` (inclusive, evenly spaced).  Rows
+are streamed to the CSV as lines of the grid finish; re-run the same command to resume.
+Exit status: 0 done, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from ..model.parameters import ModelParameters, ParameterError
+from ..solve.sweep import Grid, run
+from .common import Parser, exit_cli
+
+
+def parse_axis(text: str) -> tuple[float, ...]:
+    """``0.3`` | ``0.1,0.2,0.3`` | ``start:stop:count`` (inclusive linspace)."""
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            count = int(count)
+            if count < 1:
+                raise ValueError
+            return tuple(float(v) for v in np.linspace(float(start), float(stop), count))
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"not an axis: {text!r} (use a number, a comma list, or start:stop:count)") from None
+
+
+def build_parser(prog: str = "python -m rollerwalk.sweep"):
+    defaults = ModelParameters()
+    parser = Parser(prog=prog, description=__doc__,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    add = parser.add_argument
+    add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
+    add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
+    add("--angle", type=parse_axis, default=(25.25,), help="impact angle Theta (degrees)")
+    add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
+    add("--mass", type=float, default=defaults.mass)
+    add("--height", type=float, default=defaults.height)
+    add("--gravity", type=float, default=defaults.gravity)
+    add("--rtol", type=float, default=1e-10)
+    add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
+    add("--workers", type=int, default=None, help="processes (default: all cores)")
+    add("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
+    add("--no-progress", action="store_true", help="no progress bar")
+    return parser
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
+    parser = build_parser(prog)
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    table = out.with_suffix(".partial.csv") if out.suffix == ".parquet" else out
+    try:
+        grid = Grid(args.radius, args.stiffness, args.angle, args.speed, mass=args.mass,
+                    height=args.height, gravity=args.gravity, rtol=args.rtol)
+        if args.workers is not None and args.workers < 1:
+            raise ParameterError("--workers must be >= 1")
+        run(grid, table, workers=args.workers, scheduler=args.scheduler,
+            progress=not args.no_progress)
+    except (ParameterError, OSError) as error:
+        parser.error(str(error))
+    if out.suffix == ".parquet":
+        import pandas as pd
+
+        try:
+            pd.read_csv(table).sort_values("index").to_parquet(out, index=False)
+        except ImportError:
+            parser.error("writing Parquet needs pyarrow (pip install pyarrow); the CSV is at "
+                         f"{table}")
+        table.unlink()
+    return 0
+
+
+if __name__ == "__main__":
+    exit_cli(main())

@@ -1,0 +1,89 @@
+"""Where numba caches the compiled kernels: a directory named by a digest of their sources.
+
+numba keys each cached function on its own source file only, so a cached caller keeps the old
+machine code of anything it calls or inlines from another file (numba issue #1833): after an
+edit to, say, ``phases.py``, the cached half cycle would silently run the old guards.  Here the
+cache lives in ``<base>/<digest>``, the digest covering every ``.py`` file of the compiled core
+(``rollerwalk/core/``, sub-folders included) and of ``generated/``: everything numba compiles
+lives there and imports nothing else of ours (tests/test_numba_cache.py checks both), so any
+edit to compiled code starts a fresh cache (one full compile) while the front ends (solve/,
+data/, report/, cli/) change freely.
+
+``<base>`` is ``__pycache__/numba`` inside the package (older digests there are removed), or,
+when the package is not writable, a per-user ``~/.cache/rollerwalk/numba``.  A
+``NUMBA_CACHE_DIR`` chosen by the user is left alone.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parent.parent
+CORE = Path(__file__).resolve().parent
+
+
+def generated_dir() -> Path:
+    """The folder of ``rollerwalk.generated`` (``generated/`` in a checkout)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("rollerwalk.generated")
+    return Path(next(iter(spec.submodule_search_locations)))
+
+
+def compiled_sources(core: Path = CORE, generated: Path | None = None) -> list[Path]:
+    """Every Python file of the compiled core and of the generated kernels, sorted."""
+    generated = generated_dir() if generated is None else generated
+    return sorted(path for folder in (core, generated) for path in folder.rglob("*.py")
+                  if "__pycache__" not in path.parts)
+
+
+def source_digest(core: Path = CORE, generated: Path | None = None) -> str:
+    """16 hex digits of SHA-256 over the compiled sources (relative names and contents)."""
+    generated = generated_dir() if generated is None else generated
+    digest = hashlib.sha256()
+    for path in compiled_sources(core, generated):
+        root = core if path.is_relative_to(core) else generated
+        digest.update(f"{root.name}/{path.relative_to(root).as_posix()}\0".encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def _writable(directory: Path) -> bool:
+    cache = directory / "__pycache__"
+    target = cache if cache.exists() else directory
+    return os.access(target, os.W_OK)
+
+
+def _remove_older(base: Path, keep: str) -> None:
+    """Drop the caches of earlier sources (best effort: another process may hold them)."""
+    if not base.is_dir():
+        return
+    for entry in base.iterdir():
+        if entry.name != keep and entry.is_dir():
+            shutil.rmtree(entry, ignore_errors=True)
+
+
+def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | None:
+    """Point numba at the cache directory of the current sources; return it (None when the
+    user chose ``NUMBA_CACHE_DIR``)."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return None
+    generated = generated_dir() if generated is None else generated
+    digest = source_digest(package / "core", generated)
+    if _writable(package) and _writable(generated):
+        base = package / "__pycache__" / "numba"
+        _remove_older(base, digest)
+    else:
+        base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"
+    cache_dir = str(base / digest)
+    os.environ["NUMBA_CACHE_DIR"] = cache_dir
+    try:  # numba may already be imported by the caller: update its live config too
+        from numba.core import config
+
+        config.CACHE_DIR = cache_dir
+    except ImportError:  # pragma: no cover - numba is a hard dependency
+        pass
+    return cache_dir

@@ -1,0 +1,1 @@
+"""Figures and generated documents: the paper's figures, our maps, docs/results.md."""

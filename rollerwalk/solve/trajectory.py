@@ -1,0 +1,45 @@
+"""Sampled half-cycle trajectories as a record: one row per sample, columns
+:data:`rollerwalk.core.samples.COLUMNS` (SI units; forces in N, also in body weights on export).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.phases import PHASE_NAMES
+from ..core.samples import _COL, C_F1, C_F2, COLUMNS
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A sampled half cycle.  ``data[:, k]`` is column ``COLUMNS[k]``; forces in N."""
+
+    data: np.ndarray
+    body_weight: float
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[:, _COL[name]]
+
+    @property
+    def columns(self) -> tuple[str, ...]:
+        return COLUMNS
+
+    def to_dataframe(self):
+        """pandas DataFrame with one column per quantity plus forces in body weights."""
+        import pandas as pd
+
+        frame = pd.DataFrame(self.data, columns=list(COLUMNS))
+        frame["phase"] = frame["phase"].astype(int)
+        frame["phase_name"] = [PHASE_NAMES[k] for k in frame["phase"]]
+        for name in ("fx1", "fy1", "fx2", "fy2"):
+            frame[f"{name}_bw"] = frame[name] / self.body_weight
+        return frame
+
+    def to_csv(self, path) -> None:
+        """Write the table as CSV (header row; units in the module's UNITS)."""
+        header = ",".join(COLUMNS) + ",fx1_bw,fy1_bw,fx2_bw,fy2_bw"
+        forces = self.data[:, [C_F1, C_F1 + 1, C_F2, C_F2 + 1]] / self.body_weight
+        np.savetxt(path, np.hstack([self.data, forces]), delimiter=",", header=header,
+                   comments="", fmt="%.10g")
