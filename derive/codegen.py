@@ -50,6 +50,7 @@ class RenderedKernel:
     output_lines: tuple[str, ...]
     returns_scalar: bool
     ops: int
+    derived_by: str
 
 
 def _atom_name(atom: sp.Function) -> str:
@@ -103,7 +104,8 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     signature = ", ".join(a.name for a in kernel.arguments) + out_arg
     return RenderedKernel(kernel.name, signature, kernel.summary, kernel.equation,
                           tuple(argument_docs), kernel.output_doc, tuple(input_lines),
-                          tuple(intermediate_lines), output_lines, kernel.returns_scalar, int(ops))
+                          tuple(intermediate_lines), output_lines, kernel.returns_scalar, int(ops),
+                          kernel.derived_by)
 
 
 def _environment() -> jinja2.Environment:
@@ -128,10 +130,7 @@ def render_all() -> dict[str, str]:
     env = _environment()
     printer = KernelPrinter()
     files = {}
-    layout_data = (layout.PARAMETERS, layout.SINGLE_SUPPORT_STATE, layout.DOUBLE_SUPPORT_STATE,
-                   layout.SINGLE_SUPPORT_EVENTS, layout.DOUBLE_SUPPORT_EVENTS)
-    files["layout.py"] = env.get_template("layout.py.jinja").render(
-        header=_header("layout.py.jinja", _digest(*layout_data)), layout=layout)
+    files["layout.py"] = _render_layout(env)
     module_docs = {}
     for module, (doc, kernels) in modules().items():
         rendered = [_render_kernel(k, printer) for k in kernels]
@@ -145,6 +144,20 @@ def render_all() -> dict[str, str]:
     files["__init__.py"] = env.get_template("package_init.py.jinja").render(
         header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs)
     return files
+
+
+def _render_layout(env) -> str:
+    """Index constants of every flat array, and the phase / event / outcome tables."""
+    tables = {name: getattr(layout, name) for name in dir(layout) if name.isupper()}
+    outcome_codes = {o.name: i for i, o in enumerate(layout.OUTCOMES)}
+    events = {"single": layout.SINGLE_SUPPORT_EVENTS, "double": layout.DOUBLE_SUPPORT_EVENTS}
+    goal_events = {ph.name: [e.name for e in events[ph.support]].index(ph.goal)
+                   for ph in layout.PHASES}
+    state_sizes = {"single": len(layout.SINGLE_SUPPORT_STATE),
+                   "double": len(layout.DOUBLE_SUPPORT_STATE)}
+    return env.get_template("layout.py.jinja").render(
+        header=_header("layout.py.jinja", _digest(*sorted(tables.items()))), layout=layout,
+        outcome_codes=outcome_codes, goal_events=goal_events, state_sizes=state_sizes)
 
 
 def _render_tableau(env) -> str:

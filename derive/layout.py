@@ -1,8 +1,9 @@
 """The one declaration of parameters, states and events (plain data, no SymPy).
 
 Everything else (symbols, generated index constants, runtime validation, docs) is built from
-these tables, so a name, unit or default is written exactly once.  Conventions:
-``../shared/CONVENTIONS.md``.
+these tables, so a name, unit or default is written exactly once: the generated
+``generated/layout.py`` turns each table into index constants, and the runtime uses only those
+names (no magic indices).  Conventions: ``docs/conventions.md``.
 """
 
 from __future__ import annotations
@@ -52,21 +53,145 @@ class Event(NamedTuple):
     name: str
     direction: int     # +1: guard rises through zero, -1: falls through zero
     meaning: str
+    outcome: str = ""  # the failure (an OUTCOMES name) this guard reports; "" for a phase's goal
 
 
 #: Guards of single support, in the order of the generated event vector.
 SINGLE_SUPPORT_EVENTS: tuple[Event, ...] = (
     Event("touchdown", -1, "swing roller reaches the ground: L cos(theta) - L0 cos(Theta) falls to 0"),
-    Event("takeoff", +1, "stance spring reaches slack length L0 before the step is done"),
+    Event("takeoff", +1, "stance spring reaches slack length L0 before the step is done",
+          "takeoff"),
     Event("upright", +1, "stance limb passes the vertical: theta rises to 0"),
-    Event("falling_backward", -1, "stance limb angular velocity falls to 0"),
-    Event("bottom_out", -1, "mass reaches roller-centre height: L cos(theta) falls to 0"),
+    Event("falling_backward", -1, "stance limb angular velocity falls to 0", "falling_backward"),
+    Event("bottom_out", -1, "mass reaches roller-centre height: L cos(theta) falls to 0",
+          "bottom_out"),
 )
 
 #: Guards of double support.
 DOUBLE_SUPPORT_EVENTS: tuple[Event, ...] = (
     Event("liftoff", +1, "trailing spring reaches slack length: L1 - L0 rises to 0"),
-    Event("leading_unload", +1, "leading spring reaches slack length first: L2 - L0 rises to 0"),
-    Event("falling_backward", -1, "trailing limb angular velocity falls to 0"),
-    Event("bottom_out", -1, "mass reaches roller-centre height: L1 cos(theta1) falls to 0"),
+    Event("leading_unload", +1, "leading spring reaches slack length first: L2 - L0 rises to 0",
+          "leading_unload"),
+    Event("falling_backward", -1, "trailing limb angular velocity falls to 0", "falling_backward"),
+    Event("bottom_out", -1, "mass reaches roller-centre height: L1 cos(theta1) falls to 0",
+          "bottom_out"),
+)
+
+
+class Phase(NamedTuple):
+    name: str          # code name (SS1, DS, SS2)
+    support: str       # "single" or "double": which state and kernels it integrates
+    goal: str          # the event that ends it normally
+    meaning: str
+
+
+#: The phases of one half cycle (Fig. 2), in order; every other armed guard is a failure.
+PHASES: tuple[Phase, ...] = (
+    Phase("SS1", "single", "touchdown", "single support (limb 1)"),
+    Phase("DS", "double", "liftoff", "double support"),
+    Phase("SS2", "single", "upright", "single support (limb 2)"),
+)
+
+
+class Named(NamedTuple):
+    name: str
+    meaning: str
+
+
+#: How a simulation ends: a run that is not gait-like stops with a reason, never a number.
+OUTCOMES: tuple[Named, ...] = (
+    Named("ok", "half cycle completed"),
+    Named("takeoff", "take-off in single support: the stance spring reached its slack length "
+                     "before the step was done"),
+    Named("falling_backward", "falling backward: the stance limb's angular velocity reached zero "
+                              "before the half cycle ended"),
+    Named("bottom_out", "bottoming out: the mass reached roller-centre height"),
+    Named("leading_unload", "leading limb unloaded in double support: its spring reached slack "
+                            "length before the trailing one"),
+    Named("time_limit", "no event before the time limit"),
+    Named("integration_failure", "integration failed (step size underflow or non-finite state)"),
+    Named("invalid_start", "invalid start: the stance spring must be compressed (0 < L < L0) and "
+                           "the swing roller above the ground (L cos(theta) > L0 cos(Theta))"),
+    Named("not_converged", "no periodic gait: the shooter's residual stalled above tolerance "
+                           "from every start"),
+)
+
+#: Margins of a valid upright start (the ``ss_start_margins`` kernel): all must be > 0.
+START_MARGINS: tuple[Quantity, ...] = (
+    Quantity("compressed", "m", math.nan, "L > 0: the spring has not collapsed"),
+    Quantity("below_slack", "m", math.nan, "L0 - L > 0: the spring is compressed"),
+    Quantity("swing_clearance", "m", math.nan, "L cos(theta) - L0 cos(Theta) > 0: swing roller above ground"),
+)
+
+#: Unknowns of the shooter: the upright start of limb 1 is (theta = 0, L, theta_dot, L_dot = 0).
+UNKNOWNS: tuple[Quantity, ...] = (
+    Quantity("L", "m", math.nan, "stance spring length at the upright start"),
+    Quantity("theta_dot", "rad/s", math.nan, "stance limb angular velocity at the upright start"),
+)
+
+#: Residual of the half-cycle map for a symmetric period-one gait at mean speed v.
+RESIDUALS: tuple[Quantity, ...] = (
+    Quantity("L", "m", math.nan, "L2(tf) - L1(0)"),
+    Quantity("theta_dot", "rad/s", math.nan, "theta2_dot(tf) - theta1_dot(0)"),
+    Quantity("L_dot", "m/s", math.nan, "L2_dot(tf) (the apex of the next half cycle)"),
+    Quantity("speed", "m/s", math.nan, "step length / tf - v"),
+)
+
+#: What one compiled half cycle reports besides its final state (the ``summary`` array).
+SUMMARY: tuple[Quantity, ...] = (
+    Quantity("t_touchdown", "s", math.nan, "touchdown of limb 2"),
+    Quantity("t_liftoff", "s", math.nan, "lift-off of limb 1"),
+    Quantity("t_final", "s", math.nan, "limb 2 upright: the half period tf"),
+    Quantity("step_length", "m", math.nan, "c2 - c1, fixed at touchdown"),
+    Quantity("rhs_evaluations", "1", math.nan, "right-hand-side evaluations"),
+    Quantity("theta1_liftoff", "rad", math.nan, "trailing limb angle at lift-off"),
+)
+
+#: Outputs through one limb in contact (the ``limb_outputs`` kernel), origin at its roller's c.
+LIMB_OUTPUTS: tuple[Quantity, ...] = (
+    Quantity("x", "m", math.nan, "mass x from the roller origin c"),
+    Quantity("y", "m", math.nan, "mass height"),
+    Quantity("x_dot", "m/s", math.nan, "mass forward velocity"),
+    Quantity("y_dot", "m/s", math.nan, "mass vertical velocity"),
+    Quantity("fx", "N", math.nan, "ground reaction, forward"),
+    Quantity("fy", "N", math.nan, "ground reaction, vertical"),
+    Quantity("x_cop", "m", math.nan, "centre of pressure from the roller origin c"),
+)
+
+#: Energy partition of Eq. 4 (the ``*_energy_parts`` kernels), summing to the total energy.
+ENERGY_PARTS: tuple[Quantity, ...] = (
+    Quantity("kinetic", "J", math.nan, "kinetic energy of the mass"),
+    Quantity("spring", "J", math.nan, "elastic energy of both springs"),
+    Quantity("gravitational", "J", math.nan, "M g y"),
+)
+
+#: Columns of a sampled trajectory (rollerwalk's ``Trajectory.data``), in order.  Ground x is
+#: measured from roller 1's origin c1 = 0; roller 2's origin is at the step length.
+TRAJECTORY_COLUMNS: tuple[Quantity, ...] = (
+    Quantity("t", "s", math.nan, "time from the upright start"),
+    Quantity("phase", "1", math.nan, "phase code: 0 SS1, 1 DS, 2 SS2"),
+    Quantity("theta1", "rad", math.nan, "limb 1 angle"),
+    Quantity("L1", "m", math.nan, "limb 1 spring length"),
+    Quantity("theta1_dot", "rad/s", math.nan, "limb 1 angular velocity"),
+    Quantity("L1_dot", "m/s", math.nan, "limb 1 lengthening rate"),
+    Quantity("theta2", "rad", math.nan, "limb 2 angle"),
+    Quantity("L2", "m", math.nan, "limb 2 spring length"),
+    Quantity("theta2_dot", "rad/s", math.nan, "limb 2 angular velocity"),
+    Quantity("L2_dot", "m/s", math.nan, "limb 2 lengthening rate"),
+    Quantity("x", "m", math.nan, "mass x"),
+    Quantity("y", "m", math.nan, "mass height"),
+    Quantity("x_dot", "m/s", math.nan, "mass forward velocity"),
+    Quantity("y_dot", "m/s", math.nan, "mass vertical velocity"),
+    Quantity("fx1", "N", math.nan, "limb 1 ground reaction, forward"),
+    Quantity("fy1", "N", math.nan, "limb 1 ground reaction, vertical"),
+    Quantity("fx2", "N", math.nan, "limb 2 ground reaction, forward"),
+    Quantity("fy2", "N", math.nan, "limb 2 ground reaction, vertical"),
+    Quantity("cop1", "m", math.nan, "limb 1 centre of pressure (NaN off the ground)"),
+    Quantity("cop2", "m", math.nan, "limb 2 centre of pressure (NaN off the ground)"),
+    Quantity("kinetic_energy", "J", math.nan, "kinetic energy"),
+    Quantity("spring_energy", "J", math.nan, "elastic energy of both springs"),
+    Quantity("gravitational_energy", "J", math.nan, "M g y"),
+    Quantity("total_energy", "J", math.nan, "Eq. 4, from the phase's energy kernel"),
+    Quantity("constraint_x", "m", math.nan, "closed-loop residual in x (double support)"),
+    Quantity("constraint_y", "m", math.nan, "closed-loop residual in y (double support)"),
 )

@@ -1,10 +1,11 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 f3249df2aa6f34d5
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 0a40832f99fce594
 """Double support: trailing limb states plus the leading limb's configuration, closed loop by Eq. 2.
 
-Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
+constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
+result into ``out`` or returns a float.  Kernels allocate
 nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
@@ -18,6 +19,7 @@ def ds_rhs(x, p, out):
     """Right-hand side dx/dt of double support.
 
     Implements: Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2.
+    Derived by: derive.lagrange.double_support_accelerations, derive.constraint.leading_rates (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: dx/dt, shape (6,)
@@ -78,6 +80,7 @@ def ds_jacobian(x, p, out):
     """State Jacobian d(dx/dt)/dx of double support.
 
     Implements: derivative of Eq. 1 and Eq. 2.
+    Derived by: derive.lagrange.double_support_accelerations, derive.constraint.leading_rates, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (6, 6), row = rate
@@ -241,6 +244,7 @@ def ds_energy(x, p):
     """Total energy TE in J (kinetic + both springs + gravity).
 
     Implements: Eq. 4.
+    Derived by: derive.kinematics.total_energy (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     returns: TE (J)
@@ -272,10 +276,49 @@ def ds_energy(x, p):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def ds_energy_parts(x, p, out):
+    """Energy partition of double support in J.
+
+    Implements: Eq. 4, term by term (A.1, A.3).
+    Derived by: derive.kernels.double_support_energy_parts (docs/equations.md).
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (3,): kinetic (J), spring (J), gravitational (J)
+    Total ops: 33
+    """
+    # inputs
+    theta1 = x[0]
+    L1 = x[1]
+    theta1_dot = x[2]
+    L1_dot = x[3]
+    L2 = x[5]
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta1 = sin(theta1)
+    cos_theta1 = cos(theta1)
+    w0 = (1/2)*M
+    w1 = M*R
+    w2 = theta1_dot**2
+    w3 = L1*cos_theta1
+    w4 = w0*w2
+    w5 = (1/2)*K
+    # outputs
+    out[0] = L1**2*w4 + L1_dot**2*w0 + L1_dot*sin_theta1*theta1_dot*w1 + R**2*w4 + w1*w2*w3
+    out[1] = w5*(L0 - L1)**2 + w5*(L0 - L2)**2
+    out[2] = M*g*(R + w3)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_events(x, p, out):
     """Guard values of double support.
 
-    Implements: CONVENTIONS.md events.
+    Implements: docs/conventions.md events.
+    Derived by: derive.kernels.double_support_events (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4,): liftoff (+1), leading_unload (+1), falling_backward (-1), bottom_out (-1)
@@ -302,7 +345,8 @@ def ds_events(x, p, out):
 def ds_event_gradients(x, p, out):
     """Gradients of the double-support guards.
 
-    Implements: CONVENTIONS.md events.
+    Implements: docs/conventions.md events.
+    Derived by: derive.kernels.double_support_events, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4, 6)

@@ -1,10 +1,11 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 006a42706b0457d7
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 cdce5e2669b47d70
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
-Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
+constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
+result into ``out`` or returns a float.  Kernels allocate
 nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
@@ -18,6 +19,7 @@ def ss_rhs(x, p, out):
     """Right-hand side dx/dt of single support.
 
     Implements: Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'').
+    Derived by: derive.lagrange.single_support_accelerations (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: dx/dt, shape (4,)
@@ -61,6 +63,7 @@ def ss_jacobian(x, p, out):
     """State Jacobian d(dx/dt)/dx of single support.
 
     Implements: derivative of Eq. 1 (variational equations).
+    Derived by: derive.lagrange.single_support_accelerations, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4, 4), row = rate
@@ -137,6 +140,7 @@ def ss_energy(x, p):
     """Total energy TE in J (kinetic + springs + gravity).
 
     Implements: Eq. 4.
+    Derived by: derive.kinematics.total_energy (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     returns: TE (J)
@@ -166,10 +170,47 @@ def ss_energy(x, p):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def ss_energy_parts(x, p, out):
+    """Energy partition of single support in J.
+
+    Implements: Eq. 4, term by term (A.1, A.3).
+    Derived by: derive.kernels.single_support_energy_parts (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (3,): kinetic (J), spring (J), gravitational (J)
+    Total ops: 29
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = (1/2)*M
+    w1 = M*R
+    w2 = theta_dot**2
+    w3 = L*cos_theta
+    w4 = w0*w2
+    # outputs
+    out[0] = L**2*w4 + L_dot**2*w0 + L_dot*sin_theta*theta_dot*w1 + R**2*w4 + w1*w2*w3
+    out[1] = (1/2)*K*(-L + L0)**2
+    out[2] = M*g*(R + w3)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_events(x, p, out):
     """Guard values of single support.
 
-    Implements: CONVENTIONS.md events.
+    Implements: docs/conventions.md events.
+    Derived by: derive.kernels.single_support_events (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (5,): touchdown (-1), takeoff (+1), upright (+1), falling_backward (-1), bottom_out (-1)
@@ -199,7 +240,8 @@ def ss_events(x, p, out):
 def ss_event_gradients(x, p, out):
     """Gradients of the single-support guards.
 
-    Implements: CONVENTIONS.md events.
+    Implements: docs/conventions.md events.
+    Derived by: derive.kernels.single_support_events, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (5, 4)
@@ -233,3 +275,30 @@ def ss_event_gradients(x, p, out):
     out[4, 1] = cos_theta
     out[4, 2] = 0
     out[4, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_start_margins(x, p, out):
+    """Margins of a valid upright start (all must be > 0).
+
+    Implements: docs/conventions.md, half cycle step 1.
+    Derived by: derive.kernels.start_margins (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    out: shape (3,): compressed (m), below_slack (m), swing_clearance (m)
+    Total ops: 6
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    cos_Theta = cos(Theta)
+    cos_theta = cos(theta)
+    # outputs
+    out[0] = L
+    out[1] = -L + L0
+    out[2] = L*cos_theta - L0*cos_Theta

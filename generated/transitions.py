@@ -1,10 +1,11 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 7e2cdadf717362e7
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 37736bf8e645aa7d
 """Reset maps at touchdown and lift-off, their Jacobians, and the step length.
 
-Each kernel reads flat float64 arrays (state ``x``, parameters ``p``; index constants in
-``layout``) and either writes its result into ``out`` or returns a float.  Kernels allocate
+Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
+constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
+result into ``out`` or returns a float.  Kernels allocate
 nothing, so they are compiled without numba's reference counting (``_nrt=False``).
 """
 
@@ -18,6 +19,7 @@ def touchdown_reset(x, p, out):
     """Single-support state at touchdown -> double-support state.
 
     Implements: Fig. 2, touchdown (theta2 = -Theta, L2 = L0).
+    Derived by: derive.kernels.touchdown_reset (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: double-support state, shape (6,)
@@ -46,6 +48,7 @@ def touchdown_reset_jacobian(x, p, out):
     """Jacobian of touchdown_reset.
 
     Implements: Fig. 2.
+    Derived by: derive.kernels.touchdown_reset, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (6, 4)
@@ -83,7 +86,8 @@ def touchdown_reset_jacobian(x, p, out):
 def touchdown_step_length(x, p):
     """Step length c2 - c1 (m) fixed at touchdown.
 
-    Implements: CONVENTIONS.md geometry.
+    Implements: A.2 at touchdown (docs/conventions.md geometry).
+    Derived by: derive.kernels.touchdown_step_length (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     returns: c2 - c1 (m)
@@ -107,7 +111,8 @@ def touchdown_step_length(x, p):
 def touchdown_step_length_gradient(x, p, out):
     """Gradient of touchdown_step_length.
 
-    Implements: CONVENTIONS.md geometry.
+    Implements: A.2 at touchdown, differentiated.
+    Derived by: derive.kernels.touchdown_step_length, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4,)
@@ -132,6 +137,7 @@ def liftoff_reset(x, p, out):
     """Double-support state at lift-off -> limb-2 single support.
 
     Implements: Eq. 2 (leading-limb rates).
+    Derived by: derive.kernels.liftoff_reset (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: single-support state, shape (4,)
@@ -168,6 +174,7 @@ def liftoff_reset_jacobian(x, p, out):
     """Jacobian of liftoff_reset.
 
     Implements: derivative of Eq. 2.
+    Derived by: derive.kernels.liftoff_reset, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
     out: shape (4, 6)
@@ -239,3 +246,23 @@ def liftoff_reset_jacobian(x, p, out):
     out[3, 3] = w25*w3
     out[3, 4] = L1_dot*L2*w8 + w11*w26 - w11*w27 - w16*(-L2*w1 - w23)
     out[3, 5] = -w17 - w26 + w27 + w5
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def upright_start(u, out):
+    """Upright single-support start of limb 1 from the shooter's unknowns.
+
+    Implements: docs/conventions.md, half cycle step 1 (theta = 0, L_dot = 0).
+    Derived by: derive.kernels.upright_start (docs/equations.md).
+    u: 0: L (m), 1: theta_dot (rad/s)
+    out: single-support state, shape (4,)
+    Total ops: 0
+    """
+    # inputs
+    L = u[0]
+    theta_dot = u[1]
+    # outputs
+    out[0] = 0
+    out[1] = L
+    out[2] = theta_dot
+    out[3] = 0

@@ -113,13 +113,13 @@ def test_digest_changes_with_compiled_code_only(fake_package):
     assert cache.source_digest(package / "core", generated) not in (before, changed)
 
 
-def test_writable_install_caches_by_digest_inside_package(fake_package, clean_cache_env):
+def test_writable_install_caches_by_digest_beside_generated_code(fake_package, clean_cache_env):
     package, generated = fake_package
-    older = package / "__pycache__" / "numba" / "0123456789abcdef"
+    older = generated / "__pycache__" / "numba" / "0123456789abcdef"
     older.mkdir(parents=True)
     chosen = cache.configure(package, generated)
     digest = cache.source_digest(package / "core", generated)
-    assert chosen == str(package / "__pycache__" / "numba" / digest)
+    assert chosen == str(generated / "__pycache__" / "numba" / digest)
     assert os.environ["NUMBA_CACHE_DIR"] == chosen and config.CACHE_DIR == chosen
     assert not older.exists()
 

@@ -9,8 +9,9 @@ lives there and imports nothing else of ours (tests/test_numba_cache.py checks b
 edit to compiled code starts a fresh cache (one full compile) while the front ends (solve/,
 data/, report/, cli/) change freely.
 
-``<base>`` is ``__pycache__/numba`` inside the package (older digests there are removed), or,
-when the package is not writable, a per-user ``~/.cache/rollerwalk/numba``.  A
+``<base>`` is ``__pycache__/numba`` inside the generated kernels' folder (machine code beside the
+code it was compiled from; older digests there are removed), or, when the package is not
+writable, a per-user ``~/.cache/rollerwalk/numba``.  A
 ``NUMBA_CACHE_DIR`` chosen by the user is left alone.
 """
 
@@ -74,7 +75,7 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
     generated = generated_dir() if generated is None else generated
     digest = source_digest(package / "core", generated)
     if _writable(package) and _writable(generated):
-        base = package / "__pycache__" / "numba"
+        base = generated / "__pycache__" / "numba"
         _remove_older(base, digest)
     else:
         base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"

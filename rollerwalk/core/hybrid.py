@@ -18,21 +18,16 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.double_support import ds_event_gradients, ds_rhs
-from ..generated.single_support import ss_event_gradients, ss_rhs
+from ..generated.single_support import ss_event_gradients, ss_rhs, ss_start_margins
 from ..generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
                                     touchdown_reset_jacobian, touchdown_step_length,
                                     touchdown_step_length_gradient)
 from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
-from .outcomes import Outcome
-from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2
+from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, STATE_SIZE, SS1, SS2
 
-#: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot).
-NCOL_FULL = 3
-#: Layout of the ``summary`` output array.
-T_TOUCHDOWN, T_LIFTOFF, T_FINAL, STEP_LENGTH, RHS_EVALUATIONS, THETA1_LIFTOFF = range(6)
-N_SUMMARY = 6
-_OK, _INVALID_START, _FALLING_BACKWARD = int(Outcome.OK), int(Outcome.INVALID_START), int(Outcome.FALLING_BACKWARD)
-_TIME_LIMIT, _INTEGRATION_FAILURE = int(Outcome.TIME_LIMIT), int(Outcome.INTEGRATION_FAILURE)
+#: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
+#: states from SS_L on (theta = 0 is fixed by the upright section).
+NCOL_FULL = lay.N_SS - lay.SS_L
 
 
 @njit(cache=True, error_model="numpy")
@@ -104,10 +99,14 @@ def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
 
 @njit(cache=True, error_model="numpy")
 def start_is_valid(x0, p):
-    """0 < L < L0 and the swing roller above the ground at the upright start."""
-    L = x0[lay.SS_L]
-    L0 = p[lay.P_H] - p[lay.P_R]
-    return 0.0 < L < L0 and L * np.cos(x0[lay.SS_THETA]) > L0 * np.cos(p[lay.P_THETA])
+    """0 < L < L0 and the swing roller above the ground at the upright start (the generated
+    ``ss_start_margins`` all positive)."""
+    margins = np.empty(lay.N_START_MARGINS)
+    ss_start_margins(x0, p, margins)
+    for k in range(lay.N_START_MARGINS):
+        if not margins[k] > 0.0:
+            return False
+    return True
 
 
 @njit(cache=True, error_model="numpy")
@@ -115,16 +114,16 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
                summary, x_final, phi_final, step_grad, t_final_grad):
     """Run one half cycle from the upright state ``x0`` of limb 1.
 
-    Writes ``summary`` (T_TOUCHDOWN, T_LIFTOFF, T_FINAL in s, STEP_LENGTH in m,
-    RHS_EVALUATIONS, THETA1_LIFTOFF in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
+    Writes ``summary`` (layout ``SUM_*``: touchdown, lift-off and final times in s, step
+    length in m, RHS evaluations, theta1 at lift-off in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
     sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
     respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
     """
     summary[:] = np.nan
     if not start_is_valid(x0, p):
-        return _INVALID_START, SS1
+        return lay.OUT_INVALID_START, SS1
     if x0[lay.SS_THETA_DOT] <= 0.0:
-        return _FALLING_BACKWARD, SS1
+        return lay.OUT_FALLING_BACKWARD, SS1
     phi = np.zeros((lay.N_SS, ncol))
     for c in range(ncol):
         phi[lay.SS_L + c, c] = 1.0
@@ -143,7 +142,7 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
             code, state = _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t,
                                      rec_y, rec_phase, rec_count, summary, x_final, phi_final,
                                      step_grad, t_final_grad)
-        if code != _OK:
+        if code != lay.OUT_OK:
             return code, phase
     return code, SS2
 
@@ -158,12 +157,13 @@ def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, r
     status, event, t, y, h, n_calls = integrate_phase(
         phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count)
     nfev += n_calls
-    summary[RHS_EVALUATIONS] = nfev
+    summary[lay.SUM_RHS_EVALUATIONS] = nfev
     if status != REACHED_EVENT:
-        return (_TIME_LIMIT if status == HIT_TIME_LIMIT else _INTEGRATION_FAILURE), (t, y, h, nfev)
+        code = lay.OUT_TIME_LIMIT if status == HIT_TIME_LIMIT else lay.OUT_INTEGRATION_FAILURE
+        return code, (t, y, h, nfev)
     if event != GOAL_EVENT[phase]:
         return EVENT_OUTCOME[phase, event], (t, y, h, nfev)
-    n = lay.N_DS if phase == DS else lay.N_SS
+    n = STATE_SIZE[phase]
     x, phi = _unpack(y, n, ncol)
     f_minus = np.empty(n)
     if phase == DS:
@@ -180,8 +180,8 @@ def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, r
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
     if phase == SS1:
-        summary[T_TOUCHDOWN] = t
-        summary[STEP_LENGTH] = touchdown_step_length(x, p)
+        summary[lay.SUM_T_TOUCHDOWN] = t
+        summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p)
         step_gradient = np.empty(lay.N_SS)
         touchdown_step_length_gradient(x, p, step_gradient)
         for c in range(ncol):
@@ -196,8 +196,8 @@ def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, r
         f_plus = np.empty(lay.N_DS)
         ds_rhs(x_new, p, f_plus)
     elif phase == DS:
-        summary[T_LIFTOFF] = t
-        summary[THETA1_LIFTOFF] = x[lay.DS_THETA1]
+        summary[lay.SUM_T_LIFTOFF] = t
+        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.DS_THETA1]
         x_new = np.empty(lay.N_SS)
         liftoff_reset(x, p, x_new)
         reset_jac = np.empty((lay.N_SS, lay.N_DS))
@@ -205,14 +205,14 @@ def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, r
         f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
     else:
-        summary[T_FINAL] = t
+        summary[lay.SUM_T_FINAL] = t
         x_final[:] = x
         for c in range(ncol):
             t_final_grad[c] = dt[c]
             for k in range(lay.N_SS):
                 phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
-        return _OK, (t, y, h, nfev)
+        return lay.OUT_OK, (t, y, h, nfev)
     phi = _saltation(phi, f_minus, dt, reset_jac, f_plus)
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x_new)
-    return _OK, (t, _pack(x_new, phi, ncol), h, nfev)
+    return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev)

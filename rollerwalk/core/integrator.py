@@ -17,7 +17,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 from ..generated import dop853_tableau as _coef
-from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, phase_events, phase_rhs
+from .phases import (EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events,
+                     phase_rhs)
 
 N_STAGES = _coef.N_STAGES                    # 12 stages of the 8th-order step
 N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  # + 3 stages for the dense output
@@ -201,7 +202,7 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
     ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays.
     """
     n = y0.size
-    nx = 6 if phase == 1 else 4
+    nx = STATE_SIZE[phase]
     jac = np.empty((nx, nx))
     K = np.empty((N_STAGES_EXTENDED, n))
     F = np.empty((INTERPOLATOR_POWER, n))

@@ -20,35 +20,32 @@ from numba import njit
 from ..generated import layout as lay
 from ..generated.double_support import ds_events, ds_jacobian, ds_rhs
 from ..generated.single_support import ss_events, ss_jacobian, ss_rhs
-from .outcomes import Outcome
 
-SS1, DS, SS2 = 0, 1, 2
-PHASE_NAMES = ("single support (limb 1)", "double support", "single support (limb 2)")
+SS1, DS, SS2 = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2
+PHASE_NAMES = lay.PHASE_NAMES
 N_EVENTS_MAX = max(lay.N_SS_EVENTS, lay.N_DS_EVENTS)
 
 #: State dimension of each phase.
-STATE_SIZE = np.array([lay.N_SS, lay.N_DS, lay.N_SS], dtype=np.int64)
+STATE_SIZE = np.array(lay.PHASE_STATE_SIZE, dtype=np.int64)
 #: Index of the event that ends each phase normally.
-GOAL_EVENT = np.array([lay.SS_EV_TOUCHDOWN, lay.DS_EV_LIFTOFF, lay.SS_EV_UPRIGHT], dtype=np.int64)
+GOAL_EVENT = np.array(lay.PHASE_GOAL_EVENT, dtype=np.int64)
 
 
 def _event_tables():
-    armed = np.zeros((3, N_EVENTS_MAX), dtype=np.bool_)
-    direction = np.zeros((3, N_EVENTS_MAX), dtype=np.int64)
-    outcome = np.full((3, N_EVENTS_MAX), int(Outcome.OK), dtype=np.int64)
-    ss_outcomes = {lay.SS_EV_TAKEOFF: Outcome.TAKEOFF, lay.SS_EV_FALLING_BACKWARD:
-                   Outcome.FALLING_BACKWARD, lay.SS_EV_BOTTOM_OUT: Outcome.BOTTOM_OUT}
-    ds_outcomes = {lay.DS_EV_LEADING_UNLOAD: Outcome.LEADING_UNLOAD,
-                   lay.DS_EV_FALLING_BACKWARD: Outcome.FALLING_BACKWARD,
-                   lay.DS_EV_BOTTOM_OUT: Outcome.BOTTOM_OUT}
-    for phase, n, dirs, failures in ((SS1, lay.N_SS_EVENTS, lay.SS_EVENT_DIRECTIONS, ss_outcomes),
-                                     (DS, lay.N_DS_EVENTS, lay.DS_EVENT_DIRECTIONS, ds_outcomes),
-                                     (SS2, lay.N_SS_EVENTS, lay.SS_EVENT_DIRECTIONS, ss_outcomes)):
-        direction[phase, :n] = dirs
+    """Per phase and event: armed (the phase's goal, or a guard that reports a failure), its
+    crossing direction, and the outcome it reports (all from derive/layout.py)."""
+    armed = np.zeros((lay.N_PHASES, N_EVENTS_MAX), dtype=np.bool_)
+    direction = np.zeros((lay.N_PHASES, N_EVENTS_MAX), dtype=np.int64)
+    outcome = np.full((lay.N_PHASES, N_EVENTS_MAX), lay.OUT_OK, dtype=np.int64)
+    for phase in range(lay.N_PHASES):
+        if lay.PHASE_IS_DOUBLE[phase]:
+            dirs, outcomes = lay.DS_EVENT_DIRECTIONS, lay.DS_EVENT_OUTCOMES
+        else:
+            dirs, outcomes = lay.SS_EVENT_DIRECTIONS, lay.SS_EVENT_OUTCOMES
+        direction[phase, :len(dirs)] = dirs
+        outcome[phase, :len(outcomes)] = outcomes
+        armed[phase, :len(outcomes)] = np.array(outcomes) != lay.OUT_OK
         armed[phase, GOAL_EVENT[phase]] = True
-        for event, result in failures.items():
-            armed[phase, event] = True
-            outcome[phase, event] = int(result)
     return armed, direction, outcome
 
 

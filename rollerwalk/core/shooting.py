@@ -1,84 +1,137 @@
 """Limit-cycle shooting: find L1(0), theta1_dot(0) (with L1_dot(0) = 0) of a periodic gait.
 
-Residual of the half-cycle map (CONVENTIONS.md), for unknowns u = (L, theta_dot) at the
-upright start of limb 1:
+Residual of the half-cycle map (docs/conventions.md), for unknowns u = (L, theta_dot) at the
+upright start of limb 1 (layout ``U_*``, ``RES_*``):
 
     r = [L2(tf) - L,  theta2_dot(tf) - theta_dot,  L2_dot(tf),  (c2 - c1)/tf - v]
 
 Four equations in two unknowns: energy conservation and the time-reversal symmetry of the
-model make them consistent, so a limit cycle is a zero of r.  Levenberg-Marquardt runs in
-compiled code with the exact Jacobian of r from the variational equations (hybrid.py).
+model make them consistent, so a limit cycle is a zero of r.  The one strategy
+(:func:`solve_periodic`), per start in ranked order:
+
+1. a Levenberg-Marquardt search at the coarse tolerance COARSE_RTOL, with the exact Jacobian
+   of r from the variational equations (hybrid.py), decides cheaply whether a gait is near;
+2. chord steps at the requested rtol with that Jacobian refine it: the first step is checked
+   by the gait's final half cycle itself (sensitivities and samples), so a converged solve
+   runs no extra half cycle; if that check fails, the steps are redone each checked by a
+   residual-only run (and so are later starts' refinements);
+3. if the chord steps do not contract, a full search at the requested rtol from the coarse
+   answer decides.
+
+The first start that converges wins, else the closest attempt is reported.  Every search
+returns a :data:`Search` record; the solve a :data:`Solution`.
 """
 
 from __future__ import annotations
+
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from .hybrid import N_SUMMARY, STEP_LENGTH, T_FINAL, _INVALID_START, _OK, half_cycle
-from .outcomes import Outcome
+from ..generated.limb import slack_length
+from ..generated.transitions import upright_start
+from .hybrid import half_cycle
 
-N_OUTCOMES = len(Outcome)
-_NOT_CONVERGED = int(Outcome.NOT_CONVERGED)
-N_RESIDUALS = 4
-N_UNKNOWNS = 2
+#: One search from one start: converged, u (N_UNKNOWNS,), |r|, iterations, failure (OK or the
+#: outcome code of the last failed trial) and dr/du (N_RESIDUALS, N_UNKNOWNS) at u.
+Search = namedtuple("Search", ["converged", "u", "r_norm", "iterations", "failure", "jac"])
+#: A whole solve: the winning (or closest) search, and the outcome and phase reached by the
+#: gait's final half cycle (whose outputs are written into the caller's arrays).
+Solution = namedtuple("Solution", ["converged", "u", "r_norm", "iterations", "failure",
+                                   "final_outcome", "final_phase"])
+
+#: Levenberg-Marquardt: iterations before a search gives up (a converging search needs < 10).
 MAX_ITERATIONS = 40
-#: A search whose residual has not halved over this many iterations, far from tolerance
-#: (|r| > 1e3 tol), stalled; so has one whose residual has not dropped by CREEP_FACTOR over
-#: as many iterations at |r| > 10 tol (it creeps along a bound of the admissible starts,
-#: e.g. L -> L0, towards a minimum of |r| that is not a zero).
+#: A search whose |r| has not fallen by STALL_FACTOR over STALL_WINDOW iterations while far
+#: from tolerance (|r| > STALL_FAR * tol) stalled; so has one that has not fallen by
+#: CREEP_FACTOR over as many iterations at |r| > CREEP_FAR * tol: it creeps along a bound of
+#: the admissible starts (e.g. L -> L0) towards a minimum of |r| that is not a zero.  Measured
+#: on the 50 x 50 benchmark map and five other planes: the same gait sets, ~45 % less time on
+#: points without a gait than running all MAX_ITERATIONS.
 STALL_WINDOW = 4
+STALL_FACTOR = 0.5
+STALL_FAR = 1e3
 CREEP_FACTOR = 0.9
-#: Largest Newton step allowed per iteration: (m, rad/s).
+CREEP_FAR = 10.0
+#: Largest step per iteration in (L in m, theta_dot in rad/s): about a tenth of the admissible
+#: range of each, so that a step from a good start cannot jump over the gait's basin.
 MAX_STEP = np.array([0.02, 0.3])
+#: Initial Marquardt damping (relative to diag J^T J), its change on a rejected / accepted
+#: trial, and its bounds: the classic choices (Marquardt 1963; Nocedal & Wright, ch. 10).
+INITIAL_DAMPING = 1e-3
+DAMPING_FACTOR = 10.0
+MIN_DAMPING = 1e-12
+MAX_DAMPING = 1e12
+#: A trial step shorter than this (relative to |u|) is below rounding: the residual is at its
+#: floor and the search stops there.
+STEP_FLOOR = 1e-14
+
+#: Coarse stage: find the gait (or give up) at this integration tolerance and |r| first; its
+#: absolute tolerance is ATOL_PER_RTOL * its rtol (states are O(1) in SI units).
+COARSE_RTOL = 1e-6
+COARSE_TOL = 1e-5
+ATOL_PER_RTOL = 1e-2
+#: Chord steps tried before the refinement falls back to a full search; each must shrink |r|
+#: by CHORD_CONTRACTION (the coarse Jacobian is accurate to ~COARSE_RTOL, so a step gains
+#: several digits; one step is enough for every gait of the test suite and figures).
+CHORD_ITERATIONS = 4
+CHORD_CONTRACTION = 0.1
 
 
 @njit(cache=True, error_model="numpy")
 def residual(u, p, speed, rtol, atol, t_max, ncol):
-    """(outcome, r (4,), dr/du (4, 2), summary, x_final, phi_final) for unknowns u."""
-    x0 = np.array([0.0, u[0], u[1], 0.0])
+    """(outcome, r (N_RESIDUALS,), dr/du (N_RESIDUALS, N_UNKNOWNS), summary, x_final,
+    phi_final) for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian, NaN)."""
+    x0 = np.empty(lay.N_SS)
+    upright_start(u, x0)
     rec_t = np.empty(0)
-    rec_y = np.empty((0, 6))
+    rec_y = np.empty((0, lay.N_DS))
     rec_phase = np.empty(0, dtype=np.int64)
     rec_count = np.zeros(1, dtype=np.int64)
-    summary = np.empty(N_SUMMARY)
+    summary = np.empty(lay.N_SUMMARY)
     x_final = np.empty(lay.N_SS)
     phi_final = np.empty((lay.N_SS, ncol))
     step_grad = np.empty(ncol)
     t_final_grad = np.empty(ncol)
     outcome, _ = half_cycle(x0, p, rtol, atol, t_max, ncol, 0.0, rec_t, rec_y, rec_phase,
                             rec_count, summary, x_final, phi_final, step_grad, t_final_grad)
-    jac = np.full((N_RESIDUALS, N_UNKNOWNS), np.nan)
-    if outcome != _OK:
-        return outcome, np.full(N_RESIDUALS, np.nan), jac, summary, x_final, phi_final
+    jac = np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan)
+    if outcome != lay.OUT_OK:
+        return outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final
     r = residual_of_run(u, speed, summary, x_final)
-    tf = summary[T_FINAL]
-    step = summary[STEP_LENGTH]
-    for c in range(min(ncol, N_UNKNOWNS)):
-        jac[0, c] = phi_final[lay.SS_L, c] - (1.0 if c == 0 else 0.0)
-        jac[1, c] = phi_final[lay.SS_THETA_DOT, c] - (1.0 if c == 1 else 0.0)
-        jac[2, c] = phi_final[lay.SS_L_DOT, c]
-        jac[3, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
+    tf = summary[lay.SUM_T_FINAL]
+    step = summary[lay.SUM_STEP_LENGTH]
+    # sensitivity column c is d/d(initial SS_L + c): columns U_L and U_THETA_DOT are the unknowns
+    for c in range(min(ncol, lay.N_UNKNOWNS)):
+        jac[lay.RES_L, c] = phi_final[lay.SS_L, c] - (1.0 if c == lay.U_L else 0.0)
+        jac[lay.RES_THETA_DOT, c] = phi_final[lay.SS_THETA_DOT, c] - (1.0 if c == lay.U_THETA_DOT else 0.0)
+        jac[lay.RES_L_DOT, c] = phi_final[lay.SS_L_DOT, c]
+        jac[lay.RES_SPEED, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
     return outcome, r, jac, summary, x_final, phi_final
 
 
 @njit(cache=True, error_model="numpy")
 def residual_of_run(u, speed, summary, x_final):
-    """r (4,) of a completed half cycle from the upright start (0, u[0], u[1], 0)."""
-    return np.array([x_final[lay.SS_L] - u[0], x_final[lay.SS_THETA_DOT] - u[1],
-                     x_final[lay.SS_L_DOT], summary[STEP_LENGTH] / summary[T_FINAL] - speed])
+    """r (N_RESIDUALS,) of a completed half cycle from the upright start of unknowns u."""
+    r = np.empty(lay.N_RESIDUALS)
+    r[lay.RES_L] = x_final[lay.SS_L] - u[lay.U_L]
+    r[lay.RES_THETA_DOT] = x_final[lay.SS_THETA_DOT] - u[lay.U_THETA_DOT]
+    r[lay.RES_L_DOT] = x_final[lay.SS_L_DOT]
+    r[lay.RES_SPEED] = summary[lay.SUM_STEP_LENGTH] / summary[lay.SUM_T_FINAL] - speed
+    return r
 
 
 @njit(cache=True, error_model="numpy")
 def _normal_equations(jac, r):
     """J^T J (2 x 2) and J^T r (2,), written out: no BLAS for a 4 x 2 product."""
-    jtj = np.zeros((N_UNKNOWNS, N_UNKNOWNS))
-    jtr = np.zeros(N_UNKNOWNS)
-    for i in range(N_RESIDUALS):
-        for a in range(N_UNKNOWNS):
+    jtj = np.zeros((lay.N_UNKNOWNS, lay.N_UNKNOWNS))
+    jtr = np.zeros(lay.N_UNKNOWNS)
+    for i in range(lay.N_RESIDUALS):
+        for a in range(lay.N_UNKNOWNS):
             jtr[a] += jac[i, a] * r[i]
-            for b in range(N_UNKNOWNS):
+            for b in range(lay.N_UNKNOWNS):
                 jtj[a, b] += jac[i, a] * jac[i, b]
     return jtj, jtr
 
@@ -86,64 +139,6 @@ def _normal_equations(jac, r):
 @njit(cache=True, error_model="numpy")
 def _norm(r):
     return np.sqrt(np.sum(r * r))
-
-
-#: Coarse stage of the shooter: find the gait (or give up) at this tolerance first.
-COARSE_RTOL = 1e-6
-COARSE_TOL = 1e-5
-
-
-@njit(cache=True, error_model="numpy")
-def shoot(u0, p, speed, rtol, atol, t_max, tol):
-    """Find a zero of the residual from u0: a coarse search at COARSE_RTOL decides whether there
-    is a gait nearby (cheaply), then the requested rtol refines it to ``tol``: first by chord
-    steps with the coarse search's Jacobian (residuals only, no variational equations), and by a
-    full search if they do not converge.
-
-    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK).
-    """
-    iterations = 0
-    if rtol < COARSE_RTOL and tol < COARSE_TOL:
-        found, u0, r_norm, iterations, failure, jac = levenberg_marquardt(
-            u0, p, speed, COARSE_RTOL, COARSE_RTOL * 1e-2, t_max, COARSE_TOL)
-        if not found:
-            return False, u0, r_norm, iterations, failure
-        converged, u, r_norm, more = chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol)
-        iterations += more
-        if converged:
-            return True, u, r_norm, iterations, _OK
-    converged, u, r_norm, more, failure, _ = levenberg_marquardt(u0, p, speed, rtol, atol, t_max,
-                                                                 tol)
-    return converged, u, r_norm, iterations + more, failure
-
-
-#: Chord steps tried before the refinement falls back to a full search; each must shrink |r|
-#: by CHORD_CONTRACTION (the coarse Jacobian is accurate to ~COARSE_RTOL, so a step gains
-#: several digits).
-CHORD_ITERATIONS = 4
-CHORD_CONTRACTION = 0.1
-
-
-@njit(cache=True, error_model="numpy")
-def chord_refine(u0, jac, p, speed, rtol, atol, t_max, tol):
-    """Gauss-Newton steps with a fixed Jacobian ``jac`` from u0 (residual evaluations only).
-
-    Returns (converged, u, |r|, steps taken).
-    """
-    u = u0.copy()
-    previous = np.inf
-    for steps in range(CHORD_ITERATIONS + 1):
-        outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
-        if outcome != _OK:
-            return False, u, np.inf, steps
-        r_norm = _norm(r)
-        if r_norm < tol:
-            return True, u, r_norm, steps
-        if r_norm > CHORD_CONTRACTION * previous or steps == CHORD_ITERATIONS:
-            return False, u, r_norm, steps
-        previous = r_norm
-        u = u - _gauss_newton_step(jac, r)
-    return False, u, np.inf, CHORD_ITERATIONS
 
 
 @njit(cache=True, error_model="numpy")
@@ -156,54 +151,60 @@ def _gauss_newton_step(jac, r):
 
 
 @njit(cache=True, error_model="numpy")
-def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
-    """Levenberg-Marquardt from u0 with the exact residual Jacobian.
+def _stalled(history, iteration, r_norm, tol):
+    """The stall and creep tests (STALL_WINDOW) on the |r| history of a search."""
+    if iteration <= STALL_WINDOW:
+        return False
+    before = history[iteration - STALL_WINDOW]
+    return ((r_norm > STALL_FAR * tol and r_norm > STALL_FACTOR * before) or
+            (r_norm > CREEP_FAR * tol and r_norm > CREEP_FACTOR * before))
 
-    Returns (converged, u, |r|, iterations, outcome of the last failed trial or OK, dr/du).
-    """
+
+@njit(cache=True, error_model="numpy")
+def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
+    """Levenberg-Marquardt from u0 with the exact residual Jacobian; returns a Search."""
     u = u0.copy()
-    outcome, r, jac, _, _, _ = residual(u, p, speed, rtol, atol, t_max, N_UNKNOWNS)
-    if outcome != _OK:
-        return False, u, np.inf, 0, outcome, jac
+    outcome, r, jac, _, _, _ = residual(u, p, speed, rtol, atol, t_max, lay.N_UNKNOWNS)
+    if outcome != lay.OUT_OK:
+        return Search(False, u, np.inf, 0, outcome, jac)
     r_norm = _norm(r)
-    damping = 1e-3
-    last_failure = _OK
+    damping = INITIAL_DAMPING
+    last_failure = lay.OUT_OK
     history = np.full(MAX_ITERATIONS + 1, np.inf)
     for iteration in range(1, MAX_ITERATIONS + 1):
         history[iteration] = r_norm
         if r_norm < tol:
-            return True, u, r_norm, iteration - 1, _OK, jac
-        if iteration > STALL_WINDOW and (
-                (r_norm > 1e3 * tol and r_norm > 0.5 * history[iteration - STALL_WINDOW]) or
-                (r_norm > 10.0 * tol and r_norm > CREEP_FACTOR * history[iteration - STALL_WINDOW])):
-            return False, u, r_norm, iteration - 1, last_failure, jac
+            return Search(True, u, r_norm, iteration - 1, lay.OUT_OK, jac)
+        if _stalled(history, iteration, r_norm, tol):
+            return Search(False, u, r_norm, iteration - 1, last_failure, jac)
         jtj, jtr = _normal_equations(jac, r)
         accepted = False
-        while damping < 1e12:
+        while damping < MAX_DAMPING:
             a = jtj[0, 0] * (1.0 + damping)
             b = jtj[0, 1]
             d = jtj[1, 1] * (1.0 + damping)
             det = a * d - b * b
             step = np.array([-(d * jtr[0] - b * jtr[1]) / det, -(a * jtr[1] - b * jtr[0]) / det])
             scale = 1.0
-            for k in range(N_UNKNOWNS):
+            for k in range(lay.N_UNKNOWNS):
                 if abs(step[k]) > MAX_STEP[k]:
                     scale = min(scale, MAX_STEP[k] / abs(step[k]))
             trial = u + scale * step
-            t_outcome, t_r, t_jac, _, _, _ = residual(trial, p, speed, rtol, atol, t_max, N_UNKNOWNS)
-            if t_outcome == _OK and _norm(t_r) < r_norm:
+            t_outcome, t_r, t_jac, _, _, _ = residual(trial, p, speed, rtol, atol, t_max,
+                                                      lay.N_UNKNOWNS)
+            if t_outcome == lay.OUT_OK and _norm(t_r) < r_norm:
                 u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
-                damping = max(damping / 10.0, 1e-12)
+                damping = max(damping / DAMPING_FACTOR, MIN_DAMPING)
                 accepted = True
                 break
-            if t_outcome != _OK:
+            if t_outcome != lay.OUT_OK:
                 last_failure = t_outcome
-            elif _norm(step) * scale < 1e-14 * (1.0 + _norm(u)):
+            elif _norm(step) * scale < STEP_FLOOR * (1.0 + _norm(u)):
                 break  # no representable progress: the residual is at its floor
-            damping *= 10.0
+            damping *= DAMPING_FACTOR
         if not accepted:
-            return r_norm < tol, u, r_norm, iteration, last_failure, jac
-    return r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure, jac
+            return Search(r_norm < tol, u, r_norm, iteration, last_failure, jac)
+    return Search(r_norm < tol, u, r_norm, MAX_ITERATIONS, last_failure, jac)
 
 
 #: Default starting grid, as multiples of the static compression M g / K and of v / (L0 + R) ...
@@ -226,23 +227,25 @@ def default_guesses(p, speed, t_max, compression, rates, interval):
     Lengths L = L0 - compression * M g / K and L0 cos(Theta) + interval * (L0 - L0 cos(Theta)),
     rates theta_dot = rates * v / (L + R).  Returns (guesses (n, 2), norms (n,), outcomes (n,)).
     """
-    L0 = p[lay.P_H] - p[lay.P_R]
+    L0 = slack_length(p)
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
     lowest = L0 * np.cos(p[lay.P_THETA])
     lengths = np.concatenate((L0 - compression * static, lowest + interval * (L0 - lowest)))
     n = lengths.size * rates.size
-    guesses = np.empty((n, N_UNKNOWNS))
+    guesses = np.empty((n, lay.N_UNKNOWNS))
     norms = np.empty(n)
     outcomes = np.empty(n, dtype=np.int64)
     k = 0
     for L in lengths:
         for rate in rates:
-            u = np.array([L, rate * speed / (L + p[lay.P_R])])
-            outcome, r, _, _, _, _ = residual(u, p, speed, RANKING_RTOL, RANKING_RTOL * 1e-2,
-                                              t_max, 0)
+            u = np.empty(lay.N_UNKNOWNS)
+            u[lay.U_L] = L
+            u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
+            outcome, r, _, _, _, _ = residual(u, p, speed, RANKING_RTOL,
+                                              RANKING_RTOL * ATOL_PER_RTOL, t_max, 0)
             guesses[k] = u
             outcomes[k] = outcome
-            norms[k] = _norm(r) if outcome == _OK else np.inf
+            norms[k] = _norm(r) if outcome == lay.OUT_OK else np.inf
             k += 1
     order = np.argsort(norms, kind="mergesort")
     return guesses[order], norms[order], outcomes[order]
@@ -251,12 +254,12 @@ def default_guesses(p, speed, t_max, compression, rates, interval):
 @njit(cache=True, error_model="numpy")
 def typical_failure(outcomes):
     """Most common failure among start outcomes, preferring a physical one to INVALID_START."""
-    counts = np.zeros(N_OUTCOMES, dtype=np.int64)
+    counts = np.zeros(lay.N_OUTCOMES, dtype=np.int64)
     for code in outcomes:
         counts[code] += 1
-    counts[_OK] = 0
-    if counts.sum() > counts[_INVALID_START]:
-        counts[_INVALID_START] = 0
+    counts[lay.OUT_OK] = 0
+    if counts.sum() > counts[lay.OUT_INVALID_START]:
+        counts[lay.OUT_INVALID_START] = 0
     return np.argmax(counts)
 
 
@@ -266,103 +269,135 @@ def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
     of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
     when none of them simulates: then n = 0)."""
     if np.isfinite(guess[0]):
-        return guess.reshape(1, N_UNKNOWNS).copy(), _OK
+        return guess.reshape(1, lay.N_UNKNOWNS).copy(), lay.OUT_OK
     ranked, norms, outcomes = default_guesses(p, speed, t_max, compression, rates, interval)
     n_finite = 0
     for norm in norms:
         n_finite += np.isfinite(norm)
     if n_finite == 0:
         return ranked[:0].copy(), typical_failure(outcomes)
-    return ranked[:min(n_finite, max_starts)].copy(), _OK
+    return ranked[:min(n_finite, max_starts)].copy(), lay.OUT_OK
 
 
 @njit(cache=True, error_model="numpy")
-def _no_gait(closest):
-    """Report of the closest failed search: a start that could not be simulated says why,
-    a stalled search says NOT_CONVERGED."""
-    converged, u, r_norm, iterations, failure = closest
-    return False, u, r_norm, iterations, failure if not np.isfinite(r_norm) else _NOT_CONVERGED
+def _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+                      rec_count, summary, x_final, phi_final):
+    """The gait's half cycle with sensitivities and samples; returns (outcome, phase)."""
+    x0 = np.empty(lay.N_SS)
+    upright_start(u, x0)
+    rec_count[0] = 0
+    return half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
+                      rec_count, summary, x_final, phi_final, np.empty(ncol), np.empty(ncol))
 
 
 @njit(cache=True, error_model="numpy")
-def find_limit_cycle(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
-                     max_starts):
-    """Shoot from ``guess`` (L, theta_dot) or, when it is NaN, from the ``max_starts`` best of
-    the ranked default starts; the first converged search wins, else the closest one.
+def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
+    """Chord steps from u0 (whose residual is r0) with the fixed Jacobian ``jac``, each checked
+    by a residual-only half cycle.  Returns (converged, u, |r|, steps taken)."""
+    u = u0.copy()
+    r = r0
+    previous = np.inf
+    for steps in range(CHORD_ITERATIONS + 1):
+        if steps > 0:
+            outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+            if outcome != lay.OUT_OK:
+                return False, u, np.inf, steps
+        r_norm = _norm(r)
+        if not np.isfinite(r_norm):
+            return False, u, np.inf, steps
+        if r_norm < tol:
+            return True, u, r_norm, steps
+        if r_norm > CHORD_CONTRACTION * previous or steps == CHORD_ITERATIONS:
+            return False, u, r_norm, steps
+        previous = r_norm
+        u = u - _gauss_newton_step(jac, r)
+    return False, u, np.inf, CHORD_ITERATIONS
 
-    Returns (converged, u, |r|, iterations, failure: OK, the starts' typical outcome when no
-    start simulates, the failed search's last outcome when its |r| is infinite, or
-    NOT_CONVERGED).
-    """
-    starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval, max_starts)
-    if failure != _OK:
-        return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, failure
-    closest = (False, starts[0].copy(), np.inf, 0, _OK)
-    for k in range(starts.shape[0]):
-        attempt = shoot(starts[k], p, speed, rtol, atol, t_max, tol)
-        if attempt[0]:
-            return attempt
-        if k == 0 or attempt[2] < closest[2]:
-            closest = attempt
-    return _no_gait(closest)
+
+@njit(cache=True, error_model="numpy")
+def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
+            rec_phase, rec_count, summary, x_final, phi_final):
+    """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
+    checked by the gait's final half cycle itself (no extra run when it converges, as it does
+    for nearly every gait); when that check fails, the chord steps are redone with each one
+    checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
+    are refined that way from the outset.  Returns (Search, final outcome, final phase,
+    optimistic for the next start)."""
+    ncol = phi_final.shape[1]
+    outcome, r0, _, _, _, _ = residual(coarse.u, p, speed, rtol, atol, t_max, 0)
+    if optimistic and outcome == lay.OUT_OK:
+        u = coarse.u - _gauss_newton_step(coarse.jac, r0)
+        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y,
+                                         rec_phase, rec_count, summary, x_final, phi_final)
+        if final == lay.OUT_OK:
+            r_norm = _norm(residual_of_run(u, speed, summary, x_final))
+            if r_norm < tol:
+                return (Search(True, u, r_norm, coarse.iterations + 1, lay.OUT_OK, coarse.jac),
+                        final, phase, True)
+    if outcome != lay.OUT_OK:
+        r0 = np.full(lay.N_RESIDUALS, np.inf)
+    converged, u, r_norm, steps = _chord_steps(coarse.u, r0, coarse.jac, p, speed, rtol, atol,
+                                               t_max, tol)
+    iterations = coarse.iterations + steps
+    if converged:
+        search = Search(True, u, r_norm, iterations, lay.OUT_OK, coarse.jac)
+    else:
+        full = levenberg_marquardt(coarse.u, p, speed, rtol, atol, t_max, tol)
+        search = Search(full.converged, full.u, full.r_norm, iterations + full.iterations,
+                        full.failure, full.jac)
+        if not search.converged:
+            return search, lay.OUT_OK, 0, False
+    final, phase = _final_half_cycle(search.u, p, rtol, atol, t_max, ncol, dt_out, rec_t,
+                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final)
+    return search, final, phase, False
+
+
+@njit(cache=True, error_model="numpy")
+def _search(start, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
+            rec_phase, rec_count, summary, x_final, phi_final):
+    """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
+    if rtol < COARSE_RTOL and tol < COARSE_TOL:
+        coarse = levenberg_marquardt(start, p, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL,
+                                     t_max, COARSE_TOL)
+        if not coarse.converged:
+            return coarse, lay.OUT_OK, 0, optimistic
+        return _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t,
+                       rec_y, rec_phase, rec_count, summary, x_final, phi_final)
+    search = levenberg_marquardt(start, p, speed, rtol, atol, t_max, tol)
+    if not search.converged:
+        return search, lay.OUT_OK, 0, optimistic
+    final, phase = _final_half_cycle(search.u, p, rtol, atol, t_max, phi_final.shape[1],
+                                     dt_out, rec_t, rec_y, rec_phase, rec_count, summary,
+                                     x_final, phi_final)
+    return search, final, phase, optimistic
 
 
 @njit(cache=True, error_model="numpy")
 def solve_periodic(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
                    max_starts, dt_out, rec_t, rec_y, rec_phase, rec_count, summary, x_final,
                    phi_final):
-    """find_limit_cycle, then the gait's half cycle with sensitivities (ncol = phi_final's
-    columns) and samples, in one compiled call (one cached library loads for a whole solve).
+    """The shooter (module docstring) in one compiled call: from ``guess`` (L, theta_dot), or
+    when it is NaN from the ``max_starts`` best ranked default starts; the gait's final half
+    cycle (sensitivity columns: phi_final's, samples every ``dt_out`` s) is written into the
+    output arrays as by :func:`hybrid.half_cycle`.
 
-    Fast path (it is what find_limit_cycle does, minus one half cycle): the coarse searches
-    over the starts; from the first that converges, one chord step at ``rtol``, and the final
-    half cycle itself checks |r| < tol.  If that check fails, find_limit_cycle repeats the
-    whole search with every refinement checked, so the answer is the same as its own.
-
-    Returns (converged, u, |r|, iterations, failure, final half-cycle outcome, phase reached);
-    the half-cycle outputs are written as by :func:`hybrid.half_cycle`.
+    Returns a Solution.  ``failure``: OK; the starts' typical outcome when no start simulates;
+    the closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
-    ncol = phi_final.shape[1]
-    if rtol < COARSE_RTOL and tol < COARSE_TOL:
-        starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval,
-                                  max_starts)
-        if failure != _OK:
-            return False, np.full(N_UNKNOWNS, np.nan), np.inf, 0, failure, _OK, 0
-        closest = (False, starts[0].copy(), np.inf, 0, _OK)
-        found = False
-        for k in range(starts.shape[0]):
-            found, u, r_norm, iterations, failure, jac = levenberg_marquardt(
-                starts[k], p, speed, COARSE_RTOL, COARSE_RTOL * 1e-2, t_max, COARSE_TOL)
-            if found:
-                outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
-                if outcome == _OK:
-                    u = u - _gauss_newton_step(jac, r)
-                    outcome, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out,
-                                                       rec_t, rec_y, rec_phase, rec_count,
-                                                       summary, x_final, phi_final)
-                    if outcome == _OK:
-                        r_norm = _norm(residual_of_run(u, speed, summary, x_final))
-                        if r_norm < tol:
-                            return True, u, r_norm, iterations + 1, _OK, outcome, phase
-                break       # not refined this way: the checked search below decides
-            if k == 0 or r_norm < closest[2]:
-                closest = (found, u, r_norm, iterations, failure)
-        if not found:
-            converged, u, r_norm, iterations, failure = _no_gait(closest)
-            return converged, u, r_norm, iterations, failure, _OK, 0
-    converged, u, r_norm, iterations, failure = find_limit_cycle(
-        p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts)
-    if not converged:
-        return converged, u, r_norm, iterations, failure, _OK, 0
-    rec_count[0] = 0
-    outcome, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y,
-                                       rec_phase, rec_count, summary, x_final, phi_final)
-    return converged, u, r_norm, iterations, failure, outcome, phase
-
-
-@njit(cache=True, error_model="numpy")
-def _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-                      rec_count, summary, x_final, phi_final):
-    x0 = np.array([0.0, u[0], u[1], 0.0])
-    return half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-                      rec_count, summary, x_final, phi_final, np.empty(ncol), np.empty(ncol))
+    starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval, max_starts)
+    if failure != lay.OUT_OK:
+        return Solution(False, np.full(lay.N_UNKNOWNS, np.nan), np.inf, 0, failure, lay.OUT_OK, 0)
+    closest = Search(False, starts[0].copy(), np.inf, 0, lay.OUT_OK,
+                     np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan))
+    optimistic = True
+    for k in range(starts.shape[0]):
+        search, outcome, phase, optimistic = _search(
+            starts[k], optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
+            rec_phase, rec_count, summary, x_final, phi_final)
+        if search.converged:
+            return Solution(True, search.u, search.r_norm, search.iterations, lay.OUT_OK,
+                            outcome, phase)
+        if k == 0 or search.r_norm < closest.r_norm:
+            closest = search
+    failure = closest.failure if not np.isfinite(closest.r_norm) else lay.OUT_NOT_CONVERGED
+    return Solution(False, closest.u, closest.r_norm, closest.iterations, failure, lay.OUT_OK, 0)

@@ -12,6 +12,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..generated import layout as lay
+from ..generated.limb import slack_length
 
 
 class ParameterError(ValueError):
@@ -26,7 +27,8 @@ class ModelParameters:
     """Roller-foot spring-mass walker.
 
     radius R (m), stiffness K (N/m), angle Theta (degrees from vertical), mass M (kg),
-    height H (m, upright unstretched; spring slack length L0 = H - R), gravity g (m/s^2).
+    height H (m, upright unstretched; the spring slack length L0 is the height less the
+    radius), gravity g (m/s^2).
     """
 
     radius: float = _DEFAULTS["R"]
@@ -51,14 +53,14 @@ class ModelParameters:
             raise ParameterError(f"radius must be >= 0 m, got {self.radius!r}")
         if self.radius >= self.height:
             raise ParameterError(f"radius ({self.radius} m) must be smaller than height "
-                                 f"({self.height} m): the spring slack length L0 = H - R must be > 0")
+                                 f"({self.height} m): the spring slack length (height less radius) must be > 0")
         if not 0 < self.angle < 90:
             raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
 
     @property
     def slack_length(self) -> float:
-        """L0 = H - R in m."""
-        return self.height - self.radius
+        """L0 in m (the generated ``slack_length`` kernel, evaluated in Python)."""
+        return float(slack_length.py_func(self.to_array()))
 
     @property
     def body_weight(self) -> float:

@@ -14,19 +14,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..generated import layout as lay
-from ..core.hybrid import (N_SUMMARY, NCOL_FULL, RHS_EVALUATIONS, STEP_LENGTH, T_FINAL, T_LIFTOFF, T_TOUCHDOWN,
-                     THETA1_LIFTOFF, half_cycle)
+from ..core.hybrid import NCOL_FULL, half_cycle
 from ..core.shooting import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
-                          GUESS_INTERVAL, GUESS_RATE, solve_periodic)
+                          GUESS_INTERVAL, GUESS_RATE, ATOL_PER_RTOL, solve_periodic)
 from ..core.outcomes import Outcome
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from ..core.phases import PHASE_NAMES
 from .stability import floquet_multipliers, is_stable
-from ..core.samples import C_COP1, C_COP2, C_F1, C_F2, C_T, evaluate_samples
+from ..core.samples import evaluate_samples
 from .trajectory import Trajectory
 
-#: Absolute tolerance as a fraction of rtol (states are O(1) in SI units).
-ATOL_PER_RTOL = 1e-2
 #: Longest half cycle simulated before giving up (s).
 T_MAX = 10.0
 #: Shooter convergence: Euclidean norm of the residual (mixed SI units: m, rad/s, m/s).
@@ -64,12 +61,13 @@ def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float =
     (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
     rtol = check_rtol(rtol)
     p = params.to_array()
-    x0 = np.array([0.0, float(L), float(theta_dot), float(L_dot)])
+    x0 = np.zeros(lay.N_SS)      # upright: theta = 0
+    x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = float(L), float(theta_dot), float(L_dot)
     ncol = NCOL_FULL if variational else 0
     out = _Outputs(dt_out, t_max, ncol)
     outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, ncol, dt_out,
                                 *out.arrays(), np.empty(ncol), np.empty(ncol))
-    return out.half_cycle(params, p, x0[1:], outcome, phase, dt_out)
+    return out.half_cycle(params, p, x0[lay.SS_L:], outcome, phase, dt_out)
 
 
 class _Outputs:
@@ -82,7 +80,7 @@ class _Outputs:
         self.rec_y = np.empty((capacity, lay.N_DS))
         self.rec_phase = np.empty(capacity, dtype=np.int64)
         self.rec_count = np.zeros(1, dtype=np.int64)
-        self.summary = np.empty(N_SUMMARY)
+        self.summary = np.empty(lay.N_SUMMARY)
         self.x_final = np.full(lay.N_SS, np.nan)
         self.phi_final = np.full((lay.N_SS, ncol), np.nan)
 
@@ -94,14 +92,16 @@ class _Outputs:
         summary = self.summary
         trajectory = None
         if dt_out > 0:
-            step = summary[STEP_LENGTH] if np.isfinite(summary[STEP_LENGTH]) else 0.0
+            step = summary[lay.SUM_STEP_LENGTH]
+            step = step if np.isfinite(step) else 0.0
             trajectory = Trajectory(evaluate_samples(self.rec_t, self.rec_y, self.rec_phase,
                                                      int(self.rec_count[0]), p, step),
                                     params.body_weight)
-        evaluations = summary[RHS_EVALUATIONS]
+        evaluations = summary[lay.SUM_RHS_EVALUATIONS]
         return HalfCycle(params, tuple(float(v) for v in initial_state), Outcome(outcome),
-                         PHASE_NAMES[phase], summary[T_TOUCHDOWN], summary[T_LIFTOFF],
-                         summary[T_FINAL], summary[STEP_LENGTH], summary[THETA1_LIFTOFF],
+                         PHASE_NAMES[phase], summary[lay.SUM_T_TOUCHDOWN], summary[lay.SUM_T_LIFTOFF],
+                         summary[lay.SUM_T_FINAL], summary[lay.SUM_STEP_LENGTH],
+                         summary[lay.SUM_THETA1_LIFTOFF],
                          self.x_final, int(evaluations) if np.isfinite(evaluations) else 0,
                          trajectory, self.phi_final if self.phi_final.shape[1] else None)
 
@@ -180,10 +180,10 @@ class Gait:
         touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
         Returns the two sample masks and Fx, Fy (N) in that order."""
         data = self.half.trajectory.data
-        early = data[:, C_T] >= self.half.touchdown_time
-        late = data[:, C_T] <= self.half.liftoff_time
-        fx = np.concatenate([data[early, C_F2], data[late, C_F1]])
-        fy = np.concatenate([data[early, C_F2 + 1], data[late, C_F1 + 1]])
+        early = data[:, lay.COL_T] >= self.half.touchdown_time
+        late = data[:, lay.COL_T] <= self.half.liftoff_time
+        fx = np.concatenate([data[early, lay.COL_FX2], data[late, lay.COL_FX1]])
+        fy = np.concatenate([data[early, lay.COL_FY2], data[late, lay.COL_FY1]])
         return early, late, fx, fy
 
     def stance(self) -> dict[str, np.ndarray]:
@@ -191,9 +191,9 @@ class Gait:
         COP (m, from the limb's roller origin)."""
         data = self.half.trajectory.data
         early, late, fx, fy = self._stance_forces()
-        time = np.concatenate([data[early, C_T] - self.half.touchdown_time,
-                               data[late, C_T] + self.half_period - self.half.touchdown_time])
-        cop = np.concatenate([data[early, C_COP2] - self.step_length, data[late, C_COP1]])
+        time = np.concatenate([data[early, lay.COL_T] - self.half.touchdown_time,
+                               data[late, lay.COL_T] + self.half_period - self.half.touchdown_time])
+        cop = np.concatenate([data[early, lay.COL_COP2] - self.step_length, data[late, lay.COL_COP1]])
         order = np.argsort(time, kind="mergesort")
         time = time[order]
         return dict(time=time, percent=100.0 * time / self.stance_time, fx=fx[order],
@@ -246,19 +246,23 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
     grid = ((COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL) if coarse
             else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL))
     out = _Outputs(dt_out, T_MAX, NCOL_FULL)
-    converged, u, r_norm, iterations, failure, outcome, phase = solve_periodic(
+    solution = solve_periodic(
         p, speed, rtol, rtol * ATOL_PER_RTOL, T_MAX, RESIDUAL_TOL, start, *grid, max_starts,
         dt_out, *out.arrays())
-    if converged and outcome != Outcome.OK:
+    u = solution.u
+    converged, failure = solution.converged, solution.failure
+    if converged and solution.final_outcome != Outcome.OK:
         # the search converged on residuals alone, but the final run with sensitivities
         # ended otherwise: a gait grazing a guard (e.g. the spring just reaching slack length)
-        converged, failure = False, outcome
+        converged, failure = False, solution.final_outcome
     if not converged:
-        return Gait(params, speed, False, Outcome(int(failure)), float(u[0]), float(u[1]),
-                    float(r_norm), int(iterations))
-    half = out.half_cycle(params, p, (u[0], u[1], 0.0), outcome, phase, dt_out)
-    return Gait(params, speed, True, None, float(u[0]), float(u[1]), float(r_norm),
-                int(iterations), half, floquet_multipliers(half.sensitivity))
+        return Gait(params, speed, False, Outcome(int(failure)), float(u[lay.U_L]),
+                    float(u[lay.U_THETA_DOT]), float(solution.r_norm), int(solution.iterations))
+    half = out.half_cycle(params, p, (u[lay.U_L], u[lay.U_THETA_DOT], 0.0), solution.final_outcome,
+                          solution.final_phase, dt_out)
+    return Gait(params, speed, True, None, float(u[lay.U_L]), float(u[lay.U_THETA_DOT]),
+                float(solution.r_norm), int(solution.iterations), half,
+                floquet_multipliers(half.sensitivity))
 
 
 def _check_guess(guess) -> np.ndarray:

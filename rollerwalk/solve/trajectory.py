@@ -9,7 +9,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.phases import PHASE_NAMES
-from ..core.samples import _COL, C_F1, C_F2, COLUMNS
+from ..core.samples import COLUMNS
+from ..generated import layout as lay
+
+_COL = {name: i for i, name in enumerate(COLUMNS)}
+_FORCES = [lay.COL_FX1, lay.COL_FY1, lay.COL_FX2, lay.COL_FY2]
 
 
 @dataclass(frozen=True)
@@ -40,6 +44,6 @@ class Trajectory:
     def to_csv(self, path) -> None:
         """Write the table as CSV (header row; units in the module's UNITS)."""
         header = ",".join(COLUMNS) + ",fx1_bw,fy1_bw,fx2_bw,fy2_bw"
-        forces = self.data[:, [C_F1, C_F1 + 1, C_F2, C_F2 + 1]] / self.body_weight
+        forces = self.data[:, _FORCES] / self.body_weight
         np.savetxt(path, np.hstack([self.data, forces]), delimiter=",", header=header,
                    comments="", fmt="%.10g")
