@@ -31,9 +31,9 @@ derive: $(STAMP)
 	$(DERIVE) generate
 	$(DERIVE) audit --markdown docs/audit.md
 
-## fail when generated/ or docs/audit.md no longer match the symbolic model
+## fail (with a unified diff) when generated/ or docs/audit.md no longer match the symbolic model
 check: $(STAMP)
-	$(PY) -m pytest tests/test_codegen_fresh.py
+	$(DERIVE) check
 
 bench: $(STAMP)
 	$(PY) -m benchmarks.run

@@ -1,413 +1,50 @@
-"""Benchmarks, each side by side with the obvious alternative in one run (``make bench``).
+"""``make bench`` / ``python -m benchmarks.run``: run the benchmark studies (benchmarks/measure.py)
+and write ``benchmarks/results.json`` and ``docs/benchmarks.md`` (benchmarks/report.py).
 
-Writes ``benchmarks/results.json`` and ``docs/benchmarks.md``.  Times are medians of repeated
-runs after a warm-up; what matters is the ratio, measured in the same run on the same (noisy,
-shared) machine.
-
-1. Half cycle: rollerwalk's compiled half cycle vs the same model lambdified from SymPy and
-   integrated by scipy's solve_ivp (DOP853, same rtol, terminal events per phase).
-2. Limit cycle: rollerwalk's shooter (exact Jacobian, with Floquet multipliers) vs MINPACK's
-   Levenberg-Marquardt (``scipy.optimize.root(method="lm")``, finite-difference Jacobian) over
-   the baseline simulator, from the same start.  ``fsolve`` itself needs as many equations as
-   unknowns; the 4-equation residual needs its least-squares sibling from the same library.
-3. Maps: limit cycles per second (with multipliers) for a 50 x 50 (K, Theta) map.
-4. Start-up: ``python -m rollerwalk.shoot --json`` wall time, warm and cold numba cache.
+Times are medians of repeated runs after a warm-up; what matters is the ratio, measured in the
+same run on the same (noisy, shared) machine.  Takes a few minutes.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import os
 import platform
-import statistics
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
-import numpy as np
-from scipy.optimize import root
-
-from derive.reference import lambdified_half_cycle
-from rollerwalk import ModelParameters, simulate, solve
-from rollerwalk.model import paper
-from rollerwalk.solve.gait import T_MAX
-from rollerwalk.core.hybrid import N_SUMMARY, RHS_EVALUATIONS, half_cycle
-from rollerwalk.core.shooting import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
-                                    default_guesses)
-from rollerwalk.solve.sweep import Grid, run
-
 ROOT = Path(__file__).resolve().parent.parent
-RTOL = 1e-10
-TABLE1 = tuple((row.speed, row.stiffness, row.angle) for row in paper.TABLE1)
-MAP = dict(radius=(0.3,), stiffness=tuple(np.linspace(15000, 35000, 50)),
-           angle=tuple(np.linspace(20, 30, 50)), speed=(1.35,))
-TARGETS = dict(half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0,
-               warm_start_s=1.0)
+STUDIES = ("half_cycle", "limit_cycle", "map", "startup", "profile")
 
 
-def _cpu_ticks():
-    """(steal, total) jiffies of all CPUs from /proc/stat; None where it is not readable."""
-    try:
-        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]
-    except OSError:
-        return None
-    ticks = [int(v) for v in fields[:8]]     # user nice system idle iowait irq softirq steal
-    return ticks[7], sum(ticks)
+def measure_all(names=STUDIES) -> dict:
+    """Run the named studies; the results with the host's state beside each."""
+    from . import measure
 
-
-def host_state(function):
-    """Run ``function``; return (its result, the host during it): the share of CPU time the
-    hypervisor gave to other guests (steal) and the 1-minute load average at its end.  The
-    absolute targets depend on these; the ratios much less."""
-    before = _cpu_ticks()
-    result = function()
-    after = _cpu_ticks()
-    steal = None
-    if before and after and after[1] > before[1]:
-        steal = (after[0] - before[0]) / (after[1] - before[1])
-    return result, dict(steal_fraction=steal, load_average_1min=os.getloadavg()[0])
-
-
-def median_time(function, repeats, warmup=2):
-    for _ in range(warmup):
-        function()
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        samples.append(time.perf_counter() - start)
-    return statistics.median(samples)
-
-
-def bench_half_cycle():
-    params = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
-    gait = solve(params, 1.35)
-    L, rate = gait.initial_L, gait.initial_theta_dot
-    p = params.to_array()
-    x0 = np.array([0.0, L, rate, 0.0])
-    buffers = (np.empty(0), np.empty((0, 6)), np.empty(0, np.int64), np.zeros(1, np.int64))
-    summary, x_final = np.empty(N_SUMMARY), np.empty(4)
-
-    def core():
-        half_cycle(x0, p, RTOL, RTOL * 1e-2, T_MAX, 0, 0.0, *buffers, summary, x_final,
-                   np.empty((4, 0)), np.empty(0), np.empty(0))
-
-    ours = simulate(params, L, rate, rtol=RTOL, dt_out=0)
-    baseline = lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2)
-    agree = (abs(ours.step_length - baseline.step_length) / baseline.step_length,
-             abs(ours.half_period - baseline.half_period) / baseline.half_period)
-    t_core = median_time(core, 200)
-    t_api = median_time(lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0), 200)
-    t_base = median_time(lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2), 15)
-    core()
-    nfev_ours = int(summary[RHS_EVALUATIONS])
-    return dict(
-        rollerwalk_core_s=t_core, rollerwalk_api_s=t_api, baseline_s=t_base,
-        speedup_core=t_base / t_core, speedup_api=t_base / t_api,
-        rhs_evaluations_rollerwalk=nfev_ours, rhs_evaluations_baseline=baseline.rhs_evaluations,
-        ns_per_rhs_rollerwalk=t_core / nfev_ours * 1e9,
-        ns_per_rhs_baseline=t_base / baseline.rhs_evaluations * 1e9,
-        step_length_relative_difference=agree[0], half_period_relative_difference=agree[1],
-        agree_to_1e8=bool(max(agree) < 1e-8))
-
-
-def _baseline_residual(p, speed):
-    def residual(u):
-        ref = lambdified_half_cycle(p, u[0], u[1], rtol=RTOL, atol=RTOL * 1e-2)
-        if ref is None:
-            return np.full(4, 1e3)
-        return np.array([ref.final_state[1] - u[0], ref.final_state[2] - u[1], ref.final_state[3],
-                         ref.step_length / ref.half_period - speed])
-    return residual
-
-
-def bench_limit_cycles():
-    rows = []
-    for speed, stiffness, angle in TABLE1:
-        params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
-        p = params.to_array()
-        starts, _, _ = default_guesses(p, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE,
-                                       GUESS_INTERVAL)
-        start = tuple(starts[0])
-        ours = solve(params, speed, guess=start, dt_out=0)
-        t_ours = median_time(lambda: solve(params, speed, guess=start, dt_out=0), 30)
-        t_full = median_time(lambda: solve(params, speed, dt_out=0), 10)
-        residual = _baseline_residual(p, speed)
-        t0 = time.perf_counter()
-        base = root(residual, np.array(start), method="lm", options=dict(xtol=1e-12, ftol=1e-12))
-        t_base = time.perf_counter() - t0
-        rows.append(dict(
-            speed=speed, stiffness=stiffness, angle=angle, start=list(start),
-            rollerwalk_s=t_ours, rollerwalk_default_guess_s=t_full, baseline_s=t_base,
-            speedup=t_base / t_ours, baseline_converged=bool(np.linalg.norm(base.fun) < 1e-8),
-            baseline_residual_evaluations=int(base.nfev),
-            initial_state_difference=float(np.abs(base.x - [ours.initial_L,
-                                                            ours.initial_theta_dot]).max())))
-    return rows
-
-
-def bench_map(repeats=3):
-    """The sweep CLI's own path (sweep.run: CSV, process pool), median wall time of repeats."""
-    import pandas as pd
-
-    grid = Grid(**MAP)
-    out = {}
-    for workers in (1, os.cpu_count() or 1):
-        walls = []
-        for _ in range(repeats):
-            with tempfile.TemporaryDirectory() as tmp:
-                path = Path(tmp) / "map.csv"
-                t0 = time.perf_counter()
-                run(grid, path, workers=workers, progress=False)
-                walls.append(time.perf_counter() - t0)
-                converged = int(pd.read_csv(path)["converged"].sum())
-        elapsed = statistics.median(walls)
-        out[f"workers_{workers}"] = dict(
-            workers=workers, wall_s=elapsed, wall_s_runs=walls, points=grid.size,
-            limit_cycles=converged, points_per_s=grid.size / elapsed,
-            limit_cycles_per_s=converged / elapsed, coverage=converged / grid.size)
-    return out
-
-
-def bench_startup():
-    command = [sys.executable, "-m", "rollerwalk.shoot", "--json"]
-    env = dict(os.environ)
-    subprocess.run(command, check=True, capture_output=True, env=env)
-    warm = []
-    for _ in range(5):
-        t0 = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True, env=env)
-        warm.append(time.perf_counter() - t0)
-    with tempfile.TemporaryDirectory() as cache:
-        t0 = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache))
-        cold = time.perf_counter() - t0
-    return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
-
-
-def _median_probe(code, repeats=3):
-    """Run ``code`` in fresh interpreters; medians of the numbers it prints, one per column."""
-    runs = [tuple(map(float, subprocess.run([sys.executable, "-c", code], check=True,
-                                            capture_output=True, text=True).stdout.split()))
-            for _ in range(repeats)]
-    return tuple(statistics.median(column) for column in zip(*runs))
-
-
-def bench_profile():
-    """Where the time goes: the RHS kernels alone, the map's points by kind (with the Python
-    around a solve), and the fixed start-up costs."""
-    from numba import njit
-
-    from rollerwalk.solve import gait as gait_module
-    from rollerwalk.solve import sweep as sweep_module
-    from rollerwalk.generated.double_support import ds_rhs
-    from rollerwalk.generated.single_support import ss_rhs
-
-    @njit
-    def loop_ss(x, p, out, n):
-        for _ in range(n):
-            ss_rhs(x, p, out)
-
-    @njit
-    def loop_ds(x, p, out, n):
-        for _ in range(n):
-            ds_rhs(x, p, out)
-
-    p = ModelParameters().to_array()
-    n = 200_000
-    x4, x6, out = np.array([0.1, 0.68, 1.3, 0.1]), np.array([0.3, 0.68, 1.4, 0.3, -0.3, 0.69]), np.empty(6)
-    t_ss = median_time(lambda: loop_ss(x4, p, out, n), 5) / n
-    t_ds = median_time(lambda: loop_ds(x6, p, out, n), 5) / n
-
-    grid = Grid(**MAP)
-    spent = {True: [], False: []}     # solve() per point, by whether it found a gait
-    python = []                       # of a converged solve(): the time outside compiled code
-    rows = []                         # sweep._row per point
-    compiled = []
-
-    def timer(function, record):
-        def timed(*args, **kwargs):
-            start = time.perf_counter()
-            result = function(*args, **kwargs)
-            record(result, time.perf_counter() - start)
-            return result
-        return timed
-
-    def record_solve(gait, elapsed):
-        spent[gait.converged].append(elapsed)
-        if gait.converged:
-            python.append(elapsed - sum(compiled))
-        compiled.clear()
-
-    patches = [(gait_module, "solve", record_solve),
-               (gait_module, "solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
-               (sweep_module, "_row", lambda _, elapsed: rows.append(elapsed))]
-    originals = [getattr(module, name) for module, name, _ in patches]
-    for (module, name, record), original in zip(patches, originals):
-        setattr(module, name, timer(original, record))
-    try:
-        for line in grid.lines()[::5]:
-            sweep_module.solve_line(grid, line)
-    finally:
-        for (module, name, _), original in zip(patches, originals):
-            setattr(module, name, original)
-    total = sum(spent[True]) + sum(spent[False])
-
-    imports, first_solve = _median_probe(
-        "import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
-        "rollerwalk.solve(rollerwalk.ModelParameters(), 1.35); t2 = time.perf_counter(); "
-        "print(t1 - t0, t2 - t1)")
-    # numba's own fixed start-up: importing it, and the target initialisation that its first
-    # cached load triggers (it imports numba's implementation registries, scipy.linalg included)
-    numba_import, numba_target_init = _median_probe(
-        "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
-        "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
-        "print(t1 - t0, time.perf_counter() - t1)")
-    return dict(ss_rhs_ns=t_ss * 1e9, ds_rhs_ns=t_ds * 1e9,
-                map_converged_ms=1e3 * float(np.mean(spent[True])),
-                map_failed_ms=1e3 * float(np.mean(spent[False])),
-                map_failed_share=sum(spent[False]) / total,
-                map_converged_python_ms=1e3 * float(np.mean(python)),
-                map_row_ms=1e3 * float(np.mean(rows)),
-                import_s=imports, first_solve_s=first_solve, numba_import_s=numba_import,
-                numba_target_init_s=numba_target_init)
-
-
-def _ops(module, kernel):
-    text = (ROOT / "generated" / f"{module}.py").read_text()
-    block = text[text.index(f"def {kernel}("):]
-    return int(block[block.index("Total ops:") + 10:].split()[0])
-
-
-def _host_line(host) -> str:
-    parts = []
-    for name, state in host.items():
-        steal = state["steal_fraction"]
-        steal = "n/a" if steal is None else f"{100 * steal:.1f} %"
-        parts.append(f"{name.replace('_', ' ')} {steal} / {state['load_average_1min']:.1f}")
-    return ("Host during each part (CPU steal, the share of time the hypervisor ran other "
-            "guests / 1-minute load average at its end): " + "; ".join(parts) + ". The absolute "
-            "targets (map, start-up) hold only while these are low.")
-
-
-def markdown(results) -> str:
-    h = results["half_cycle"]
-    m = results["map"]
-    s = results["startup"]
-    best_map = max(m.values(), key=lambda r: r["limit_cycles_per_s"])
-    lines = [
-        "# Benchmarks", "",
-        f"Generated by `make bench` on {results['machine']}; medians after warm-up. "
-        "Ratios, not absolute times, are the result (the machine is shared and noisy).", "",
-        _host_line(results["host"]), "",
-        "## Half cycle (Table 1, 1.35 m/s, rtol 1e-10)", "",
-        "| | time per half cycle | RHS evaluations | ns per RHS evaluation |", "|---|---|---|---|",
-        f"| rollerwalk compiled core | {h['rollerwalk_core_s'] * 1e6:.1f} us | "
-        f"{h['rhs_evaluations_rollerwalk']} | {h['ns_per_rhs_rollerwalk']:.0f} |",
-        f"| rollerwalk `simulate()` (Python API) | {h['rollerwalk_api_s'] * 1e6:.1f} us | | |",
-        f"| SymPy lambdify + solve_ivp(DOP853) | {h['baseline_s'] * 1e3:.2f} ms | "
-        f"{h['rhs_evaluations_baseline']} | {h['ns_per_rhs_baseline']:.0f} |", "",
-        f"Speed-up: **{h['speedup_core']:.0f}x** (core), {h['speedup_api']:.0f}x (API); target "
-        f">= {TARGETS['half_cycle_speedup']:.0f}x. Step length and period agree to "
-        f"{h['step_length_relative_difference']:.1e} and {h['half_period_relative_difference']:.1e} "
-        "relative. The generated single-support RHS has "
-        f"{_ops('single_support', 'ss_rhs')} operations and the double-support RHS "
-        f"{_ops('double_support', 'ds_rhs')}; the rest of an evaluation is the 12-stage "
-        "Runge-Kutta combination and the event checks.", "",
-        "## Limit cycle (from the same start)", "",
-        "| speed | rollerwalk (incl. Floquet) | rollerwalk from its default guess | "
-        "scipy root(lm) over the baseline | speed-up | baseline converged | same gait |",
-        "|---|---|---|---|---|---|---|"]
-    for r in results["limit_cycle"]:
-        lines.append(f"| {r['speed']} | {r['rollerwalk_s'] * 1e3:.2f} ms | "
-                     f"{r['rollerwalk_default_guess_s'] * 1e3:.2f} ms | {r['baseline_s']:.2f} s "
-                     f"({r['baseline_residual_evaluations']} evaluations) | **{r['speedup']:.0f}x** | "
-                     f"{'yes' if r['baseline_converged'] else 'no'} | "
-                     f"{r['initial_state_difference']:.1e} |")
-    lines += ["", f"Target >= {TARGETS['limit_cycle_speedup']:.0f}x.", "",
-              "## 50 x 50 (K, Theta) map, R = 0.3 m, v = 1.35 m/s, K 15-35 kN/m, Theta 20-30 deg", "",
-              "Each row is the median wall time of 3 runs of `sweep.run` (CSV output, process "
-              "pool), each point with its Floquet multipliers and peak forces.", "",
-              "| workers | wall time | points/s | limit cycles found | limit cycles/s (with multipliers) |",
-              "|---|---|---|---|---|"]
-    for r in m.values():
-        lines.append(f"| {r['workers']} | {r['wall_s']:.2f} s | {r['points_per_s']:.0f} | "
-                     f"{r['limit_cycles']} ({100 * r['coverage']:.0f} %) | {r['limit_cycles_per_s']:.0f} |")
-    verdict = ("met" if best_map["limit_cycles_per_s"] >= TARGETS["map_cycles_per_s"] else
-               f"missed by {100 * (1 - best_map['limit_cycles_per_s'] / TARGETS['map_cycles_per_s']):.0f} %")
-    lines += ["", f"Target >= {TARGETS['map_cycles_per_s']:.0f} limit cycles/s on all cores: "
-              f"**{verdict}**. Points without a gait still cost a search (warm start, then a "
-              "coarse default search) and count in the wall time but not in the limit cycles "
-              "(profile below).", "",
-              "## Start-up of `python -m rollerwalk.shoot --json`", "",
-              f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
-              f"**{'met' if s['warm_cache_s'] <= TARGETS['warm_start_s'] else 'missed, %.0f %% over' % (100 * (s['warm_cache_s'] / TARGETS['warm_start_s'] - 1))}**; "
-              "median of 5 runs); "
-              f"cold cache (numba compiles everything; one run): {s['cold_cache_s']:.1f} s.", ""]
-    prof = results["profile"]
-    lines += ["## Where the time goes", "",
-              f"* Half cycle: the generated RHS alone costs {prof['ss_rhs_ns']:.0f} ns (single "
-              f"support) and {prof['ds_rhs_ns']:.0f} ns (double support) per call in a compiled "
-              f"loop, against {h['ns_per_rhs_rollerwalk']:.0f} ns per RHS evaluation inside the "
-              "integrator: the rest is the Runge-Kutta stage combinations, error norm, guard "
-              "evaluation every step, dense output and event location, and per-phase allocations "
-              "(sin and cos in libm take about a quarter of a half cycle, by perf). The largest "
-              "cost used to be numba's atomic reference counting: perf put 55 % of a half cycle "
-              "in NRT_incref/NRT_decref, four pairs per stage evaluation; compiling the step "
-              "loop's helpers and the generated kernels without it (`integrator.REFCOUNT_FREE`, "
-              "`_nrt=False`) made the half cycle 1.7x faster with bit-identical results. One step "
-              "loop per support kind (the phase dispatch folded away, "
-              "`integrator.PHASE_SPECIALISED`) now takes ~3 % off; a loop per phase, inlining the "
-              "stage and error-norm helpers, and literal dispatch on the phase gained nothing in "
-              "side-by-side runs. Specialising the loop to a fixed number of sensitivity columns "
-              "took ~15 % off in an experiment (before the reference-counting change) but "
-              "multiplies compile time; not kept.",
-              f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve "
-              "(a warm-started coarse LM at rtol 1e-6, one chord step at the final rtol with that "
-              "search's Jacobian, checked by the final half cycle, which also carries the "
-              "sensitivities for the multipliers and the samples for the forces); a point without "
-              f"one costs {prof['map_failed_ms']:.2f} ms and those take "
-              f"{100 * prof['map_failed_share']:.0f} % of the time on this 40 %-empty plane: each "
-              "is a ranked coarse default search (21 half cycles) and two searches that stall. A "
-              "search is abandoned when |r| has not halved in `limit_cycle.STALL_WINDOW` = 4 "
-              "iterations (at |r| > 1e3 tol) or has dropped by less than 10 % in as many (at "
-              "|r| > 10 tol: searches creeping along L -> L0 used to run all 40 iterations). The "
-              "chord refinement (instead of a second variational LM), the final half cycle "
-              "doubling as its check, samples interpolating the state only (not its "
-              "sensitivities) and the creep stop took the map from 642 to this; each was checked "
-              "to find the same gaits on this map and on five other planes (R 0-0.5 m, v "
-              "0.8-2.0 m/s). Rejected after measuring: fewer default starts or rates (loses gaits "
-              "on other planes), a looser coarse tolerance or ranking tolerance (no faster), "
-              "residual-only LM retries and fastmath in the integrator (slower). Headroom left: "
-              f"of a converged solve, {prof['map_converged_python_ms']:.3f} ms is Python around "
-              "the compiled call (result objects, force samples to a trajectory, eigvals), and "
-              f"its CSV row costs another {prof['map_row_ms']:.3f} ms; a compiled per-line "
-              "solver returning arrays would remove most of both.",
-              f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
-              f"{prof['first_solve_s']:.2f} s; the solve itself takes a few milliseconds. Of "
-              f"that, numba's fixed cost before any of our code runs is {prof['numba_import_s']:.2f} s "
-              f"to import numba and {prof['numba_target_init_s']:.2f} s to initialise its CPU target "
-              "on the first cached load (it imports its implementation registries, scipy.linalg "
-              "included). A whole solve is one compiled call (`limit_cycle.solve_periodic`), so "
-              "one cached library loads instead of four. The interpreter's final garbage "
-              "collection over numba's registries cost ~0.3 s at exit; the CLIs now skip it "
-              "(`shoot.exit_cli`: `gc.freeze()` before `sys.exit`).", ""]
-    return "\n".join(lines)
-
-
-def main() -> int:
     results = dict(machine=f"{platform.machine()}, {os.cpu_count()} cores, Python "
-                           f"{platform.python_version()}", rtol=RTOL, targets=TARGETS, host={})
-    for name, function in (("half_cycle", bench_half_cycle), ("limit_cycle", bench_limit_cycles),
-                           ("map", bench_map), ("startup", bench_startup),
-                           ("profile", bench_profile)):
+                           f"{platform.python_version()}", rtol=measure.RTOL,
+                   targets=measure.TARGETS, host={})
+    for name in names:
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
-        results[name], results["host"][name] = host_state(function)
-    (ROOT / "benchmarks" / "results.json").write_text(json.dumps(results, indent=2) + "\n")
-    (ROOT / "docs" / "benchmarks.md").write_text(markdown(results))
+        results[name], results["host"][name] = measure.host_state(getattr(measure, f"bench_{name}"))
+    return results
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.run", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--json", type=Path, default=ROOT / "benchmarks" / "results.json",
+                        help="where to write the results (default: benchmarks/results.json)")
+    parser.add_argument("--markdown", type=Path, default=ROOT / "docs" / "benchmarks.md",
+                        help="where to write the report (default: docs/benchmarks.md)")
+    args = parser.parse_args(argv)
+    from .report import markdown
+
+    results = measure_all()
+    args.json.write_text(json.dumps(results, indent=2) + "\n")
+    args.markdown.write_text(markdown(results))
     print(markdown(results))
     return 0 if math.isfinite(results["half_cycle"]["speedup_core"]) else 1
 

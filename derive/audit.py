@@ -23,18 +23,19 @@ from .kinematics import (kinetic_energy, lagrangian, mass_acceleration_kinematic
                          potential_energy, total_energy, velocity_limb_components)
 from .lagrange import double_support_accelerations, euler_lagrange_residuals
 from .reactions import force_angle, ground_reaction, perpendicular_force, spring_force
-from .sampling import max_relative_difference, random_values
+from .sampling import max_relative_difference, random_values, representative_state
 from .symbols import LEADING, STANCE, TRAILING, H, K, L0, M, R, Theta, g
 
 N_SAMPLES = 1000
 MATCH_TOL = 1e-12
 
-#: Representative double-support state: mid double support of the 1.35 m/s Table 1 gait
-#: (R = 0.3 m, K = 22 kN/m, Theta = 25.25 deg), rounded from `rollerwalk.solve`.
-REPRESENTATIVE = {M: 80.0, g: 9.81, H: 1.0, R: 0.3, K: 22000.0, Theta: math.radians(25.25),
-                  L0: 0.7, TRAILING.theta: 0.367, TRAILING.L: 0.671, TRAILING.theta_dot: 1.481,
-                  TRAILING.L_dot: 0.380, LEADING.theta: -0.368}
-REPRESENTATIVE[LEADING.L] = 0.671 * math.cos(0.367) / math.cos(-0.368)
+#: Representative double-support state for the numeric comparisons: parameters, the trailing
+#: limb's state and the leading limb's configuration of the first admissible sample of
+#: derive.sampling (seeded; closed loop satisfied in height), so no number in the audit is
+#: pasted from a run.  Accelerations and the leading limb's rates follow from the equations.
+REPRESENTATIVE = {symbol: value for symbol, value in representative_state().items()
+                  if symbol in (M, g, H, R, K, Theta, L0, LEADING.theta, LEADING.L)
+                  or symbol in (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot)}
 
 
 @dataclass
@@ -179,7 +180,7 @@ def run_audit() -> list[Finding]:
                   "dJ/dt = sum_k dJ/dq_k q_k' over (L1, theta1, L2, theta2) with q2' = J q1'",
         symbolic=False, display=P.EQ3_MATRIX,
         difference=sp.Matrix(P.EQ3_MATRIX - jac).applyfunc(sp.cancel),
-        impact=(f"At mid double support of the 1.35 m/s gait the printed form gives "
+        impact=(f"At a representative double-support state (derive.sampling, seed 2009) the printed form gives "
                 f"(L2'', theta2'') = ({printed_value[0]:.4g} m/s^2, {printed_value[1]:.4g} rad/s^2) "
                 f"instead of ({correct_value[0]:.4g} m/s^2, {correct_value[1]:.4g} rad/s^2).")))
 
@@ -210,7 +211,7 @@ def run_audit() -> list[Finding]:
            sp.expand(a4_difference - twice_v) == 0 else "")
         + " A.9, A.10 and Eq. 1 follow from the correct T - V, so the typo does not propagate.",
         corrected=sp.sstr(lag),
-        impact=(f"Euler-Lagrange on the printed A.4 at mid double support of the 1.35 m/s gait "
+        impact=(f"Euler-Lagrange on the printed A.4 at a representative double-support state (derive.sampling) "
                 f"gives (theta1'', L1'') = ({printed_acc[0]:.4g} rad/s^2, {printed_acc[1]:.4g} m/s^2) "
                 f"instead of ({correct_acc[0]:.4g} rad/s^2, {correct_acc[1]:.4g} m/s^2): springs "
                 f"that pull and gravity that lifts.")))

@@ -9,6 +9,7 @@ the runtime that calls them, since numba does not notice a callee changed in ano
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import re
 from dataclasses import dataclass
@@ -162,7 +163,6 @@ def _render_layout(env) -> str:
 
 def _render_tableau(env) -> str:
     """The DOP853 coefficients as exact float literals (repr round-trips every double)."""
-    import scipy
     from scipy.integrate._ivp import dop853_coefficients as coef
 
     def rows(array):
@@ -174,7 +174,7 @@ def _render_tableau(env) -> str:
     arrays = [(name, rows(getattr(coef, name))) for name in ("A", "B", "C", "D", "E3", "E5")]
     return env.get_template("dop853_tableau.py.jinja").render(
         header=_header("dop853_tableau.py.jinja", _digest(*(repr(a) for a in arrays))),
-        scipy_version=scipy.__version__, n_stages=coef.N_STAGES,
+        n_stages=coef.N_STAGES,
         n_stages_extended=coef.N_STAGES_EXTENDED, interpolator_power=coef.INTERPOLATOR_POWER,
         arrays=arrays)
 
@@ -188,6 +188,20 @@ def stale_files(directory: Path = GENERATED) -> list[str]:
     stale += sorted(name for name in files.keys() & present
                     if (Path(directory) / name).read_text() != files[name])
     return stale
+
+
+def stale_diff(directory: Path = GENERATED, files: dict[str, str] | None = None) -> str:
+    """Unified diff from the files in ``directory`` to a fresh rendering ('' when current)."""
+    files = render_all() if files is None else files
+    directory = Path(directory)
+    chunks = []
+    for name in sorted(set(files) | {p.name for p in directory.glob("*.py")}):
+        path = directory / name
+        old = path.read_text().splitlines(keepends=True) if path.exists() else []
+        new = files.get(name, "").splitlines(keepends=True)
+        chunks += difflib.unified_diff(old, new, f"{directory.name}/{name} (committed)",
+                                       f"{directory.name}/{name} (rendered now)")
+    return "".join(chunks)
 
 
 def clear_numba_caches(directories=NUMBA_CACHE_OWNERS) -> int:

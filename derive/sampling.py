@@ -30,6 +30,12 @@ def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
     return values
 
 
+def representative_state(seed: int = 2009) -> dict[sp.Symbol, float]:
+    """One admissible sample of every model symbol, as plain floats (the first of
+    :func:`random_values`)."""
+    return {symbol: float(values[0]) for symbol, values in random_values(1, seed).items()}
+
+
 def evaluate(expr, values: dict[sp.Symbol, np.ndarray]) -> np.ndarray:
     """Evaluate ``expr`` (scalar or matrix) at every sample; result shape (n,) or (n, rows, cols)."""
     n = len(next(iter(values.values())))

@@ -2,8 +2,9 @@
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
 # sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 c7c270a36bc7c04b
 """Butcher tableau of DOP853 (Hairer, Norsett & Wanner), copied exactly from
-scipy.integrate._ivp.dop853_coefficients (scipy 1.17.1) so that the runtime does
-not import scipy.integrate.  Used by rollerwalk/integrator.py.
+scipy.integrate._ivp.dop853_coefficients so that the runtime does not import scipy.integrate
+(the header's digest covers every coefficient, not the scipy version, so another scipy with the
+same tableau regenerates this file byte for byte).  Used by rollerwalk/core/integrator.py.
 """
 
 import numpy as np

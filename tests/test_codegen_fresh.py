@@ -11,11 +11,13 @@ import sys
 import pytest
 
 from derive.audit import audit_markdown, run_audit
-from derive.codegen import GENERATED, ROOT, clear_numba_caches, render_all, stale_files
+from derive.codegen import (GENERATED, ROOT, clear_numba_caches, render_all, stale_diff,
+                            stale_files)
 
 
 def test_generated_matches_symbolic_model():
-    assert stale_files(GENERATED) == [], "generated/ is stale: run `make derive`"
+    assert stale_files(GENERATED) == [], \
+        "generated/ is stale: run `make derive`\n" + stale_diff(GENERATED)
 
 
 def test_audit_report_is_fresh():
@@ -29,6 +31,8 @@ def test_hand_edit_is_caught(tmp_path):
     target = copy / "single_support.py"
     target.write_text(target.read_text().replace("out[0] = theta_dot", "out[0] = 1.01*theta_dot"))
     assert stale_files(copy) == ["single_support.py"]
+    diff = stale_diff(copy)
+    assert "-    out[0] = 1.01*theta_dot" in diff and "+    out[0] = theta_dot" in diff
     (copy / "extra.py").write_text("# not generated\n")
     assert "extra.py" in stale_files(copy)
 

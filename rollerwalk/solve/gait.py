@@ -22,6 +22,7 @@ from ..model.parameters import ModelParameters, ParameterError, check_rtol, chec
 from ..core.phases import PHASE_NAMES
 from .stability import floquet_multipliers, is_stable
 from ..core.samples import evaluate_samples
+from ..generated.single_support import ss_energy
 from .trajectory import Trajectory
 
 #: Longest half cycle simulated before giving up (s).
@@ -158,8 +159,10 @@ class Gait:
 
     @property
     def total_energy(self) -> float:
-        """Eq. 4 in J (constant over the cycle)."""
-        return float(self.half.trajectory["total_energy"][0])
+        """Eq. 4 in J (constant over the cycle), at the upright start."""
+        x0 = np.zeros(lay.N_SS)
+        x0[lay.SS_L], x0[lay.SS_THETA_DOT] = self.initial_L, self.initial_theta_dot
+        return float(ss_energy(x0, self.params.to_array()))
 
     @property
     def failure_message(self) -> str | None:
@@ -179,6 +182,9 @@ class Gait:
         """One full stance of a limb by periodicity, unsorted: the leading limb 2 from its
         touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
         Returns the two sample masks and Fx, Fy (N) in that order."""
+        if self.half.trajectory is None:
+            raise ValueError("this gait was solved without samples (dt_out=0): solve with "
+                             "dt_out > 0 for its stance and peak forces")
         data = self.half.trajectory.data
         early = data[:, lay.COL_T] >= self.half.touchdown_time
         late = data[:, lay.COL_T] <= self.half.liftoff_time
@@ -223,7 +229,8 @@ class Gait:
                    half_period=self.half_period, speed=self.speed,
                    double_support_time=self.double_support_time, stance_time=self.stance_time,
                    total_energy=self.total_energy, cop_excursion=self.cop_excursion,
-                   **self.peak_forces_bw(),
+                   **(self.peak_forces_bw() if self.half.trajectory is not None else
+                      dict.fromkeys(("peak_fy_bw", "peak_fx_bw", "min_fx_bw"))),
                    floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.multipliers],
                    stable=self.stable)
         return out
