@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 # derivation output must not depend on Python's hash seed
 DERIVE := PYTHONHASHSEED=0 $(PY) -m derive
 
-.PHONY: run test test-fast derive check bench figures clean-cache
+.PHONY: run test test-fast derive check lint bench figures clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -22,9 +22,14 @@ run: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest
 
-## the suite without the slow symbolic checks
+## the suite without the tests marked slow (pipelines, cold compiles, long symbolic checks)
 test-fast: $(STAMP)
 	$(PY) -m pytest -m "not slow"
+
+## ruff lint and format check (what pre-commit runs, with make check)
+lint: $(STAMP)
+	$(PY) -m ruff check .
+	$(PY) -m ruff format --check .
 
 ## regenerate generated/ and docs/audit.md from the symbolic model (on purpose)
 derive: $(STAMP)
@@ -41,5 +46,6 @@ bench: $(STAMP)
 figures: $(STAMP)
 	$(PY) -m rollerwalk.figures --out figures
 
+## remove numba's on-disk caches (they rebuild on the next run)
 clean-cache:
 	find . -name '*.nb[ic]' -not -path './$(VENV)/*' -delete

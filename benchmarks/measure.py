@@ -14,10 +14,7 @@ run.  Each ``bench_*`` returns plain numbers (JSON-ready); :mod:`benchmarks.repo
 
 from __future__ import annotations
 
-import json
-import math
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -30,20 +27,24 @@ from scipy.optimize import root
 
 from derive.reference import lambdified_half_cycle
 from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.core.shooting import GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE, default_guesses
+from rollerwalk.generated import layout as lay
 from rollerwalk.model import paper
 from rollerwalk.solve.gait import T_MAX
-from rollerwalk.core.hybrid import half_cycle
-from rollerwalk.generated import layout as lay
-from rollerwalk.core.shooting import (GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE,
-                                    default_guesses)
 from rollerwalk.solve.sweep import Grid, run
 
 RTOL = 1e-10
 TABLE1 = tuple((row.speed, row.stiffness, row.angle) for row in paper.TABLE1)
-MAP = dict(radius=(0.3,), stiffness=tuple(np.linspace(15000, 35000, 50)),
-           angle=tuple(np.linspace(20, 30, 50)), speed=(1.35,))
-TARGETS = dict(half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0,
-               warm_start_s=1.0)
+MAP = dict(
+    radius=(0.3,),
+    stiffness=tuple(np.linspace(15000, 35000, 50)),
+    angle=tuple(np.linspace(20, 30, 50)),
+    speed=(1.35,),
+)
+TARGETS = dict(
+    half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0, warm_start_s=1.0
+)
 
 
 def _cpu_ticks():
@@ -52,7 +53,7 @@ def _cpu_ticks():
         fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]
     except OSError:
         return None
-    ticks = [int(v) for v in fields[:8]]     # user nice system idle iowait irq softirq steal
+    ticks = [int(v) for v in fields[:8]]  # user nice system idle iowait irq softirq steal
     return ticks[7], sum(ticks)
 
 
@@ -91,26 +92,47 @@ def bench_half_cycle():
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
 
     def core():
-        half_cycle(x0, p, RTOL, RTOL * 1e-2, T_MAX, 0, 0.0, *buffers, summary, x_final,
-                   np.empty((lay.N_SS, 0)), np.empty(0), np.empty(0))
+        half_cycle(
+            x0,
+            p,
+            RTOL,
+            RTOL * 1e-2,
+            T_MAX,
+            0,
+            0.0,
+            *buffers,
+            summary,
+            x_final,
+            np.empty((lay.N_SS, 0)),
+            np.empty(0),
+            np.empty(0),
+        )
 
     ours = simulate(params, L, rate, rtol=RTOL, dt_out=0)
     baseline = lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2)
-    agree = (abs(ours.step_length - baseline.step_length) / baseline.step_length,
-             abs(ours.half_period - baseline.half_period) / baseline.half_period)
+    agree = (
+        abs(ours.step_length - baseline.step_length) / baseline.step_length,
+        abs(ours.half_period - baseline.half_period) / baseline.half_period,
+    )
     t_core = median_time(core, 200)
     t_api = median_time(lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0), 200)
     t_base = median_time(lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2), 15)
     core()
     nfev_ours = int(summary[lay.SUM_RHS_EVALUATIONS])
     return dict(
-        rollerwalk_core_s=t_core, rollerwalk_api_s=t_api, baseline_s=t_base,
-        speedup_core=t_base / t_core, speedup_api=t_base / t_api,
-        rhs_evaluations_rollerwalk=nfev_ours, rhs_evaluations_baseline=baseline.rhs_evaluations,
+        rollerwalk_core_s=t_core,
+        rollerwalk_api_s=t_api,
+        baseline_s=t_base,
+        speedup_core=t_base / t_core,
+        speedup_api=t_base / t_api,
+        rhs_evaluations_rollerwalk=nfev_ours,
+        rhs_evaluations_baseline=baseline.rhs_evaluations,
         ns_per_rhs_rollerwalk=t_core / nfev_ours * 1e9,
         ns_per_rhs_baseline=t_base / baseline.rhs_evaluations * 1e9,
-        step_length_relative_difference=agree[0], half_period_relative_difference=agree[1],
-        agree_to_1e8=bool(max(agree) < 1e-8))
+        step_length_relative_difference=agree[0],
+        half_period_relative_difference=agree[1],
+        agree_to_1e8=bool(max(agree) < 1e-8),
+    )
 
 
 def _baseline_residual(p, speed):
@@ -118,8 +140,15 @@ def _baseline_residual(p, speed):
         ref = lambdified_half_cycle(p, u[0], u[1], rtol=RTOL, atol=RTOL * 1e-2)
         if ref is None:
             return np.full(4, 1e3)
-        return np.array([ref.final_state[1] - u[0], ref.final_state[2] - u[1], ref.final_state[3],
-                         ref.step_length / ref.half_period - speed])
+        return np.array(
+            [
+                ref.final_state[1] - u[0],
+                ref.final_state[2] - u[1],
+                ref.final_state[3],
+                ref.step_length / ref.half_period - speed,
+            ]
+        )
+
     return residual
 
 
@@ -128,23 +157,35 @@ def bench_limit_cycles():
     for speed, stiffness, angle in TABLE1:
         params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
         p = params.to_array()
-        starts, _, _ = default_guesses(p, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE,
-                                       GUESS_INTERVAL)
+        starts, _, _ = default_guesses(
+            p, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL
+        )
         start = tuple(starts[0])
         ours = solve(params, speed, guess=start, dt_out=0)
-        t_ours = median_time(lambda: solve(params, speed, guess=start, dt_out=0), 30)
-        t_full = median_time(lambda: solve(params, speed, dt_out=0), 10)
+        # the lambdas are timed at once, inside this iteration (B023 does not apply)
+        t_ours = median_time(lambda: solve(params, speed, guess=start, dt_out=0), 30)  # noqa: B023
+        t_full = median_time(lambda: solve(params, speed, dt_out=0), 10)  # noqa: B023
         residual = _baseline_residual(p, speed)
         t0 = time.perf_counter()
         base = root(residual, np.array(start), method="lm", options=dict(xtol=1e-12, ftol=1e-12))
         t_base = time.perf_counter() - t0
-        rows.append(dict(
-            speed=speed, stiffness=stiffness, angle=angle, start=list(start),
-            rollerwalk_s=t_ours, rollerwalk_default_guess_s=t_full, baseline_s=t_base,
-            speedup=t_base / t_ours, baseline_converged=bool(np.linalg.norm(base.fun) < 1e-8),
-            baseline_residual_evaluations=int(base.nfev),
-            initial_state_difference=float(np.abs(base.x - [ours.initial_L,
-                                                            ours.initial_theta_dot]).max())))
+        rows.append(
+            dict(
+                speed=speed,
+                stiffness=stiffness,
+                angle=angle,
+                start=list(start),
+                rollerwalk_s=t_ours,
+                rollerwalk_default_guess_s=t_full,
+                baseline_s=t_base,
+                speedup=t_base / t_ours,
+                baseline_converged=bool(np.linalg.norm(base.fun) < 1e-8),
+                baseline_residual_evaluations=int(base.nfev),
+                initial_state_difference=float(
+                    np.abs(base.x - [ours.initial_L, ours.initial_theta_dot]).max()
+                ),
+            )
+        )
     return rows
 
 
@@ -165,9 +206,15 @@ def bench_map(repeats=3):
                 converged = int(pd.read_csv(path)["converged"].sum())
         elapsed = statistics.median(walls)
         out[f"workers_{workers}"] = dict(
-            workers=workers, wall_s=elapsed, wall_s_runs=walls, points=grid.size,
-            limit_cycles=converged, points_per_s=grid.size / elapsed,
-            limit_cycles_per_s=converged / elapsed, coverage=converged / grid.size)
+            workers=workers,
+            wall_s=elapsed,
+            wall_s_runs=walls,
+            points=grid.size,
+            limit_cycles=converged,
+            points_per_s=grid.size / elapsed,
+            limit_cycles_per_s=converged / elapsed,
+            coverage=converged / grid.size,
+        )
     return out
 
 
@@ -182,16 +229,26 @@ def bench_startup():
         warm.append(time.perf_counter() - t0)
     with tempfile.TemporaryDirectory() as cache:
         t0 = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache))
+        subprocess.run(
+            command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache)
+        )
         cold = time.perf_counter() - t0
     return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
 
 
 def _median_probe(code, repeats=3):
     """Run ``code`` in fresh interpreters; medians of the numbers it prints, one per column."""
-    runs = [tuple(map(float, subprocess.run([sys.executable, "-c", code], check=True,
-                                            capture_output=True, text=True).stdout.split()))
-            for _ in range(repeats)]
+    runs = [
+        tuple(
+            map(
+                float,
+                subprocess.run(
+                    [sys.executable, "-c", code], check=True, capture_output=True, text=True
+                ).stdout.split(),
+            )
+        )
+        for _ in range(repeats)
+    ]
     return tuple(statistics.median(column) for column in zip(*runs))
 
 
@@ -200,10 +257,10 @@ def bench_profile():
     around a solve), and the fixed start-up costs."""
     from numba import njit
 
-    from rollerwalk.solve import gait as gait_module
-    from rollerwalk.solve import sweep as sweep_module
     from rollerwalk.generated.double_support import ds_rhs
     from rollerwalk.generated.single_support import ss_rhs
+    from rollerwalk.solve import gait as gait_module
+    from rollerwalk.solve import sweep as sweep_module
 
     @njit
     def loop_ss(x, p, out, n):
@@ -217,14 +274,18 @@ def bench_profile():
 
     p = ModelParameters().to_array()
     n = 200_000
-    x4, x6, out = np.array([0.1, 0.68, 1.3, 0.1]), np.array([0.3, 0.68, 1.4, 0.3, -0.3, 0.69]), np.empty(6)
+    x4, x6, out = (
+        np.array([0.1, 0.68, 1.3, 0.1]),
+        np.array([0.3, 0.68, 1.4, 0.3, -0.3, 0.69]),
+        np.empty(6),
+    )
     t_ss = median_time(lambda: loop_ss(x4, p, out, n), 5) / n
     t_ds = median_time(lambda: loop_ds(x6, p, out, n), 5) / n
 
     grid = Grid(**MAP)
-    spent = {True: [], False: []}     # solve() per point, by whether it found a gait
-    python = []                       # of a converged solve(): the time outside compiled code
-    rows = []                         # sweep._row per point
+    spent = {True: [], False: []}  # solve() per point, by whether it found a gait
+    python = []  # of a converged solve(): the time outside compiled code
+    rows = []  # sweep._row per point
     compiled = []
 
     def timer(function, record):
@@ -233,6 +294,7 @@ def bench_profile():
             result = function(*args, **kwargs)
             record(result, time.perf_counter() - start)
             return result
+
         return timed
 
     def record_solve(gait, elapsed):
@@ -241,9 +303,11 @@ def bench_profile():
             python.append(elapsed - sum(compiled))
         compiled.clear()
 
-    patches = [(gait_module, "solve", record_solve),
-               (gait_module, "solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
-               (sweep_module, "_row", lambda _, elapsed: rows.append(elapsed))]
+    patches = [
+        (gait_module, "solve", record_solve),
+        (gait_module, "solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
+        (sweep_module, "_row", lambda _, elapsed: rows.append(elapsed)),
+    ]
     originals = [getattr(module, name) for module, name, _ in patches]
     for (module, name, record), original in zip(patches, originals):
         setattr(module, name, timer(original, record))
@@ -258,20 +322,25 @@ def bench_profile():
     imports, first_solve = _median_probe(
         "import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
         "rollerwalk.solve(rollerwalk.ModelParameters(), 1.35); t2 = time.perf_counter(); "
-        "print(t1 - t0, t2 - t1)")
+        "print(t1 - t0, t2 - t1)"
+    )
     # numba's own fixed start-up: importing it, and the target initialisation that its first
     # cached load triggers (it imports numba's implementation registries, scipy.linalg included)
     numba_import, numba_target_init = _median_probe(
         "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
         "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
-        "print(t1 - t0, time.perf_counter() - t1)")
-    return dict(ss_rhs_ns=t_ss * 1e9, ds_rhs_ns=t_ds * 1e9,
-                map_converged_ms=1e3 * float(np.mean(spent[True])),
-                map_failed_ms=1e3 * float(np.mean(spent[False])),
-                map_failed_share=sum(spent[False]) / total,
-                map_converged_python_ms=1e3 * float(np.mean(python)),
-                map_row_ms=1e3 * float(np.mean(rows)),
-                import_s=imports, first_solve_s=first_solve, numba_import_s=numba_import,
-                numba_target_init_s=numba_target_init)
-
-
+        "print(t1 - t0, time.perf_counter() - t1)"
+    )
+    return dict(
+        ss_rhs_ns=t_ss * 1e9,
+        ds_rhs_ns=t_ds * 1e9,
+        map_converged_ms=1e3 * float(np.mean(spent[True])),
+        map_failed_ms=1e3 * float(np.mean(spent[False])),
+        map_failed_share=sum(spent[False]) / total,
+        map_converged_python_ms=1e3 * float(np.mean(python)),
+        map_row_ms=1e3 * float(np.mean(rows)),
+        import_s=imports,
+        first_solve_s=first_solve,
+        numba_import_s=numba_import,
+        numba_target_init_s=numba_target_init,
+    )

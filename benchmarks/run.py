@@ -23,9 +23,12 @@ def measure_all(names=STUDIES) -> dict:
     """Run the named studies; the results with the host's state beside each."""
     from . import measure
 
-    results = dict(machine=f"{platform.machine()}, {os.cpu_count()} cores, Python "
-                           f"{platform.python_version()}", rtol=measure.RTOL,
-                   targets=measure.TARGETS, host={})
+    results = dict(
+        machine=f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+        rtol=measure.RTOL,
+        targets=measure.TARGETS,
+        host={},
+    )
     for name in names:
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
         results[name], results["host"][name] = measure.host_state(getattr(measure, f"bench_{name}"))
@@ -33,12 +36,23 @@ def measure_all(names=STUDIES) -> dict:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks.run", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--json", type=Path, default=ROOT / "benchmarks" / "results.json",
-                        help="where to write the results (default: benchmarks/results.json)")
-    parser.add_argument("--markdown", type=Path, default=ROOT / "docs" / "benchmarks.md",
-                        help="where to write the report (default: docs/benchmarks.md)")
+    parser = argparse.ArgumentParser(
+        prog="python -m benchmarks.run",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "--json",
+        type=Path,
+        default=ROOT / "benchmarks" / "results.json",
+        help="where to write the results (default: benchmarks/results.json)",
+    )
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=ROOT / "docs" / "benchmarks.md",
+        help="where to write the report (default: docs/benchmarks.md)",
+    )
     args = parser.parse_args(argv)
     from .report import markdown
 

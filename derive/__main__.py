@@ -13,27 +13,38 @@ def main(argv=None) -> int:
     sub.add_parser("summary", help="print the derived equations of motion")
     gen = sub.add_parser("generate", help="render generated/ (and clear numba caches)")
     gen.add_argument("--out", type=Path, default=None, help="target directory (default generated/)")
-    audit = sub.add_parser("audit", help="compare the paper's printed equations with the derivation")
+    audit = sub.add_parser(
+        "audit", help="compare the paper's printed equations with the derivation"
+    )
     audit.add_argument("--json", action="store_true", help="print the verdicts as JSON")
     audit.add_argument("--markdown", type=Path, default=None, help="write the report to this file")
-    sub.add_parser("check", help="exit 1 with a unified diff when generated/ or docs/audit.md "
-                                 "no longer match the symbolic model")
+    sub.add_parser(
+        "check",
+        help="exit 1 with a unified diff when generated/ or docs/audit.md "
+        "no longer match the symbolic model",
+    )
     args = parser.parse_args(argv)
 
     if args.command == "summary":
         from .summary import summary_text
+
         print(summary_text())
     elif args.command == "check":
+        import difflib
+
         from .audit import audit_markdown, run_audit
         from .codegen import GENERATED, ROOT, stale_diff
-        import difflib
 
         diff = stale_diff(GENERATED)
         audit = ROOT / "docs" / "audit.md"
-        diff += "".join(difflib.unified_diff(
-            audit.read_text().splitlines(keepends=True),
-            audit_markdown(run_audit()).splitlines(keepends=True),
-            "docs/audit.md (committed)", "docs/audit.md (rendered now)"))
+        diff += "".join(
+            difflib.unified_diff(
+                audit.read_text().splitlines(keepends=True),
+                audit_markdown(run_audit()).splitlines(keepends=True),
+                "docs/audit.md (committed)",
+                "docs/audit.md (rendered now)",
+            )
+        )
         if diff:
             print(diff, end="")
             print("stale: run `make derive` to regenerate on purpose", file=sys.stderr)
@@ -41,10 +52,12 @@ def main(argv=None) -> int:
         print("generated/ and docs/audit.md match the symbolic model")
     elif args.command == "generate":
         from .codegen import GENERATED, write_all
+
         for path in write_all(args.out or GENERATED):
             print(f"wrote {path}")
     else:
         from .audit import audit_json, audit_markdown, run_audit
+
         results = run_audit()
         if args.markdown:
             args.markdown.write_text(audit_markdown(results))

@@ -9,9 +9,8 @@ error that feeds a computation what the printed form would do at a representativ
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import asdict, dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -19,12 +18,19 @@ from . import printed as P
 from .cartesian import mass_acceleration
 from .constraint import leading_accelerations, velocity_jacobian
 from .dimensions import consistent
-from .kinematics import (kinetic_energy, lagrangian, mass_acceleration_kinematic, mass_position,
-                         potential_energy, total_energy, velocity_limb_components)
+from .kinematics import (
+    kinetic_energy,
+    lagrangian,
+    mass_acceleration_kinematic,
+    mass_position,
+    potential_energy,
+    total_energy,
+    velocity_limb_components,
+)
 from .lagrange import double_support_accelerations, euler_lagrange_residuals
 from .reactions import force_angle, ground_reaction, perpendicular_force, spring_force
 from .sampling import max_relative_difference, random_values, representative_state
-from .symbols import LEADING, STANCE, TRAILING, H, K, L0, M, R, Theta, g
+from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g
 
 N_SAMPLES = 1000
 MATCH_TOL = 1e-12
@@ -33,9 +39,12 @@ MATCH_TOL = 1e-12
 #: limb's state and the leading limb's configuration of the first admissible sample of
 #: derive.sampling (seeded; closed loop satisfied in height), so no number in the audit is
 #: pasted from a run.  Accelerations and the leading limb's rates follow from the equations.
-REPRESENTATIVE = {symbol: value for symbol, value in representative_state().items()
-                  if symbol in (M, g, H, R, K, Theta, L0, LEADING.theta, LEADING.L)
-                  or symbol in (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot)}
+REPRESENTATIVE = {
+    symbol: value
+    for symbol, value in representative_state().items()
+    if symbol in (M, g, H, R, K, Theta, L0, LEADING.theta, LEADING.L)
+    or symbol in (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot)
+}
 
 
 @dataclass
@@ -53,29 +62,55 @@ class Finding:
 
     def public(self) -> dict:
         """The JSON record: equation, verdict, dimensionally_consistent, difference, note."""
-        return {k: v for k, v in asdict(self).items()
-                if k in ("equation", "verdict", "dimensionally_consistent", "difference", "note")}
+        return {
+            k: v
+            for k, v in asdict(self).items()
+            if k in ("equation", "verdict", "dimensionally_consistent", "difference", "note")
+        }
 
 
 def _is_zero(expr) -> bool:
     items = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
     for item in items:
-        if not any(f(item) == 0 for f in (sp.expand, lambda e: sp.expand(sp.expand_trig(e)),
-                                          lambda e: sp.simplify(sp.expand_trig(e)))):
+        if not any(
+            f(item) == 0
+            for f in (
+                sp.expand,
+                lambda e: sp.expand(sp.expand_trig(e)),
+                lambda e: sp.simplify(sp.expand_trig(e)),
+            )
+        ):
             return False
     return True
 
 
-def _compare(equation, printed_form, derived_form, dims_form, note, *, corrected="",
-             symbolic=True, impact="", display=None, difference=None) -> Finding:
+def _compare(
+    equation,
+    printed_form,
+    derived_form,
+    dims_form,
+    note,
+    *,
+    corrected="",
+    symbolic=True,
+    impact="",
+    display=None,
+    difference=None,
+) -> Finding:
     """Decide matches/differs by a symbolic zero (if ``symbolic``) and random-state numerics."""
     numeric = max_relative_difference(printed_form, derived_form, _samples())
     zero = _is_zero(printed_form - derived_form) if symbolic else False
     matches = zero or numeric < MATCH_TOL
-    how = "symbolically zero difference" if zero else "no symbolic zero attempted" if not symbolic \
+    how = (
+        "symbolically zero difference"
+        if zero
+        else "no symbolic zero attempted"
+        if not symbolic
         else "SymPy did not reduce the difference to zero"
-    evidence = (f"{how}; largest relative difference at {N_SAMPLES} random admissible states: "
-                f"{numeric:.2e}")
+    )
+    evidence = (
+        f"{how}; largest relative difference at {N_SAMPLES} random admissible states: {numeric:.2e}"
+    )
     ok, detail = consistent(dims_form)
     if matches:
         diff_text = ""
@@ -83,11 +118,23 @@ def _compare(equation, printed_form, derived_form, dims_form, note, *, corrected
         diff_text = sp.sstr(difference)
     else:
         diff_text = sp.sstr(_tidy(printed_form - derived_form))
-    shown = display if isinstance(display, str) else _latex(
-        printed_form if display is None else display)
-    return Finding(equation, "matches" if matches else "differs", ok, diff_text, note,
-                   printed=shown, corrected=corrected, evidence=evidence,
-                   dimension_detail=detail, impact=impact)
+    shown = (
+        display
+        if isinstance(display, str)
+        else _latex(printed_form if display is None else display)
+    )
+    return Finding(
+        equation,
+        "matches" if matches else "differs",
+        ok,
+        diff_text,
+        note,
+        printed=shown,
+        corrected=corrected,
+        evidence=evidence,
+        dimension_detail=detail,
+        impact=impact,
+    )
 
 
 def _tidy(expr):
@@ -101,29 +148,43 @@ def _latex(expr) -> str:
 
 
 def _latex_names():
-    names = {P.LAG: r"\mathcal{L}", P.PHI: r"\varphi", P.F_THETA: r"F_\theta", L0: "L_0",
-             Theta: r"\Theta"}
+    names = {
+        P.LAG: r"\mathcal{L}",
+        P.PHI: r"\varphi",
+        P.F_THETA: r"F_\theta",
+        L0: "L_0",
+        Theta: r"\Theta",
+    }
     for limb in (TRAILING, LEADING, STANCE):
         i = limb.suffix
         sub = f"_{i}" if i else ""
-        names.update({limb.theta: rf"\theta{sub}", limb.L: f"L{sub}",
-                      limb.theta_dot: rf"\dot\theta{sub}", limb.L_dot: rf"\dot L{sub}",
-                      limb.theta_ddot: rf"\ddot\theta{sub}", limb.L_ddot: rf"\ddot L{sub}"})
+        names.update(
+            {
+                limb.theta: rf"\theta{sub}",
+                limb.L: f"L{sub}",
+                limb.theta_dot: rf"\dot\theta{sub}",
+                limb.L_dot: rf"\dot L{sub}",
+                limb.theta_ddot: rf"\ddot\theta{sub}",
+                limb.L_ddot: rf"\ddot L{sub}",
+            }
+        )
     return names
 
 
 _LATEX_NAMES = _latex_names()
 
 
-@lru_cache(maxsize=None)
+@cache
 def _samples():
     return random_values(N_SAMPLES)
 
 
-_OPERATOR_LATEX = (r"\frac{{d}}{{dt}}\frac{{\partial \mathcal{{L}}}}{{\partial \dot {q}}} - "
-                   r"\left[\frac{{\partial \mathcal{{L}}}}{{\partial {q}}} + "
-                   r"\frac{{\partial \mathcal{{L}}}}{{\partial L_2}}"
-                   r"\frac{{\partial L_2}}{{\partial {q}}}\right] = 0")
+_OPERATOR_LATEX = (
+    r"\frac{{d}}{{dt}}\frac{{\partial \mathcal{{L}}}}{{\partial \dot {q}}} - "
+    r"\left[\frac{{\partial \mathcal{{L}}}}{{\partial {q}}} + "
+    r"\frac{{\partial \mathcal{{L}}}}{{\partial L_2}}"
+    r"\frac{{\partial L_2}}{{\partial {q}}}\right] = 0"
+)
 
 
 def _ds_acceleration_values():
@@ -152,16 +213,30 @@ def run_audit() -> list[Finding]:
     findings = []
 
     eq1 = P.EQ1_MASS * P.EQ1_ACCELERATIONS - P.EQ1_FORCING
-    findings.append(_compare("Eq. 1", eq1, sp.Matrix([el_L, el_theta]), eq1,
-                             "Mass-matrix form of A.9 (row 1) and A.10 (row 2) for "
-                             "(theta1'', L1''); the limb-2 spring terms vanish in single support "
-                             "where L2 = L0."))
+    findings.append(
+        _compare(
+            "Eq. 1",
+            eq1,
+            sp.Matrix([el_L, el_theta]),
+            eq1,
+            "Mass-matrix form of A.9 (row 1) and A.10 (row 2) for "
+            "(theta1'', L1''); the limb-2 spring terms vanish in single support "
+            "where L2 = L0.",
+        )
+    )
 
     eq2_residual = sp.Matrix([LEADING.L_dot, LEADING.theta_dot]) - P.EQ2_JACOBIAN * q1dot
-    findings.append(_compare("Eq. 2", P.EQ2_JACOBIAN, jac, eq2_residual,
-                             "Velocity Jacobian of the closed loop, here obtained by "
-                             "differentiating the position constraint r(limb 1) = r(limb 2).",
-                             corrected=""))
+    findings.append(
+        _compare(
+            "Eq. 2",
+            P.EQ2_JACOBIAN,
+            jac,
+            eq2_residual,
+            "Velocity Jacobian of the closed loop, here obtained by "
+            "differentiating the position constraint r(limb 1) = r(limb 2).",
+            corrected="",
+        )
+    )
 
     printed_q2dd = (P.EQ3_MATRIX * q1ddot).subs(q2dot_sub)
     correct_q2dd = leading_accelerations()
@@ -169,130 +244,261 @@ def run_audit() -> list[Finding]:
     printed_value = [float(v) for v in printed_q2dd.subs(state)]
     correct_value = [float(v) for v in correct_q2dd.subs(state)]
     eq3_dims = sp.Matrix([LEADING.L_ddot, LEADING.theta_ddot]) - P.EQ3_MATRIX * q1ddot
-    findings.append(_compare(
-        "Eq. 3", printed_q2dd, correct_q2dd, eq3_dims,
-        "Wrong: the printed matrix is not the derivative of Eq. 2 (no R appears, theta2_dot is in "
-        "a denominator, entries have inconsistent units) and the velocity-product term is "
-        "missing. Correct: (L2'', theta2'') = J (L1'', theta1'') + (dJ/dt)(L1', theta1') with "
-        "J of Eq. 2. The difference given is the printed coefficient matrix minus J; the "
-        "velocity-product term (dJ/dt) q1' is missing on top of it.",
-        corrected="(L2'', theta2'') = J (L1'', theta1'') + (dJ/dt) (L1', theta1'), "
-                  "dJ/dt = sum_k dJ/dq_k q_k' over (L1, theta1, L2, theta2) with q2' = J q1'",
-        symbolic=False, display=P.EQ3_MATRIX,
-        difference=sp.Matrix(P.EQ3_MATRIX - jac).applyfunc(sp.cancel),
-        impact=(f"At a representative double-support state (derive.sampling, seed 2009) the printed form gives "
-                f"(L2'', theta2'') = ({printed_value[0]:.4g} m/s^2, {printed_value[1]:.4g} rad/s^2) "
-                f"instead of ({correct_value[0]:.4g} m/s^2, {correct_value[1]:.4g} rad/s^2).")))
+    findings.append(
+        _compare(
+            "Eq. 3",
+            printed_q2dd,
+            correct_q2dd,
+            eq3_dims,
+            "Wrong: the printed matrix is not the derivative of Eq. 2 (no R appears, theta2_dot "
+            "is in "
+            "a denominator, entries have inconsistent units) and the velocity-product term is "
+            "missing. Correct: (L2'', theta2'') = J (L1'', theta1'') + (dJ/dt)(L1', theta1') with "
+            "J of Eq. 2. The difference given is the printed coefficient matrix minus J; the "
+            "velocity-product term (dJ/dt) q1' is missing on top of it.",
+            corrected="(L2'', theta2'') = J (L1'', theta1'') + (dJ/dt) (L1', theta1'), "
+            "dJ/dt = sum_k dJ/dq_k q_k' over (L1, theta1, L2, theta2) with q2' = J q1'",
+            symbolic=False,
+            display=P.EQ3_MATRIX,
+            difference=sp.Matrix(P.EQ3_MATRIX - jac).applyfunc(sp.cancel),
+            impact=(
+                f"At a representative double-support state (derive.sampling, seed 2009) the "
+                f"printed form gives "
+                f"(L2'', theta2'') = ({printed_value[0]:.4g} m/s^2, {printed_value[1]:.4g} "
+                f"rad/s^2) "
+                f"instead of ({correct_value[0]:.4g} m/s^2, {correct_value[1]:.4g} rad/s^2)."
+            ),
+        )
+    )
 
     te_derived = total_energy(TRAILING, LEADING.L)
-    findings.append(_compare("Eq. 4", P.EQ4_RHS, te_derived, P.TE - P.EQ4_RHS,
-                             "Kinetic + spring + gravitational energy through a limb in contact; "
-                             "|v|^2 from A.2."))
-    findings.append(_compare("A.1", P.A1_RHS, potential_energy(), P.V - P.A1_RHS,
-                             "Both springs plus gravity through the trailing limb."))
-    findings.append(_compare("A.2", P.A2_COMPONENTS, velocity_limb_components(TRAILING),
-                             P.A2_COMPONENTS, "Components along e_theta1 and e_L1 of the mass "
-                             "velocity r' with r = (R theta1 + L1 sin theta1, R + L1 cos theta1). "
-                             "The prose after A.2 calls theta1 the angular velocity: it is "
-                             "theta1_dot."))
-    findings.append(_compare("A.3", P.A3_RHS, kinetic_energy(TRAILING), P.T - P.A3_RHS,
-                             "M |v|^2 / 2 of the point mass; limbs and rollers are massless."))
+    findings.append(
+        _compare(
+            "Eq. 4",
+            P.EQ4_RHS,
+            te_derived,
+            P.TE - P.EQ4_RHS,
+            "Kinetic + spring + gravitational energy through a limb in contact; |v|^2 from A.2.",
+        )
+    )
+    findings.append(
+        _compare(
+            "A.1",
+            P.A1_RHS,
+            potential_energy(),
+            P.V - P.A1_RHS,
+            "Both springs plus gravity through the trailing limb.",
+        )
+    )
+    findings.append(
+        _compare(
+            "A.2",
+            P.A2_COMPONENTS,
+            velocity_limb_components(TRAILING),
+            P.A2_COMPONENTS,
+            "Components along e_theta1 and e_L1 of the mass "
+            "velocity r' with r = (R theta1 + L1 sin theta1, R + L1 cos theta1). "
+            "The prose after A.2 calls theta1 the angular velocity: it is "
+            "theta1_dot.",
+        )
+    )
+    findings.append(
+        _compare(
+            "A.3",
+            P.A3_RHS,
+            kinetic_energy(TRAILING),
+            P.T - P.A3_RHS,
+            "M |v|^2 / 2 of the point mass; limbs and rollers are massless.",
+        )
+    )
 
     lag = lagrangian()
     a4_difference = sp.expand(P.A4_RHS - lag)
     twice_v = sp.expand(2 * (potential_energy() - M * g * R))
     printed_acc = _solve_accelerations(P.A4_RHS)
     correct_acc = _solve_accelerations(lag)
-    findings.append(_compare(
-        "A.4", P.A4_RHS, lag, P.LAG - P.A4_RHS,
-        "Sign error: the printed Lagrangian is T + V - 2 M g R, i.e. every spring term and "
-        "M g L1 cos(theta1) has the wrong sign (only -M g R is right). "
-        + ("Proof: printed - derived expands to exactly 2 (V - M g R)." if
-           sp.expand(a4_difference - twice_v) == 0 else "")
-        + " A.9, A.10 and Eq. 1 follow from the correct T - V, so the typo does not propagate.",
-        corrected=sp.sstr(lag),
-        impact=(f"Euler-Lagrange on the printed A.4 at a representative double-support state (derive.sampling) "
-                f"gives (theta1'', L1'') = ({printed_acc[0]:.4g} rad/s^2, {printed_acc[1]:.4g} m/s^2) "
+    findings.append(
+        _compare(
+            "A.4",
+            P.A4_RHS,
+            lag,
+            P.LAG - P.A4_RHS,
+            "Sign error: the printed Lagrangian is T + V - 2 M g R, i.e. every spring term and "
+            "M g L1 cos(theta1) has the wrong sign (only -M g R is right). "
+            + (
+                "Proof: printed - derived expands to exactly 2 (V - M g R)."
+                if sp.expand(a4_difference - twice_v) == 0
+                else ""
+            )
+            + " A.9, A.10 and Eq. 1 follow from the correct T - V, so the typo does not propagate.",
+            corrected=sp.sstr(lag),
+            impact=(
+                f"Euler-Lagrange on the printed A.4 at a representative double-support state "
+                f"(derive.sampling) "
+                f"gives (theta1'', L1'') = ({printed_acc[0]:.4g} rad/s^2, {printed_acc[1]:.4g} "
+                f"m/s^2) "
                 f"instead of ({correct_acc[0]:.4g} rad/s^2, {correct_acc[1]:.4g} m/s^2): springs "
-                f"that pull and gravity that lifts.")))
+                f"that pull and gravity that lifts."
+            ),
+        )
+    )
 
-    findings.append(_compare("A.5", P.A5_RHS, jac[0, 0], P.A5_RHS,
-                             "dL2/dL1 = J[0, 0] of the closed loop."))
-    findings.append(_compare("A.6", P.A6_RHS, jac[0, 1], P.A6_RHS,
-                             "dL2/dtheta1 = J[0, 1] of the closed loop."))
-    for name, coordinate, rate, partial in (("A.7", L1, L1d, P.A5_RHS),
-                                            ("A.8", th1, th1d, P.A6_RHS)):
+    findings.append(
+        _compare("A.5", P.A5_RHS, jac[0, 0], P.A5_RHS, "dL2/dL1 = J[0, 0] of the closed loop.")
+    )
+    findings.append(
+        _compare("A.6", P.A6_RHS, jac[0, 1], P.A6_RHS, "dL2/dtheta1 = J[0, 1] of the closed loop.")
+    )
+    for name, coordinate, rate, partial in (
+        ("A.7", L1, L1d, P.A5_RHS),
+        ("A.8", th1, th1d, P.A6_RHS),
+    ):
         operator = P.euler_lagrange_operator(lag, coordinate, rate, partial)
-        findings.append(_compare(
-            name, operator, _newton_projection(coordinate),
-            P.euler_lagrange_operator(P.A4_RHS, coordinate, rate, partial),
-            "The chain-rule Euler-Lagrange operator, applied to the correct Lagrangian, equals "
-            f"Newton's law projected on dr/d{coordinate} (M a - F) . dr/dq with the two-force-"
-            "member limb reactions of the Cartesian route: an independent confirmation.",
-            symbolic=False, display=_OPERATOR_LATEX.format(q=sp.latex(sp.Symbol("L_1")) if
-                                                           coordinate == L1 else r"\theta_1")))
-    findings.append(_compare("A.9", P.A9_LHS, el_L, P.A9_LHS,
-                             "The L1 equation of motion (Euler-Lagrange with the chain rule)."))
-    findings.append(_compare("A.10", P.A10_LHS, el_theta, P.A10_LHS,
-                             "The theta1 equation of motion; its 3 M L1' theta1' R cos theta1 and "
-                             "-M L1' R theta1' cos theta1 terms combine to 2 M L1' theta1' R cos theta1."))
+        findings.append(
+            _compare(
+                name,
+                operator,
+                _newton_projection(coordinate),
+                P.euler_lagrange_operator(P.A4_RHS, coordinate, rate, partial),
+                "The chain-rule Euler-Lagrange operator, applied to the correct Lagrangian, equals "
+                f"Newton's law projected on dr/d{coordinate} (M a - F) . dr/dq with the two-force-"
+                "member limb reactions of the Cartesian route: an independent confirmation.",
+                symbolic=False,
+                display=_OPERATOR_LATEX.format(
+                    q=sp.latex(sp.Symbol("L_1")) if coordinate == L1 else r"\theta_1"
+                ),
+            )
+        )
+    findings.append(
+        _compare(
+            "A.9",
+            P.A9_LHS,
+            el_L,
+            P.A9_LHS,
+            "The L1 equation of motion (Euler-Lagrange with the chain rule).",
+        )
+    )
+    findings.append(
+        _compare(
+            "A.10",
+            P.A10_LHS,
+            el_theta,
+            P.A10_LHS,
+            "The theta1 equation of motion; its 3 M L1' theta1' R cos theta1 and "
+            "-M L1' R theta1' cos theta1 terms combine to 2 M L1' theta1' R cos theta1.",
+        )
+    )
 
     phi = force_angle(STANCE)
-    findings.append(_compare("B.1", P.B1_RHS, phi, P.PHI - P.B1_RHS,
-                             "Direction of the reaction from the vertical (COP -> mass); atan "
-                             "equals atan2 while the mass is above the roller centre "
-                             "(R + L cos theta > 0).", symbolic=False))
-    findings.append(_compare("B.2", P.B2_RHS, spring_force(STANCE), P.F_L - P.B2_RHS,
-                             "Axial spring force, compression positive."))
+    findings.append(
+        _compare(
+            "B.1",
+            P.B1_RHS,
+            phi,
+            P.PHI - P.B1_RHS,
+            "Direction of the reaction from the vertical (COP -> mass); atan "
+            "equals atan2 while the mass is above the roller centre "
+            "(R + L cos theta > 0).",
+            symbolic=False,
+        )
+    )
+    findings.append(
+        _compare(
+            "B.2",
+            P.B2_RHS,
+            spring_force(STANCE),
+            P.F_L - P.B2_RHS,
+            "Axial spring force, compression positive.",
+        )
+    )
     fl, ft = spring_force(STANCE), perpendicular_force(STANCE)
     b3 = P.B3_RHS.subs({P.F_L: fl, P.PHI: P.B1_RHS})
-    findings.append(_compare("B.3", b3, ft, P.F_THETA - P.B3_RHS,
-                             "Component of the reaction along e_theta (the direction of A.2).",
-                             symbolic=False, display=sp.Eq(P.F_THETA, P.B3_RHS)))
+    findings.append(
+        _compare(
+            "B.3",
+            b3,
+            ft,
+            P.F_THETA - P.B3_RHS,
+            "Component of the reaction along e_theta (the direction of A.2).",
+            symbolic=False,
+            display=sp.Eq(P.F_THETA, P.B3_RHS),
+        )
+    )
     force = ground_reaction(STANCE)
-    printed_subs = {P.F_L: fl, P.F_THETA: P.B3_RHS.subs({P.F_L: fl, P.PHI: P.B1_RHS}),
-                    P.PHI: P.B1_RHS}
-    for name, rhs, component, symbol in (("B.4", P.B4_RHS, force[0], P.F_X),
-                                         ("B.5", P.B5_RHS, force[1], P.F_Y)):
-        findings.append(_compare(
-            name, rhs.subs(printed_subs), component, symbol - rhs,
-            "Right for a compressed spring (F_L >= 0): the square root drops the sign of F_L, so "
-            "a spring in tension would get the wrong direction. Stance springs are never in "
-            "tension here (lift-off at L = L0). Equivalent closed form: "
-            "(Fx, Fy) = K (L0 - L) (L sin theta, R + L cos theta) / (L + R cos theta).",
-            symbolic=False, display=sp.Eq(symbol, rhs)))
+    printed_subs = {
+        P.F_L: fl,
+        P.F_THETA: P.B3_RHS.subs({P.F_L: fl, P.PHI: P.B1_RHS}),
+        P.PHI: P.B1_RHS,
+    }
+    for name, rhs, component, symbol in (
+        ("B.4", P.B4_RHS, force[0], P.F_X),
+        ("B.5", P.B5_RHS, force[1], P.F_Y),
+    ):
+        findings.append(
+            _compare(
+                name,
+                rhs.subs(printed_subs),
+                component,
+                symbol - rhs,
+                "Right for a compressed spring (F_L >= 0): the square root drops the sign of "
+                "F_L, so "
+                "a spring in tension would get the wrong direction. Stance springs are never in "
+                "tension here (lift-off at L = L0). Equivalent closed form: "
+                "(Fx, Fy) = K (L0 - L) (L sin theta, R + L cos theta) / (L + R cos theta).",
+                symbolic=False,
+                display=sp.Eq(symbol, rhs),
+            )
+        )
     return findings
 
 
 def _solve_accelerations(lagrangian_expr):
     """(theta1'', L1'') at the representative state from A.7/A.8 applied to a Lagrangian."""
-    residuals = [P.euler_lagrange_operator(lagrangian_expr, q, qd, partial).subs(REPRESENTATIVE)
-                 for q, qd, partial in ((TRAILING.L, TRAILING.L_dot, P.A5_RHS),
-                                        (TRAILING.theta, TRAILING.theta_dot, P.A6_RHS))]
+    residuals = [
+        P.euler_lagrange_operator(lagrangian_expr, q, qd, partial).subs(REPRESENTATIVE)
+        for q, qd, partial in (
+            (TRAILING.L, TRAILING.L_dot, P.A5_RHS),
+            (TRAILING.theta, TRAILING.theta_dot, P.A6_RHS),
+        )
+    ]
     solution = sp.solve(residuals, [TRAILING.theta_ddot, TRAILING.L_ddot], dict=True)[0]
     return float(solution[TRAILING.theta_ddot]), float(solution[TRAILING.L_ddot])
 
 
 #: Errors in the prose around the equations that change meaning.
 PROSE_ERRORS = (
-    ("After Eq. A.2", "\"where theta1 represents the angular velocity of the trailing limb\"",
-     "The angular velocity is theta1_dot; theta1 is the limb angle (missing dot)."),
-    ("Methods, limit-cycle conditions",
-     "\"initial states of the trailing limb (L1(0), theta1(0)) ... theta2(tf) = theta1(0)\"",
-     "theta1(0) = 0 is fixed by the upright start; the unknown and the matched state are the "
-     "angular velocities: theta1_dot(0) and theta2_dot(tf) = theta1_dot(0) (missing dots)."),
-    ("Before Eq. 3", "\"Differentiation of Eq. 2 resulted in the following relationship\"",
-     "Differentiating Eq. 2 gives an affine relation with a velocity-product term, "
-     "q2'' = J q1'' + (dJ/dt) q1', not a matrix times the accelerations alone (see Eq. 3)."),
-    ("Discussion, speed modulation",
-     "\"the larger impact angle is a primary mechanism to achieve longer steps and higher "
-     "cadence at faster speeds (Fig. 5)\"",
-     "Contradicts the Results (\"increasing the limb impact angle resulted in longer step "
-     "lengths, a reduction in cadence\") and Table 1 (cadence and angle both rise with speed "
-     "because stiffness rises too). At fixed speed and stiffness a larger angle lowers cadence."),
-    ("Nomenclature", "\"L_i limb length\"",
-     "L_i is the spring length (mass to roller centre); the limb from mass to ground is "
-     "L_i + R in the upright. L0 = H - R is not stated in the paper (CONVENTIONS.md fixes it)."),
+    (
+        "After Eq. A.2",
+        '"where theta1 represents the angular velocity of the trailing limb"',
+        "The angular velocity is theta1_dot; theta1 is the limb angle (missing dot).",
+    ),
+    (
+        "Methods, limit-cycle conditions",
+        '"initial states of the trailing limb (L1(0), theta1(0)) ... theta2(tf) = theta1(0)"',
+        "theta1(0) = 0 is fixed by the upright start; the unknown and the matched state are the "
+        "angular velocities: theta1_dot(0) and theta2_dot(tf) = theta1_dot(0) (missing dots).",
+    ),
+    (
+        "Before Eq. 3",
+        '"Differentiation of Eq. 2 resulted in the following relationship"',
+        "Differentiating Eq. 2 gives an affine relation with a velocity-product term, "
+        "q2'' = J q1'' + (dJ/dt) q1', not a matrix times the accelerations alone (see Eq. 3).",
+    ),
+    (
+        "Discussion, speed modulation",
+        '"the larger impact angle is a primary mechanism to achieve longer steps and higher '
+        'cadence at faster speeds (Fig. 5)"',
+        'Contradicts the Results ("increasing the limb impact angle resulted in longer step '
+        'lengths, a reduction in cadence") and Table 1 (cadence and angle both rise with speed '
+        "because stiffness rises too). At fixed speed and stiffness a larger angle lowers cadence.",
+    ),
+    (
+        "Nomenclature",
+        '"L_i limb length"',
+        "L_i is the spring length (mass to roller centre); the limb from mass to ground is "
+        "L_i + R in the upright. L0 = H - R is not stated in the paper (docs/conventions.md "
+        "fixes it).",
+    ),
 )
 
 
@@ -302,25 +508,48 @@ def audit_json(findings: list[Finding]) -> str:
 
 def audit_markdown(findings: list[Finding]) -> str:
     """The human-readable report, docs/audit.md."""
-    lines = ["# Audit of the paper's equations", "",
-             "Generated by `python -m derive audit --markdown docs/audit.md` (`make derive`); "
-             "do not edit by hand.", "",
-             "Every numbered equation of the paper (J Biomech Eng 2009, 131:011013) is "
-             "transcribed as printed in `derive/printed.py` and compared with the derivation in "
-             "`derive/`. *Evidence* says how: a symbolic zero of printed - derived, and the "
-             f"largest relative difference at {N_SAMPLES} random admissible states "
-             f"(matches: < {MATCH_TOL:g}). Dimensions are checked term by term over (kg, m, s) "
-             "by `derive/dimensions.py`.", "",
-             "| equation | verdict | printed form dimensionally consistent |",
-             "|---|---|---|"]
-    lines += [f"| {f.equation} | **{f.verdict}** | {'yes' if f.dimensionally_consistent else 'no'} |"
-              for f in findings]
-    lines += ["", "Summary: " + ", ".join(f.equation for f in findings if f.verdict == "differs")
-              + " differ from the derivation; everything else matches.", ""]
+    lines = [
+        "# Audit of the paper's equations",
+        "",
+        "Generated by `python -m derive audit --markdown docs/audit.md` (`make derive`); "
+        "do not edit by hand.",
+        "",
+        "Every numbered equation of the paper (J Biomech Eng 2009, 131:011013) is "
+        "transcribed as printed in `derive/printed.py` and compared with the derivation in "
+        "`derive/`. *Evidence* says how: a symbolic zero of printed - derived, and the "
+        f"largest relative difference at {N_SAMPLES} random admissible states "
+        f"(matches: < {MATCH_TOL:g}). Dimensions are checked term by term over (kg, m, s) "
+        "by `derive/dimensions.py`.",
+        "",
+        "| equation | verdict | printed form dimensionally consistent |",
+        "|---|---|---|",
+    ]
+    lines += [
+        f"| {f.equation} | **{f.verdict}** | {'yes' if f.dimensionally_consistent else 'no'} |"
+        for f in findings
+    ]
+    lines += [
+        "",
+        "Summary: "
+        + ", ".join(f.equation for f in findings if f.verdict == "differs")
+        + " differ from the derivation; everything else matches.",
+        "",
+    ]
     for f in findings:
-        lines += [f"## {f.equation}: {f.verdict}", "", f"As printed: $${f.printed}$$", "",
-                  f"- Note: {f.note}", f"- Evidence: {f.evidence}",
-                  f"- Dimensions: {'consistent' if f.dimensionally_consistent else 'inconsistent: ' + f.dimension_detail}"]
+        lines += [
+            f"## {f.equation}: {f.verdict}",
+            "",
+            f"As printed: $${f.printed}$$",
+            "",
+            f"- Note: {f.note}",
+            f"- Evidence: {f.evidence}",
+            "- Dimensions: "
+            + (
+                "consistent"
+                if f.dimensionally_consistent
+                else "inconsistent: " + f.dimension_detail
+            ),
+        ]
         if f.corrected:
             lines.append(f"- Correct form: `{f.corrected}`")
         if f.impact:
@@ -329,7 +558,11 @@ def audit_markdown(findings: list[Finding]) -> str:
             text = f.difference if len(f.difference) < 1500 else f.difference[:1500] + " ..."
             lines += ["- Printed - derived (simplified):", "", "```", text, "```"]
         lines.append("")
-    lines += ["## Errors in the prose", "", "| where | as printed | what it should say |",
-              "|---|---|---|"]
+    lines += [
+        "## Errors in the prose",
+        "",
+        "| where | as printed | what it should say |",
+        "|---|---|---|",
+    ]
     lines += [f"| {w} | {p} | {s} |" for w, p, s in PROSE_ERRORS]
     return "\n".join(lines) + "\n"

@@ -32,12 +32,13 @@ def limb_accelerations(limb: Limb, acceleration: sp.Matrix) -> sp.Matrix:
     q = sp.Matrix([limb.theta, limb.L])
     qdot = sp.Matrix([limb.theta_dot, limb.L_dot])
     jac = mass_position(limb).jacobian(q)
-    velocity_product = mass_velocity(limb).jacobian(q) * qdot       # (d/dt dr/dq) q'
+    velocity_product = mass_velocity(limb).jacobian(q) * qdot  # (d/dt dr/dq) q'
     return jac.LUsolve(acceleration - velocity_product)
 
 
-def mass_acceleration_point_feet(feet_x: tuple[sp.Symbol, ...], x: sp.Symbol, y: sp.Symbol,
-                                 stiffness, slack_length) -> sp.Matrix:
+def mass_acceleration_point_feet(
+    feet_x: tuple[sp.Symbol, ...], x: sp.Symbol, y: sp.Symbol, stiffness, slack_length
+) -> sp.Matrix:
     """(x'', y'') for R = 0 with mass at (x, y) and point feet at ground x ``feet_x``.
 
     With point feet each limb is a straight spring from foot to mass; this form needs no limb
@@ -45,6 +46,6 @@ def mass_acceleration_point_feet(feet_x: tuple[sp.Symbol, ...], x: sp.Symbol, y:
     """
     force = sp.Matrix([0, -M * g])
     for foot in feet_x:
-        length = sp.sqrt((x - foot) ** 2 + y ** 2)
+        length = sp.sqrt((x - foot) ** 2 + y**2)
         force += stiffness * (slack_length - length) / length * sp.Matrix([x - foot, y])
     return force / M

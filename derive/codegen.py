@@ -22,7 +22,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import layout
 from .kernels import Kernel, modules
-from .symbols import H, L0, R
+from .symbols import L0, H, R
 
 ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
@@ -81,8 +81,9 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     if L0 in used:
         input_lines.append("L0 = H - R  # spring slack length (m)")
 
-    atoms = sorted(set().union(*(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)),
-                   key=sp.default_sort_key)
+    atoms = sorted(
+        set().union(*(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)), key=sp.default_sort_key
+    )
     atom_symbols = {atom: sp.Symbol(_atom_name(atom)) for atom in atoms}
     intermediate_lines = [f"{atom_symbols[a].name} = {printer.doprint(a)}" for a in atoms]
     flat = [sp.sympify(e).xreplace(atom_symbols) for e in flat]
@@ -98,32 +99,53 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     else:
         rows, cols = kernel.output.shape
         output_lines = tuple(
-            f"out[{i}] = {printer.doprint(reduced[i])}" if cols == 1
+            f"out[{i}] = {printer.doprint(reduced[i])}"
+            if cols == 1
             else f"out[{i}, {j}] = {printer.doprint(reduced[i * cols + j])}"
-            for i in range(rows) for j in range(cols))
+            for i in range(rows)
+            for j in range(cols)
+        )
         out_arg = ", out"
     signature = ", ".join(a.name for a in kernel.arguments) + out_arg
-    return RenderedKernel(kernel.name, signature, kernel.summary, kernel.equation,
-                          tuple(argument_docs), kernel.output_doc, tuple(input_lines),
-                          tuple(intermediate_lines), output_lines, kernel.returns_scalar, int(ops),
-                          kernel.derived_by)
+    return RenderedKernel(
+        kernel.name,
+        signature,
+        kernel.summary,
+        kernel.equation,
+        tuple(argument_docs),
+        kernel.output_doc,
+        tuple(input_lines),
+        tuple(intermediate_lines),
+        output_lines,
+        kernel.returns_scalar,
+        int(ops),
+        kernel.derived_by,
+    )
 
 
 def _environment() -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
-                              undefined=jinja2.StrictUndefined, trim_blocks=True,
-                              lstrip_blocks=True, keep_trailing_newline=True)
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(TEMPLATES),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+    )
 
 
 def _header(template: str, digest: str) -> str:
-    return (f"# Generated from templates/{template} by `python -m derive generate`.\n"
-            "# Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.\n"
-            f"# sympy {sp.__version__}, jinja2 {jinja2.__version__}; symbolic inputs sha256 {digest}")
+    return (
+        f"# Generated from templates/{template} by `python -m derive generate`.\n"
+        "# Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is "
+        "stale.\n"
+        f"# sympy {sp.__version__}, jinja2 {jinja2.__version__}; symbolic inputs sha256 {digest}"
+    )
 
 
 def _digest(*items) -> str:
-    return hashlib.sha256("\n".join(sp.srepr(i) if isinstance(i, sp.Basic) else repr(i)
-                                    for i in items).encode()).hexdigest()[:16]
+    return hashlib.sha256(
+        "\n".join(sp.srepr(i) if isinstance(i, sp.Basic) else repr(i) for i in items).encode()
+    ).hexdigest()[:16]
 
 
 def render_all() -> dict[str, str]:
@@ -135,15 +157,25 @@ def render_all() -> dict[str, str]:
     module_docs = {}
     for module, (doc, kernels) in modules().items():
         rendered = [_render_kernel(k, printer) for k in kernels]
-        functions = sorted({name for r in rendered for line in r.intermediate_lines + r.output_lines
-                            for name in re.findall(r"\b(sin|cos|tan|atan2|atan|sqrt)\(", line)})
+        functions = sorted(
+            {
+                name
+                for r in rendered
+                for line in r.intermediate_lines + r.output_lines
+                for name in re.findall(r"\b(sin|cos|tan|atan2|atan|sqrt)\(", line)
+            }
+        )
         files[f"{module}.py"] = env.get_template("kernels.py.jinja").render(
             header=_header("kernels.py.jinja", _digest(*(k.output for k in kernels))),
-            doc=doc, kernels=rendered, math_functions=functions)
+            doc=doc,
+            kernels=rendered,
+            math_functions=functions,
+        )
         module_docs[module] = (doc, [k.name for k in kernels])
     files["dop853_tableau.py"] = _render_tableau(env)
     files["__init__.py"] = env.get_template("package_init.py.jinja").render(
-        header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs)
+        header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs
+    )
     return files
 
 
@@ -152,13 +184,20 @@ def _render_layout(env) -> str:
     tables = {name: getattr(layout, name) for name in dir(layout) if name.isupper()}
     outcome_codes = {o.name: i for i, o in enumerate(layout.OUTCOMES)}
     events = {"single": layout.SINGLE_SUPPORT_EVENTS, "double": layout.DOUBLE_SUPPORT_EVENTS}
-    goal_events = {ph.name: [e.name for e in events[ph.support]].index(ph.goal)
-                   for ph in layout.PHASES}
-    state_sizes = {"single": len(layout.SINGLE_SUPPORT_STATE),
-                   "double": len(layout.DOUBLE_SUPPORT_STATE)}
+    goal_events = {
+        ph.name: [e.name for e in events[ph.support]].index(ph.goal) for ph in layout.PHASES
+    }
+    state_sizes = {
+        "single": len(layout.SINGLE_SUPPORT_STATE),
+        "double": len(layout.DOUBLE_SUPPORT_STATE),
+    }
     return env.get_template("layout.py.jinja").render(
-        header=_header("layout.py.jinja", _digest(*sorted(tables.items()))), layout=layout,
-        outcome_codes=outcome_codes, goal_events=goal_events, state_sizes=state_sizes)
+        header=_header("layout.py.jinja", _digest(*sorted(tables.items()))),
+        layout=layout,
+        outcome_codes=outcome_codes,
+        goal_events=goal_events,
+        state_sizes=state_sizes,
+    )
 
 
 def _render_tableau(env) -> str:
@@ -175,8 +214,10 @@ def _render_tableau(env) -> str:
     return env.get_template("dop853_tableau.py.jinja").render(
         header=_header("dop853_tableau.py.jinja", _digest(*(repr(a) for a in arrays))),
         n_stages=coef.N_STAGES,
-        n_stages_extended=coef.N_STAGES_EXTENDED, interpolator_power=coef.INTERPOLATOR_POWER,
-        arrays=arrays)
+        n_stages_extended=coef.N_STAGES_EXTENDED,
+        interpolator_power=coef.INTERPOLATOR_POWER,
+        arrays=arrays,
+    )
 
 
 def stale_files(directory: Path = GENERATED) -> list[str]:
@@ -185,8 +226,11 @@ def stale_files(directory: Path = GENERATED) -> list[str]:
     files = render_all()
     present = {p.name for p in Path(directory).glob("*.py")}
     stale = sorted(present ^ set(files))
-    stale += sorted(name for name in files.keys() & present
-                    if (Path(directory) / name).read_text() != files[name])
+    stale += sorted(
+        name
+        for name in files.keys() & present
+        if (Path(directory) / name).read_text() != files[name]
+    )
     return stale
 
 
@@ -199,8 +243,12 @@ def stale_diff(directory: Path = GENERATED, files: dict[str, str] | None = None)
         path = directory / name
         old = path.read_text().splitlines(keepends=True) if path.exists() else []
         new = files.get(name, "").splitlines(keepends=True)
-        chunks += difflib.unified_diff(old, new, f"{directory.name}/{name} (committed)",
-                                       f"{directory.name}/{name} (rendered now)")
+        chunks += difflib.unified_diff(
+            old,
+            new,
+            f"{directory.name}/{name} (committed)",
+            f"{directory.name}/{name} (rendered now)",
+        )
     return "".join(chunks)
 
 

@@ -11,7 +11,7 @@ gives the acceleration coupling q2'' = J q1'' + (dJ/dt) q1' (the correct counter
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -39,7 +39,7 @@ def _qddot(limb):
     return sp.Matrix([limb.L_ddot, limb.theta_ddot])
 
 
-@lru_cache(maxsize=None)
+@cache
 def velocity_jacobian() -> sp.Matrix:
     """J with (L2', theta2') = J (L1', theta1') from dPhi/dt = 0 (Eq. 2, A.5, A.6)."""
     phi = position_constraint()
@@ -54,7 +54,7 @@ def leading_rates() -> sp.Matrix:
     return velocity_jacobian() * _qdot(TRAILING)
 
 
-@lru_cache(maxsize=None)
+@cache
 def jacobian_rate_times_rates() -> sp.Matrix:
     """(dJ/dt) q1', the velocity-product term of the acceleration coupling."""
     jac = velocity_jacobian()

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .printed import F_L, F_THETA, F_X, F_Y, LAG, PHI, TE, T, V, L, theta
-from .symbols import LEADING, PARAMS, TRAILING, L0, H, K, M, R, Theta, g
+from .printed import F_L, F_THETA, F_X, F_Y, LAG, PHI, TE, L, T, V, theta
+from .symbols import L0, LEADING, PARAMS, TRAILING, H, K, M, R, Theta, g
 
-Dim = tuple[sp.Rational, sp.Rational, sp.Rational]   # exponents of kg, m, s
+Dim = tuple[sp.Rational, sp.Rational, sp.Rational]  # exponents of kg, m, s
 
 DIMENSIONLESS: Dim = (0, 0, 0)
 MASS, LENGTH, TIME = (1, 0, 0), (0, 1, 0), (0, 0, 1)
@@ -29,13 +29,37 @@ def _combine(a: Dim, b: Dim, scale=1) -> Dim:
 
 
 def _units() -> dict[sp.Symbol, Dim]:
-    units = {M: MASS, g: (0, 1, -2), H: LENGTH, R: LENGTH, K: (1, 0, -2), Theta: DIMENSIONLESS,
-             L0: LENGTH, TE: ENERGY, V: ENERGY, T: ENERGY, LAG: ENERGY, PHI: DIMENSIONLESS,
-             F_L: FORCE, F_THETA: FORCE, F_X: FORCE, F_Y: FORCE, theta: DIMENSIONLESS, L: LENGTH}
+    units = {
+        M: MASS,
+        g: (0, 1, -2),
+        H: LENGTH,
+        R: LENGTH,
+        K: (1, 0, -2),
+        Theta: DIMENSIONLESS,
+        L0: LENGTH,
+        TE: ENERGY,
+        V: ENERGY,
+        T: ENERGY,
+        LAG: ENERGY,
+        PHI: DIMENSIONLESS,
+        F_L: FORCE,
+        F_THETA: FORCE,
+        F_X: FORCE,
+        F_Y: FORCE,
+        theta: DIMENSIONLESS,
+        L: LENGTH,
+    }
     for limb in (TRAILING, LEADING):
-        units.update({limb.theta: DIMENSIONLESS, limb.theta_dot: (0, 0, -1),
-                      limb.theta_ddot: (0, 0, -2), limb.L: LENGTH, limb.L_dot: (0, 1, -1),
-                      limb.L_ddot: (0, 1, -2)})
+        units.update(
+            {
+                limb.theta: DIMENSIONLESS,
+                limb.theta_dot: (0, 0, -1),
+                limb.theta_ddot: (0, 0, -2),
+                limb.L: LENGTH,
+                limb.L_dot: (0, 1, -1),
+                limb.L_ddot: (0, 1, -2),
+            }
+        )
     assert set(PARAMS) <= set(units)
     return units
 
@@ -55,8 +79,9 @@ def dimension(expr) -> Dim:
         first_term, first = dims[0]
         for term, dim in dims[1:]:
             if tuple(dim) != tuple(first):
-                raise DimensionMismatch(f"{sp.sstr(first_term)} [{_show(first)}] + "
-                                        f"{sp.sstr(term)} [{_show(dim)}]")
+                raise DimensionMismatch(
+                    f"{sp.sstr(first_term)} [{_show(first)}] + {sp.sstr(term)} [{_show(dim)}]"
+                )
         return first
     if expr.is_Mul:
         out = DIMENSIONLESS

@@ -3,24 +3,32 @@
 Each :class:`Kernel` names its inputs (flat arrays whose element order comes from
 :mod:`derive.layout`), its output (a matrix written into ``out`` or a scalar returned), the
 paper equation it implements and the derive function its expression comes from (written into
-the generated docstring, and into docs/equations.md's trail).  :mod:`derive.codegen` renders these; tests lambdify the same
+the generated docstring, and into docs/equations.md's trail).  :mod:`derive.codegen` renders
+these; tests lambdify the same
 expressions to check the generated code.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
 from . import layout
 from .constraint import leading_rates
-from .kinematics import (centre_of_pressure, gravitational_energy, kinetic_energy, mass_position,
-                         mass_velocity, spring_energy, total_energy)
+from .kinematics import (
+    centre_of_pressure,
+    gravitational_energy,
+    kinetic_energy,
+    mass_position,
+    mass_velocity,
+    spring_energy,
+    total_energy,
+)
 from .lagrange import double_support_accelerations, single_support_accelerations
 from .reactions import ground_reaction
-from .symbols import LEADING, PARAMS, STANCE, TRAILING, H, L0, R, Theta
+from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta
 
 
 @dataclass(frozen=True)
@@ -40,7 +48,7 @@ class Kernel:
     arguments: tuple[Argument, ...]
     output: sp.Expr | sp.Matrix
     output_doc: str
-    derived_by: str    # the derive function(s) the expression comes from
+    derived_by: str  # the derive function(s) the expression comes from
 
     @property
     def returns_scalar(self) -> bool:
@@ -51,10 +59,14 @@ class Kernel:
         return self.output.subs(L0, H - R)
 
 
-SS_STATE = Argument("x", (STANCE.theta, STANCE.L, STANCE.theta_dot, STANCE.L_dot),
-                    layout.SINGLE_SUPPORT_STATE)
-DS_STATE = Argument("x", (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot,
-                          LEADING.theta, LEADING.L), layout.DOUBLE_SUPPORT_STATE)
+SS_STATE = Argument(
+    "x", (STANCE.theta, STANCE.L, STANCE.theta_dot, STANCE.L_dot), layout.SINGLE_SUPPORT_STATE
+)
+DS_STATE = Argument(
+    "x",
+    (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot, LEADING.theta, LEADING.L),
+    layout.DOUBLE_SUPPORT_STATE,
+)
 PARAMETERS = Argument("p", PARAMS, layout.PARAMETERS)
 UNKNOWNS = Argument("u", (STANCE.L, STANCE.theta_dot), layout.UNKNOWNS)
 
@@ -67,13 +79,13 @@ def _event_gradients(values: sp.Matrix, state: Argument) -> sp.Matrix:
     return values.jacobian(sp.Matrix(state.symbols))
 
 
-@lru_cache(maxsize=None)
+@cache
 def single_support_rhs() -> sp.Matrix:
     acc = single_support_accelerations()
     return _column(STANCE.theta_dot, STANCE.L_dot, acc[0], acc[1])
 
 
-@lru_cache(maxsize=None)
+@cache
 def double_support_rhs() -> sp.Matrix:
     acc = double_support_accelerations()
     l2_dot, theta2_dot = leading_rates()
@@ -82,15 +94,23 @@ def double_support_rhs() -> sp.Matrix:
 
 def single_support_events() -> sp.Matrix:
     th, L = STANCE.theta, STANCE.L
-    guards = {"touchdown": L * sp.cos(th) - L0 * sp.cos(Theta), "takeoff": L - L0, "upright": th,
-              "falling_backward": STANCE.theta_dot, "bottom_out": L * sp.cos(th)}
+    guards = {
+        "touchdown": L * sp.cos(th) - L0 * sp.cos(Theta),
+        "takeoff": L - L0,
+        "upright": th,
+        "falling_backward": STANCE.theta_dot,
+        "bottom_out": L * sp.cos(th),
+    }
     return _column(*(guards[e.name] for e in layout.SINGLE_SUPPORT_EVENTS))
 
 
 def double_support_events() -> sp.Matrix:
-    guards = {"liftoff": TRAILING.L - L0, "leading_unload": LEADING.L - L0,
-              "falling_backward": TRAILING.theta_dot,
-              "bottom_out": TRAILING.L * sp.cos(TRAILING.theta)}
+    guards = {
+        "liftoff": TRAILING.L - L0,
+        "leading_unload": LEADING.L - L0,
+        "falling_backward": TRAILING.theta_dot,
+        "bottom_out": TRAILING.L * sp.cos(TRAILING.theta),
+    }
     return _column(*(guards[e.name] for e in layout.DOUBLE_SUPPORT_EVENTS))
 
 
@@ -111,14 +131,18 @@ def liftoff_reset() -> sp.Matrix:
 
 
 def single_support_energy_parts() -> sp.Matrix:
-    """(kinetic, spring, gravitational) energy through the stance limb; the swing spring is slack."""
+    """(kinetic, spring, gravitational) energy through the stance limb (the swing spring is
+    slack)."""
     return _column(kinetic_energy(STANCE), spring_energy(STANCE), gravitational_energy(STANCE))
 
 
 def double_support_energy_parts() -> sp.Matrix:
     """(kinetic, spring, gravitational) energy in double support, both springs loaded."""
-    return _column(kinetic_energy(TRAILING), spring_energy(TRAILING) + spring_energy(LEADING),
-                   gravitational_energy(TRAILING))
+    return _column(
+        kinetic_energy(TRAILING),
+        spring_energy(TRAILING) + spring_energy(LEADING),
+        gravitational_energy(TRAILING),
+    )
 
 
 def start_margins() -> sp.Matrix:
@@ -143,8 +167,15 @@ def limb_outputs() -> sp.Matrix:
     position = mass_position(STANCE)
     velocity = mass_velocity(STANCE)
     force = ground_reaction(STANCE)
-    return _column(position[0], position[1], velocity[0], velocity[1], force[0], force[1],
-                   centre_of_pressure(STANCE))
+    return _column(
+        position[0],
+        position[1],
+        velocity[0],
+        velocity[1],
+        force[0],
+        force[1],
+        centre_of_pressure(STANCE),
+    )
 
 
 _SS = (SS_STATE, PARAMETERS)
@@ -161,7 +192,7 @@ def _events_doc(events) -> str:
     return ", ".join(f"{e.name} ({e.direction:+d})" for e in events)
 
 
-@lru_cache(maxsize=None)
+@cache
 def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
     """Generated module name -> (module docstring, kernels)."""
     ss_rhs = single_support_rhs()
@@ -173,93 +204,237 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
     step = touchdown_step_length()
     parts = "out: shape (3,): " + _quantities_doc(layout.ENERGY_PARTS)
     return {
-        "single_support": ("Single support: one stance limb, the swing spring slack (L2 = L0).", (
-            Kernel("ss_rhs", "Right-hand side dx/dt of single support.",
-                   "Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'')", _SS, ss_rhs,
-                   "out: dx/dt, shape (4,)", _LAGRANGE.format("single")),
-            Kernel("ss_jacobian", "State Jacobian d(dx/dt)/dx of single support.",
-                   "derivative of Eq. 1 (variational equations)", _SS,
-                   ss_rhs.jacobian(sp.Matrix(SS_STATE.symbols)), "out: shape (4, 4), row = rate",
-                   _LAGRANGE.format("single") + ", differentiated"),
-            Kernel("ss_energy", "Total energy TE in J (kinetic + springs + gravity).", "Eq. 4",
-                   _SS, total_energy(STANCE), "returns: TE (J)", "derive.kinematics.total_energy"),
-            Kernel("ss_energy_parts", "Energy partition of single support in J.",
-                   "Eq. 4, term by term (A.1, A.3)", _SS, single_support_energy_parts(), parts,
-                   "derive.kernels.single_support_energy_parts"),
-            Kernel("ss_events", "Guard values of single support.", "docs/conventions.md events",
-                   _SS, ss_events, f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)},): "
-                   + _events_doc(layout.SINGLE_SUPPORT_EVENTS), _EVENTS.format("single")),
-            Kernel("ss_event_gradients", "Gradients of the single-support guards.",
-                   "docs/conventions.md events", _SS, _event_gradients(ss_events, SS_STATE),
-                   f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)}, 4)",
-                   _EVENTS.format("single") + ", differentiated"),
-            Kernel("ss_start_margins", "Margins of a valid upright start (all must be > 0).",
-                   "docs/conventions.md, half cycle step 1", _SS, start_margins(),
-                   "out: shape (3,): " + _quantities_doc(layout.START_MARGINS),
-                   "derive.kernels.start_margins"),
-        )),
-        "double_support": ("Double support: trailing limb states plus the leading limb's "
-                           "configuration, closed loop by Eq. 2.", (
-            Kernel("ds_rhs", "Right-hand side dx/dt of double support.",
-                   "Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2", _DS, ds_rhs,
-                   "out: dx/dt, shape (6,)",
-                   _LAGRANGE.format("double") + ", derive.constraint.leading_rates"),
-            Kernel("ds_jacobian", "State Jacobian d(dx/dt)/dx of double support.",
-                   "derivative of Eq. 1 and Eq. 2", _DS,
-                   ds_rhs.jacobian(sp.Matrix(DS_STATE.symbols)), "out: shape (6, 6), row = rate",
-                   _LAGRANGE.format("double") + ", derive.constraint.leading_rates, differentiated"),
-            Kernel("ds_energy", "Total energy TE in J (kinetic + both springs + gravity).",
-                   "Eq. 4", _DS, total_energy(TRAILING, LEADING.L), "returns: TE (J)",
-                   "derive.kinematics.total_energy"),
-            Kernel("ds_energy_parts", "Energy partition of double support in J.",
-                   "Eq. 4, term by term (A.1, A.3)", _DS, double_support_energy_parts(), parts,
-                   "derive.kernels.double_support_energy_parts"),
-            Kernel("ds_events", "Guard values of double support.", "docs/conventions.md events",
-                   _DS, ds_events, f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)},): "
-                   + _events_doc(layout.DOUBLE_SUPPORT_EVENTS), _EVENTS.format("double")),
-            Kernel("ds_event_gradients", "Gradients of the double-support guards.",
-                   "docs/conventions.md events", _DS, _event_gradients(ds_events, DS_STATE),
-                   f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)}, 6)",
-                   _EVENTS.format("double") + ", differentiated"),
-        )),
-        "transitions": ("Reset maps at touchdown and lift-off, their Jacobians, and the step length.", (
-            Kernel("touchdown_reset", "Single-support state at touchdown -> double-support state.",
-                   "Fig. 2, touchdown (theta2 = -Theta, L2 = L0)", _SS, td_reset,
-                   "out: double-support state, shape (6,)", "derive.kernels.touchdown_reset"),
-            Kernel("touchdown_reset_jacobian", "Jacobian of touchdown_reset.", "Fig. 2", _SS,
-                   td_reset.jacobian(sp.Matrix(SS_STATE.symbols)), "out: shape (6, 4)",
-                   "derive.kernels.touchdown_reset, differentiated"),
-            Kernel("touchdown_step_length", "Step length c2 - c1 (m) fixed at touchdown.",
-                   "A.2 at touchdown (docs/conventions.md geometry)", _SS, step,
-                   "returns: c2 - c1 (m)", "derive.kernels.touchdown_step_length"),
-            Kernel("touchdown_step_length_gradient", "Gradient of touchdown_step_length.",
-                   "A.2 at touchdown, differentiated", _SS,
-                   sp.Matrix([step]).jacobian(sp.Matrix(SS_STATE.symbols)).T, "out: shape (4,)",
-                   "derive.kernels.touchdown_step_length, differentiated"),
-            Kernel("liftoff_reset", "Double-support state at lift-off -> limb-2 single support.",
-                   "Eq. 2 (leading-limb rates)", _DS, lo_reset,
-                   "out: single-support state, shape (4,)", "derive.kernels.liftoff_reset"),
-            Kernel("liftoff_reset_jacobian", "Jacobian of liftoff_reset.", "derivative of Eq. 2",
-                   _DS, lo_reset.jacobian(sp.Matrix(DS_STATE.symbols)), "out: shape (4, 6)",
-                   "derive.kernels.liftoff_reset, differentiated"),
-            Kernel("upright_start", "Upright single-support start of limb 1 from the shooter's unknowns.",
-                   "docs/conventions.md, half cycle step 1 (theta = 0, L_dot = 0)", (UNKNOWNS,),
-                   upright_start(), "out: single-support state, shape (4,)",
-                   "derive.kernels.upright_start"),
-        )),
-        "limb": ("Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.", (
-            Kernel("limb_outputs", "Mass kinematics, ground reaction and COP through one limb in contact.",
-                   "A.2, B.1-B.5 (reaction along COP -> mass, axial part K (L0 - L))", _SS,
-                   limb_outputs(), "out: shape (7,): " + _quantities_doc(layout.LIMB_OUTPUTS),
-                   "derive.kernels.limb_outputs"),
-            Kernel("swing_limb_state", "State of the massless swing limb, held off the ground.",
-                   "docs/conventions.md, half cycle step 1 (theta2 = -Theta, L2 = L0)",
-                   (PARAMETERS,), swing_limb_state(), "out: limb state, shape (4,)",
-                   "derive.kernels.swing_limb_state"),
-            Kernel("slack_length", "Spring slack length L0 (m).",
-                   "docs/conventions.md symbols (L0 from H and R)", (PARAMETERS,), L0,
-                   "returns: L0 (m)", "derive.symbols.L0"),
-        )),
+        "single_support": (
+            "Single support: one stance limb, the swing spring slack (L2 = L0).",
+            (
+                Kernel(
+                    "ss_rhs",
+                    "Right-hand side dx/dt of single support.",
+                    "Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'')",
+                    _SS,
+                    ss_rhs,
+                    "out: dx/dt, shape (4,)",
+                    _LAGRANGE.format("single"),
+                ),
+                Kernel(
+                    "ss_jacobian",
+                    "State Jacobian d(dx/dt)/dx of single support.",
+                    "derivative of Eq. 1 (variational equations)",
+                    _SS,
+                    ss_rhs.jacobian(sp.Matrix(SS_STATE.symbols)),
+                    "out: shape (4, 4), row = rate",
+                    _LAGRANGE.format("single") + ", differentiated",
+                ),
+                Kernel(
+                    "ss_energy",
+                    "Total energy TE in J (kinetic + springs + gravity).",
+                    "Eq. 4",
+                    _SS,
+                    total_energy(STANCE),
+                    "returns: TE (J)",
+                    "derive.kinematics.total_energy",
+                ),
+                Kernel(
+                    "ss_energy_parts",
+                    "Energy partition of single support in J.",
+                    "Eq. 4, term by term (A.1, A.3)",
+                    _SS,
+                    single_support_energy_parts(),
+                    parts,
+                    "derive.kernels.single_support_energy_parts",
+                ),
+                Kernel(
+                    "ss_events",
+                    "Guard values of single support.",
+                    "docs/conventions.md events",
+                    _SS,
+                    ss_events,
+                    f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)},): "
+                    + _events_doc(layout.SINGLE_SUPPORT_EVENTS),
+                    _EVENTS.format("single"),
+                ),
+                Kernel(
+                    "ss_event_gradients",
+                    "Gradients of the single-support guards.",
+                    "docs/conventions.md events",
+                    _SS,
+                    _event_gradients(ss_events, SS_STATE),
+                    f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)}, 4)",
+                    _EVENTS.format("single") + ", differentiated",
+                ),
+                Kernel(
+                    "ss_start_margins",
+                    "Margins of a valid upright start (all must be > 0).",
+                    "docs/conventions.md, half cycle step 1",
+                    _SS,
+                    start_margins(),
+                    "out: shape (3,): " + _quantities_doc(layout.START_MARGINS),
+                    "derive.kernels.start_margins",
+                ),
+            ),
+        ),
+        "double_support": (
+            "Double support: trailing limb states plus the leading limb's "
+            "configuration, closed loop by Eq. 2.",
+            (
+                Kernel(
+                    "ds_rhs",
+                    "Right-hand side dx/dt of double support.",
+                    "Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2",
+                    _DS,
+                    ds_rhs,
+                    "out: dx/dt, shape (6,)",
+                    _LAGRANGE.format("double") + ", derive.constraint.leading_rates",
+                ),
+                Kernel(
+                    "ds_jacobian",
+                    "State Jacobian d(dx/dt)/dx of double support.",
+                    "derivative of Eq. 1 and Eq. 2",
+                    _DS,
+                    ds_rhs.jacobian(sp.Matrix(DS_STATE.symbols)),
+                    "out: shape (6, 6), row = rate",
+                    _LAGRANGE.format("double")
+                    + ", derive.constraint.leading_rates, differentiated",
+                ),
+                Kernel(
+                    "ds_energy",
+                    "Total energy TE in J (kinetic + both springs + gravity).",
+                    "Eq. 4",
+                    _DS,
+                    total_energy(TRAILING, LEADING.L),
+                    "returns: TE (J)",
+                    "derive.kinematics.total_energy",
+                ),
+                Kernel(
+                    "ds_energy_parts",
+                    "Energy partition of double support in J.",
+                    "Eq. 4, term by term (A.1, A.3)",
+                    _DS,
+                    double_support_energy_parts(),
+                    parts,
+                    "derive.kernels.double_support_energy_parts",
+                ),
+                Kernel(
+                    "ds_events",
+                    "Guard values of double support.",
+                    "docs/conventions.md events",
+                    _DS,
+                    ds_events,
+                    f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)},): "
+                    + _events_doc(layout.DOUBLE_SUPPORT_EVENTS),
+                    _EVENTS.format("double"),
+                ),
+                Kernel(
+                    "ds_event_gradients",
+                    "Gradients of the double-support guards.",
+                    "docs/conventions.md events",
+                    _DS,
+                    _event_gradients(ds_events, DS_STATE),
+                    f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)}, 6)",
+                    _EVENTS.format("double") + ", differentiated",
+                ),
+            ),
+        ),
+        "transitions": (
+            "Reset maps at touchdown and lift-off, their Jacobians, and the step length.",
+            (
+                Kernel(
+                    "touchdown_reset",
+                    "Single-support state at touchdown -> double-support state.",
+                    "Fig. 2, touchdown (theta2 = -Theta, L2 = L0)",
+                    _SS,
+                    td_reset,
+                    "out: double-support state, shape (6,)",
+                    "derive.kernels.touchdown_reset",
+                ),
+                Kernel(
+                    "touchdown_reset_jacobian",
+                    "Jacobian of touchdown_reset.",
+                    "Fig. 2",
+                    _SS,
+                    td_reset.jacobian(sp.Matrix(SS_STATE.symbols)),
+                    "out: shape (6, 4)",
+                    "derive.kernels.touchdown_reset, differentiated",
+                ),
+                Kernel(
+                    "touchdown_step_length",
+                    "Step length c2 - c1 (m) fixed at touchdown.",
+                    "A.2 at touchdown (docs/conventions.md geometry)",
+                    _SS,
+                    step,
+                    "returns: c2 - c1 (m)",
+                    "derive.kernels.touchdown_step_length",
+                ),
+                Kernel(
+                    "touchdown_step_length_gradient",
+                    "Gradient of touchdown_step_length.",
+                    "A.2 at touchdown, differentiated",
+                    _SS,
+                    sp.Matrix([step]).jacobian(sp.Matrix(SS_STATE.symbols)).T,
+                    "out: shape (4,)",
+                    "derive.kernels.touchdown_step_length, differentiated",
+                ),
+                Kernel(
+                    "liftoff_reset",
+                    "Double-support state at lift-off -> limb-2 single support.",
+                    "Eq. 2 (leading-limb rates)",
+                    _DS,
+                    lo_reset,
+                    "out: single-support state, shape (4,)",
+                    "derive.kernels.liftoff_reset",
+                ),
+                Kernel(
+                    "liftoff_reset_jacobian",
+                    "Jacobian of liftoff_reset.",
+                    "derivative of Eq. 2",
+                    _DS,
+                    lo_reset.jacobian(sp.Matrix(DS_STATE.symbols)),
+                    "out: shape (4, 6)",
+                    "derive.kernels.liftoff_reset, differentiated",
+                ),
+                Kernel(
+                    "upright_start",
+                    "Upright single-support start of limb 1 from the shooter's unknowns.",
+                    "docs/conventions.md, half cycle step 1 (theta = 0, L_dot = 0)",
+                    (UNKNOWNS,),
+                    upright_start(),
+                    "out: single-support state, shape (4,)",
+                    "derive.kernels.upright_start",
+                ),
+            ),
+        ),
+        "limb": (
+            "Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.",
+            (
+                Kernel(
+                    "limb_outputs",
+                    "Mass kinematics, ground reaction and COP through one limb in contact.",
+                    "A.2, B.1-B.5 (reaction along COP -> mass, axial part K (L0 - L))",
+                    _SS,
+                    limb_outputs(),
+                    "out: shape (7,): " + _quantities_doc(layout.LIMB_OUTPUTS),
+                    "derive.kernels.limb_outputs",
+                ),
+                Kernel(
+                    "swing_limb_state",
+                    "State of the massless swing limb, held off the ground.",
+                    "docs/conventions.md, half cycle step 1 (theta2 = -Theta, L2 = L0)",
+                    (PARAMETERS,),
+                    swing_limb_state(),
+                    "out: limb state, shape (4,)",
+                    "derive.kernels.swing_limb_state",
+                ),
+                Kernel(
+                    "slack_length",
+                    "Spring slack length L0 (m).",
+                    "docs/conventions.md symbols (L0 from H and R)",
+                    (PARAMETERS,),
+                    L0,
+                    "returns: L0 (m)",
+                    "derive.symbols.L0",
+                ),
+            ),
+        ),
     }
 
 

@@ -1,6 +1,6 @@
 """Kinematics and energies of the mass on a rolling limb (Appendix A, Eqs. A.1-A.4 and Eq. 4).
 
-Geometry (CONVENTIONS.md): roller ``i`` rolls without slip; with ``c_i`` the ground x of its
+Geometry (docs/conventions.md): roller ``i`` rolls without slip; with ``c_i`` the ground x of its
 centre when theta_i = 0, the mass is at
 
     x = c_i + R theta_i + L_i sin(theta_i),   y = R + L_i cos(theta_i)
@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .symbols import LEADING, TRAILING, K, L0, Limb, M, R, g, t
+from .symbols import L0, LEADING, TRAILING, K, Limb, M, R, g, t
 
 
 def mass_position(limb: Limb, c=0) -> sp.Matrix:
     """Mass position (x, y) in m through ``limb``, roller origin at ground x = ``c``."""
-    return sp.Matrix([c + R * limb.theta + limb.L * sp.sin(limb.theta),
-                      R + limb.L * sp.cos(limb.theta)])
+    return sp.Matrix(
+        [c + R * limb.theta + limb.L * sp.sin(limb.theta), R + limb.L * sp.cos(limb.theta)]
+    )
 
 
 def centre_of_pressure(limb: Limb, c=0) -> sp.Expr:
@@ -79,5 +80,9 @@ def lagrangian() -> sp.Expr:
 
 def total_energy(stance: Limb, other_spring_length=L0) -> sp.Expr:
     """TE of Eq. 4 through the stance limb; ``other_spring_length`` is the second spring's L."""
-    return (kinetic_energy(stance) + spring_energy(stance) + K * (L0 - other_spring_length) ** 2 / 2
-            + gravitational_energy(stance))
+    return (
+        kinetic_energy(stance)
+        + spring_energy(stance)
+        + K * (L0 - other_spring_length) ** 2 / 2
+        + gravitational_energy(stance)
+    )

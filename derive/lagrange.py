@@ -10,16 +10,16 @@ swing spring is slack (L2 = L0) and those terms vanish.  The result is arranged 
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
 from .constraint import velocity_jacobian
 from .kinematics import lagrangian
-from .symbols import LEADING, STANCE, TRAILING, L0, rename_limb, t
+from .symbols import L0, LEADING, STANCE, TRAILING, rename_limb, t
 
 
-@lru_cache(maxsize=None)
+@cache
 def euler_lagrange_residuals() -> tuple[sp.Expr, sp.Expr]:
     """Left-hand sides of A.9 (the L1 equation) and A.10 (the theta1 equation), each = 0."""
     lag = lagrangian()
@@ -27,8 +27,10 @@ def euler_lagrange_residuals() -> tuple[sp.Expr, sp.Expr]:
     d_lag_d_L2 = lag.diff(LEADING.L)
     jac = velocity_jacobian()
     residuals = []
-    for coordinate, rate, d_L2_d_coordinate in ((limb.L, limb.L_dot, jac[0, 0]),
-                                                (limb.theta, limb.theta_dot, jac[0, 1])):
+    for coordinate, rate, d_L2_d_coordinate in (
+        (limb.L, limb.L_dot, jac[0, 0]),
+        (limb.theta, limb.theta_dot, jac[0, 1]),
+    ):
         momentum_t = limb.to_functions(lag.diff(rate))
         d_dt_momentum = limb.to_symbols(momentum_t.diff(t))
         generalised = lag.diff(coordinate) + d_lag_d_L2 * d_L2_d_coordinate
@@ -36,9 +38,10 @@ def euler_lagrange_residuals() -> tuple[sp.Expr, sp.Expr]:
     return residuals[0], residuals[1]
 
 
-@lru_cache(maxsize=None)
+@cache
 def matrix_form() -> tuple[sp.Matrix, sp.Matrix]:
-    """(mass_matrix, forcing) of Eq. 1, rows (L1 equation, theta1 equation), unknowns (theta1'', L1'')."""
+    """(mass_matrix, forcing) of Eq. 1, rows (L1 equation, theta1 equation), unknowns
+    (theta1'', L1'')."""
     accelerations = (TRAILING.theta_ddot, TRAILING.L_ddot)
     rows = euler_lagrange_residuals()
     mass_matrix = sp.Matrix([[sp.expand(r).coeff(a) for a in accelerations] for r in rows])
@@ -54,14 +57,14 @@ def _solve_2x2(mass_matrix: sp.Matrix, forcing: sp.Matrix) -> sp.Matrix:
     return (adjugate * forcing) / det
 
 
-@lru_cache(maxsize=None)
+@cache
 def double_support_accelerations() -> sp.Matrix:
     """(theta1'', L1'') in double support, as functions of the six DS states and rates."""
     mass_matrix, forcing = matrix_form()
     return _solve_2x2(mass_matrix, forcing)
 
 
-@lru_cache(maxsize=None)
+@cache
 def single_support_accelerations() -> sp.Matrix:
     """(theta'', L'') of the stance limb in single support (swing spring slack, L2 = L0)."""
     mass_matrix, forcing = matrix_form()

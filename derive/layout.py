@@ -13,9 +13,9 @@ from typing import NamedTuple
 
 
 class Quantity(NamedTuple):
-    name: str          # identifier used in code (and the symbol's name)
-    unit: str          # SI unit
-    default: float     # CONVENTIONS.md default (parameters only)
+    name: str  # identifier used in code (and the symbol's name)
+    unit: str  # SI unit
+    default: float  # docs/conventions.md default (parameters only)
     meaning: str
 
 
@@ -51,37 +51,49 @@ DOUBLE_SUPPORT_STATE: tuple[Quantity, ...] = (
 
 class Event(NamedTuple):
     name: str
-    direction: int     # +1: guard rises through zero, -1: falls through zero
+    direction: int  # +1: guard rises through zero, -1: falls through zero
     meaning: str
     outcome: str = ""  # the failure (an OUTCOMES name) this guard reports; "" for a phase's goal
 
 
 #: Guards of single support, in the order of the generated event vector.
 SINGLE_SUPPORT_EVENTS: tuple[Event, ...] = (
-    Event("touchdown", -1, "swing roller reaches the ground: L cos(theta) - L0 cos(Theta) falls to 0"),
-    Event("takeoff", +1, "stance spring reaches slack length L0 before the step is done",
-          "takeoff"),
+    Event(
+        "touchdown", -1, "swing roller reaches the ground: L cos(theta) - L0 cos(Theta) falls to 0"
+    ),
+    Event(
+        "takeoff", +1, "stance spring reaches slack length L0 before the step is done", "takeoff"
+    ),
     Event("upright", +1, "stance limb passes the vertical: theta rises to 0"),
     Event("falling_backward", -1, "stance limb angular velocity falls to 0", "falling_backward"),
-    Event("bottom_out", -1, "mass reaches roller-centre height: L cos(theta) falls to 0",
-          "bottom_out"),
+    Event(
+        "bottom_out", -1, "mass reaches roller-centre height: L cos(theta) falls to 0", "bottom_out"
+    ),
 )
 
 #: Guards of double support.
 DOUBLE_SUPPORT_EVENTS: tuple[Event, ...] = (
     Event("liftoff", +1, "trailing spring reaches slack length: L1 - L0 rises to 0"),
-    Event("leading_unload", +1, "leading spring reaches slack length first: L2 - L0 rises to 0",
-          "leading_unload"),
+    Event(
+        "leading_unload",
+        +1,
+        "leading spring reaches slack length first: L2 - L0 rises to 0",
+        "leading_unload",
+    ),
     Event("falling_backward", -1, "trailing limb angular velocity falls to 0", "falling_backward"),
-    Event("bottom_out", -1, "mass reaches roller-centre height: L1 cos(theta1) falls to 0",
-          "bottom_out"),
+    Event(
+        "bottom_out",
+        -1,
+        "mass reaches roller-centre height: L1 cos(theta1) falls to 0",
+        "bottom_out",
+    ),
 )
 
 
 class Phase(NamedTuple):
-    name: str          # code name (SS1, DS, SS2)
-    support: str       # "single" or "double": which state and kernels it integrates
-    goal: str          # the event that ends it normally
+    name: str  # code name (SS1, DS, SS2)
+    support: str  # "single" or "double": which state and kernels it integrates
+    goal: str  # the event that ends it normally
     meaning: str
 
 
@@ -101,26 +113,45 @@ class Named(NamedTuple):
 #: How a simulation ends: a run that is not gait-like stops with a reason, never a number.
 OUTCOMES: tuple[Named, ...] = (
     Named("ok", "half cycle completed"),
-    Named("takeoff", "take-off in single support: the stance spring reached its slack length "
-                     "before the step was done"),
-    Named("falling_backward", "falling backward: the stance limb's angular velocity reached zero "
-                              "before the half cycle ended"),
+    Named(
+        "takeoff",
+        "take-off in single support: the stance spring reached its slack length "
+        "before the step was done",
+    ),
+    Named(
+        "falling_backward",
+        "falling backward: the stance limb's angular velocity reached zero "
+        "before the half cycle ended",
+    ),
     Named("bottom_out", "bottoming out: the mass reached roller-centre height"),
-    Named("leading_unload", "leading limb unloaded in double support: its spring reached slack "
-                            "length before the trailing one"),
+    Named(
+        "leading_unload",
+        "leading limb unloaded in double support: its spring reached slack "
+        "length before the trailing one",
+    ),
     Named("time_limit", "no event before the time limit"),
     Named("integration_failure", "integration failed (step size underflow or non-finite state)"),
-    Named("invalid_start", "invalid start: the stance spring must be compressed (0 < L < L0) and "
-                           "the swing roller above the ground (L cos(theta) > L0 cos(Theta))"),
-    Named("not_converged", "no periodic gait: the shooter's residual stalled above tolerance "
-                           "from every start"),
+    Named(
+        "invalid_start",
+        "invalid start: the stance spring must be compressed (0 < L < L0) and "
+        "the swing roller above the ground (L cos(theta) > L0 cos(Theta))",
+    ),
+    Named(
+        "not_converged",
+        "no periodic gait: the shooter's residual stalled above tolerance from every start",
+    ),
 )
 
 #: Margins of a valid upright start (the ``ss_start_margins`` kernel): all must be > 0.
 START_MARGINS: tuple[Quantity, ...] = (
     Quantity("compressed", "m", math.nan, "L > 0: the spring has not collapsed"),
     Quantity("below_slack", "m", math.nan, "L0 - L > 0: the spring is compressed"),
-    Quantity("swing_clearance", "m", math.nan, "L cos(theta) - L0 cos(Theta) > 0: swing roller above ground"),
+    Quantity(
+        "swing_clearance",
+        "m",
+        math.nan,
+        "L cos(theta) - L0 cos(Theta) > 0: swing roller above ground",
+    ),
 )
 
 #: Unknowns of the shooter: the upright start of limb 1 is (theta = 0, L, theta_dot, L_dot = 0).

@@ -11,7 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .kinematics import centre_of_pressure, limb_frame, mass_position
-from .symbols import K, L0, Limb
+from .symbols import L0, K, Limb
 
 
 def cop_to_mass(limb: Limb) -> sp.Matrix:
@@ -34,7 +34,7 @@ def ground_reaction(limb: Limb) -> sp.Matrix:
     """(Fx, Fy) in N of the ground on the limb (= the limb's push on the mass)."""
     d = cop_to_mass(limb)
     _, e_L = limb_frame(limb)
-    along = sp.trigsimp(sp.expand(d.dot(e_L)))          # = L + R cos(theta)
+    along = sp.trigsimp(sp.expand(d.dot(e_L)))  # = L + R cos(theta)
     return spring_force(limb) / along * d
 
 

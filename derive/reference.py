@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -29,27 +29,33 @@ class ReferenceResult:
     liftoff_time: float
     half_period: float
     step_length: float
-    final_state: np.ndarray     # (theta, L, theta_dot, L_dot) of limb 2 (lambdified) or (x, y, vx, vy)
+    final_state: np.ndarray  # (theta, L, theta_dot, L_dot) of limb 2 (lambdified) or (x, y, vx, vy)
     rhs_evaluations: int
 
 
-@lru_cache(maxsize=None)
+@cache
 def _functions():
     """Lambdified (state, params) -> value for the RHS, events and resets of derive.kernels."""
     ss, ds = kernels.SS_STATE.symbols, kernels.DS_STATE.symbols
 
     def make(expr, state):
         expr = expr.subs(kernels.L0, H - R)
-        return sp.lambdify((state, PARAMS), list(expr) if isinstance(expr, sp.MatrixBase) else expr,
-                           "math", cse=True)
+        return sp.lambdify(
+            (state, PARAMS),
+            list(expr) if isinstance(expr, sp.MatrixBase) else expr,
+            "math",
+            cse=True,
+        )
 
-    return dict(ss_rhs=make(kernels.single_support_rhs(), ss),
-                ds_rhs=make(kernels.double_support_rhs(), ds),
-                ss_events=make(kernels.single_support_events(), ss),
-                ds_events=make(kernels.double_support_events(), ds),
-                touchdown_reset=make(kernels.touchdown_reset(), ss),
-                step_length=make(kernels.touchdown_step_length(), ss),
-                liftoff_reset=make(kernels.liftoff_reset(), ds))
+    return dict(
+        ss_rhs=make(kernels.single_support_rhs(), ss),
+        ds_rhs=make(kernels.double_support_rhs(), ds),
+        ss_events=make(kernels.single_support_events(), ss),
+        ds_events=make(kernels.double_support_events(), ds),
+        touchdown_reset=make(kernels.touchdown_reset(), ss),
+        step_length=make(kernels.touchdown_step_length(), ss),
+        liftoff_reset=make(kernels.liftoff_reset(), ds),
+    )
 
 
 def _event(function, index, direction, p):
@@ -61,16 +67,19 @@ def _event(function, index, direction, p):
     return event
 
 
-def lambdified_half_cycle(p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12,
-                          t_max=10.0) -> ReferenceResult | None:
+def lambdified_half_cycle(
+    p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12, t_max=10.0
+) -> ReferenceResult | None:
     """One half cycle with solve_ivp(DOP853); None if any phase ends on a failure guard."""
     f = _functions()
     p = tuple(float(v) for v in p)
     nfev = 0
-    goals = {"ss1": 0, "ds": 0, "ss2": 2}   # touchdown, liftoff, upright
-    plan = (("ss1", f["ss_rhs"], f["ss_events"], (0, 1, 3, 4)),
-            ("ds", f["ds_rhs"], f["ds_events"], (0, 1, 2, 3)),
-            ("ss2", f["ss_rhs"], f["ss_events"], (2, 1, 3, 4)))
+    goals = {"ss1": 0, "ds": 0, "ss2": 2}  # touchdown, liftoff, upright
+    plan = (
+        ("ss1", f["ss_rhs"], f["ss_events"], (0, 1, 3, 4)),
+        ("ds", f["ds_rhs"], f["ds_events"], (0, 1, 2, 3)),
+        ("ss2", f["ss_rhs"], f["ss_events"], (2, 1, 3, 4)),
+    )
     directions = {"ss1": (-1, 1, 1, -1, -1), "ds": (1, 1, -1, -1), "ss2": (-1, 1, 1, -1, -1)}
     y = [0.0, float(L), float(theta_dot), float(L_dot)]
     t = 0.0
@@ -78,8 +87,15 @@ def lambdified_half_cycle(p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12,
     step = math.nan
     for name, rhs, guards, armed in plan:
         events = [_event(guards, i, directions[name][i], p) for i in armed]
-        sol = solve_ivp(lambda _t, state, par=p, fun=rhs: fun(state, par), (t, t_max), y,
-                        method="DOP853", rtol=rtol, atol=atol, events=events)
+        sol = solve_ivp(
+            lambda _t, state, par=p, fun=rhs: fun(state, par),
+            (t, t_max),
+            y,
+            method="DOP853",
+            rtol=rtol,
+            atol=atol,
+            events=events,
+        )
         nfev += sol.nfev
         hit = [k for k, te in enumerate(sol.t_events) if len(te)]
         if not hit or armed[hit[0]] != goals[name]:
@@ -97,7 +113,7 @@ def lambdified_half_cycle(p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12,
     return ReferenceResult(times["ss1"], times["ds"], times["ss2"], step, np.array(y), nfev)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _point_feet_acceleration():
     x, y, foot1, foot2 = sp.symbols("x y foot1 foot2", real=True)
     slack = H - R
@@ -107,8 +123,9 @@ def _point_feet_acceleration():
     return sp.lambdify(args, list(single), "math"), sp.lambdify(args, list(double), "math")
 
 
-def point_feet_half_cycle(mass, gravity, height, stiffness, angle, L, theta_dot, *,
-                          rtol=1e-12, atol=1e-14) -> ReferenceResult:
+def point_feet_half_cycle(
+    mass, gravity, height, stiffness, angle, L, theta_dot, *, rtol=1e-12, atol=1e-14
+) -> ReferenceResult:
     """R = 0 half cycle in Cartesian coordinates: mass (x, y) over foot 1 at x = 0 initially."""
     single, double = _point_feet_acceleration()
     slack = height
@@ -120,27 +137,31 @@ def point_feet_half_cycle(mass, gravity, height, stiffness, angle, L, theta_dot,
             return [s[2], s[3], ax, ay]
 
         event.terminal = True
-        sol = solve_ivp(rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol,
-                        events=[event])
+        sol = solve_ivp(
+            rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol, events=[event]
+        )
         if not len(sol.t_events[0]):
             raise RuntimeError("point-foot reference: phase did not end")
         return float(sol.t_events[0][0]), sol.y_events[0][0], sol.nfev
 
-    start = [0.0, L, L * theta_dot, 0.0]     # upright: forward speed L theta_dot, L_dot = 0
+    start = [0.0, L, L * theta_dot, 0.0]  # upright: forward speed L theta_dot, L_dot = 0
 
     def touchdown(_t, s):
         return s[1] - touchdown_height
+
     touchdown.direction = -1
     t_td, s_td, n1 = integrate(single, start, 0.0, (0.0, 0.0), touchdown)
     foot2 = s_td[0] + slack * math.sin(angle)
 
     def liftoff(_t, s):
         return math.hypot(s[0], s[1]) - slack
+
     liftoff.direction = 1
     t_lo, s_lo, n2 = integrate(double, s_td, t_td, (0.0, foot2), liftoff)
 
     def upright(_t, s):
         return s[0] - foot2
+
     upright.direction = 1
     t_f, s_f, n3 = integrate(single, s_lo, t_lo, (foot2, 0.0), upright)
     return ReferenceResult(t_td, t_lo, t_f, foot2, s_f, n1 + n2 + n3)

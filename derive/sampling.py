@@ -10,23 +10,40 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .symbols import LEADING, STANCE, TRAILING, H, K, L0, M, R, Theta, g
+from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g
 
 
 def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
     """``n`` admissible samples of every model symbol (both limbs, the stance limb, params)."""
     rng = np.random.default_rng(seed)
     u = lambda lo, hi: rng.uniform(lo, hi, n)  # noqa: E731
-    values = {M: u(50, 100), g: np.full(n, 9.81), H: u(0.9, 1.1), R: u(0.0, 0.4),
-              K: u(1.0e4, 4.0e4), Theta: u(0.2, 0.6)}
+    values = {
+        M: u(50, 100),
+        g: np.full(n, 9.81),
+        H: u(0.9, 1.1),
+        R: u(0.0, 0.4),
+        K: u(1.0e4, 4.0e4),
+        Theta: u(0.2, 0.6),
+    }
     values[L0] = values[H] - values[R]
     theta1, theta2 = u(0.0, 0.5), u(-0.5, -0.05)
     L1 = values[L0] * u(0.85, 0.99)
     L2 = L1 * np.cos(theta1) / np.cos(theta2)
-    for limb, th, L in ((TRAILING, theta1, L1), (LEADING, theta2, L2), (STANCE, u(-0.5, 0.5),
-                                                                       values[L0] * u(0.85, 0.99))):
-        values.update({limb.theta: th, limb.L: L, limb.theta_dot: u(0.5, 2.5),
-                       limb.L_dot: u(-0.5, 0.5), limb.theta_ddot: u(-5, 5), limb.L_ddot: u(-5, 5)})
+    for limb, th, L in (
+        (TRAILING, theta1, L1),
+        (LEADING, theta2, L2),
+        (STANCE, u(-0.5, 0.5), values[L0] * u(0.85, 0.99)),
+    ):
+        values.update(
+            {
+                limb.theta: th,
+                limb.L: L,
+                limb.theta_dot: u(0.5, 2.5),
+                limb.L_dot: u(-0.5, 0.5),
+                limb.theta_ddot: u(-5, 5),
+                limb.L_ddot: u(-5, 5),
+            }
+        )
     return values
 
 
@@ -37,7 +54,7 @@ def representative_state(seed: int = 2009) -> dict[sp.Symbol, float]:
 
 
 def evaluate(expr, values: dict[sp.Symbol, np.ndarray]) -> np.ndarray:
-    """Evaluate ``expr`` (scalar or matrix) at every sample; result shape (n,) or (n, rows, cols)."""
+    """Evaluate ``expr`` (scalar or matrix) at every sample; shape (n,) or (n, rows, cols)."""
     n = len(next(iter(values.values())))
     if isinstance(expr, sp.MatrixBase):
         out = np.empty((n, *expr.shape))

@@ -22,7 +22,7 @@ PARAMS: tuple[sp.Symbol, ...] = tuple(
 )
 M, g, H, R, K, Theta = PARAMS
 
-#: Spring slack length; L0 = H - R (CONVENTIONS.md).  Kept as its own symbol, as in the paper.
+#: Spring slack length; L0 = H - R (docs/conventions.md).  Kept as its own symbol, as in the paper.
 L0 = sp.Symbol("L0", positive=True)
 
 
@@ -33,8 +33,11 @@ class Limb:
     suffix: str
 
     def _sym(self, stem: str, positive: bool = False) -> sp.Symbol:
-        return sp.Symbol(f"{stem}{self.suffix}", positive=True) if positive else sp.Symbol(
-            f"{stem}{self.suffix}", real=True)
+        return (
+            sp.Symbol(f"{stem}{self.suffix}", positive=True)
+            if positive
+            else sp.Symbol(f"{stem}{self.suffix}", real=True)
+        )
 
     @cached_property
     def theta(self) -> sp.Symbol:
@@ -80,19 +83,26 @@ class Limb:
 
     def to_symbols(self, expr):
         """Replace theta_i(t), L_i(t) and their derivatives by plain symbols."""
-        pairs = ((self.theta_t, self.theta, self.theta_dot, self.theta_ddot),
-                 (self.L_t, self.L, self.L_dot, self.L_ddot))
+        pairs = (
+            (self.theta_t, self.theta, self.theta_dot, self.theta_ddot),
+            (self.L_t, self.L, self.L_dot, self.L_ddot),
+        )
         out = expr
         # second derivatives first, so they are not read as d/dt of a first derivative
         for order in (2, 1, 0):
-            out = out.subs({func.diff(t, order) if order else func: (sym, dot, ddot)[order]
-                            for func, sym, dot, ddot in pairs})
+            out = out.subs(
+                {
+                    func.diff(t, order) if order else func: (sym, dot, ddot)[order]
+                    for func, sym, dot, ddot in pairs
+                }
+            )
         return out
 
     def to_functions(self, expr):
         """Inverse of :meth:`to_symbols` for configuration and first derivatives."""
         return expr.subs({self.theta_dot: self.theta_t.diff(t), self.L_dot: self.L_t.diff(t)}).subs(
-            {self.theta: self.theta_t, self.L: self.L_t})
+            {self.theta: self.theta_t, self.L: self.L_t}
+        )
 
 
 TRAILING = Limb("1")

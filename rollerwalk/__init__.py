@@ -12,7 +12,7 @@ parameters, ``solve/`` the Python API over the core, ``data/`` measured walking 
 
 __version__ = "0.1.0"
 
-from .core.cache import configure as _configure_numba_cache  # noqa: E402
+from .core.cache import configure as _configure_numba_cache
 
 _configure_numba_cache()
 
@@ -21,5 +21,14 @@ from .model.parameters import ModelParameters, ParameterError  # noqa: E402
 from .solve.gait import Gait, HalfCycle, simulate, solve  # noqa: E402
 from .solve.trajectory import Trajectory  # noqa: E402
 
-__all__ = ["Gait", "HalfCycle", "ModelParameters", "Outcome", "ParameterError", "Trajectory",
-           "__version__", "simulate", "solve"]
+__all__ = [
+    "Gait",
+    "HalfCycle",
+    "ModelParameters",
+    "Outcome",
+    "ParameterError",
+    "Trajectory",
+    "__version__",
+    "simulate",
+    "solve",
+]

@@ -13,8 +13,11 @@ from derive.dimensions import DimensionMismatch, consistent, dimension
 from derive.kinematics import lagrangian, potential_energy
 from derive.symbols import M, R, g
 
-EQUATIONS = (["Eq. 1", "Eq. 2", "Eq. 3", "Eq. 4"] + [f"A.{i}" for i in range(1, 11)]
-             + [f"B.{i}" for i in range(1, 6)])
+EQUATIONS = (
+    ["Eq. 1", "Eq. 2", "Eq. 3", "Eq. 4"]
+    + [f"A.{i}" for i in range(1, 11)]
+    + [f"B.{i}" for i in range(1, 6)]
+)
 
 #: Why each printed equation matches the derivation.
 MATCH_REASONS = {
@@ -65,7 +68,7 @@ def test_eq3_differs_and_is_dimensionally_inconsistent(findings):
 
 
 def test_a4_sign_error_is_exactly_twice_the_potential(findings):
-    """Printed A.4 - (T - V) = 2 (V - M g R): every potential term but -M g R has its sign flipped."""
+    """Printed A.4 - (T - V) = 2 (V - M g R): every potential term but -M g R flips its sign."""
     f = findings["A.4"]
     assert f.verdict == "differs" and f.dimensionally_consistent
     assert sp.expand(P.A4_RHS - lagrangian() - 2 * (potential_energy() - M * g * R)) == 0
@@ -80,9 +83,15 @@ def test_dimension_checker_rejects_and_accepts():
     assert consistent(P.A1_RHS) == (True, "")
 
 
+@pytest.mark.slow
 def test_json_command_output():
-    out = subprocess.run([sys.executable, "-m", "derive", "audit", "--json"], capture_output=True,
-                         text=True, check=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-m", "derive", "audit", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=300,
+    )
     records = json.loads(out.stdout)
     assert [r["equation"] for r in records] == EQUATIONS
     for r in records:
@@ -92,8 +101,44 @@ def test_json_command_output():
         assert (r["difference"] == "") == (r["verdict"] == "matches")
 
 
-def test_report_lists_prose_errors(findings):
+def test_each_prose_error_is_backed_by_the_model(findings):
+    """Every listed prose error states a fact of the model; each is checked here against the
+    derivation itself, not against the report's own strings."""
+    import sympy as sp
+
+    from derive import kernels, layout
+    from derive.kinematics import mass_position
+    from derive.symbols import TRAILING
+
+    checks = {
+        # theta1 is an angle, its rate is the angular velocity
+        "After Eq. A.2": lambda: dimension(TRAILING.theta) != dimension(TRAILING.theta_dot),
+        # theta(0) = 0 is fixed by the upright start; the matched states are the rates
+        "Methods, limit-cycle conditions": lambda: (
+            kernels.upright_start()[0] == 0
+            and [q.name for q in layout.UNKNOWNS] == ["L", "theta_dot"]
+            and "theta" not in [q.name for q in layout.RESIDUALS]
+        ),
+        # d/dt of Eq. 2 has a velocity-product term: q2'' - J q1'' is not identically zero
+        "Before Eq. 3": lambda: findings["Eq. 3"].verdict == "differs",
+        # at fixed speed and stiffness a larger impact angle lowers cadence (the Discussion
+        # says it raises it)
+        "Discussion, speed modulation": lambda: _cadence(26.0) < _cadence(24.0),
+        # L_i is the spring length: the upright mass height is L + R, not L
+        "Nomenclature": lambda: (
+            sp.simplify(mass_position(TRAILING)[1].subs(TRAILING.theta, 0) - (TRAILING.L + R)) == 0
+        ),
+    }
+    assert sorted(checks) == sorted(where for where, _, _ in PROSE_ERRORS)
+    failed = [where for where, check in checks.items() if not check()]
+    assert not failed, failed
     report = audit_markdown(list(findings.values()))
-    for where, _, _ in PROSE_ERRORS:
-        assert where in report
-    assert "theta1_dot(0)" in report     # the missing dots in the limit-cycle conditions
+    assert all(f"| {where} |" in report for where in checks)
+
+
+def _cadence(angle: float) -> float:
+    from rollerwalk import ModelParameters, solve
+
+    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=angle), 1.35, dt_out=0)
+    assert gait.converged, gait.failure_message
+    return gait.cadence

@@ -7,10 +7,26 @@ import sys
 import pytest
 
 CLI = [sys.executable, "-m", "rollerwalk.shoot"]
-JSON_KEYS = {"converged", "failure", "initial_state", "step_length", "cadence", "half_period",
-             "speed", "double_support_time", "stance_time", "total_energy", "cop_excursion",
-             "peak_fy_bw", "peak_fx_bw", "min_fx_bw", "floquet_multipliers", "stable",
-             "residual_norm", "iterations"}
+JSON_KEYS = {
+    "converged",
+    "failure",
+    "initial_state",
+    "step_length",
+    "cadence",
+    "half_period",
+    "speed",
+    "double_support_time",
+    "stance_time",
+    "total_energy",
+    "cop_excursion",
+    "peak_fy_bw",
+    "peak_fx_bw",
+    "min_fx_bw",
+    "floquet_multipliers",
+    "stable",
+    "residual_norm",
+    "iterations",
+}
 
 
 def run(*args):
@@ -24,7 +40,9 @@ def test_json_output_has_the_documented_keys():
     assert JSON_KEYS <= result.keys()
     assert result["converged"] and result["failure"] is None
     assert set(result["initial_state"]) >= {"L", "theta_dot"}
-    assert len(result["floquet_multipliers"]) == 3 and all(len(z) == 2 for z in result["floquet_multipliers"])
+    assert len(result["floquet_multipliers"]) == 3 and all(
+        len(z) == 2 for z in result["floquet_multipliers"]
+    )
 
 
 def test_default_run_prints_the_preferred_gait_table():
@@ -44,20 +62,23 @@ def test_csv_and_plot_are_written(tmp_path):
     assert len(frame) > 100 and png.stat().st_size > 10_000
 
 
-@pytest.mark.parametrize("args, fragment", [
-    (["--stiffness", "-5"], "stiffness must be > 0"),
-    (["--stiffness", "0"], "stiffness must be > 0"),
-    (["--radius", "1.2"], "must be smaller than height"),
-    (["--radius", "1.0"], "must be smaller than height"),
-    (["--angle", "0"], "angle must be in (0, 90)"),
-    (["--angle", "90"], "angle must be in (0, 90)"),
-    (["--angle", "abc"], "not a number"),
-    (["--speed", "0"], "speed must be > 0"),
-    (["--speed", "-1"], "speed must be > 0"),
-    (["--mass", "nan"], "must be finite"),
-    (["--rtol", "1"], "rtol must be"),
-    (["--bogus"], "unrecognized arguments"),
-])
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--stiffness", "-5"], "stiffness must be > 0"),
+        (["--stiffness", "0"], "stiffness must be > 0"),
+        (["--radius", "1.2"], "must be smaller than height"),
+        (["--radius", "1.0"], "must be smaller than height"),
+        (["--angle", "0"], "angle must be in (0, 90)"),
+        (["--angle", "90"], "angle must be in (0, 90)"),
+        (["--angle", "abc"], "not a number"),
+        (["--speed", "0"], "speed must be > 0"),
+        (["--speed", "-1"], "speed must be > 0"),
+        (["--mass", "nan"], "must be finite"),
+        (["--rtol", "1"], "rtol must be"),
+        (["--bogus"], "unrecognized arguments"),
+    ],
+)
 def test_bad_input_exits_2_with_one_line(args, fragment):
     out = run(*args)
     assert out.returncode == 2

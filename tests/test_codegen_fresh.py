@@ -11,18 +11,19 @@ import sys
 import pytest
 
 from derive.audit import audit_markdown, run_audit
-from derive.codegen import (GENERATED, ROOT, clear_numba_caches, render_all, stale_diff,
-                            stale_files)
+from derive.codegen import GENERATED, ROOT, clear_numba_caches, render_all, stale_diff, stale_files
 
 
 def test_generated_matches_symbolic_model():
-    assert stale_files(GENERATED) == [], \
-        "generated/ is stale: run `make derive`\n" + stale_diff(GENERATED)
+    assert stale_files(GENERATED) == [], "generated/ is stale: run `make derive`\n" + stale_diff(
+        GENERATED
+    )
 
 
 def test_audit_report_is_fresh():
-    assert (ROOT / "docs" / "audit.md").read_text() == audit_markdown(run_audit()), \
+    assert (ROOT / "docs" / "audit.md").read_text() == audit_markdown(run_audit()), (
         "docs/audit.md is stale: run `make derive`"
+    )
 
 
 def test_hand_edit_is_caught(tmp_path):
@@ -49,8 +50,13 @@ def test_every_file_has_provenance_header():
 @pytest.mark.parametrize("seed", ["1", "4242"])
 def test_generation_is_independent_of_hash_seed(tmp_path, seed):
     env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(ROOT))
-    subprocess.run([sys.executable, "-m", "derive", "generate", "--out", str(tmp_path)],
-                   check=True, env=env, cwd=ROOT, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "derive", "generate", "--out", str(tmp_path)],
+        check=True,
+        env=env,
+        cwd=ROOT,
+        capture_output=True,
+    )
     for path in GENERATED.glob("*.py"):
         assert (tmp_path / path.name).read_bytes() == path.read_bytes(), path.name
 

@@ -16,8 +16,7 @@ from derive.cartesian import limb_accelerations, mass_acceleration
 from derive.constraint import leading_accelerations, position_constraint, velocity_jacobian
 from derive.kernels import DS_STATE, SS_STATE, double_support_rhs, single_support_rhs
 from derive.kinematics import total_energy
-from derive.lagrange import (double_support_accelerations, matrix_form,
-                             single_support_accelerations)
+from derive.lagrange import double_support_accelerations, matrix_form, single_support_accelerations
 from derive.sampling import evaluate, max_relative_difference, random_values
 from derive.symbols import LEADING, STANCE, TRAILING, M, R
 
@@ -46,11 +45,16 @@ def test_leading_limb_accelerations_from_constraint_equal_newton():
     the Newton acceleration: the corrected coupling is right, not just different."""
     acc = double_support_accelerations()
     from_constraint = leading_accelerations().subs(
-        {TRAILING.theta_ddot: acc[0], TRAILING.L_ddot: acc[1]})
+        {TRAILING.theta_ddot: acc[0], TRAILING.L_ddot: acc[1]}
+    )
     newton = limb_accelerations(LEADING, mass_acceleration((TRAILING, LEADING)))
-    rates = {LEADING.L_dot: (velocity_jacobian() * sp.Matrix([TRAILING.L_dot, TRAILING.theta_dot]))[0],
-             LEADING.theta_dot: (velocity_jacobian() * sp.Matrix([TRAILING.L_dot, TRAILING.theta_dot]))[1]}
-    newton = sp.Matrix([newton[1], newton[0]]).subs(rates)      # (L2'', theta2'') order
+    rates = {
+        LEADING.L_dot: (velocity_jacobian() * sp.Matrix([TRAILING.L_dot, TRAILING.theta_dot]))[0],
+        LEADING.theta_dot: (velocity_jacobian() * sp.Matrix([TRAILING.L_dot, TRAILING.theta_dot]))[
+            1
+        ],
+    }
+    newton = sp.Matrix([newton[1], newton[0]]).subs(rates)  # (L2'', theta2'') order
     assert max_relative_difference(from_constraint, newton, VALUES) < 1e-11
 
 
@@ -66,7 +70,7 @@ def test_jacobian_keeps_constraint_stationary():
 def test_mass_matrix_determinant():
     """det = -M^2 (L1 + R cos theta1)^2: Eq. 1 is solvable whenever L1 + R cos theta1 != 0."""
     mass_matrix, _ = matrix_form()
-    expected = -M ** 2 * (TRAILING.L + R * sp.cos(TRAILING.theta)) ** 2
+    expected = -(M**2) * (TRAILING.L + R * sp.cos(TRAILING.theta)) ** 2
     assert sp.simplify(mass_matrix.det() - expected) == 0
 
 
@@ -75,7 +79,11 @@ def test_energy_is_constant_along_vector_field(phase):
     if phase == "single":
         energy, rhs, state = total_energy(STANCE), single_support_rhs(), SS_STATE.symbols
     else:
-        energy, rhs, state = total_energy(TRAILING, LEADING.L), double_support_rhs(), DS_STATE.symbols
+        energy, rhs, state = (
+            total_energy(TRAILING, LEADING.L),
+            double_support_rhs(),
+            DS_STATE.symbols,
+        )
     gradient = sp.Matrix([energy]).jacobian(sp.Matrix(state))
     terms = [gradient[k] * rhs[k] for k in range(len(state))]
     parts = np.array([evaluate(term, VALUES) for term in terms])

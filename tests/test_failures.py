@@ -1,4 +1,4 @@
-"""Every failure mode of CONVENTIONS.md, each triggered by a state that really causes it."""
+"""Every failure mode of docs/conventions.md, each triggered by a state that really causes it."""
 
 import pytest
 
@@ -6,8 +6,13 @@ from rollerwalk import ModelParameters, Outcome, simulate, solve
 
 
 def _run(radius, stiffness, angle, L, theta_dot, **kw):
-    return simulate(ModelParameters(radius=radius, stiffness=stiffness, angle=angle), L,
-                    theta_dot, dt_out=0, **kw)
+    return simulate(
+        ModelParameters(radius=radius, stiffness=stiffness, angle=angle),
+        L,
+        theta_dot,
+        dt_out=0,
+        **kw,
+    )
 
 
 def test_takeoff_in_single_support():
@@ -35,7 +40,8 @@ def test_bottoming_out():
 
 
 def test_leading_limb_unloads_in_double_support():
-    """A stiff, nearly slack trailing limb at a shallow angle: the leading spring re-extends first."""
+    """A stiff, nearly slack trailing limb at a shallow angle: the leading spring re-extends
+    first."""
     h = _run(0.3, 40000.0, 11.98, 0.6976, 0.313)
     assert h.outcome is Outcome.LEADING_UNLOAD and h.phase_reached == "double support"
 
@@ -62,7 +68,6 @@ def test_no_limit_cycle_is_an_outcome_not_an_exception():
     assert solve(ModelParameters(radius=0.3, stiffness=15000, angle=20), 1.3).converged
 
 
-
 def test_time_limit_is_not_overshot():
     """A first step longer than the time limit is cut at t_max, so nothing after it is seen."""
     import numpy as np
@@ -73,24 +78,32 @@ def test_time_limit_is_not_overshot():
     p = ModelParameters().to_array()
     x0 = np.array([0.0, 0.6789, 1.283, 0.0])
     no_recording = (np.empty(0), np.empty((0, 6)), np.empty(0, np.int64), np.zeros(1, np.int64))
-    status, _, t, _, _, _ = integrate_phase(SS1, 0.0, x0, p, 0, 1e-10, 1e-12, 0.01, 0.05, 0.0,
-                                            *no_recording)
+    status, _, t, _, _, _ = integrate_phase(
+        SS1, 0.0, x0, p, 0, 1e-10, 1e-12, 0.01, 0.05, 0.0, *no_recording
+    )
     assert status == HIT_TIME_LIMIT and t == pytest.approx(0.01, abs=1e-15)
 
 
 def test_gait_grazing_takeoff_is_reported_not_crashed():
     """Here the residual converges (|r| ~ 2e-10) on half cycles without sensitivities, but the
-    spring grazes its slack length in single support: the final run with sensitivities steps
-    differently and detects the take-off.  solve() must say so (it used to raise in eigvals).
-    The graze is decided in the last bits, so a machine whose compiled code rounds otherwise
-    may find the gait instead; either way the answer must be consistent."""
+    spring grazes its slack length in single support, and the final run with sensitivities
+    (which steps differently) may detect the take-off.  solve() must report exactly what that
+    run found (it used to raise in eigvals): its verdict is compared with an independent
+    simulate() of the reported start with the same tolerances and sensitivities."""
     params = ModelParameters(radius=0.3, stiffness=32241.37931034483, angle=25.25)
-    gait = solve(params, 1.1724137931034484, guess=(0.6631638720932581, 1.0755636544092104),
-                 dt_out=2e-3)
-    if gait.converged:
-        assert gait.half.outcome is Outcome.OK and gait.multipliers.size == 3
+    gait = solve(
+        params, 1.1724137931034484, guess=(0.6631638720932581, 1.0755636544092104), dt_out=2e-3
+    )
+    rerun = simulate(
+        params, gait.initial_L, gait.initial_theta_dot, rtol=1e-10, dt_out=2e-3, variational=True
+    )
+    assert gait.residual_norm < 1e-9
+    if rerun.outcome is Outcome.OK:
+        assert gait.converged and gait.multipliers.size == 3
+        assert gait.step_length == rerun.step_length
     else:
-        assert gait.failure is Outcome.TAKEOFF and gait.residual_norm < 1e-9
+        assert rerun.outcome is Outcome.TAKEOFF
+        assert not gait.converged and gait.failure is Outcome.TAKEOFF
         assert "take-off" in gait.failure_message
 
 

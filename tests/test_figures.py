@@ -6,9 +6,17 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pytest
 
-EXPECTED = ["fig3_energy", "fig4_radius", "fig5_map", "stability_map", "fig6_stiffness",
-            "fig6_angle", "fig7_table1"]
+EXPECTED = [
+    "fig3_energy",
+    "fig4_radius",
+    "fig5_map",
+    "stability_map",
+    "fig6_stiffness",
+    "fig6_angle",
+    "fig7_table1",
+]
 COMMITTED = Path(__file__).resolve().parent.parent / "figures"
 #: Two correct solves of one gait agree to the shooter's tolerance (|r| < 1e-9): gait measures
 #: and curves to far better than 1e-6 of their range, Floquet multipliers to ~3e-5 where the
@@ -18,10 +26,15 @@ MEASURE_TOL, MULTIPLIER_TOL = 1e-6, 1e-3
 NOT_COMPARED = ["residual_norm", "iterations"]
 
 
+@pytest.mark.slow
 def test_figures_pipeline(tmp_path):
     out, results = tmp_path / "figures", tmp_path / "results.md"
-    subprocess.run([sys.executable, "-m", "rollerwalk.figures", "--out", str(out), "--results",
-                    str(results)], check=True, capture_output=True, timeout=900)
+    subprocess.run(
+        [sys.executable, "-m", "rollerwalk.figures", "--out", str(out), "--results", str(results)],
+        check=True,
+        capture_output=True,
+        timeout=900,
+    )
     for name in EXPECTED:
         assert (out / f"{name}.png").stat().st_size > 20_000, name
     table = pd.read_csv(out / "fig5_map.csv")
@@ -47,7 +60,16 @@ def assert_committed_data_current(fresh: Path):
             rows = old["converged"].to_numpy(bool)
         for column in old.select_dtypes("number").columns.difference(NOT_COMPARED):
             a, b = old.loc[rows, column].to_numpy(float), new.loc[rows, column].to_numpy(float)
-            tol = (MULTIPLIER_TOL if "multiplier" in column
-                   else MEASURE_TOL * max(np.nanmax(np.abs(a), initial=0.0), 1e-12))
-            np.testing.assert_allclose(b, a, rtol=0, atol=tol, err_msg=f"{path.name}: {column} "
-                                       "differs from a fresh `make figures`; regenerate figures/")
+            tol = (
+                MULTIPLIER_TOL
+                if "multiplier" in column
+                else MEASURE_TOL * max(np.nanmax(np.abs(a), initial=0.0), 1e-12)
+            )
+            np.testing.assert_allclose(
+                b,
+                a,
+                rtol=0,
+                atol=tol,
+                err_msg=f"{path.name}: {column} "
+                "differs from a fresh `make figures`; regenerate figures/",
+            )

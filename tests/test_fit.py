@@ -23,10 +23,19 @@ def synthetic(params, speed, seed, noise=0.01, sd=0.03, relative_sd=0.03):
     gait = solve(params, speed)
     fx, fy = model_curves(gait)
     rng = np.random.default_rng(seed)
-    return GaitData(fx + rng.normal(0, noise, fx.size), np.full(fx.size, sd),
-                    fy + rng.normal(0, noise, fy.size), np.full(fy.size, sd), speed, gait.cadence,
-                    relative_sd * gait.cadence, gait.step_length, relative_sd * gait.step_length,
-                    params.mass, source="synthetic")
+    return GaitData(
+        fx + rng.normal(0, noise, fx.size),
+        np.full(fx.size, sd),
+        fy + rng.normal(0, noise, fy.size),
+        np.full(fy.size, sd),
+        speed,
+        gait.cadence,
+        relative_sd * gait.cadence,
+        gait.step_length,
+        relative_sd * gait.step_length,
+        params.mass,
+        source="synthetic",
+    )
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
@@ -35,7 +44,7 @@ def test_round_trip_recovers_stiffness_and_angle(seed):
     result = fit(synthetic(truth, 1.35, seed), workers=1)
     assert result.params.stiffness == pytest.approx(22000, rel=K_TOL)
     assert result.params.angle == pytest.approx(25.25, abs=ANGLE_TOL)
-    assert result.rms_fy_percent_bw < 2.0      # about the added noise, 1 % BW
+    assert result.rms_fy_percent_bw < 2.0  # about the added noise, 1 % BW
 
 
 def test_round_trip_recovers_radius():
@@ -47,20 +56,36 @@ def test_round_trip_recovers_radius():
 
 def test_no_gait_within_one_sd_is_a_fit_error():
     data = synthetic(ModelParameters(), 1.35, seed=1)
-    data.cadence *= 1.6                            # no gait at this speed steps that fast
+    data.cadence *= 1.6  # no gait at this speed steps that fast
     with pytest.raises(FitError, match="no model gait within 1 SD"):
         fit(data)
 
 
 def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "rollerwalk.fit", *map(str, args)],
-                          capture_output=True, text=True, timeout=600, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "rollerwalk.fit", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=cwd,
+    )
 
 
+@pytest.mark.slow
 def test_cli_fits_the_c3d_trial_and_writes_figure(tmp_path):
     pytest.importorskip("ezc3d")
-    out = _cli(C3D, "--mass", 55.3, "--speed", 1.08, "--json", "--plot", tmp_path / "fit.png",
-               "--export-csv", tmp_path / "avg.csv")
+    out = _cli(
+        C3D,
+        "--mass",
+        55.3,
+        "--speed",
+        1.08,
+        "--json",
+        "--plot",
+        tmp_path / "fit.png",
+        "--export-csv",
+        tmp_path / "avg.csv",
+    )
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     assert abs(result["cadence_model"] - result["cadence_data"]) <= result["cadence_sd"]
@@ -72,18 +97,22 @@ def test_cli_fits_the_c3d_trial_and_writes_figure(tmp_path):
     assert json.loads(again.stdout)["stiffness"] == pytest.approx(result["stiffness"], rel=1e-6)
 
 
+@pytest.mark.slow
 def test_cli_default_figure_path(tmp_path):
     out = _cli(GATK, "--mass", 67.2, "--speed", 0.98, cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert "rms error" in out.stdout and (tmp_path / "rawdata_fit.png").exists()
 
 
-@pytest.mark.parametrize("args, fragment", [
-    (["/no/such/file.c3d"], "no such file"),
-    ([GATK], "needs --mass (kg) and --speed"),
-    ([GATK, "--mass", "6.72", "--speed", "0.98"], "wrong units, wrong body mass"),
-    ([GATK, "--mass", "-1", "--speed", "0.98"], "--mass must be > 0"),
-])
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["/no/such/file.c3d"], "no such file"),
+        ([GATK], "needs --mass (kg) and --speed"),
+        ([GATK, "--mass", "6.72", "--speed", "0.98"], "wrong units, wrong body mass"),
+        ([GATK, "--mass", "-1", "--speed", "0.98"], "--mass must be > 0"),
+    ],
+)
 def test_cli_bad_input_one_line(args, fragment):
     out = _cli(*args)
     assert out.returncode == 2 and "Traceback" not in out.stderr

@@ -81,9 +81,16 @@ def test_residual_jacobian_matches_finite_differences(preferred_gait):
     u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot]) * (1 + 1e-3)
     _, _, jac, _, _, _ = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2)
     h = 1e-6
-    fd = np.column_stack([(residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
-                           - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]) / (2 * h)
-                          for e in np.eye(2)])
+    fd = np.column_stack(
+        [
+            (
+                residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
+                - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
+            )
+            / (2 * h)
+            for e in np.eye(2)
+        ]
+    )
     np.testing.assert_allclose(jac, fd, atol=1e-6 * np.abs(fd).max())
 
 
@@ -95,15 +102,26 @@ def test_trivial_floquet_multiplier_is_one(table1_gaits):
 
 def test_half_cycle_matches_scipy_baseline(preferred_gait):
     """Compiled DOP853 + dense-output events vs solve_ivp(DOP853) on the lambdified model."""
-    ref = lambdified_half_cycle(preferred_gait.params.to_array(), preferred_gait.initial_L,
-                                preferred_gait.initial_theta_dot, rtol=1e-12, atol=1e-14)
-    ours = simulate(preferred_gait.params, preferred_gait.initial_L,
-                    preferred_gait.initial_theta_dot, rtol=1e-12, dt_out=0)
-    assert ours.step_length == pytest.approx(ref.step_length, rel=1e-10)
-    assert ours.half_period == pytest.approx(ref.half_period, rel=1e-10)
-    assert ours.touchdown_time == pytest.approx(ref.touchdown_time, rel=1e-10)
-    assert ours.liftoff_time == pytest.approx(ref.liftoff_time, rel=1e-10)
-    np.testing.assert_allclose(ours.final_state, ref.final_state, atol=1e-9)
+    ref = lambdified_half_cycle(
+        preferred_gait.params.to_array(),
+        preferred_gait.initial_L,
+        preferred_gait.initial_theta_dot,
+        rtol=1e-12,
+        atol=1e-14,
+    )
+    ours = simulate(
+        preferred_gait.params,
+        preferred_gait.initial_L,
+        preferred_gait.initial_theta_dot,
+        rtol=1e-12,
+        dt_out=0,
+    )
+    # docs/results.md states agreement to 1e-12 (observed ~4e-14 here)
+    assert ours.step_length == pytest.approx(ref.step_length, rel=1e-12)
+    assert ours.half_period == pytest.approx(ref.half_period, rel=1e-12)
+    assert ours.touchdown_time == pytest.approx(ref.touchdown_time, rel=1e-12)
+    assert ours.liftoff_time == pytest.approx(ref.liftoff_time, rel=1e-12)
+    np.testing.assert_allclose(ours.final_state, ref.final_state, rtol=0, atol=1e-12)
 
 
 def test_event_located_on_guard(preferred_gait):
@@ -111,9 +129,10 @@ def test_event_located_on_guard(preferred_gait):
     tr = preferred_gait.half.trajectory
     t = tr["t"]
     at_touchdown = np.flatnonzero(np.isclose(t, preferred_gait.half.touchdown_time, atol=0))
-    assert at_touchdown.size == 2          # recorded just before and just after the reset
+    assert at_touchdown.size == 2  # recorded just before and just after the reset
     params = preferred_gait.params
     i = at_touchdown[0]
     guard = tr["L1"][i] * np.cos(tr["theta1"][i]) - params.slack_length * np.cos(
-        np.radians(params.angle))
+        np.radians(params.angle)
+    )
     assert abs(guard) < 1e-12

@@ -5,8 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from rollerwalk.data.human import (CSV_MAGIC, DataError, PERCENT, load, load_averaged_csv,
-                              load_force_table)
+from rollerwalk.data.human import (
+    CSV_MAGIC,
+    PERCENT,
+    DataError,
+    load,
+    load_averaged_csv,
+    load_force_table,
+)
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
 C3D = ROOT / "data" / "gaitalytics-SI02" / "treadmill_events.c3d"
@@ -44,7 +50,7 @@ def test_force_table_gatk():
     data = load(GATK, body_mass=67.2, speed=0.98)
     assert data.n_stances == 2
     assert 0.9 < data.fy_mean.max() < 1.4 and data.fx_mean[5:20].mean() < 0
-    assert math.isnan(data.cadence_sd)           # one step time: no spread to estimate
+    assert math.isnan(data.cadence_sd)  # one step time: no spread to estimate
 
 
 def test_averaged_csv_round_trip(tmp_path):
@@ -72,8 +78,10 @@ def test_wrong_units_force_table(tmp_path):
     """Forces in kN (or a wrong body mass) are caught by the body-weight plausibility check."""
     lines = GATK.read_text().splitlines()
     header, rows = lines[0], [line.split("\t") for line in lines[1:]]
-    scaled = ["\t".join(r[:13] + [f"{float(r[13]) / 1000}", f"{float(r[14]) / 1000}", r[15]])
-              for r in rows]
+    scaled = [
+        "\t".join(r[:13] + [f"{float(r[13]) / 1000}", f"{float(r[14]) / 1000}", r[15]])
+        for r in rows
+    ]
     path = tmp_path / "kN.txt"
     path.write_text("\n".join([header] + scaled))
     with pytest.raises(DataError, match="wrong units"):
@@ -84,8 +92,9 @@ def test_no_stances_found(tmp_path):
     """A plate loaded the whole time (standing) has no complete stance."""
     t = np.arange(0, 3, 0.01)
     path = tmp_path / "standing.txt"
-    path.write_text("TimeStamp FP2.ForX FP2.ForY\n"
-                    + "\n".join(f"{a} 0 {600 + 10 * np.sin(a)}" for a in t))
+    path.write_text(
+        "TimeStamp FP2.ForX FP2.ForY\n" + "\n".join(f"{a} 0 {600 + 10 * np.sin(a)}" for a in t)
+    )
     with pytest.raises(DataError, match="no usable stance"):
         load_force_table(path, 61, 1.0)
 
@@ -93,21 +102,24 @@ def test_no_stances_found(tmp_path):
 def test_averaged_csv_in_newtons_is_refused(tmp_path):
     path = tmp_path / "newtons.csv"
     rows = "\n".join(f"{p},0,0.02,{700 * np.sin(np.pi * p / 100)},20" for p in PERCENT)
-    path.write_text(f"{CSV_MAGIC}\n# speed = 1.3\n# cadence = 1.8\n# cadence_sd = 0.1\n"
-                    f"# step_length = 0.7\n# step_length_sd = 0.05\n"
-                    f"percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw\n{rows}\n")
+    path.write_text(
+        f"{CSV_MAGIC}\n# speed = 1.3\n# cadence = 1.8\n# cadence_sd = 0.1\n"
+        f"# step_length = 0.7\n# step_length_sd = 0.05\n"
+        f"percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw\n{rows}\n"
+    )
     with pytest.raises(DataError, match="body weights, not newtons"):
         load_averaged_csv(path)
 
 
-@pytest.mark.parametrize("text, fragment", [
-    ("", "not a rollerwalk gait CSV"),
-    (f"{CSV_MAGIC}\n# speed = 1.3\n", "header lacks"),
-])
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("", "not a rollerwalk gait CSV"),
+        (f"{CSV_MAGIC}\n# speed = 1.3\n", "header lacks"),
+    ],
+)
 def test_malformed_csv(tmp_path, text, fragment):
     path = tmp_path / "bad.csv"
     path.write_text(text)
     with pytest.raises(DataError, match=fragment):
         load_averaged_csv(path)
-
-

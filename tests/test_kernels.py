@@ -42,17 +42,22 @@ def test_kernel_equals_lambdified_sympy(name):
     reference = sp.lambdify(symbols, list(expr) if not kernel.returns_scalar else [expr], "math")
     function = _compiled(name)
     got = np.array([_call(kernel, function, _inputs(kernel, i)) for i in range(N_STATES)])
-    want = np.array([reference(*np.concatenate(_inputs(kernel, i))) for i in range(N_STATES)],
-                    dtype=float)
+    want = np.array(
+        [reference(*np.concatenate(_inputs(kernel, i))) for i in range(N_STATES)], dtype=float
+    )
     scale = np.maximum(np.abs(want).max(axis=0), 1e-300)
     assert np.all(np.abs(got - want) <= RTOL * scale), np.max(np.abs(got - want) / scale)
 
 
-JACOBIAN_PAIRS = [("ss_jacobian", "ss_rhs"), ("ds_jacobian", "ds_rhs"),
-                  ("ss_event_gradients", "ss_events"), ("ds_event_gradients", "ds_events"),
-                  ("touchdown_reset_jacobian", "touchdown_reset"),
-                  ("liftoff_reset_jacobian", "liftoff_reset"),
-                  ("touchdown_step_length_gradient", "touchdown_step_length")]
+JACOBIAN_PAIRS = [
+    ("ss_jacobian", "ss_rhs"),
+    ("ds_jacobian", "ds_rhs"),
+    ("ss_event_gradients", "ss_events"),
+    ("ds_event_gradients", "ds_events"),
+    ("touchdown_reset_jacobian", "touchdown_reset"),
+    ("liftoff_reset_jacobian", "liftoff_reset"),
+    ("touchdown_step_length_gradient", "touchdown_step_length"),
+]
 
 
 @pytest.mark.parametrize("jacobian_name, function_name", JACOBIAN_PAIRS)
@@ -69,6 +74,7 @@ def test_jacobian_matches_central_differences(jacobian_name, function_name):
             plus, minus = x.copy(), x.copy()
             plus[k] += h
             minus[k] -= h
-            numeric[:, k] = (_call(fun_kernel, fun_fn, [plus, p])
-                             - _call(fun_kernel, fun_fn, [minus, p])) / (2 * h)
+            numeric[:, k] = (
+                _call(fun_kernel, fun_fn, [plus, p]) - _call(fun_kernel, fun_fn, [minus, p])
+            ) / (2 * h)
         np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * np.abs(exact).max())

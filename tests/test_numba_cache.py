@@ -36,7 +36,9 @@ def fake_package(tmp_path):
     package, generated = tmp_path / "pkg", tmp_path / "gen"
     (package / "core" / "deep").mkdir(parents=True)
     generated.mkdir()
-    (package / "core" / "kernels.py").write_text("from .consts import A\n\n@njit\ndef f():\n    return A\n")
+    (package / "core" / "kernels.py").write_text(
+        "from .consts import A\n\n@njit\ndef f():\n    return A\n"
+    )
     (package / "core" / "consts.py").write_text("A = 1\n")
     (package / "core" / "deep" / "inner.py").write_text("B = 1\n")
     (package / "front.py").write_text("from .core.kernels import f\nprint(f())\n")
@@ -56,15 +58,24 @@ def _jitted(tree) -> list[str]:
         if isinstance(node, ast.FunctionDef):
             for deco in node.decorator_list:
                 target = deco.func if isinstance(deco, ast.Call) else deco
-                if getattr(target, "id", getattr(target, "attr", "")) in ("njit", "jit", "vectorize",
-                                                                         "guvectorize", "cfunc"):
+                if getattr(target, "id", getattr(target, "attr", "")) in (
+                    "njit",
+                    "jit",
+                    "vectorize",
+                    "guvectorize",
+                    "cfunc",
+                ):
                     names.append(node.name)
     return names
 
 
 def test_every_jitted_function_lives_in_core_or_generated():
-    outside = [f"{path.relative_to(ROOT)}:{name}" for path, tree in _modules(PACKAGE)
-               if not path.is_relative_to(PACKAGE / "core") for name in _jitted(tree)]
+    outside = [
+        f"{path.relative_to(ROOT)}:{name}"
+        for path, tree in _modules(PACKAGE)
+        if not path.is_relative_to(PACKAGE / "core")
+        for name in _jitted(tree)
+    ]
     assert not outside, f"jitted outside rollerwalk/core/: {outside}"
     assert sum(len(_jitted(tree)) for _, tree in _modules(PACKAGE / "core")) >= 20
 
@@ -72,18 +83,36 @@ def test_every_jitted_function_lives_in_core_or_generated():
 def test_core_imports_only_core_generated_numpy_numba():
     """A core module that imported a front-end module would freeze its constants into machine
     code that the digest does not cover."""
-    allowed_absolute = {"numpy", "numba", "math", "__future__", "collections", "enum", "typing",
-                        "hashlib", "os", "shutil", "pathlib", "importlib"}
+    allowed_absolute = {
+        "numpy",
+        "numba",
+        "math",
+        "__future__",
+        "collections",
+        "enum",
+        "typing",
+        "hashlib",
+        "os",
+        "shutil",
+        "pathlib",
+        "importlib",
+    }
     bad = []
     for path, tree in _modules(PACKAGE / "core"):
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom) and node.level:
                 target = "." * node.level + (node.module or "")
-                if node.level > 2 or (node.level == 2 and not (node.module or "").startswith("generated")):
+                if node.level > 2 or (
+                    node.level == 2 and not (node.module or "").startswith("generated")
+                ):
                     bad.append(f"{path.name}: from {target}")
             elif isinstance(node, (ast.Import, ast.ImportFrom)):
-                names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
-                bad += [f"{path.name}: {n}" for n in names if n.split(".")[0] not in allowed_absolute]
+                names = (
+                    [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module]
+                )
+                bad += [
+                    f"{path.name}: {n}" for n in names if n.split(".")[0] not in allowed_absolute
+                ]
     assert not bad, bad
 
 
@@ -95,9 +124,13 @@ def test_compiled_sources_cover_core_subfolders_and_generated(fake_package):
 
 def test_rollerwalk_compiled_sources():
     names = {p.relative_to(ROOT).as_posix() for p in cache.compiled_sources()}
-    assert {"rollerwalk/core/integrator.py", "rollerwalk/core/phases.py",
-            "rollerwalk/core/hybrid.py", "generated/layout.py",
-            "generated/single_support.py"} <= names
+    assert {
+        "rollerwalk/core/integrator.py",
+        "rollerwalk/core/phases.py",
+        "rollerwalk/core/hybrid.py",
+        "generated/layout.py",
+        "generated/single_support.py",
+    } <= names
     assert not [n for n in names if n.startswith("rollerwalk/") and "/core/" not in n]
 
 
@@ -155,12 +188,20 @@ print(sum(bool(s.cache_hits) for s in used), sum(bool(s.cache_misses) for s in u
 def _probe(root: Path) -> tuple[int, int, str]:
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
     env["PYTHONPATH"] = str(root)
-    out = subprocess.run([sys.executable, "-c", CACHE_PROBE], capture_output=True, text=True,
-                         timeout=900, env=env, cwd=root, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", CACHE_PROBE],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+        cwd=root,
+        check=True,
+    )
     hits, misses, directory = out.stdout.split()
     return int(hits), int(misses), directory
 
 
+@pytest.mark.slow
 def test_second_start_does_not_compile():
     _probe(ROOT)
     hits, misses, _ = _probe(ROOT)

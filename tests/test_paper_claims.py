@@ -75,9 +75,11 @@ def test_fig5_stiffer_limbs_more_energy(stiffness_series):
 
 def test_fig5_stiffness_has_smaller_effect_on_cadence_than_angle(angle_series, stiffness_series):
     """Over the ranges of Fig. 5 (here 21-27 deg and 16-28 kN/m) the angle moves cadence more."""
+
     def spread(gaits):
         cadence = [g.cadence for g in gaits]
         return (max(cadence) - min(cadence)) / np.mean(cadence)
+
     assert spread(stiffness_series) < spread(angle_series)
 
 

@@ -20,7 +20,12 @@ print(rollerwalk.generated.__name__, round(gait.step_length, 4))
 
 
 def test_runtime_without_sympy_and_jinja2(tmp_path):
-    out = subprocess.run([sys.executable, "-c", BLOCKED_IMPORTS], capture_output=True, text=True,
-                         cwd=tmp_path, timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-c", BLOCKED_IMPORTS],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["rollerwalk.generated", "0.7031"]

@@ -2,12 +2,13 @@
 
 A point where the default guess finds no gait passes only if an independent search also finds
 none: natural-parameter continuation (rollerwalk.solve.gait.continuation) in 20 small steps from the
-Table 1 row's converged gait, each step warm-started from the last.  The measured rate is reported in docs/results.md.
+Table 1 row's converged gait, each step warm-started from the last.  The measured rate is
+reported in docs/results.md.
 """
 
 import pytest
-
 from conftest import TABLE1
+
 from rollerwalk import ModelParameters, solve
 from rollerwalk.solve.gait import continuation
 
@@ -25,6 +26,9 @@ def test_default_guess_on_grid_around_table1_row(row):
             if gait.converged:
                 assert gait.speed == pytest.approx(speed, rel=1e-9)
             else:
-                path = continuation(ModelParameters(radius=0.3, stiffness=K0, angle=angle0),
-                                    ModelParameters(radius=0.3, stiffness=K, angle=angle), speed)
+                path = continuation(
+                    ModelParameters(radius=0.3, stiffness=K0, angle=angle0),
+                    ModelParameters(radius=0.3, stiffness=K, angle=angle),
+                    speed,
+                )
                 assert not path.converged, f"default guess missed a gait at K={K}, Theta={angle}"

@@ -1,6 +1,6 @@
 """Regenerate every figure of the paper and of our findings, with their data and docs/results.md.
 
-    python -m rollerwalk.figures --out figures --results docs/results.md
+python -m rollerwalk.figures --out figures --results docs/results.md
 """
 
 from __future__ import annotations
@@ -8,8 +8,16 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..report.figures import (figure3, figure4, figure5_and_stability, figure6, figure7_and_table1,
-                              human_fits, results_markdown, shooter_grid)
+from ..report.figures import (
+    figure3,
+    figure4,
+    figure5_and_stability,
+    figure6,
+    figure7_and_table1,
+    human_fits,
+    results_markdown,
+    shooter_grid,
+)
 from .common import Parser, exit_cli
 
 

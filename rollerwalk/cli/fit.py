@@ -19,8 +19,9 @@ from .common import Parser, exit_cli
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
-    parser = Parser(prog=prog, description=__doc__,
-                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     add = parser.add_argument
     add("file", help="C3D with force plates, a force table, or a rollerwalk gait CSV")
     add("--mass", type=float, default=None, help="body mass (kg) if the file lacks it")
@@ -43,8 +44,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         data = load(args.file, args.mass, args.speed)
         if args.export_csv:
             data.to_csv(args.export_csv)
-        result = fit(data, radius=args.radius, fit_radius=args.fit_radius, height=args.height,
-                     grid_points=args.grid)
+        result = fit(
+            data,
+            radius=args.radius,
+            fit_radius=args.fit_radius,
+            height=args.height,
+            grid_points=args.grid,
+        )
     except (DataError, ParameterError, OSError) as error:
         parser.error(str(error))
     except FitError as error:

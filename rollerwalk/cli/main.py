@@ -23,9 +23,13 @@ COMMANDS = {
 
 def usage() -> str:
     width = max(map(len, COMMANDS))
-    lines = ["usage: rollerwalk {" + ",".join(COMMANDS) + "} [options]", "",
-             "The roller-foot spring-mass walking model (J Biomech Eng 2009, 131:011013).", "",
-             "commands:"]
+    lines = [
+        "usage: rollerwalk {" + ",".join(COMMANDS) + "} [options]",
+        "",
+        "The roller-foot spring-mass walking model (J Biomech Eng 2009, 131:011013).",
+        "",
+        "commands:",
+    ]
     lines += [f"  {name:<{width}}  {text}" for name, (_, text) in COMMANDS.items()]
     lines += ["", "rollerwalk COMMAND --help shows the options of one command."]
     return "\n".join(lines)
@@ -40,8 +44,10 @@ def main(argv=None) -> int:
         print(f"rollerwalk {__version__}")
         return 0
     if argv[0] not in COMMANDS:
-        print(f"rollerwalk: error: unknown command {argv[0]!r} (choose from "
-              f"{', '.join(COMMANDS)})", file=sys.stderr)
+        print(
+            f"rollerwalk: error: unknown command {argv[0]!r} (choose from {', '.join(COMMANDS)})",
+            file=sys.stderr,
+        )
         return EXIT_USAGE
     module = importlib.import_module(f"rollerwalk.cli.{COMMANDS[argv[0]][0]}")
     return module.main(argv[1:], prog=f"rollerwalk {argv[0]}")

@@ -12,21 +12,36 @@ import json
 import sys
 
 from ..model import paper
-from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number
 from ..model.parameters import ModelParameters, ParameterError
+from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number
 
-PAPER_PREFERRED = dict(radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness,
-                       angle=paper.PREFERRED.angle, speed=paper.PREFERRED.speed)  # Table 1, 100 %
+PAPER_PREFERRED = dict(
+    radius=paper.RADIUS,
+    stiffness=paper.PREFERRED.stiffness,
+    angle=paper.PREFERRED.angle,
+    speed=paper.PREFERRED.speed,
+)  # Table 1, 100 %
 
 
 def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentParser:
     defaults = ModelParameters()
-    parser = Parser(prog=prog, description=__doc__,
-                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     add = parser.add_argument
     add("--radius", type=number, default=PAPER_PREFERRED["radius"], help="roller radius R (m)")
-    add("--stiffness", type=number, default=PAPER_PREFERRED["stiffness"], help="limb stiffness K (N/m)")
-    add("--angle", type=number, default=PAPER_PREFERRED["angle"], help="impact angle Theta (degrees)")
+    add(
+        "--stiffness",
+        type=number,
+        default=PAPER_PREFERRED["stiffness"],
+        help="limb stiffness K (N/m)",
+    )
+    add(
+        "--angle",
+        type=number,
+        default=PAPER_PREFERRED["angle"],
+        help="impact angle Theta (degrees)",
+    )
     add("--speed", type=number, default=PAPER_PREFERRED["speed"], help="mean walking speed v (m/s)")
     add("--mass", type=number, default=defaults.mass, help="point mass M (kg)")
     add("--height", type=number, default=defaults.height, help="upright unstretched height H (m)")
@@ -41,9 +56,11 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
 def format_table(result: dict) -> str:
     """Readable plain-text summary of :meth:`Gait.to_dict`."""
     prm = result["parameters"]
-    lines = [f"roller-foot spring-mass walker: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
-             f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m",
-             f"requested speed {result['speed_requested']} m/s"]
+    lines = [
+        f"roller-foot spring-mass walker: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
+        f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m",
+        f"requested speed {result['speed_requested']} m/s",
+    ]
     if not result["converged"]:
         lines.append(f"no limit cycle: {result['failure_message']}")
         return "\n".join(lines)
@@ -77,8 +94,14 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
     try:
-        params = ModelParameters(radius=args.radius, stiffness=args.stiffness, angle=args.angle,
-                                 mass=args.mass, height=args.height, gravity=args.gravity)
+        params = ModelParameters(
+            radius=args.radius,
+            stiffness=args.stiffness,
+            angle=args.angle,
+            mass=args.mass,
+            height=args.height,
+            gravity=args.gravity,
+        )
         from ..solve.gait import solve
 
         gait = solve(params, args.speed, rtol=args.rtol)

@@ -32,13 +32,15 @@ def parse_axis(text: str) -> tuple[float, ...]:
         return tuple(float(v) for v in text.split(","))
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"not an axis: {text!r} (use a number, a comma list, or start:stop:count)") from None
+            f"not an axis: {text!r} (use a number, a comma list, or start:stop:count)"
+        ) from None
 
 
 def build_parser(prog: str = "python -m rollerwalk.sweep"):
     defaults = ModelParameters()
-    parser = Parser(prog=prog, description=__doc__,
-                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     add = parser.add_argument
     add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
     add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
@@ -61,12 +63,25 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     out = Path(args.out)
     table = out.with_suffix(".partial.csv") if out.suffix == ".parquet" else out
     try:
-        grid = Grid(args.radius, args.stiffness, args.angle, args.speed, mass=args.mass,
-                    height=args.height, gravity=args.gravity, rtol=args.rtol)
+        grid = Grid(
+            args.radius,
+            args.stiffness,
+            args.angle,
+            args.speed,
+            mass=args.mass,
+            height=args.height,
+            gravity=args.gravity,
+            rtol=args.rtol,
+        )
         if args.workers is not None and args.workers < 1:
             raise ParameterError("--workers must be >= 1")
-        run(grid, table, workers=args.workers, scheduler=args.scheduler,
-            progress=not args.no_progress)
+        run(
+            grid,
+            table,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            progress=not args.no_progress,
+        )
     except (ParameterError, OSError) as error:
         parser.error(str(error))
     if out.suffix == ".parquet":
@@ -75,8 +90,9 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
         try:
             pd.read_csv(table).sort_values("index").to_parquet(out, index=False)
         except ImportError:
-            parser.error("writing Parquet needs pyarrow (pip install pyarrow); the CSV is at "
-                         f"{table}")
+            parser.error(
+                f"writing Parquet needs pyarrow (pip install pyarrow); the CSV is at {table}"
+            )
         table.unlink()
     return 0
 

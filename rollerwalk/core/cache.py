@@ -37,8 +37,12 @@ def generated_dir() -> Path:
 def compiled_sources(core: Path = CORE, generated: Path | None = None) -> list[Path]:
     """Every Python file of the compiled core and of the generated kernels, sorted."""
     generated = generated_dir() if generated is None else generated
-    return sorted(path for folder in (core, generated) for path in folder.rglob("*.py")
-                  if "__pycache__" not in path.parts)
+    return sorted(
+        path
+        for folder in (core, generated)
+        for path in folder.rglob("*.py")
+        if "__pycache__" not in path.parts
+    )
 
 
 def source_digest(core: Path = CORE, generated: Path | None = None) -> str:
@@ -78,7 +82,9 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
         base = generated / "__pycache__" / "numba"
         _remove_older(base, digest)
     else:
-        base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"
+        base = (
+            Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"
+        )
     cache_dir = str(base / digest)
     os.environ["NUMBA_CACHE_DIR"] = cache_dir
     try:  # numba may already be imported by the caller: update its live config too

@@ -1,4 +1,5 @@
-"""One half gait cycle as one compiled call (Fig. 2): SS1 -> touchdown -> DS -> lift-off -> SS2 -> upright.
+"""One half gait cycle as one compiled call (Fig. 2): SS1 -> touchdown -> DS -> lift-off -> SS2
+-> upright.
 
 The start is the upright single-support state x0 = (theta = 0, L, theta_dot, L_dot) of limb 1
 (roller origin c1 = 0).  With ``ncol = 3`` the variational equations carry Phi = dx/du for the
@@ -19,11 +20,16 @@ from numba import njit
 from ..generated import layout as lay
 from ..generated.double_support import ds_event_gradients, ds_rhs
 from ..generated.single_support import ss_event_gradients, ss_rhs, ss_start_margins
-from ..generated.transitions import (liftoff_reset, liftoff_reset_jacobian, touchdown_reset,
-                                    touchdown_reset_jacobian, touchdown_step_length,
-                                    touchdown_step_length_gradient)
+from ..generated.transitions import (
+    liftoff_reset,
+    liftoff_reset_jacobian,
+    touchdown_reset,
+    touchdown_reset_jacobian,
+    touchdown_step_length,
+    touchdown_step_length_gradient,
+)
 from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
-from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, STATE_SIZE, SS1, SS2
+from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2, STATE_SIZE
 
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
@@ -110,12 +116,29 @@ def start_is_valid(x0, p):
 
 
 @njit(cache=True, error_model="numpy")
-def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, rec_count,
-               summary, x_final, phi_final, step_grad, t_final_grad):
+def half_cycle(
+    x0,
+    p,
+    rtol,
+    atol,
+    t_max,
+    ncol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+    step_grad,
+    t_final_grad,
+):
     """Run one half cycle from the upright state ``x0`` of limb 1.
 
     Writes ``summary`` (layout ``SUM_*``: touchdown, lift-off and final times in s, step
-    length in m, RHS evaluations, theta1 at lift-off in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
+    length in m, RHS evaluations, theta1 at lift-off in rad), the final limb-2 state ``x_final``
+    (4,), and, for ncol > 0, the
     sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
     respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
     """
@@ -135,27 +158,77 @@ def half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase, 
         # two call sites, so two compiled copies of the phase loop: one specialised to double
         # support, one shared by the single-support phases (phase != DS is known in it)
         if phase == DS:
-            code, state = _run_phase(DS, state, p, rtol, atol, t_max, ncol, dt_out, rec_t,
-                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final,
-                                     step_grad, t_final_grad)
+            code, state = _run_phase(
+                DS,
+                state,
+                p,
+                rtol,
+                atol,
+                t_max,
+                ncol,
+                dt_out,
+                rec_t,
+                rec_y,
+                rec_phase,
+                rec_count,
+                summary,
+                x_final,
+                phi_final,
+                step_grad,
+                t_final_grad,
+            )
         else:
-            code, state = _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t,
-                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final,
-                                     step_grad, t_final_grad)
+            code, state = _run_phase(
+                phase,
+                state,
+                p,
+                rtol,
+                atol,
+                t_max,
+                ncol,
+                dt_out,
+                rec_t,
+                rec_y,
+                rec_phase,
+                rec_count,
+                summary,
+                x_final,
+                phi_final,
+                step_grad,
+                t_final_grad,
+            )
         if code != lay.OUT_OK:
             return code, phase
     return code, SS2
 
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
-def _run_phase(phase, state, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-               rec_count, summary, x_final, phi_final, step_grad, t_final_grad):
+def _run_phase(
+    phase,
+    state,
+    p,
+    rtol,
+    atol,
+    t_max,
+    ncol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+    step_grad,
+    t_final_grad,
+):
     """Integrate ``phase`` from ``state`` = (t, augmented y, next step size, RHS evaluations)
     to its goal event and carry state and sensitivities across the transition (or, after SS2,
     write the outputs).  Returns (Outcome code, state at the start of the next phase)."""
     t, y, h, nfev = state
     status, event, t, y, h, n_calls = integrate_phase(
-        phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count)
+        phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count
+    )
     nfev += n_calls
     summary[lay.SUM_RHS_EVALUATIONS] = nfev
     if status != REACHED_EVENT:

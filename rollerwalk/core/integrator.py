@@ -1,7 +1,8 @@
 """Compiled adaptive DOP853 (Dormand-Prince 8(5,3)) with dense output and event location.
 
 A port of SciPy's ``DOP853`` (same Hairer coefficients, error norm and step-size control) to
-numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``), integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
+numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``),
+integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
 its direction.  The crossing is located on the 7th-order dense output by the Illinois method
 to better than ``EVENT_TIME_TOL`` seconds.
 
@@ -16,11 +17,11 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from ..generated import dop853_tableau as _coef
-from .phases import (EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events,
-                     phase_rhs)
 
-N_STAGES = _coef.N_STAGES                    # 12 stages of the 8th-order step
+from ..generated import dop853_tableau as _coef
+from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events, phase_rhs
+
+N_STAGES = _coef.N_STAGES  # 12 stages of the 8th-order step
 N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  # + 3 stages for the dense output
 A = np.ascontiguousarray(_coef.A)
 B = np.ascontiguousarray(_coef.B)
@@ -31,8 +32,8 @@ D = np.ascontiguousarray(_coef.D)
 INTERPOLATOR_POWER = _coef.INTERPOLATOR_POWER
 
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
-ERROR_EXPONENT = -1.0 / 8.0                  # -1 / (error estimator order 7 + 1)
-EVENT_TIME_TOL = 1e-13                       # s
+ERROR_EXPONENT = -1.0 / 8.0  # -1 / (error estimator order 7 + 1)
+EVENT_TIME_TOL = 1e-13  # s
 MAX_STEPS = 100_000
 
 #: The step loop (integrate_phase) is inlined into its caller at numba-IR level, so each call
@@ -194,8 +195,9 @@ def _locate(phase, event, F, y_old, nx, h, p, g_old, g_new, work, g_work):
 
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
-def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
-                    dt_out, rec_t, rec_y, rec_phase, rec_count):
+def integrate_phase(
+    phase, t0, y0, p, ncol, rtol, atol, t_max, h_start, dt_out, rec_t, rec_y, rec_phase, rec_count
+):
     """Integrate ``phase`` from (t0, y0) to the first armed event.
 
     Returns (status, event index, t_event, y_event, next step size, RHS evaluations).  When
@@ -226,7 +228,7 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
     for _ in range(MAX_STEPS):
         if t >= t_max:
             return HIT_TIME_LIMIT, -1, t, y, h, nfev
-        h = min(h, t_max - t)                   # never step past the time limit
+        h = min(h, t_max - t)  # never step past the time limit
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < min_step:
             return STEP_FAILED, -1, t, y, h, nfev
@@ -238,10 +240,10 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
             rejected = True
             continue
         if err >= 1.0:
-            h *= max(MIN_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+            h *= max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
             rejected = True
             continue
-        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
         if rejected:
             factor = min(1.0, factor)
         rejected = False
@@ -249,12 +251,11 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
         phase_events(phase, y_new, p, g_new)
         first_event = -1
         x_event = 2.0
-        dense_ready = False       # an event step interpolates the whole augmented state
+        dense_ready = False  # an event step interpolates the whole augmented state
         for e in range(N_EVENTS_MAX):
             if EVENT_ARMED[phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
                 if not dense_ready:
-                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac,
-                                        n)
+                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, n)
                     nfev += 3
                     dense_ready = True
                 x = _locate(phase, e, F, y, nx, h, p, g_old[e], g_new[e], work, g_work)
@@ -262,9 +263,8 @@ def integrate_phase(phase, t0, y0, p, ncol, rtol, atol, t_max, h_start,
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0
         if dt_out > 0.0:
-            if not dense_ready:       # samples need the state only, not its sensitivities
-                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac,
-                                    nx)
+            if not dense_ready:  # samples need the state only, not its sensitivities
+                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, nx)
                 nfev += 3
             _record(phase, t, h, x_end, dt_out, F, y, nx, rec_t, rec_y, rec_phase, rec_count, work)
         if first_event >= 0:

@@ -10,7 +10,10 @@ from enum import IntEnum
 
 from ..generated import layout as lay
 
-Outcome = IntEnum("Outcome", [(name.upper(), code) for code, name in enumerate(lay.OUTCOME_NAMES)],
-                  module=__name__)
+Outcome = IntEnum(
+    "Outcome",
+    [(name.upper(), code) for code, name in enumerate(lay.OUTCOME_NAMES)],
+    module=__name__,
+)
 Outcome.__doc__ = "How a simulation or a search ended (codes of generated/layout.py ``OUT_*``)."
 Outcome.message = property(lambda self: lay.OUTCOME_MESSAGES[self], doc="One-line explanation.")

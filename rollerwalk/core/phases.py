@@ -1,4 +1,4 @@
-"""The three phases of a half cycle and what is armed in each (CONVENTIONS.md, Fig. 2).
+"""The three phases of a half cycle and what is armed in each (docs/conventions.md, Fig. 2).
 
 Phase codes: SS1 = single support on limb 1 until touchdown, DS = double support until the
 trailing limb lifts off, SS2 = single support on limb 2 until it is upright.  The compiled
@@ -42,9 +42,9 @@ def _event_tables():
             dirs, outcomes = lay.DS_EVENT_DIRECTIONS, lay.DS_EVENT_OUTCOMES
         else:
             dirs, outcomes = lay.SS_EVENT_DIRECTIONS, lay.SS_EVENT_OUTCOMES
-        direction[phase, :len(dirs)] = dirs
-        outcome[phase, :len(outcomes)] = outcomes
-        armed[phase, :len(outcomes)] = np.array(outcomes) != lay.OUT_OK
+        direction[phase, : len(dirs)] = dirs
+        outcome[phase, : len(outcomes)] = outcomes
+        armed[phase, : len(outcomes)] = np.array(outcomes) != lay.OUT_OK
         armed[phase, GOAL_EVENT[phase]] = True
     return armed, direction, outcome
 

@@ -23,14 +23,18 @@ COLUMNS = lay.COLUMN_NAMES
 UNITS = dict(zip(lay.COLUMN_NAMES, lay.COLUMN_UNITS))
 #: Each limb's columns follow the single-support state order, the mass columns the order of
 #: limb_outputs, the energy columns ENERGY_PARTS (checked when this module loads).
-_LIMB_COLUMNS = ((lay.COL_THETA1, lay.COL_L1, lay.COL_THETA1_DOT, lay.COL_L1_DOT),
-                 (lay.COL_THETA2, lay.COL_L2, lay.COL_THETA2_DOT, lay.COL_L2_DOT))
+_LIMB_COLUMNS = (
+    (lay.COL_THETA1, lay.COL_L1, lay.COL_THETA1_DOT, lay.COL_L1_DOT),
+    (lay.COL_THETA2, lay.COL_L2, lay.COL_THETA2_DOT, lay.COL_L2_DOT),
+)
 assert all(cols == tuple(range(cols[0], cols[0] + lay.N_SS)) for cols in _LIMB_COLUMNS)
 assert (lay.COL_X, lay.COL_Y, lay.COL_X_DOT, lay.COL_Y_DOT) == tuple(
-    lay.COL_X + k for k in (lay.LIMB_X, lay.LIMB_Y, lay.LIMB_X_DOT, lay.LIMB_Y_DOT))
+    lay.COL_X + k for k in (lay.LIMB_X, lay.LIMB_Y, lay.LIMB_X_DOT, lay.LIMB_Y_DOT)
+)
 assert (lay.COL_KINETIC_ENERGY, lay.COL_SPRING_ENERGY, lay.COL_GRAVITATIONAL_ENERGY) == tuple(
-    lay.COL_KINETIC_ENERGY + k for k in (lay.ENERGY_KINETIC, lay.ENERGY_SPRING,
-                                         lay.ENERGY_GRAVITATIONAL))
+    lay.COL_KINETIC_ENERGY + k
+    for k in (lay.ENERGY_KINETIC, lay.ENERGY_SPRING, lay.ENERGY_GRAVITATIONAL)
+)
 _N_MASS = lay.LIMB_Y_DOT + 1
 
 
@@ -50,35 +54,35 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         out[i, lay.COL_T] = rec_t[i]
         out[i, lay.COL_PHASE] = phase
         if phase == DS:
-            limb1 = x[:lay.N_SS]
+            limb1 = x[: lay.N_SS]
             liftoff_reset(x, p, limb2)
             total = ds_energy(x, p)
             ds_energy_parts(x, p, energy)
         elif phase == SS1:
-            limb1 = x[:lay.N_SS]
+            limb1 = x[: lay.N_SS]
             limb2[:] = swing
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)
         else:
             limb1 = swing
-            limb2[:] = x[:lay.N_SS]
+            limb2[:] = x[: lay.N_SS]
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)
-        out[i, lay.COL_THETA1:lay.COL_THETA1 + lay.N_SS] = limb1
-        out[i, lay.COL_THETA2:lay.COL_THETA2 + lay.N_SS] = limb2
+        out[i, lay.COL_THETA1 : lay.COL_THETA1 + lay.N_SS] = limb1
+        out[i, lay.COL_THETA2 : lay.COL_THETA2 + lay.N_SS] = limb2
         limb_outputs(limb1, p, o1)
         limb_outputs(limb2, p, o2)
-        if phase == SS1 or phase == DS:   # mass kinematics through limb 1 (origin 0)
-            out[i, lay.COL_X:lay.COL_X + _N_MASS] = o1[:_N_MASS]
+        if phase == SS1 or phase == DS:  # mass kinematics through limb 1 (origin 0)
+            out[i, lay.COL_X : lay.COL_X + _N_MASS] = o1[:_N_MASS]
             out[i, lay.COL_FX1] = o1[lay.LIMB_FX]
             out[i, lay.COL_FY1] = o1[lay.LIMB_FY]
             out[i, lay.COL_COP1] = o1[lay.LIMB_X_COP]
         else:
             out[i, lay.COL_FX1] = 0.0
             out[i, lay.COL_FY1] = 0.0
-        if phase != SS1:                  # limb 2 in contact, origin at the step length
+        if phase != SS1:  # limb 2 in contact, origin at the step length
             if phase != DS:
-                out[i, lay.COL_X:lay.COL_X + _N_MASS] = o2[:_N_MASS]
+                out[i, lay.COL_X : lay.COL_X + _N_MASS] = o2[:_N_MASS]
                 out[i, lay.COL_X] += step_length
             out[i, lay.COL_FX2] = o2[lay.LIMB_FX]
             out[i, lay.COL_FY2] = o2[lay.LIMB_FY]
@@ -92,6 +96,6 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         else:
             out[i, lay.COL_CONSTRAINT_X] = 0.0
             out[i, lay.COL_CONSTRAINT_Y] = 0.0
-        out[i, lay.COL_KINETIC_ENERGY:lay.COL_KINETIC_ENERGY + lay.N_ENERGY_PARTS] = energy
+        out[i, lay.COL_KINETIC_ENERGY : lay.COL_KINETIC_ENERGY + lay.N_ENERGY_PARTS] = energy
         out[i, lay.COL_TOTAL_ENERGY] = total
     return out

@@ -39,8 +39,10 @@ from .hybrid import half_cycle
 Search = namedtuple("Search", ["converged", "u", "r_norm", "iterations", "failure", "jac"])
 #: A whole solve: the winning (or closest) search, and the outcome and phase reached by the
 #: gait's final half cycle (whose outputs are written into the caller's arrays).
-Solution = namedtuple("Solution", ["converged", "u", "r_norm", "iterations", "failure",
-                                   "final_outcome", "final_phase"])
+Solution = namedtuple(
+    "Solution",
+    ["converged", "u", "r_norm", "iterations", "failure", "final_outcome", "final_phase"],
+)
 
 #: Levenberg-Marquardt: iterations before a search gives up (a converging search needs < 10).
 MAX_ITERATIONS = 40
@@ -95,8 +97,24 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
     phi_final = np.empty((lay.N_SS, ncol))
     step_grad = np.empty(ncol)
     t_final_grad = np.empty(ncol)
-    outcome, _ = half_cycle(x0, p, rtol, atol, t_max, ncol, 0.0, rec_t, rec_y, rec_phase,
-                            rec_count, summary, x_final, phi_final, step_grad, t_final_grad)
+    outcome, _ = half_cycle(
+        x0,
+        p,
+        rtol,
+        atol,
+        t_max,
+        ncol,
+        0.0,
+        rec_t,
+        rec_y,
+        rec_phase,
+        rec_count,
+        summary,
+        x_final,
+        phi_final,
+        step_grad,
+        t_final_grad,
+    )
     jac = np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan)
     if outcome != lay.OUT_OK:
         return outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final
@@ -106,7 +124,9 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
     # sensitivity column c is d/d(initial SS_L + c): columns U_L and U_THETA_DOT are the unknowns
     for c in range(min(ncol, lay.N_UNKNOWNS)):
         jac[lay.RES_L, c] = phi_final[lay.SS_L, c] - (1.0 if c == lay.U_L else 0.0)
-        jac[lay.RES_THETA_DOT, c] = phi_final[lay.SS_THETA_DOT, c] - (1.0 if c == lay.U_THETA_DOT else 0.0)
+        jac[lay.RES_THETA_DOT, c] = phi_final[lay.SS_THETA_DOT, c] - (
+            1.0 if c == lay.U_THETA_DOT else 0.0
+        )
         jac[lay.RES_L_DOT, c] = phi_final[lay.SS_L_DOT, c]
         jac[lay.RES_SPEED, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
     return outcome, r, jac, summary, x_final, phi_final
@@ -146,8 +166,10 @@ def _gauss_newton_step(jac, r):
     """(J^T J)^-1 J^T r for the 4 x 2 Jacobian J."""
     jtj, jtr = _normal_equations(jac, r)
     det = jtj[0, 0] * jtj[1, 1] - jtj[0, 1] * jtj[0, 1]
-    return np.array([jtj[1, 1] * jtr[0] - jtj[0, 1] * jtr[1],
-                     jtj[0, 0] * jtr[1] - jtj[0, 1] * jtr[0]]) / det
+    return (
+        np.array([jtj[1, 1] * jtr[0] - jtj[0, 1] * jtr[1], jtj[0, 0] * jtr[1] - jtj[0, 1] * jtr[0]])
+        / det
+    )
 
 
 @njit(cache=True, error_model="numpy")
@@ -156,8 +178,9 @@ def _stalled(history, iteration, r_norm, tol):
     if iteration <= STALL_WINDOW:
         return False
     before = history[iteration - STALL_WINDOW]
-    return ((r_norm > STALL_FAR * tol and r_norm > STALL_FACTOR * before) or
-            (r_norm > CREEP_FAR * tol and r_norm > CREEP_FACTOR * before))
+    return (r_norm > STALL_FAR * tol and r_norm > STALL_FACTOR * before) or (
+        r_norm > CREEP_FAR * tol and r_norm > CREEP_FACTOR * before
+    )
 
 
 @njit(cache=True, error_model="numpy")
@@ -190,8 +213,9 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
                 if abs(step[k]) > MAX_STEP[k]:
                     scale = min(scale, MAX_STEP[k] / abs(step[k]))
             trial = u + scale * step
-            t_outcome, t_r, t_jac, _, _, _ = residual(trial, p, speed, rtol, atol, t_max,
-                                                      lay.N_UNKNOWNS)
+            t_outcome, t_r, t_jac, _, _, _ = residual(
+                trial, p, speed, rtol, atol, t_max, lay.N_UNKNOWNS
+            )
             if t_outcome == lay.OUT_OK and _norm(t_r) < r_norm:
                 u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
                 damping = max(damping / DAMPING_FACTOR, MIN_DAMPING)
@@ -241,8 +265,9 @@ def default_guesses(p, speed, t_max, compression, rates, interval):
             u = np.empty(lay.N_UNKNOWNS)
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
-            outcome, r, _, _, _, _ = residual(u, p, speed, RANKING_RTOL,
-                                              RANKING_RTOL * ATOL_PER_RTOL, t_max, 0)
+            outcome, r, _, _, _, _ = residual(
+                u, p, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, 0
+            )
             guesses[k] = u
             outcomes[k] = outcome
             norms[k] = _norm(r) if outcome == lay.OUT_OK else np.inf
@@ -276,18 +301,48 @@ def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
         n_finite += np.isfinite(norm)
     if n_finite == 0:
         return ranked[:0].copy(), typical_failure(outcomes)
-    return ranked[:min(n_finite, max_starts)].copy(), lay.OUT_OK
+    return ranked[: min(n_finite, max_starts)].copy(), lay.OUT_OK
 
 
 @njit(cache=True, error_model="numpy")
-def _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-                      rec_count, summary, x_final, phi_final):
+def _final_half_cycle(
+    u,
+    p,
+    rtol,
+    atol,
+    t_max,
+    ncol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+):
     """The gait's half cycle with sensitivities and samples; returns (outcome, phase)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
     rec_count[0] = 0
-    return half_cycle(x0, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y, rec_phase,
-                      rec_count, summary, x_final, phi_final, np.empty(ncol), np.empty(ncol))
+    return half_cycle(
+        x0,
+        p,
+        rtol,
+        atol,
+        t_max,
+        ncol,
+        dt_out,
+        rec_t,
+        rec_y,
+        rec_phase,
+        rec_count,
+        summary,
+        x_final,
+        phi_final,
+        np.empty(ncol),
+        np.empty(ncol),
+    )
 
 
 @njit(cache=True, error_model="numpy")
@@ -315,8 +370,24 @@ def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
-            rec_phase, rec_count, summary, x_final, phi_final):
+def _refine(
+    coarse,
+    optimistic,
+    p,
+    speed,
+    rtol,
+    atol,
+    t_max,
+    tol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
     for nearly every gait); when that check fails, the chord steps are redone with each one
@@ -327,55 +398,158 @@ def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t,
     outcome, r0, _, _, _, _ = residual(coarse.u, p, speed, rtol, atol, t_max, 0)
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
-        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, ncol, dt_out, rec_t, rec_y,
-                                         rec_phase, rec_count, summary, x_final, phi_final)
+        final, phase = _final_half_cycle(
+            u,
+            p,
+            rtol,
+            atol,
+            t_max,
+            ncol,
+            dt_out,
+            rec_t,
+            rec_y,
+            rec_phase,
+            rec_count,
+            summary,
+            x_final,
+            phi_final,
+        )
         if final == lay.OUT_OK:
             r_norm = _norm(residual_of_run(u, speed, summary, x_final))
             if r_norm < tol:
-                return (Search(True, u, r_norm, coarse.iterations + 1, lay.OUT_OK, coarse.jac),
-                        final, phase, True)
+                return (
+                    Search(True, u, r_norm, coarse.iterations + 1, lay.OUT_OK, coarse.jac),
+                    final,
+                    phase,
+                    True,
+                )
     if outcome != lay.OUT_OK:
         r0 = np.full(lay.N_RESIDUALS, np.inf)
-    converged, u, r_norm, steps = _chord_steps(coarse.u, r0, coarse.jac, p, speed, rtol, atol,
-                                               t_max, tol)
+    converged, u, r_norm, steps = _chord_steps(
+        coarse.u, r0, coarse.jac, p, speed, rtol, atol, t_max, tol
+    )
     iterations = coarse.iterations + steps
     if converged:
         search = Search(True, u, r_norm, iterations, lay.OUT_OK, coarse.jac)
     else:
         full = levenberg_marquardt(coarse.u, p, speed, rtol, atol, t_max, tol)
-        search = Search(full.converged, full.u, full.r_norm, iterations + full.iterations,
-                        full.failure, full.jac)
+        search = Search(
+            full.converged,
+            full.u,
+            full.r_norm,
+            iterations + full.iterations,
+            full.failure,
+            full.jac,
+        )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    final, phase = _final_half_cycle(search.u, p, rtol, atol, t_max, ncol, dt_out, rec_t,
-                                     rec_y, rec_phase, rec_count, summary, x_final, phi_final)
+    final, phase = _final_half_cycle(
+        search.u,
+        p,
+        rtol,
+        atol,
+        t_max,
+        ncol,
+        dt_out,
+        rec_t,
+        rec_y,
+        rec_phase,
+        rec_count,
+        summary,
+        x_final,
+        phi_final,
+    )
     return search, final, phase, False
 
 
 @njit(cache=True, error_model="numpy")
-def _search(start, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
-            rec_phase, rec_count, summary, x_final, phi_final):
+def _search(
+    start,
+    optimistic,
+    p,
+    speed,
+    rtol,
+    atol,
+    t_max,
+    tol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
-        coarse = levenberg_marquardt(start, p, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL,
-                                     t_max, COARSE_TOL)
+        coarse = levenberg_marquardt(
+            start, p, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, t_max, COARSE_TOL
+        )
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
-        return _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t,
-                       rec_y, rec_phase, rec_count, summary, x_final, phi_final)
+        return _refine(
+            coarse,
+            optimistic,
+            p,
+            speed,
+            rtol,
+            atol,
+            t_max,
+            tol,
+            dt_out,
+            rec_t,
+            rec_y,
+            rec_phase,
+            rec_count,
+            summary,
+            x_final,
+            phi_final,
+        )
     search = levenberg_marquardt(start, p, speed, rtol, atol, t_max, tol)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    final, phase = _final_half_cycle(search.u, p, rtol, atol, t_max, phi_final.shape[1],
-                                     dt_out, rec_t, rec_y, rec_phase, rec_count, summary,
-                                     x_final, phi_final)
+    final, phase = _final_half_cycle(
+        search.u,
+        p,
+        rtol,
+        atol,
+        t_max,
+        phi_final.shape[1],
+        dt_out,
+        rec_t,
+        rec_y,
+        rec_phase,
+        rec_count,
+        summary,
+        x_final,
+        phi_final,
+    )
     return search, final, phase, optimistic
 
 
 @njit(cache=True, error_model="numpy")
-def solve_periodic(p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval,
-                   max_starts, dt_out, rec_t, rec_y, rec_phase, rec_count, summary, x_final,
-                   phi_final):
+def solve_periodic(
+    p,
+    speed,
+    rtol,
+    atol,
+    t_max,
+    tol,
+    guess,
+    compression,
+    rates,
+    interval,
+    max_starts,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+):
     """The shooter (module docstring) in one compiled call: from ``guess`` (L, theta_dot), or
     when it is NaN from the ``max_starts`` best ranked default starts; the gait's final half
     cycle (sensitivity columns: phi_final's, samples every ``dt_out`` s) is written into the
@@ -387,16 +561,38 @@ def solve_periodic(p, speed, rtol, atol, t_max, tol, guess, compression, rates, 
     starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval, max_starts)
     if failure != lay.OUT_OK:
         return Solution(False, np.full(lay.N_UNKNOWNS, np.nan), np.inf, 0, failure, lay.OUT_OK, 0)
-    closest = Search(False, starts[0].copy(), np.inf, 0, lay.OUT_OK,
-                     np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan))
+    closest = Search(
+        False,
+        starts[0].copy(),
+        np.inf,
+        0,
+        lay.OUT_OK,
+        np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan),
+    )
     optimistic = True
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
-            starts[k], optimistic, p, speed, rtol, atol, t_max, tol, dt_out, rec_t, rec_y,
-            rec_phase, rec_count, summary, x_final, phi_final)
+            starts[k],
+            optimistic,
+            p,
+            speed,
+            rtol,
+            atol,
+            t_max,
+            tol,
+            dt_out,
+            rec_t,
+            rec_y,
+            rec_phase,
+            rec_count,
+            summary,
+            x_final,
+            phi_final,
+        )
         if search.converged:
-            return Solution(True, search.u, search.r_norm, search.iterations, lay.OUT_OK,
-                            outcome, phase)
+            return Solution(
+                True, search.u, search.r_norm, search.iterations, lay.OUT_OK, outcome, phase
+            )
         if k == 0 or search.r_norm < closest.r_norm:
             closest = search
     failure = closest.failure if not np.isfinite(closest.r_norm) else lay.OUT_NOT_CONVERGED

@@ -8,31 +8,29 @@
 3. Report the parameters, rms errors (% body weight), cadence and step length against the
    data, the Floquet verdict, and a comparison figure.
 
-    python -m rollerwalk.fit ../shared/data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3 --speed 1.08
+    python -m rollerwalk.fit ../shared/data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3
+    --speed 1.08
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
-import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from .human import PERCENT, DataError, GaitData, load
 from ..model.parameters import ModelParameters, ParameterError
+from .human import PERCENT, GaitData
 
 #: SD floor (BW) so that near-zero spread at the ends of stance does not dominate the cost.
 SD_FLOOR_BW = 0.02
 #: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
 FALLBACK_RELATIVE_SD = 0.05
-STIFFNESS_RANGE = (8000.0, 40000.0)      # N/m
-ANGLE_RANGE = (12.0, 34.0)               # deg
-RADIUS_RANGE = (0.0, 0.4)                # m, with fit_radius
+STIFFNESS_RANGE = (8000.0, 40000.0)  # N/m
+ANGLE_RANGE = (12.0, 34.0)  # deg
+RADIUS_RANGE = (0.0, 0.4)  # m, with fit_radius
 GRID_POINTS = 25
 FIT_DT_OUT = 1e-3
 
@@ -45,8 +43,8 @@ class FitError(ValueError):
 class FitResult:
     data: GaitData
     params: ModelParameters
-    gait: object                      # rollerwalk.Gait of the best fit
-    fx_model: np.ndarray              # BW on PERCENT
+    gait: object  # rollerwalk.Gait of the best fit
+    fx_model: np.ndarray  # BW on PERCENT
     fy_model: np.ndarray
     cost: float
     rms_fx_percent_bw: float
@@ -59,26 +57,44 @@ class FitResult:
 
     def to_dict(self) -> dict:
         return dict(
-            source=self.data.source, n_stances=self.data.n_stances,
-            radius=self.params.radius, stiffness=self.params.stiffness, angle=self.params.angle,
-            mass=self.params.mass, height=self.params.height, speed=self.data.speed,
-            rms_fx_percent_bw=self.rms_fx_percent_bw, rms_fy_percent_bw=self.rms_fy_percent_bw,
-            cost=self.cost, cadence_model=self.gait.cadence, cadence_data=self.data.cadence,
-            cadence_sd=self.cadence_sd, step_length_model=self.gait.step_length,
-            step_length_data=self.data.step_length, step_length_sd=self.step_length_sd,
-            stance_time_model=self.gait.stance_time, stance_time_data=self.data.stance_time,
-            cop_excursion_model=self.gait.cop_excursion, cop_excursion_data=self.data.cop_excursion,
-            stable=self.gait.stable, total_energy=self.gait.total_energy,
+            source=self.data.source,
+            n_stances=self.data.n_stances,
+            radius=self.params.radius,
+            stiffness=self.params.stiffness,
+            angle=self.params.angle,
+            mass=self.params.mass,
+            height=self.params.height,
+            speed=self.data.speed,
+            rms_fx_percent_bw=self.rms_fx_percent_bw,
+            rms_fy_percent_bw=self.rms_fy_percent_bw,
+            cost=self.cost,
+            cadence_model=self.gait.cadence,
+            cadence_data=self.data.cadence,
+            cadence_sd=self.cadence_sd,
+            step_length_model=self.gait.step_length,
+            step_length_data=self.data.step_length,
+            step_length_sd=self.step_length_sd,
+            stance_time_model=self.gait.stance_time,
+            stance_time_data=self.data.stance_time,
+            cop_excursion_model=self.gait.cop_excursion,
+            cop_excursion_data=self.data.cop_excursion,
+            stable=self.gait.stable,
+            total_energy=self.gait.total_energy,
             floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.gait.multipliers],
-            region_points=self.region_points, grid_points=self.grid_points, notes=self.notes)
+            region_points=self.region_points,
+            grid_points=self.grid_points,
+            notes=self.notes,
+        )
 
 
 def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
     """One limb's Fx, Fy (BW) over PERCENT stance."""
     s = gait.stance()
     bw = gait.params.body_weight
-    return (np.interp(PERCENT, s["percent"], s["fx"] / bw),
-            np.interp(PERCENT, s["percent"], s["fy"] / bw))
+    return (
+        np.interp(PERCENT, s["percent"], s["fx"] / bw),
+        np.interp(PERCENT, s["percent"], s["fy"] / bw),
+    )
 
 
 def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
@@ -91,13 +107,22 @@ def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
 def _sd(value, sd, notes, name):
     if sd and math.isfinite(sd) and sd > 0:
         return sd
-    notes.append(f"{name} SD not measurable from these data: using {100 * FALLBACK_RELATIVE_SD:g} %")
+    notes.append(
+        f"{name} SD not measurable from these data: using {100 * FALLBACK_RELATIVE_SD:g} %"
+    )
     return FALLBACK_RELATIVE_SD * value
 
 
-def fit(data: GaitData, *, radius: float = 0.3, fit_radius: bool = False, height: float = 1.0,
-        grid_points: int = GRID_POINTS, workers: int | None = None,
-        progress: bool = False) -> FitResult:
+def fit(
+    data: GaitData,
+    *,
+    radius: float = 0.3,
+    fit_radius: bool = False,
+    height: float = 1.0,
+    grid_points: int = GRID_POINTS,
+    workers: int | None = None,
+    progress: bool = False,
+) -> FitResult:
     """Best (K, Theta[, R]) for ``data`` within its 1-SD cadence / step-length region."""
     import pandas as pd
     from scipy.optimize import minimize
@@ -110,30 +135,42 @@ def fit(data: GaitData, *, radius: float = 0.3, fit_radius: bool = False, height
     cadence_sd = _sd(data.cadence, data.cadence_sd, notes, "cadence")
     step_sd = _sd(data.step_length, data.step_length_sd, notes, "step length")
     radii = tuple(np.linspace(*RADIUS_RANGE, 5)) if fit_radius else (radius,)
-    grid = Grid(radii, tuple(np.linspace(*STIFFNESS_RANGE, grid_points)),
-                tuple(np.linspace(*ANGLE_RANGE, grid_points)), (data.speed,), mass=mass,
-                height=height)
+    grid = Grid(
+        radii,
+        tuple(np.linspace(*STIFFNESS_RANGE, grid_points)),
+        tuple(np.linspace(*ANGLE_RANGE, grid_points)),
+        (data.speed,),
+        mass=mass,
+        height=height,
+    )
     with tempfile.TemporaryDirectory() as tmp:
         table = pd.read_csv(run(grid, Path(tmp) / "fit.csv", workers=workers, progress=progress))
     ok = table[table["converged"].astype(bool)].copy()
     if ok.empty:
         raise FitError(f"no model gait at {data.speed} m/s anywhere on the search grid")
-    distance = np.hypot((ok["cadence"] - data.cadence) / cadence_sd,
-                        (ok["step_length"] - data.step_length) / step_sd)
-    region = ok[(abs(ok["cadence"] - data.cadence) <= cadence_sd)
-                & (abs(ok["step_length"] - data.step_length) <= step_sd)]
+    distance = np.hypot(
+        (ok["cadence"] - data.cadence) / cadence_sd,
+        (ok["step_length"] - data.step_length) / step_sd,
+    )
+    region = ok[
+        (abs(ok["cadence"] - data.cadence) <= cadence_sd)
+        & (abs(ok["step_length"] - data.step_length) <= step_sd)
+    ]
     if region.empty:
         nearest = ok.iloc[int(np.argmin(distance.to_numpy()))]
         raise FitError(
             f"no model gait within 1 SD of cadence {data.cadence:.3f} +- {cadence_sd:.3f} steps/s "
             f"and step length {data.step_length:.3f} +- {step_sd:.3f} m; nearest: cadence "
             f"{nearest['cadence']:.3f}, step {nearest['step_length']:.3f} at K = "
-            f"{nearest['stiffness']:.0f} N/m, Theta = {nearest['angle']:.2f} deg, R = {nearest['radius']:.2f} m")
+            f"{nearest['stiffness']:.0f} N/m, Theta = {nearest['angle']:.2f} deg, R = "
+            f"{nearest['radius']:.2f} m"
+        )
 
     def params_of(x):
         r = x[2] / 100 if fit_radius else radius
-        return ModelParameters(radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass,
-                               height=height)
+        return ModelParameters(
+            radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass, height=height
+        )
 
     cache = {}
 
@@ -148,8 +185,11 @@ def fit(data: GaitData, *, radius: float = 0.3, fit_radius: bool = False, height
             gait = solve(params, data.speed, guess=guess, dt_out=FIT_DT_OUT)
             if guess is not None and not gait.converged:
                 gait = solve(params, data.speed, dt_out=FIT_DT_OUT, max_starts=4, coarse=True)
-            inside = gait.converged and abs(gait.cadence - data.cadence) <= cadence_sd and \
-                abs(gait.step_length - data.step_length) <= step_sd
+            inside = (
+                gait.converged
+                and abs(gait.cadence - data.cadence) <= cadence_sd
+                and abs(gait.step_length - data.step_length) <= step_sd
+            )
             cache[key] = (cost(data, *model_curves(gait)) if inside else math.inf, gait)
         return cache[key]
 
@@ -161,19 +201,38 @@ def fit(data: GaitData, *, radius: float = 0.3, fit_radius: bool = False, height
             best_x, best_cost = x, value
     if best_x is None:
         raise FitError("the 1-SD region's gaits could not be re-solved")
-    step = np.array([(STIFFNESS_RANGE[1] - STIFFNESS_RANGE[0]) / 1000 / (grid_points - 1),
-                     (ANGLE_RANGE[1] - ANGLE_RANGE[0]) / (grid_points - 1)]
-                    + ([5.0] if fit_radius else []))
+    step = np.array(
+        [
+            (STIFFNESS_RANGE[1] - STIFFNESS_RANGE[0]) / 1000 / (grid_points - 1),
+            (ANGLE_RANGE[1] - ANGLE_RANGE[0]) / (grid_points - 1),
+        ]
+        + ([5.0] if fit_radius else [])
+    )
     simplex = np.vstack([best_x] + [best_x + np.diag(step / 2)[k] for k in range(len(best_x))])
-    result = minimize(lambda x: evaluate(x)[0], best_x, method="Nelder-Mead",
-                      options=dict(initial_simplex=simplex, xatol=1e-3, fatol=1e-6, maxiter=200))
+    result = minimize(
+        lambda x: evaluate(x)[0],
+        best_x,
+        method="Nelder-Mead",
+        options=dict(initial_simplex=simplex, xatol=1e-3, fatol=1e-6, maxiter=200),
+    )
     x = result.x if result.fun <= best_cost else best_x
     value, gait = evaluate(x)
     fx, fy = model_curves(gait)
-    return FitResult(data, params_of(x), gait, fx, fy, value,
-                     100 * float(np.sqrt(np.mean((fx - data.fx_mean) ** 2))),
-                     100 * float(np.sqrt(np.mean((fy - data.fy_mean) ** 2))),
-                     int(len(region)), int(grid.size), cadence_sd, step_sd, notes)
+    return FitResult(
+        data,
+        params_of(x),
+        gait,
+        fx,
+        fy,
+        value,
+        100 * float(np.sqrt(np.mean((fx - data.fx_mean) ** 2))),
+        100 * float(np.sqrt(np.mean((fy - data.fy_mean) ** 2))),
+        int(len(region)),
+        int(grid.size),
+        cadence_sd,
+        step_sd,
+        notes,
+    )
 
 
 def fit_figure(result: FitResult):
@@ -181,38 +240,52 @@ def fit_figure(result: FitResult):
 
     data = result.data
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
-    for ax, mean, sd, model, name in ((axes[0], data.fx_mean, data.fx_sd, result.fx_model, "Fx"),
-                                      (axes[1], data.fy_mean, data.fy_sd, result.fy_model, "Fy")):
-        ax.fill_between(PERCENT, mean - sd, mean + sd, color="0.8",
-                        label=f"data mean +- SD ({data.n_stances} stances)")
+    for ax, mean, sd, model, name in (
+        (axes[0], data.fx_mean, data.fx_sd, result.fx_model, "Fx"),
+        (axes[1], data.fy_mean, data.fy_sd, result.fy_model, "Fy"),
+    ):
+        ax.fill_between(
+            PERCENT,
+            mean - sd,
+            mean + sd,
+            color="0.8",
+            label=f"data mean +- SD ({data.n_stances} stances)",
+        )
         ax.plot(PERCENT, mean, color="0.3", lw=1)
         ax.plot(PERCENT, model, color="tab:red", label="model")
         rms = result.rms_fx_percent_bw if name == "Fx" else result.rms_fy_percent_bw
         ax.set(xlabel="% stance", ylabel=f"{name} (BW)", title=f"{name}: rms error {rms:.1f} % BW")
         ax.legend(fontsize=8)
     p = result.params
-    fig.suptitle(f"{Path(data.source).name}: R = {p.radius:.3f} m, K = {p.stiffness:.0f} N/m, "
-                 f"Theta = {p.angle:.2f} deg at {data.speed} m/s; cadence {result.gait.cadence:.3f} "
-                 f"(data {data.cadence:.3f}), step {result.gait.step_length:.3f} m "
-                 f"(data {data.step_length:.3f})", fontsize=9)
+    fig.suptitle(
+        f"{Path(data.source).name}: R = {p.radius:.3f} m, K = {p.stiffness:.0f} N/m, "
+        f"Theta = {p.angle:.2f} deg at {data.speed} m/s; cadence {result.gait.cadence:.3f} "
+        f"(data {data.cadence:.3f}), step {result.gait.step_length:.3f} m "
+        f"(data {data.step_length:.3f})",
+        fontsize=9,
+    )
     return fig
 
 
 def format_report(result: FitResult) -> str:
     d = result.to_dict()
-    lines = [f"fit of {d['source']} ({d['n_stances']} stances) at {d['speed']} m/s",
-             f"  R = {d['radius']:.3f} m, K = {d['stiffness']:.0f} N/m, Theta = {d['angle']:.2f} deg "
-             f"(M = {d['mass']} kg, H = {d['height']} m)",
-             f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
-             "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
-             f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "
-             f"+- {d['cadence_sd']:.3f} steps/s",
-             f"  step length: model {d['step_length_model']:.3f}, data {d['step_length_data']:.3f} "
-             f"+- {d['step_length_sd']:.3f} m",
-             f"  stance time: model {d['stance_time_model']:.3f}, data {d['stance_time_data']:.3f} s; "
-             f"COP excursion: model {d['cop_excursion_model']:.3f}, data {d['cop_excursion_data']:.3f} m",
-             f"  Floquet: {'stable' if d['stable'] else 'unstable'} (multipliers "
-             + ", ".join(f"{re:+.3f}{im:+.3f}j" for re, im in d["floquet_multipliers"]) + ")",
-             f"  {d['region_points']} of {d['grid_points']} grid gaits lie within 1 SD"]
+    lines = [
+        f"fit of {d['source']} ({d['n_stances']} stances) at {d['speed']} m/s",
+        f"  R = {d['radius']:.3f} m, K = {d['stiffness']:.0f} N/m, Theta = {d['angle']:.2f} deg "
+        f"(M = {d['mass']} kg, H = {d['height']} m)",
+        f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
+        "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
+        f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "
+        f"+- {d['cadence_sd']:.3f} steps/s",
+        f"  step length: model {d['step_length_model']:.3f}, data {d['step_length_data']:.3f} "
+        f"+- {d['step_length_sd']:.3f} m",
+        f"  stance time: model {d['stance_time_model']:.3f}, data {d['stance_time_data']:.3f} s; "
+        f"COP excursion: model {d['cop_excursion_model']:.3f}, data "
+        f"{d['cop_excursion_data']:.3f} m",
+        f"  Floquet: {'stable' if d['stable'] else 'unstable'} (multipliers "
+        + ", ".join(f"{re:+.3f}{im:+.3f}j" for re, im in d["floquet_multipliers"])
+        + ")",
+        f"  {d['region_points']} of {d['grid_points']} grid gaits lie within 1 SD",
+    ]
     lines += [f"  note: {n}" for n in d["notes"]]
     return "\n".join(lines)

@@ -24,7 +24,6 @@ import numpy as np
 
 from ..generated.layout import PARAM_DEFAULTS, PARAM_NAMES
 
-
 #: Vertical force above which a foot counts as on the plate, as a fraction of body weight.
 CONTACT_THRESHOLD_BW = 0.05
 #: Plausible stance durations (s); shorter or longer contact intervals are rejected.
@@ -45,16 +44,16 @@ class DataError(ValueError):
 class GaitData:
     """Ensemble of one limb's stance ground reactions and the gait's spatio-temporal measures."""
 
-    fx_mean: np.ndarray          # BW, forward positive, on PERCENT
+    fx_mean: np.ndarray  # BW, forward positive, on PERCENT
     fx_sd: np.ndarray
-    fy_mean: np.ndarray          # BW, up positive
+    fy_mean: np.ndarray  # BW, up positive
     fy_sd: np.ndarray
-    speed: float                 # m/s
-    cadence: float               # steps/s
+    speed: float  # m/s
+    cadence: float  # steps/s
     cadence_sd: float
-    step_length: float           # m
+    step_length: float  # m
     step_length_sd: float
-    body_mass: float             # kg
+    body_mass: float  # kg
     stance_time: float = math.nan
     stance_time_sd: float = math.nan
     cop_excursion: float = math.nan
@@ -65,16 +64,30 @@ class GaitData:
 
     def to_csv(self, path) -> None:
         """Write the documented averaged format (see :func:`load_averaged_csv`)."""
-        meta = dict(speed=self.speed, cadence=self.cadence, cadence_sd=self.cadence_sd,
-                    step_length=self.step_length, step_length_sd=self.step_length_sd,
-                    body_mass=self.body_mass, stance_time=self.stance_time,
-                    stance_time_sd=self.stance_time_sd, cop_excursion=self.cop_excursion,
-                    cop_excursion_sd=self.cop_excursion_sd, n_stances=self.n_stances)
-        header = "\n".join([CSV_MAGIC] + [f"# {k} = {v!r}" for k, v in meta.items()]
-                           + [",".join(CSV_COLUMNS)])
-        np.savetxt(path, np.column_stack([self.percent, self.fx_mean, self.fx_sd, self.fy_mean,
-                                          self.fy_sd]), delimiter=",", header=header,
-                   comments="", fmt="%.6g")
+        meta = dict(
+            speed=self.speed,
+            cadence=self.cadence,
+            cadence_sd=self.cadence_sd,
+            step_length=self.step_length,
+            step_length_sd=self.step_length_sd,
+            body_mass=self.body_mass,
+            stance_time=self.stance_time,
+            stance_time_sd=self.stance_time_sd,
+            cop_excursion=self.cop_excursion,
+            cop_excursion_sd=self.cop_excursion_sd,
+            n_stances=self.n_stances,
+        )
+        header = "\n".join(
+            [CSV_MAGIC] + [f"# {k} = {v!r}" for k, v in meta.items()] + [",".join(CSV_COLUMNS)]
+        )
+        np.savetxt(
+            path,
+            np.column_stack([self.percent, self.fx_mean, self.fx_sd, self.fy_mean, self.fy_sd]),
+            delimiter=",",
+            header=header,
+            comments="",
+            fmt="%.6g",
+        )
 
 
 CSV_MAGIC = "# rollerwalk gait data v1"
@@ -85,13 +98,13 @@ CSV_REQUIRED = ("speed", "cadence", "cadence_sd", "step_length", "step_length_sd
 def load_averaged_csv(path) -> GaitData:
     """Read the averaged format::
 
-        # rollerwalk gait data v1
-        # speed = 1.35            (m/s; also cadence, cadence_sd in steps/s, step_length,
-        # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
-        # ...                      stance_time_sd, cop_excursion, cop_excursion_sd)
-        percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
-        0,-0.01,0.02,0.05,0.03
-        ...
+    # rollerwalk gait data v1
+    # speed = 1.35            (m/s; also cadence, cadence_sd in steps/s, step_length,
+    # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
+    # ...                      stance_time_sd, cop_excursion, cop_excursion_sd)
+    percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
+    0,-0.01,0.02,0.05,0.03
+    ...
     """
     path = Path(path)
     lines = _read_text(path).splitlines()
@@ -119,16 +132,33 @@ def load_averaged_csv(path) -> GaitData:
     if table.ndim != 2 or table.shape[0] < 10 or table.shape[1] != 5:
         raise DataError(f"{path}: need at least 10 rows of 5 columns")
     if np.nanmax(table[:, 3]) > 5:
-        raise DataError(f"{path}: vertical force peaks at {np.nanmax(table[:, 3]):.3g}: forces "
-                        "must be in body weights, not newtons")
+        raise DataError(
+            f"{path}: vertical force peaks at {np.nanmax(table[:, 3]):.3g}: forces "
+            "must be in body weights, not newtons"
+        )
     percent = table[:, 0]
-    resample = (lambda y: np.interp(PERCENT, percent, y))
-    return GaitData(resample(table[:, 1]), resample(table[:, 2]), resample(table[:, 3]),
-                    resample(table[:, 4]), meta["speed"], meta["cadence"], meta["cadence_sd"],
-                    meta["step_length"], meta["step_length_sd"], meta.get("body_mass", math.nan),
-                    meta.get("stance_time", math.nan), meta.get("stance_time_sd", math.nan),
-                    meta.get("cop_excursion", math.nan), meta.get("cop_excursion_sd", math.nan),
-                    int(meta.get("n_stances", 0)), str(path))
+
+    def resample(y):
+        return np.interp(PERCENT, percent, y)
+
+    return GaitData(
+        resample(table[:, 1]),
+        resample(table[:, 2]),
+        resample(table[:, 3]),
+        resample(table[:, 4]),
+        meta["speed"],
+        meta["cadence"],
+        meta["cadence_sd"],
+        meta["step_length"],
+        meta["step_length_sd"],
+        meta.get("body_mass", math.nan),
+        meta.get("stance_time", math.nan),
+        meta.get("stance_time_sd", math.nan),
+        meta.get("cop_excursion", math.nan),
+        meta.get("cop_excursion_sd", math.nan),
+        int(meta.get("n_stances", 0)),
+        str(path),
+    )
 
 
 def _read_text(path: Path) -> str:
@@ -142,11 +172,11 @@ def _read_text(path: Path) -> str:
 class _Trial:
     """Raw force data of one trial, forces in N, forward positive."""
 
-    rate: float                     # Hz
-    forward: list[np.ndarray]       # per plate
+    rate: float  # Hz
+    forward: list[np.ndarray]  # per plate
     vertical: list[np.ndarray]
-    cop_forward: list[np.ndarray | None]   # m, per plate (lab frame)
-    events: list[tuple[float, str, str]]   # (time s, side, "strike" | "off")
+    cop_forward: list[np.ndarray | None]  # m, per plate (lab frame)
+    events: list[tuple[float, str, str]]  # (time s, side, "strike" | "off")
 
 
 def _contacts(vertical: np.ndarray, threshold: float, rate: float) -> list[tuple[int, int]]:
@@ -177,9 +207,13 @@ def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int
         t_off = next((t for t, s in offs if s == side and t > t_strike), None)
         if t_off is None:
             continue
-        match = [(k, a, b) for k in plates for a, b in contacts[k]
-                 if abs(a / rate - t_strike) <= EVENT_TOLERANCE_S
-                 and abs(b / rate - t_off) <= EVENT_TOLERANCE_S]
+        match = [
+            (k, a, b)
+            for k in plates
+            for a, b in contacts[k]
+            if abs(a / rate - t_strike) <= EVENT_TOLERANCE_S
+            and abs(b / rate - t_off) <= EVENT_TOLERANCE_S
+        ]
         if len(match) != 1:
             rejected += 1
             continue
@@ -189,8 +223,9 @@ def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int
         if other_off is not None and other_strike is not None:
             margin = EVENT_TOLERANCE_S
             swing = slice(int((other_off + margin) * rate), int((other_strike - margin) * rate))
-            loaded = [np.max(trial.vertical[j][swing], initial=0.0) > threshold
-                      for j in plates if j != k]
+            loaded = [
+                np.max(trial.vertical[j][swing], initial=0.0) > threshold for j in plates if j != k
+            ]
             if any(loaded):
                 rejected += 1
                 continue
@@ -203,12 +238,16 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
     weight = body_mass * G
     peak = max(float(np.max(v)) for v in trial.vertical)
     if not 0.5 * weight < peak < 4.0 * weight:
-        raise DataError(f"{source}: peak vertical force {peak:.4g} is not 0.5-4 body weights of "
-                        f"{weight:.4g} N: wrong units, wrong body mass, or an empty plate")
+        raise DataError(
+            f"{source}: peak vertical force {peak:.4g} is not 0.5-4 body weights of "
+            f"{weight:.4g} N: wrong units, wrong body mass, or an empty plate"
+        )
     stances, rejected = _clean_stances(trial, CONTACT_THRESHOLD_BW * weight)
     if not stances:
-        raise DataError(f"{source}: no usable stance found ({rejected} crossed onto another plate "
-                        "or did not match the foot events)")
+        raise DataError(
+            f"{source}: no usable stance found ({rejected} crossed onto another plate "
+            "or did not match the foot events)"
+        )
     fx, fy, durations, cop = [], [], [], []
     for k, a, b in stances:
         t = np.arange(a, b) / trial.rate
@@ -223,16 +262,30 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
     fx, fy = np.array(fx), np.array(fy)
     step_times = _step_times(trial, stances)
     if len(step_times) < 1:
-        raise DataError(f"{source}: cannot estimate cadence (need two consecutive foot strikes "
-                        "or two stances on one plate)")
+        raise DataError(
+            f"{source}: cannot estimate cadence (need two consecutive foot strikes "
+            "or two stances on one plate)"
+        )
     cadence = 1.0 / step_times
     sd = lambda x: float(np.std(x, ddof=1)) if len(x) > 1 else math.nan  # noqa: E731
-    return GaitData(fx.mean(0), fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(101),
-                    fy.mean(0), fy.std(0, ddof=1) if len(fy) > 1 else np.zeros(101), speed,
-                    float(cadence.mean()), sd(cadence), float(speed * step_times.mean()),
-                    sd(speed * step_times), body_mass, float(np.mean(durations)), sd(durations),
-                    float(np.mean(cop)) if cop else math.nan, sd(cop) if cop else math.nan,
-                    len(stances), source)
+    return GaitData(
+        fx.mean(0),
+        fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(101),
+        fy.mean(0),
+        fy.std(0, ddof=1) if len(fy) > 1 else np.zeros(101),
+        speed,
+        float(cadence.mean()),
+        sd(cadence),
+        float(speed * step_times.mean()),
+        sd(speed * step_times),
+        body_mass,
+        float(np.mean(durations)),
+        sd(durations),
+        float(np.mean(cop)) if cop else math.nan,
+        sd(cop) if cop else math.nan,
+        len(stances),
+        source,
+    )
 
 
 def _step_times(trial: _Trial, stances) -> np.ndarray:
@@ -268,7 +321,7 @@ def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -
     rate = float(c3d["header"]["analogs"]["frame_rate"])
     scale = {"N": 1.0, "kN": 1000.0}.get(plates[0].get("unit_force", "N"), 1.0)
     position_scale = {"mm": 1e-3, "m": 1.0}.get(plates[0].get("unit_position", "mm"), 1e-3)
-    forward = [-np.asarray(p["force"][1]) * scale for p in plates]       # forward is -y
+    forward = [-np.asarray(p["force"][1]) * scale for p in plates]  # forward is -y
     vertical = [np.asarray(p["force"][2]) * scale for p in plates]
     cop = [-np.asarray(p["center_of_pressure"][1]) * position_scale for p in plates]
     # event times count from the start of the recording, samples from the first stored frame
@@ -299,8 +352,16 @@ def _c3d_events(c3d) -> list[tuple[float, str, str]]:
     return out
 
 
-def load_force_table(path, body_mass: float, speed: float, *, time="TimeStamp",
-                     forward="FP2.ForX", vertical="FP2.ForY", moment="FP2.MomZ") -> GaitData:
+def load_force_table(
+    path,
+    body_mass: float,
+    speed: float,
+    *,
+    time="TimeStamp",
+    forward="FP2.ForX",
+    vertical="FP2.ForY",
+    moment="FP2.MomZ",
+) -> GaitData:
     """A table of one plate with one foot at a time (e.g. GaitAnalysisToolKit's rawdata.txt):
     header row of names (a leading '%' is ignored), forces in N; COP = moment / vertical."""
     path = Path(path)
@@ -310,7 +371,9 @@ def load_force_table(path, body_mass: float, speed: float, *, time="TimeStamp",
     names = lines[0].lstrip("%#").replace(",", " ").split()
     missing = [c for c in (time, forward, vertical) if c not in names]
     if missing:
-        raise DataError(f"{path}: no column {', '.join(missing)} (columns: {', '.join(names[:8])} ...)")
+        raise DataError(
+            f"{path}: no column {', '.join(missing)} (columns: {', '.join(names[:8])} ...)"
+        )
     try:
         data = np.array([[float(v) for v in line.replace(",", " ").split()] for line in lines[1:]])
     except ValueError:
@@ -324,8 +387,9 @@ def load_force_table(path, body_mass: float, speed: float, *, time="TimeStamp",
     if moment in names:
         with np.errstate(divide="ignore", invalid="ignore"):
             cop = np.where(np.abs(fy) > 1.0, data[:, names.index(moment)] / fy, 0.0)
-    return ensemble(_Trial(rate, [data[:, names.index(forward)]], [fy], [cop], []), body_mass,
-                    speed, str(path))
+    return ensemble(
+        _Trial(rate, [data[:, names.index(forward)]], [fy], [cop], []), body_mass, speed, str(path)
+    )
 
 
 def load(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:

@@ -1,6 +1,6 @@
 """Model parameters as users give them (SI units, impact angle in degrees), validated.
 
-Defaults come from the generated layout (derive/layout.py, CONVENTIONS.md); the flat array
+Defaults come from the generated layout (derive/layout.py, docs/conventions.md); the flat array
 handed to the compiled kernels is built with the generated index constants.
 """
 
@@ -41,7 +41,9 @@ class ModelParameters:
     def __post_init__(self):
         for name in (f.name for f in fields(self)):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+            if isinstance(value, bool) or not isinstance(
+                value, (int, float, np.floating, np.integer)
+            ):
                 raise ParameterError(f"{name} must be a number, got {value!r}")
             if not math.isfinite(value):
                 raise ParameterError(f"{name} must be finite, got {value!r}")
@@ -52,8 +54,10 @@ class ModelParameters:
         if self.radius < 0:
             raise ParameterError(f"radius must be >= 0 m, got {self.radius!r}")
         if self.radius >= self.height:
-            raise ParameterError(f"radius ({self.radius} m) must be smaller than height "
-                                 f"({self.height} m): the spring slack length (height less radius) must be > 0")
+            raise ParameterError(
+                f"radius ({self.radius} m) must be smaller than height "
+                f"({self.height} m): the spring slack length (height less radius) must be > 0"
+            )
         if not 0 < self.angle < 90:
             raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
 
@@ -90,7 +94,10 @@ def check_speed(speed) -> float:
 
 def check_rtol(rtol) -> float:
     """Relative integration tolerance in [1e-14, 1e-3]."""
-    if isinstance(rtol, bool) or not isinstance(rtol, (int, float, np.floating)) or not (
-            1e-14 <= rtol <= 1e-3):
+    if (
+        isinstance(rtol, bool)
+        or not isinstance(rtol, (int, float, np.floating))
+        or not (1e-14 <= rtol <= 1e-3)
+    ):
         raise ParameterError(f"rtol must be a number in [1e-14, 1e-3], got {rtol!r}")
     return float(rtol)

@@ -13,16 +13,24 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..generated import layout as lay
 from ..core.hybrid import NCOL_FULL, half_cycle
-from ..core.shooting import (COARSE_COMPRESSION, COARSE_INTERVAL, COARSE_RATE, GUESS_COMPRESSION,
-                          GUESS_INTERVAL, GUESS_RATE, ATOL_PER_RTOL, solve_periodic)
 from ..core.outcomes import Outcome
-from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from ..core.phases import PHASE_NAMES
-from .stability import floquet_multipliers, is_stable
 from ..core.samples import evaluate_samples
+from ..core.shooting import (
+    ATOL_PER_RTOL,
+    COARSE_COMPRESSION,
+    COARSE_INTERVAL,
+    COARSE_RATE,
+    GUESS_COMPRESSION,
+    GUESS_INTERVAL,
+    GUESS_RATE,
+    solve_periodic,
+)
+from ..generated import layout as lay
 from ..generated.single_support import ss_energy
+from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
 #: Longest half cycle simulated before giving up (s).
@@ -53,22 +61,40 @@ class HalfCycle:
     sensitivity: np.ndarray | None = None
 
 
-def simulate(params: ModelParameters, L: float, theta_dot: float, L_dot: float = 0.0, *,
-             rtol: float = 1e-10, dt_out: float = 1e-3, t_max: float = T_MAX,
-             variational: bool = False) -> HalfCycle:
+def simulate(
+    params: ModelParameters,
+    L: float,
+    theta_dot: float,
+    L_dot: float = 0.0,
+    *,
+    rtol: float = 1e-10,
+    dt_out: float = 1e-3,
+    t_max: float = T_MAX,
+    variational: bool = False,
+) -> HalfCycle:
     """Simulate one half cycle; sample the trajectory every ``dt_out`` s (0: no samples).
 
     ``variational=True`` also integrates the sensitivities of the final state to the initial
     (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
     rtol = check_rtol(rtol)
     p = params.to_array()
-    x0 = np.zeros(lay.N_SS)      # upright: theta = 0
+    x0 = np.zeros(lay.N_SS)  # upright: theta = 0
     x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = float(L), float(theta_dot), float(L_dot)
     ncol = NCOL_FULL if variational else 0
     out = _Outputs(dt_out, t_max, ncol)
-    outcome, phase = half_cycle(x0, p, rtol, rtol * ATOL_PER_RTOL, t_max, ncol, dt_out,
-                                *out.arrays(), np.empty(ncol), np.empty(ncol))
-    return out.half_cycle(params, p, x0[lay.SS_L:], outcome, phase, dt_out)
+    outcome, phase = half_cycle(
+        x0,
+        p,
+        rtol,
+        rtol * ATOL_PER_RTOL,
+        t_max,
+        ncol,
+        dt_out,
+        *out.arrays(),
+        np.empty(ncol),
+        np.empty(ncol),
+    )
+    return out.half_cycle(params, p, x0[lay.SS_L :], outcome, phase, dt_out)
 
 
 class _Outputs:
@@ -86,8 +112,15 @@ class _Outputs:
         self.phi_final = np.full((lay.N_SS, ncol), np.nan)
 
     def arrays(self):
-        return (self.rec_t, self.rec_y, self.rec_phase, self.rec_count, self.summary,
-                self.x_final, self.phi_final)
+        return (
+            self.rec_t,
+            self.rec_y,
+            self.rec_phase,
+            self.rec_count,
+            self.summary,
+            self.x_final,
+            self.phi_final,
+        )
 
     def half_cycle(self, params, p, initial_state, outcome, phase, dt_out) -> HalfCycle:
         summary = self.summary
@@ -95,16 +128,28 @@ class _Outputs:
         if dt_out > 0:
             step = summary[lay.SUM_STEP_LENGTH]
             step = step if np.isfinite(step) else 0.0
-            trajectory = Trajectory(evaluate_samples(self.rec_t, self.rec_y, self.rec_phase,
-                                                     int(self.rec_count[0]), p, step),
-                                    params.body_weight)
+            trajectory = Trajectory(
+                evaluate_samples(
+                    self.rec_t, self.rec_y, self.rec_phase, int(self.rec_count[0]), p, step
+                ),
+                params.body_weight,
+            )
         evaluations = summary[lay.SUM_RHS_EVALUATIONS]
-        return HalfCycle(params, tuple(float(v) for v in initial_state), Outcome(outcome),
-                         PHASE_NAMES[phase], summary[lay.SUM_T_TOUCHDOWN], summary[lay.SUM_T_LIFTOFF],
-                         summary[lay.SUM_T_FINAL], summary[lay.SUM_STEP_LENGTH],
-                         summary[lay.SUM_THETA1_LIFTOFF],
-                         self.x_final, int(evaluations) if np.isfinite(evaluations) else 0,
-                         trajectory, self.phi_final if self.phi_final.shape[1] else None)
+        return HalfCycle(
+            params,
+            tuple(float(v) for v in initial_state),
+            Outcome(outcome),
+            PHASE_NAMES[phase],
+            float(summary[lay.SUM_T_TOUCHDOWN]),
+            float(summary[lay.SUM_T_LIFTOFF]),
+            float(summary[lay.SUM_T_FINAL]),
+            float(summary[lay.SUM_STEP_LENGTH]),
+            float(summary[lay.SUM_THETA1_LIFTOFF]),
+            self.x_final,
+            int(evaluations) if np.isfinite(evaluations) else 0,
+            trajectory,
+            self.phi_final if self.phi_final.shape[1] else None,
+        )
 
 
 @dataclass(frozen=True)
@@ -122,7 +167,7 @@ class Gait:
     half: HalfCycle | None = None
     multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
 
-    # --- gait measures (CONVENTIONS.md) ---
+    # --- gait measures (docs/conventions.md) ---
     @property
     def step_length(self) -> float:
         """c2 - c1 in m."""
@@ -171,8 +216,10 @@ class Gait:
             return None
         if not math.isfinite(self.residual_norm):
             return self.failure.message
-        return (f"{self.failure.message}; closest attempt: residual {self.residual_norm:.3g} at "
-                f"L1(0) = {self.initial_L:.6g} m, theta1_dot(0) = {self.initial_theta_dot:.6g} rad/s")
+        return (
+            f"{self.failure.message}; closest attempt: residual {self.residual_norm:.3g} at "
+            f"L1(0) = {self.initial_L:.6g} m, theta1_dot(0) = {self.initial_theta_dot:.6g} rad/s"
+        )
 
     @property
     def stable(self) -> bool | None:
@@ -183,8 +230,10 @@ class Gait:
         touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
         Returns the two sample masks and Fx, Fy (N) in that order."""
         if self.half.trajectory is None:
-            raise ValueError("this gait was solved without samples (dt_out=0): solve with "
-                             "dt_out > 0 for its stance and peak forces")
+            raise ValueError(
+                "this gait was solved without samples (dt_out=0): solve with "
+                "dt_out > 0 for its stance and peak forces"
+            )
         data = self.half.trajectory.data
         early = data[:, lay.COL_T] >= self.half.touchdown_time
         late = data[:, lay.COL_T] <= self.half.liftoff_time
@@ -197,48 +246,86 @@ class Gait:
         COP (m, from the limb's roller origin)."""
         data = self.half.trajectory.data
         early, late, fx, fy = self._stance_forces()
-        time = np.concatenate([data[early, lay.COL_T] - self.half.touchdown_time,
-                               data[late, lay.COL_T] + self.half_period - self.half.touchdown_time])
-        cop = np.concatenate([data[early, lay.COL_COP2] - self.step_length, data[late, lay.COL_COP1]])
+        time = np.concatenate(
+            [
+                data[early, lay.COL_T] - self.half.touchdown_time,
+                data[late, lay.COL_T] + self.half_period - self.half.touchdown_time,
+            ]
+        )
+        cop = np.concatenate(
+            [data[early, lay.COL_COP2] - self.step_length, data[late, lay.COL_COP1]]
+        )
         order = np.argsort(time, kind="mergesort")
         time = time[order]
-        return dict(time=time, percent=100.0 * time / self.stance_time, fx=fx[order],
-                    fy=fy[order], cop=cop[order])
+        return dict(
+            time=time,
+            percent=100.0 * time / self.stance_time,
+            fx=fx[order],
+            fy=fy[order],
+            cop=cop[order],
+        )
 
     def peak_forces_bw(self) -> dict[str, float]:
         """Peak Fy, peak Fx (propulsive) and min Fx (braking) of one stance, in body weights."""
         _, _, fx, fy = self._stance_forces()
         bw = self.params.body_weight
-        return dict(peak_fy_bw=float(fy.max() / bw), peak_fx_bw=float(fx.max() / bw),
-                    min_fx_bw=float(fx.min() / bw))
+        return dict(
+            peak_fy_bw=float(fy.max() / bw),
+            peak_fx_bw=float(fx.max() / bw),
+            min_fx_bw=float(fx.min() / bw),
+        )
 
     def to_dict(self) -> dict:
         """JSON-ready summary (SI units, forces in body weights)."""
-        out = dict(converged=self.converged,
-                   failure=None if self.failure is None else self.failure.name.lower(),
-                   failure_message=None if self.failure is None else self.failure_message,
-                   parameters=dict(radius=self.params.radius, stiffness=self.params.stiffness,
-                                   angle=self.params.angle, mass=self.params.mass,
-                                   height=self.params.height, gravity=self.params.gravity),
-                   speed_requested=self.speed_requested,
-                   initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
-                   residual_norm=self.residual_norm, iterations=self.iterations)
+        out = dict(
+            converged=self.converged,
+            failure=None if self.failure is None else self.failure.name.lower(),
+            failure_message=None if self.failure is None else self.failure_message,
+            parameters=dict(
+                radius=self.params.radius,
+                stiffness=self.params.stiffness,
+                angle=self.params.angle,
+                mass=self.params.mass,
+                height=self.params.height,
+                gravity=self.params.gravity,
+            ),
+            speed_requested=self.speed_requested,
+            initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
+            residual_norm=self.residual_norm,
+            iterations=self.iterations,
+        )
         if not self.converged:
             return out
-        out.update(step_length=self.step_length, cadence=self.cadence,
-                   half_period=self.half_period, speed=self.speed,
-                   double_support_time=self.double_support_time, stance_time=self.stance_time,
-                   total_energy=self.total_energy, cop_excursion=self.cop_excursion,
-                   **(self.peak_forces_bw() if self.half.trajectory is not None else
-                      dict.fromkeys(("peak_fy_bw", "peak_fx_bw", "min_fx_bw"))),
-                   floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.multipliers],
-                   stable=self.stable)
+        out.update(
+            step_length=self.step_length,
+            cadence=self.cadence,
+            half_period=self.half_period,
+            speed=self.speed,
+            double_support_time=self.double_support_time,
+            stance_time=self.stance_time,
+            total_energy=self.total_energy,
+            cop_excursion=self.cop_excursion,
+            **(
+                self.peak_forces_bw()
+                if self.half.trajectory is not None
+                else dict.fromkeys(("peak_fy_bw", "peak_fx_bw", "min_fx_bw"))
+            ),
+            floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.multipliers],
+            stable=self.stable,
+        )
         return out
 
 
-def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
-          guess: tuple[float, float] | None = None, dt_out: float = 1e-3,
-          max_starts: int = MAX_STARTS, coarse: bool = False) -> Gait:
+def solve(
+    params: ModelParameters,
+    speed: float,
+    *,
+    rtol: float = 1e-10,
+    guess: tuple[float, float] | None = None,
+    dt_out: float = 1e-3,
+    max_starts: int = MAX_STARTS,
+    coarse: bool = False,
+) -> Gait:
     """Find the symmetric period-one gait of ``params`` at mean ``speed`` (m/s).
 
     ``guess`` = (L1(0) in m, theta1_dot(0) in rad/s); by default the ``max_starts`` best of a
@@ -250,12 +337,25 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
     rtol = check_rtol(rtol)
     p = params.to_array()
     start = np.full(2, np.nan) if guess is None else _check_guess(guess)
-    grid = ((COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL) if coarse
-            else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL))
+    grid = (
+        (COARSE_COMPRESSION, COARSE_RATE, COARSE_INTERVAL)
+        if coarse
+        else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL)
+    )
     out = _Outputs(dt_out, T_MAX, NCOL_FULL)
     solution = solve_periodic(
-        p, speed, rtol, rtol * ATOL_PER_RTOL, T_MAX, RESIDUAL_TOL, start, *grid, max_starts,
-        dt_out, *out.arrays())
+        p,
+        speed,
+        rtol,
+        rtol * ATOL_PER_RTOL,
+        T_MAX,
+        RESIDUAL_TOL,
+        start,
+        *grid,
+        max_starts,
+        dt_out,
+        *out.arrays(),
+    )
     u = solution.u
     converged, failure = solution.converged, solution.failure
     if converged and solution.final_outcome != Outcome.OK:
@@ -263,27 +363,58 @@ def solve(params: ModelParameters, speed: float, *, rtol: float = 1e-10,
         # ended otherwise: a gait grazing a guard (e.g. the spring just reaching slack length)
         converged, failure = False, solution.final_outcome
     if not converged:
-        return Gait(params, speed, False, Outcome(int(failure)), float(u[lay.U_L]),
-                    float(u[lay.U_THETA_DOT]), float(solution.r_norm), int(solution.iterations))
-    half = out.half_cycle(params, p, (u[lay.U_L], u[lay.U_THETA_DOT], 0.0), solution.final_outcome,
-                          solution.final_phase, dt_out)
-    return Gait(params, speed, True, None, float(u[lay.U_L]), float(u[lay.U_THETA_DOT]),
-                float(solution.r_norm), int(solution.iterations), half,
-                floquet_multipliers(half.sensitivity))
+        return Gait(
+            params,
+            speed,
+            False,
+            Outcome(int(failure)),
+            float(u[lay.U_L]),
+            float(u[lay.U_THETA_DOT]),
+            float(solution.r_norm),
+            int(solution.iterations),
+        )
+    half = out.half_cycle(
+        params,
+        p,
+        (u[lay.U_L], u[lay.U_THETA_DOT], 0.0),
+        solution.final_outcome,
+        solution.final_phase,
+        dt_out,
+    )
+    return Gait(
+        params,
+        speed,
+        True,
+        None,
+        float(u[lay.U_L]),
+        float(u[lay.U_THETA_DOT]),
+        float(solution.r_norm),
+        int(solution.iterations),
+        half,
+        floquet_multipliers(half.sensitivity),
+    )
 
 
 def _check_guess(guess) -> np.ndarray:
     try:
         start = np.array(guess, dtype=float).reshape(2)
     except (TypeError, ValueError):
-        raise ParameterError(f"guess must be (L1(0) in m, theta1_dot(0) in rad/s), got {guess!r}") from None
+        raise ParameterError(
+            f"guess must be (L1(0) in m, theta1_dot(0) in rad/s), got {guess!r}"
+        ) from None
     if not np.isfinite(start).all():
         raise ParameterError(f"guess must be finite, got {guess!r}")
     return start
 
 
-def continuation(start: ModelParameters, end: ModelParameters, speed: float, *,
-                 steps: int = 20, rtol: float = 1e-10) -> Gait:
+def continuation(
+    start: ModelParameters,
+    end: ModelParameters,
+    speed: float,
+    *,
+    steps: int = 20,
+    rtol: float = 1e-10,
+) -> Gait:
     """Follow the gait of ``start`` to ``end`` in ``steps`` straight-line parameter steps, each
     warm-started from the last: an independent search that finds gaits a default guess misses,
     and loses the gait where its family ends (the returned Gait then says why)."""
@@ -293,13 +424,20 @@ def continuation(start: ModelParameters, end: ModelParameters, speed: float, *,
     a, b = np.array(_as_vector(start)), np.array(_as_vector(end))
     for s in np.linspace(0.0, 1.0, steps + 1)[1:]:
         params = ModelParameters(*(a + s * (b - a)))
-        gait = solve(params, speed, rtol=rtol, guess=(gait.initial_L, gait.initial_theta_dot),
-                     dt_out=0.01)
+        gait = solve(
+            params, speed, rtol=rtol, guess=(gait.initial_L, gait.initial_theta_dot), dt_out=0.01
+        )
         if not gait.converged:
             return gait
     return gait
 
 
 def _as_vector(params: ModelParameters) -> tuple[float, ...]:
-    return (params.radius, params.stiffness, params.angle, params.mass, params.height,
-            params.gravity)
+    return (
+        params.radius,
+        params.stiffness,
+        params.angle,
+        params.mass,
+        params.height,
+        params.gravity,
+    )

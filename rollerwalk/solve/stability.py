@@ -26,8 +26,9 @@ def floquet_multipliers(phi_final: np.ndarray) -> np.ndarray:
     part)."""
     values = np.linalg.eigvals(phi_final[_ROWS, :3]).astype(complex)
     trivial = int(np.argmin(np.abs(values - 1.0)))
-    rest = sorted((values[(trivial + 1) % 3], values[(trivial + 2) % 3]),
-                  key=lambda z: (-abs(z), z.imag))
+    rest = sorted(
+        (values[(trivial + 1) % 3], values[(trivial + 2) % 3]), key=lambda z: (-abs(z), z.imag)
+    )
     return np.array([values[trivial], *rest])
 
 

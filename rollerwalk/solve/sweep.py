@@ -28,13 +28,35 @@ from ..model.parameters import ModelParameters, ParameterError, check_speed
 AXES = ("radius", "stiffness", "angle", "speed")
 #: Columns of a result row (one per grid point), in file order.
 COLUMNS = (
-    "index", "radius", "stiffness", "angle", "speed", "converged", "failure",
-    "L_initial", "theta_dot_initial", "step_length", "cadence", "half_period",
-    "double_support_time", "stance_time", "total_energy", "cop_excursion",
-    "peak_fy_bw", "peak_fx_bw", "min_fx_bw",
-    "multiplier_0_re", "multiplier_0_im", "multiplier_1_re", "multiplier_1_im",
-    "multiplier_2_re", "multiplier_2_im", "max_nontrivial_multiplier", "stable",
-    "residual_norm", "iterations",
+    "index",
+    "radius",
+    "stiffness",
+    "angle",
+    "speed",
+    "converged",
+    "failure",
+    "L_initial",
+    "theta_dot_initial",
+    "step_length",
+    "cadence",
+    "half_period",
+    "double_support_time",
+    "stance_time",
+    "total_energy",
+    "cop_excursion",
+    "peak_fy_bw",
+    "peak_fx_bw",
+    "min_fx_bw",
+    "multiplier_0_re",
+    "multiplier_0_im",
+    "multiplier_1_re",
+    "multiplier_1_im",
+    "multiplier_2_re",
+    "multiplier_2_im",
+    "max_nontrivial_multiplier",
+    "stable",
+    "residual_norm",
+    "iterations",
 )
 #: Default starts tried when a warm start fails (fewer than a single solve, for speed).
 SWEEP_STARTS = 2
@@ -62,7 +84,7 @@ class Grid:
             raise ParameterError("every axis needs at least one value")
         object.__setattr__(self, "axes_values", values)
         for r, k, a, v in itertools.product(*({min(x), max(x)} for x in values)):
-            self.params(r, k, a)          # validates the corners (the domain is a box)
+            self.params(r, k, a)  # validates the corners (the domain is a box)
             check_speed(v)
 
     @property
@@ -74,8 +96,14 @@ class Grid:
         return math.prod(self.shape)
 
     def params(self, radius, stiffness, angle) -> ModelParameters:
-        return ModelParameters(radius=radius, stiffness=stiffness, angle=angle, mass=self.mass,
-                               height=self.height, gravity=self.gravity)
+        return ModelParameters(
+            radius=radius,
+            stiffness=stiffness,
+            angle=angle,
+            mass=self.mass,
+            height=self.height,
+            gravity=self.gravity,
+        )
 
     def point(self, index: int) -> tuple[float, float, float, float]:
         multi = np.unravel_index(index, self.shape)
@@ -93,16 +121,30 @@ class Grid:
 def _row(index, point, gait) -> dict:
     radius, stiffness, angle, speed = point
     row = dict.fromkeys(COLUMNS, "")
-    row.update(index=index, radius=radius, stiffness=stiffness, angle=angle, speed=speed,
-               converged=gait.converged, failure="" if gait.failure is None else gait.failure.name.lower(),
-               L_initial=gait.initial_L, theta_dot_initial=gait.initial_theta_dot,
-               residual_norm=gait.residual_norm, iterations=gait.iterations)
+    row.update(
+        index=index,
+        radius=radius,
+        stiffness=stiffness,
+        angle=angle,
+        speed=speed,
+        converged=gait.converged,
+        failure="" if gait.failure is None else gait.failure.name.lower(),
+        L_initial=gait.initial_L,
+        theta_dot_initial=gait.initial_theta_dot,
+        residual_norm=gait.residual_norm,
+        iterations=gait.iterations,
+    )
     if gait.converged:
-        measures = dict(step_length=gait.step_length, cadence=gait.cadence,
-                        half_period=gait.half_period,
-                        double_support_time=gait.double_support_time,
-                        stance_time=gait.stance_time, total_energy=gait.total_energy,
-                        cop_excursion=gait.cop_excursion, **gait.peak_forces_bw())
+        measures = dict(
+            step_length=gait.step_length,
+            cadence=gait.cadence,
+            half_period=gait.half_period,
+            double_support_time=gait.double_support_time,
+            stance_time=gait.stance_time,
+            total_energy=gait.total_energy,
+            cop_excursion=gait.cop_excursion,
+            **gait.peak_forces_bw(),
+        )
         row.update({k: float(v) for k, v in measures.items()}, stable=gait.stable)
         for k, z in enumerate(gait.multipliers):
             row[f"multiplier_{k}_re"], row[f"multiplier_{k}_im"] = float(z.real), float(z.imag)
@@ -123,8 +165,14 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
         if guess is not None:
             gait = solve(params, point[3], rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT)
         if gait is None or not gait.converged:
-            gait = solve(params, point[3], rtol=grid.rtol, dt_out=SWEEP_DT_OUT,
-                         max_starts=SWEEP_STARTS, coarse=True)
+            gait = solve(
+                params,
+                point[3],
+                rtol=grid.rtol,
+                dt_out=SWEEP_DT_OUT,
+                max_starts=SWEEP_STARTS,
+                coarse=True,
+            )
         guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
         rows.append(_row(index, point, gait))
     return rows
@@ -160,8 +208,14 @@ def _solve_line_remote(args):
     return solve_line_csv(grid, line)
 
 
-def run(grid: Grid, out: Path, *, workers: int | None = None, scheduler: str | None = None,
-        progress: bool = True) -> Path:
+def run(
+    grid: Grid,
+    out: Path,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = True,
+) -> Path:
     """Solve every grid point not already in ``out`` (CSV), appending rows as lines finish."""
     out = Path(out)
     done = finished_indices(out)
@@ -185,8 +239,14 @@ def run(grid: Grid, out: Path, *, workers: int | None = None, scheduler: str | N
 def _progress(total, initial, enabled):
     from tqdm import tqdm
 
-    return tqdm(total=total, initial=initial, unit="gait", disable=not enabled,
-                desc="limit cycles", file=sys.stderr)
+    return tqdm(
+        total=total,
+        initial=initial,
+        unit="gait",
+        disable=not enabled,
+        desc="limit cycles",
+        file=sys.stderr,
+    )
 
 
 def _execute(grid, lines, workers, scheduler):
@@ -196,9 +256,12 @@ def _execute(grid, lines, workers, scheduler):
         return
     if scheduler:
         try:
-            from dask.distributed import Client, as_completed as dask_completed
+            from dask.distributed import Client
+            from dask.distributed import as_completed as dask_completed
         except ImportError:
-            raise ParameterError("--scheduler needs the dask extra: pip install 'rollerwalk[dask]'") from None
+            raise ParameterError(
+                "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
+            ) from None
         with Client(scheduler) as client:
             futures = client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False)
             for future in dask_completed(futures):

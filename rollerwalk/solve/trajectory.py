@@ -45,5 +45,11 @@ class Trajectory:
         """Write the table as CSV (header row; units in the module's UNITS)."""
         header = ",".join(COLUMNS) + ",fx1_bw,fy1_bw,fx2_bw,fy2_bw"
         forces = self.data[:, _FORCES] / self.body_weight
-        np.savetxt(path, np.hstack([self.data, forces]), delimiter=",", header=header,
-                   comments="", fmt="%.10g")
+        np.savetxt(
+            path,
+            np.hstack([self.data, forces]),
+            delimiter=",",
+            header=header,
+            comments="",
+            fmt="%.10g",
+        )
