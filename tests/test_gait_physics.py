@@ -64,7 +64,7 @@ def test_map_jacobian_matches_finite_differences(preferred_gait):
     params = preferred_gait.params
     p = params.to_array()
     u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot])
-    _, _, _, _, _, phi = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 3)
+    phi = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 3).phi_final
 
     def final(z):
         return simulate(params, *z, rtol=1e-13, dt_out=0).final_state[1:]
@@ -79,13 +79,13 @@ def test_residual_jacobian_matches_finite_differences(preferred_gait):
     """The shooter's exact 4x2 residual Jacobian (incl. the speed row) vs central differences."""
     p = preferred_gait.params.to_array()
     u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot]) * (1 + 1e-3)
-    _, _, jac, _, _, _ = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2)
+    jac = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2).jac
     h = 1e-6
     fd = np.column_stack(
         [
             (
-                residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
-                - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0)[1]
+                residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
+                - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
             )
             / (2 * h)
             for e in np.eye(2)

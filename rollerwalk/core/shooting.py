@@ -39,6 +39,10 @@ from .hybrid import half_cycle
 Search = namedtuple("Search", ["converged", "u", "r_norm", "iterations", "failure", "jac"])
 #: A whole solve: the winning (or closest) search, and the outcome and phase reached by the
 #: gait's final half cycle (whose outputs are written into the caller's arrays).
+#: One residual evaluation: the half cycle's outcome code, r (N_RESIDUALS,), dr/du
+#: (N_RESIDUALS, N_UNKNOWNS; NaN without sensitivities), and that half cycle's summary, final
+#: state and sensitivities.
+Residual = namedtuple("Residual", ["outcome", "r", "jac", "summary", "x_final", "phi_final"])
 Solution = namedtuple(
     "Solution",
     ["converged", "u", "r_norm", "iterations", "failure", "final_outcome", "final_phase"],
@@ -84,8 +88,7 @@ CHORD_CONTRACTION = 0.1
 
 @njit(cache=True, error_model="numpy")
 def residual(u, p, speed, rtol, atol, t_max, ncol):
-    """(outcome, r (N_RESIDUALS,), dr/du (N_RESIDUALS, N_UNKNOWNS), summary, x_final,
-    phi_final) for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian, NaN)."""
+    """The Residual record for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
     rec_t = np.empty(0)
@@ -117,7 +120,7 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
     )
     jac = np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan)
     if outcome != lay.OUT_OK:
-        return outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final
+        return Residual(outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final)
     r = residual_of_run(u, speed, summary, x_final)
     tf = summary[lay.SUM_T_FINAL]
     step = summary[lay.SUM_STEP_LENGTH]
@@ -129,7 +132,7 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
         )
         jac[lay.RES_L_DOT, c] = phi_final[lay.SS_L_DOT, c]
         jac[lay.RES_SPEED, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
-    return outcome, r, jac, summary, x_final, phi_final
+    return Residual(outcome, r, jac, summary, x_final, phi_final)
 
 
 @njit(cache=True, error_model="numpy")

@@ -1,0 +1,162 @@
+"""Draw the studies of :mod:`rollerwalk.report.studies` (one function per figure; each saves
+``<out>/<name>.png``)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .plotting import plt
+from .studies import PREFERRED, SPEED, TABLE1
+
+
+def _save(fig, out: Path, name: str) -> None:
+    fig.savefig(out / f"{name}.png", dpi=110)
+    plt.close(fig)
+
+
+def _plot_stance(axes, gait, label, fy_over_time=False):
+    """Plot one limb's Fx and Fy (BW) over % stance (Fy over time from touchdown if asked)."""
+    s = gait.stance()
+    bw = gait.params.body_weight
+    axes[0].plot(s["percent"], s["fx"] / bw, label=label)
+    axes[1].plot(s["time"] if fy_over_time else s["percent"], s["fy"] / bw, label=label)
+    return s
+
+
+def energy_figure(study: dict, out: Path) -> None:
+    gait, pct = study["gait"], study["percent"]
+    tr = gait.half.trajectory
+    fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
+    for name, colour in zip(study["names"], ("tab:red", "tab:purple", "tab:brown", "k")):
+        ax.plot(pct, tr[name] - tr[name][0], color=colour, label=name.replace("_", " "))
+    for t, label in ((gait.half.touchdown_time, "OHS"), (gait.half.liftoff_time, "OTO")):
+        ax.axvline(100 * t / gait.half_period, color="0.6", ls="--", lw=0.8)
+        ax.text(100 * t / gait.half_period, ax.get_ylim()[1] * 0.9, f" {label}", fontsize=8)
+    ax.set(
+        xlabel="% half gait cycle (from upright single support)",
+        ylabel="energy change from t = 0 (J)",
+        title=f"Fig. 3: energy exchange, R = 0.3 m, {SPEED} m/s; total {gait.total_energy:.1f} J "
+        f"(drift {study['drift']:.1e} J)",
+    )
+    ax.legend(fontsize=8)
+    _save(fig, out, "fig3_energy")
+
+
+def radius_figure(study: dict, out: Path) -> None:
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
+    for R, gait in study["gaits"].items():
+        if gait.converged:
+            _plot_stance(axes, gait, f"R = {R} m")
+    summary = study["summary"]
+    axes[2].plot(summary[:, 0], summary[:, 1], "o-", label="model")
+    axes[2].plot(
+        summary[:, 0], 2 * summary[:, 0] * math.radians(PREFERRED["angle"]), "k:", label="2 R Theta"
+    )
+    axes[0].set(xlabel="% stance", ylabel="Fx (BW)", title="fore-aft GRF of one limb")
+    axes[1].set(xlabel="% stance", ylabel="Fy (BW)", title="vertical GRF of one limb")
+    axes[2].set(
+        xlabel="roller radius R (m)",
+        ylabel="COP excursion (m)",
+        title=f"COP excursion: slope {study['cop_slope']:.3f} m/m",
+    )
+    for ax in axes:
+        ax.legend(fontsize=8)
+    fig.suptitle(
+        f"Fig. 4: K = 22 kN/m, Theta = 25.25 deg (Table 1 preferred; not given for "
+        f"Fig. 4), v = {SPEED} m/s"
+    )
+    _save(fig, out, "fig4_radius")
+
+
+def _field(table, grid, column):
+    values = table[column].to_numpy(dtype=float, copy=True)
+    values[~table["converged"].to_numpy(dtype=bool)] = np.nan
+    return values.reshape(len(grid.axes_values[2]), len(grid.axes_values[1]))  # (angle, K)
+
+
+def map_figures(study: dict, out: Path) -> None:
+    """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane."""
+    grid, table = study["grid"], study["table"]
+    K = np.array(grid.axes_values[1]) / 1000
+    angle = np.array(grid.axes_values[2])
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
+    panels = (
+        ("converged", "limit cycle exists", "Greys"),
+        ("step_length", "step length (m)", "viridis"),
+        ("cadence", "cadence (steps/s)", "viridis"),
+        ("total_energy", "total energy (J)", "magma"),
+    )
+    for ax, (column, label, cmap) in zip(axes.flat, panels):
+        if column == "converged":
+            data = table["converged"].to_numpy(dtype=float).reshape(len(angle), len(K))
+        else:
+            data = _field(table, grid, column)
+        mesh = ax.pcolormesh(K, angle, data, cmap=cmap, shading="nearest")
+        fig.colorbar(mesh, ax=ax, label=label)
+        ax.set(xlabel="limb stiffness K (kN/m)", ylabel="impact angle Theta (deg)", title=label)
+    fig.suptitle(
+        f"Fig. 5: R = 0.3 m, v = {SPEED} m/s, {len(K)} x {len(angle)} grid; limit cycles "
+        f"at {100 * study['coverage']:.1f} % of points"
+    )
+    _save(fig, out, "fig5_map")
+
+    largest = _field(table, grid, "max_nontrivial_multiplier")
+    fig, ax = plt.subplots(figsize=(7.5, 5.5), constrained_layout=True)
+    mesh = ax.pcolormesh(
+        K, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
+    )
+    fig.colorbar(mesh, ax=ax, label="log10 largest |Floquet multiplier| (non-trivial)")
+    if np.nanmin(largest) < 1 < np.nanmax(largest):
+        ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
+    for row in TABLE1:
+        if row.speed == SPEED:
+            ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label="Table 1 (1.35 m/s)")
+    ax.set(
+        xlabel="limb stiffness K (kN/m)",
+        ylabel="impact angle Theta (deg)",
+        title=f"stability: {study['stable']} stable gaits of {study['limit_cycles']} "
+        "(black line: |multiplier| = 1; blue = stable)",
+    )
+    ax.legend(fontsize=8)
+    _save(fig, out, "stability_map")
+
+
+def series_figure(study: dict, label: str, out: Path) -> None:
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    for value, gait in study["gaits"].items():
+        _plot_stance(axes, gait, f"{label} = {value:g}", fy_over_time=True)
+    axes[0].set(xlabel="% stance", ylabel="Fx (BW)")
+    axes[1].set(xlabel="time from touchdown (s)", ylabel="Fy (BW)")
+    for ax in axes:
+        ax.legend(fontsize=8)
+    fixed = "Theta = 25.25 deg" if study["key"] == "stiffness" else "K = 22 kN/m"
+    fig.suptitle(f"Fig. 6: R = 0.3 m, v = {SPEED} m/s, {fixed} (Table 1 preferred value)")
+    _save(fig, out, study["name"])
+
+
+def table1_figure(study: dict, out: Path) -> None:
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
+    for row, gait in zip(TABLE1, study["gaits"]):
+        label = (
+            f"{row.percent_preferred} %: {row.speed} m/s, K {row.stiffness / 1000:g} kN/m, "
+            f"{row.angle} deg"
+        )
+        s = _plot_stance(axes, gait, label)
+        axes[2].plot(s["percent"], s["cop"], label=label)
+    for ax, ylabel in zip(axes, ("Fx (BW)", "Fy (BW)", "COP from roller origin (m)")):
+        ax.set(xlabel="% stance", ylabel=ylabel)
+        ax.legend(fontsize=7)
+    fig.suptitle("Fig. 7: the Table 1 gaits (R = 0.3 m)")
+    _save(fig, out, "fig7_table1")
+
+
+def fit_figures(fits: list[dict], out: Path) -> None:
+    from ..data.fit import fit_figure
+
+    for f in fits:
+        if "result" in f:
+            fit_figure(f["result"]).savefig(out / f"fit_{f['trial']}.png", dpi=110)
+            plt.close("all")

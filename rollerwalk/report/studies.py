@@ -1,0 +1,236 @@
+"""The studies behind ``make figures``: what is solved for each figure, and the data it yields.
+
+Each study returns plain data (gaits, rows, summaries) and writes the CSV behind its figure;
+:mod:`rollerwalk.report.render` draws it and :mod:`rollerwalk.report.results_doc` describes it.
+Parameters the paper does not give (K and Theta of Figs. 4 and 6) are the Table 1
+preferred-speed values (K = 22 kN/m, Theta = 25.25 deg), stated on each figure.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..model import paper
+from ..model.parameters import ModelParameters
+
+PREFERRED = dict(
+    radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness, angle=paper.PREFERRED.angle
+)
+SPEED = paper.PREFERRED.speed
+TABLE1 = paper.TABLE1
+#: Fig. 4: roller radii (m).
+RADII = (0.0, 0.1, 0.2, 0.3, 0.4)
+#: Fig. 6: stiffness (N/m) and impact-angle (deg) series.
+FIG6_STIFFNESS = (18000.0, 20000.0, 22000.0, 24000.0, 26000.0)
+FIG6_ANGLES = (23.0, 24.0, 25.25, 26.5, 27.5)
+#: Fig. 5 plane: (start, stop, count) of K (N/m) and Theta (deg).
+MAP_STIFFNESS = (15000.0, 35000.0, 60)
+MAP_ANGLES = (20.0, 30.0, 60)
+#: The shipped human trials (data/README.md): (file, body mass kg, belt speed m/s).
+HUMAN_TRIALS = (
+    ("data/gaitalytics-SI02/treadmill_events.c3d", 55.3, 1.08),
+    ("data/gatk-subject7/rawdata.txt", 67.2, 0.98),
+)
+#: Shooter-convergence grid around each Table 1 row: K (N/m) and Theta (deg) offsets.
+GRID_K_OFFSETS = (-2000.0, -1000.0, 0.0, 1000.0, 2000.0)
+GRID_ANGLE_OFFSETS = (-1.0, -0.5, 0.0, 0.5, 1.0)
+STANCE_COLUMNS = ["percent_stance", "fx_bw", "fy_bw", "cop"]
+
+
+def solve_preferred(**changes):
+    """The Table 1 preferred gait with ``changes`` (any ModelParameters field, or speed)."""
+    from ..solve.gait import solve
+
+    speed = changes.pop("speed", SPEED)
+    return solve(ModelParameters(**{**PREFERRED, **changes}), speed)
+
+
+def write_csv(path: Path, header: list[str], rows) -> None:
+    np.savetxt(
+        path,
+        np.asarray(rows, dtype=float),
+        delimiter=",",
+        header=",".join(header),
+        comments="",
+        fmt="%.8g",
+    )
+
+
+def stance_rows(label_values, gait) -> list[tuple]:
+    """(labels..., % stance, Fx BW, Fy BW, COP m) per sample of one stance."""
+    s = gait.stance()
+    bw = gait.params.body_weight
+    return [
+        (*label_values, pct, fx / bw, fy / bw, cop)
+        for pct, fx, fy, cop in zip(s["percent"], s["fx"], s["fy"], s["cop"])
+    ]
+
+
+def energy_study(out: Path) -> dict:
+    """Fig. 3: the energy partition over a half cycle of the preferred gait."""
+    gait = solve_preferred()
+    tr = gait.half.trajectory
+    pct = 100 * tr["t"] / gait.half_period
+    names = ("kinetic_energy", "spring_energy", "gravitational_energy", "total_energy")
+    write_csv(
+        out / "fig3_energy.csv",
+        ["percent_half_cycle", *names],
+        np.column_stack([pct] + [tr[n] for n in names]),
+    )
+    return dict(
+        gait=gait,
+        percent=pct,
+        names=names,
+        total_energy=gait.total_energy,
+        drift=float(np.ptp(tr["total_energy"])),
+    )
+
+
+def radius_study(out: Path) -> dict:
+    """Fig. 4: per-limb GRF over % stance for R = 0 ... 0.4 m; COP excursion against R."""
+    gaits = {R: solve_preferred(radius=R) for R in RADII}
+    rows, summary = [], []
+    for R, gait in gaits.items():
+        if not gait.converged:
+            continue
+        rows += stance_rows((R,), gait)
+        summary.append((R, gait.cop_excursion, *gait.peak_forces_bw().values()))
+    summary = np.array(summary)
+    slope, _ = np.polyfit(summary[:, 0], summary[:, 1], 1)
+    write_csv(out / "fig4_radius_stance.csv", ["radius", *STANCE_COLUMNS], rows)
+    write_csv(
+        out / "fig4_radius_summary.csv",
+        ["radius", "cop_excursion", "peak_fy_bw", "peak_fx_bw", "min_fx_bw"],
+        summary,
+    )
+    return dict(
+        gaits=gaits,
+        summary=summary,
+        radii=summary[:, 0].tolist(),
+        cop=summary[:, 1].tolist(),
+        peak_fy=summary[:, 2].tolist(),
+        peak_fx=summary[:, 3].tolist(),
+        cop_slope=float(slope),
+        converged=[g.converged for g in gaits.values()],
+    )
+
+
+def map_study(out: Path, workers=None) -> dict:
+    """Fig. 5 and the stability map: a sweep of the (K, Theta) plane at R = 0.3 m, 1.35 m/s,
+    stored in grid order as fig5_map.csv."""
+    import pandas as pd
+
+    from ..solve.sweep import Grid, run
+
+    grid = Grid(
+        (PREFERRED["radius"],),
+        tuple(np.linspace(*MAP_STIFFNESS)),
+        tuple(np.linspace(*MAP_ANGLES)),
+        (SPEED,),
+    )
+    path = out / "fig5_map.csv"
+    if path.exists():
+        path.unlink()
+    start = time.perf_counter()
+    run(grid, path, workers=workers, progress=True)
+    elapsed = time.perf_counter() - start
+    table = pd.read_csv(path).sort_values("index")
+    table.to_csv(path, index=False)  # streamed in completion order; stored in grid order
+    stable = table["converged"].astype(bool) & (table["stable"].astype(str) == "True")
+    return dict(
+        grid=grid,
+        table=table,
+        points=int(grid.size),
+        coverage=float(table["converged"].mean()),
+        stable=int(stable.sum()),
+        limit_cycles=int(table["converged"].sum()),
+        sweep_seconds=elapsed,
+    )
+
+
+def series_study(out: Path, name: str, key: str, values) -> dict:
+    """Fig. 6: one limb's GRF for a series of one parameter (``key``) at the preferred gait."""
+    gaits, rows = {}, []
+    for value in values:
+        gait = solve_preferred(**{key: value})
+        if not gait.converged:
+            continue
+        gaits[value] = gait
+        rows += stance_rows((value,), gait)
+    write_csv(out / f"{name}.csv", [key, *STANCE_COLUMNS], rows)
+    return dict(
+        name=name,
+        key=key,
+        gaits=gaits,
+        stance_time={v: g.stance_time for v, g in gaits.items()},
+        peaks={v: g.peak_forces_bw() for v, g in gaits.items()},
+    )
+
+
+def table1_study(out: Path) -> dict:
+    """Fig. 7 and Table 1: the three Table 1 gaits."""
+    gaits = [
+        solve_preferred(stiffness=row.stiffness, angle=row.angle, speed=row.speed) for row in TABLE1
+    ]
+    rows = []
+    for row, gait in zip(TABLE1, gaits):
+        rows += stance_rows((row.speed,), gait)
+    write_csv(out / "fig7_table1.csv", ["speed", *STANCE_COLUMNS], rows)
+    table = [
+        dict(
+            speed=row.speed,
+            step=gait.step_length,
+            cadence=gait.cadence,
+            step_paper=row.step_length,
+            cadence_paper=row.cadence,
+            multipliers=gait.multipliers,
+            stable=gait.stable,
+        )
+        for row, gait in zip(TABLE1, gaits)
+    ]
+    return dict(gaits=gaits, table=table)
+
+
+def human_fit_study() -> list[dict]:
+    """Fits of R = 0.3 m models to the shipped real trials (each a dict; ``result`` is the
+    FitResult to draw, absent when the fit failed and ``error`` says why)."""
+    from ..data.fit import FitError, fit
+    from ..data.human import DataError, load
+
+    results = []
+    for path, mass, speed in HUMAN_TRIALS:
+        name = Path(path).parent.name
+        try:
+            result = fit(load(path, mass, speed))
+        except (DataError, FitError) as error:
+            results.append(dict(trial=name, error=str(error)))
+            continue
+        results.append(dict(trial=name, result=result, **result.to_dict()))
+    return results
+
+
+def shooter_grid() -> dict:
+    """Default-guess convergence on the 75-point grid around Table 1; misses re-checked by
+    continuation from the Table 1 gait (the same check as tests/test_shooter_grid.py)."""
+    from ..solve.gait import continuation, solve
+
+    total = converged = confirmed_absent = 0
+    for row in TABLE1:
+        for dK in GRID_K_OFFSETS:
+            for dangle in GRID_ANGLE_OFFSETS:
+                end = ModelParameters(
+                    radius=0.3, stiffness=row.stiffness + dK, angle=row.angle + dangle
+                )
+                total += 1
+                if solve(end, row.speed, dt_out=0.01).converged:
+                    converged += 1
+                elif not continuation(
+                    ModelParameters(radius=0.3, stiffness=row.stiffness, angle=row.angle),
+                    end,
+                    row.speed,
+                ).converged:
+                    confirmed_absent += 1
+    return dict(total=total, converged=converged, confirmed_absent=confirmed_absent)
