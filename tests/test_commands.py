@@ -115,3 +115,9 @@ def test_rollerwalk_fit_fits_an_averaged_csv(tmp_path):
     assert result["stiffness"] == pytest.approx(20000, rel=0.05)
     assert result["angle"] == pytest.approx(24.0, abs=0.5)
     assert (tmp_path / "fit.png").stat().st_size > 10_000
+
+
+def test_derive_summary_prints_the_equations_of_motion(tmp_path):
+    out = _run([sys.executable, "-m", "derive", "summary"], tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "theta'' = " in out.stdout and "single_support.ss_rhs" in out.stdout

@@ -8,7 +8,7 @@
 3. Report the parameters, rms errors (% body weight), cadence and step length against the
    data, the Floquet verdict, and a comparison figure.
 
-    python -m rollerwalk.fit ../shared/data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3
+    python -m rollerwalk.fit data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3
     --speed 1.08
 """
 
