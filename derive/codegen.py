@@ -22,7 +22,8 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import layout
 from .kernels import Kernel, modules
-from .symbols import L0, H, R
+from .symbols import L0, H, R, Theta, omega
+from .variants import VARIANTS, Theta_td
 
 ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
@@ -71,15 +72,25 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     input_lines = []
     argument_docs = []
     for argument in kernel.arguments:
+        if argument.scalar:
+            (quantity,) = argument.quantities
+            argument_docs.append(f"{argument.name}: {quantity.meaning} ({quantity.unit})")
+            continue
         rows = []
         for index, (symbol, quantity) in enumerate(zip(argument.symbols, argument.quantities)):
             rows.append(f"{index}: {quantity.name} ({quantity.unit})")
-            needed = symbol in used or (symbol in (H, R) and L0 in used)
+            needed = (
+                symbol in used
+                or (symbol in (H, R) and L0 in used)
+                or (symbol in (Theta, omega) and Theta_td in used)
+            )
             if needed:
                 input_lines.append(f"{symbol.name} = {argument.name}[{index}]")
         argument_docs.append(f"{argument.name}: " + ", ".join(rows))
     if L0 in used:
         input_lines.append("L0 = H - R  # spring slack length (m)")
+    if Theta_td in used:
+        input_lines.append("Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)")
 
     atoms = sorted(
         set().union(*(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)), key=sp.default_sort_key
@@ -192,8 +203,9 @@ def _render_layout(env) -> str:
         "double": len(layout.DOUBLE_SUPPORT_STATE),
     }
     return env.get_template("layout.py.jinja").render(
-        header=_header("layout.py.jinja", _digest(*sorted(tables.items()))),
+        header=_header("layout.py.jinja", _digest(*sorted(tables.items()), VARIANTS)),
         layout=layout,
+        variants=VARIANTS,
         outcome_codes=outcome_codes,
         goal_events=goal_events,
         state_sizes=state_sizes,

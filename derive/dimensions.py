@@ -10,7 +10,8 @@ from __future__ import annotations
 import sympy as sp
 
 from .printed import F_L, F_THETA, F_X, F_Y, LAG, PHI, TE, L, T, V, theta
-from .symbols import L0, LEADING, PARAMS, TRAILING, H, K, M, R, Theta, g
+from .symbols import L0, LEADING, PARAMS, TRAILING, H, K, M, R, Theta, g, omega, t
+from .variants import Theta_td
 
 Dim = tuple[sp.Rational, sp.Rational, sp.Rational]  # exponents of kg, m, s
 
@@ -36,6 +37,9 @@ def _units() -> dict[sp.Symbol, Dim]:
         R: LENGTH,
         K: (1, 0, -2),
         Theta: DIMENSIONLESS,
+        omega: (0, 0, -1),
+        Theta_td: DIMENSIONLESS,
+        t: (0, 0, 1),
         L0: LENGTH,
         TE: ENERGY,
         V: ENERGY,

@@ -15,7 +15,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import layout
+from . import layout, variants
 from .constraint import leading_rates
 from .kinematics import (
     centre_of_pressure,
@@ -28,16 +28,19 @@ from .kinematics import (
 )
 from .lagrange import double_support_accelerations, single_support_accelerations
 from .reactions import ground_reaction
-from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta
+from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta, t
+from .variants import Theta_td, time_derivative
 
 
 @dataclass(frozen=True)
 class Argument:
-    """A flat float array argument: its name, symbols in element order, and their declarations."""
+    """A flat float array argument: its name, symbols in element order, and their declarations
+    (``scalar``: a single float passed as itself, e.g. the time t)."""
 
     name: str
     symbols: tuple[sp.Symbol, ...]
     quantities: tuple[layout.Quantity, ...]
+    scalar: bool = False
 
 
 @dataclass(frozen=True)
@@ -55,8 +58,9 @@ class Kernel:
         return not isinstance(self.output, sp.MatrixBase)
 
     def in_parameters(self):
-        """The output with L0 replaced by H - R: a function of the arguments alone."""
-        return self.output.subs(L0, H - R)
+        """The output with L0 = H - R and Theta_td = Theta - omega t: a function of the
+        arguments alone."""
+        return variants.in_parameters(self.output).subs(L0, H - R)
 
 
 SS_STATE = Argument(
@@ -69,6 +73,12 @@ DS_STATE = Argument(
 )
 PARAMETERS = Argument("p", PARAMS, layout.PARAMETERS)
 UNKNOWNS = Argument("u", (STANCE.L, STANCE.theta_dot), layout.UNKNOWNS)
+TIME = Argument(
+    "t",
+    (t,),
+    (layout.Quantity("t", "s", 0.0, "time from the upright start of the half cycle"),),
+    scalar=True,
+)
 
 
 def _column(*entries) -> sp.Matrix:
@@ -95,7 +105,7 @@ def double_support_rhs() -> sp.Matrix:
 def single_support_events() -> sp.Matrix:
     th, L = STANCE.theta, STANCE.L
     guards = {
-        "touchdown": L * sp.cos(th) - L0 * sp.cos(Theta),
+        "touchdown": L * sp.cos(th) - L0 * sp.cos(Theta_td),
         "takeoff": L - L0,
         "upright": th,
         "falling_backward": STANCE.theta_dot,
@@ -115,13 +125,15 @@ def double_support_events() -> sp.Matrix:
 
 
 def touchdown_reset() -> sp.Matrix:
-    """Single-support state at touchdown -> double-support state (leading limb at -Theta, L0)."""
-    return _column(*SS_STATE.symbols, -Theta, L0)
+    """Single-support state at touchdown -> double-support state (leading limb at the swing
+    angle, spring slack)."""
+    return _column(*SS_STATE.symbols, -Theta_td, L0)
 
 
 def touchdown_step_length() -> sp.Expr:
-    """c2 - c1: the mass x through limb 1 equals c2 + R(-Theta) + L0 sin(-Theta) at touchdown."""
-    return mass_position(STANCE)[0] + R * Theta + L0 * sp.sin(Theta)
+    """c2 - c1: at touchdown the mass x through limb 1 equals c2 + R theta2 + L0 sin(theta2)
+    with theta2 = -swing_angle()."""
+    return mass_position(STANCE)[0] + R * Theta_td + L0 * sp.sin(Theta_td)
 
 
 def liftoff_reset() -> sp.Matrix:
@@ -153,8 +165,9 @@ def start_margins() -> sp.Matrix:
 
 
 def swing_limb_state() -> sp.Matrix:
-    """The massless swing limb held at theta = -Theta with its spring slack, at rest."""
-    return _column(-Theta, L0, sp.Integer(0), sp.Integer(0))
+    """The massless swing limb at time t: at -Theta_td with its spring slack, rotating at
+    d/dt(-Theta_td) (0 without retraction)."""
+    return _column(-Theta_td, L0, time_derivative(-Theta_td), sp.Integer(0))
 
 
 def upright_start() -> sp.Matrix:
@@ -179,6 +192,7 @@ def limb_outputs() -> sp.Matrix:
 
 
 _SS = (SS_STATE, PARAMETERS)
+_SS_T = (SS_STATE, PARAMETERS, TIME)
 _DS = (DS_STATE, PARAMETERS)
 _LAGRANGE = "derive.lagrange.{}_support_accelerations"
 _EVENTS = "derive.kernels.{}_support_events"
@@ -245,9 +259,9 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                 ),
                 Kernel(
                     "ss_events",
-                    "Guard values of single support.",
-                    "docs/conventions.md events",
-                    _SS,
+                    "Guard values of single support at time t.",
+                    "docs/conventions.md events; touchdown at the swing angle (derive/variants.py)",
+                    _SS_T,
                     ss_events,
                     f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)},): "
                     + _events_doc(layout.SINGLE_SUPPORT_EVENTS),
@@ -255,12 +269,21 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                 ),
                 Kernel(
                     "ss_event_gradients",
-                    "Gradients of the single-support guards.",
+                    "Gradients of the single-support guards with respect to the state.",
                     "docs/conventions.md events",
-                    _SS,
+                    _SS_T,
                     _event_gradients(ss_events, SS_STATE),
                     f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)}, 4)",
                     _EVENTS.format("single") + ", differentiated",
+                ),
+                Kernel(
+                    "ss_event_time_derivatives",
+                    "Explicit time derivatives dg/dt of the single-support guards.",
+                    "the saltation matrix's time term (retraction, derive/variants.py)",
+                    _SS_T,
+                    time_derivative(ss_events),
+                    f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)},)",
+                    _EVENTS.format("single") + ", differentiated in t",
                 ),
                 Kernel(
                     "ss_start_margins",
@@ -340,39 +363,57 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
             (
                 Kernel(
                     "touchdown_reset",
-                    "Single-support state at touchdown -> double-support state.",
-                    "Fig. 2, touchdown (theta2 = -Theta, L2 = L0)",
-                    _SS,
+                    "Single-support state at touchdown (time t) -> double-support state.",
+                    "Fig. 2, touchdown (theta2 = -(Theta - omega t), L2 = L0)",
+                    _SS_T,
                     td_reset,
                     "out: double-support state, shape (6,)",
                     "derive.kernels.touchdown_reset",
                 ),
                 Kernel(
                     "touchdown_reset_jacobian",
-                    "Jacobian of touchdown_reset.",
+                    "Jacobian of touchdown_reset with respect to the state.",
                     "Fig. 2",
-                    _SS,
+                    _SS_T,
                     td_reset.jacobian(sp.Matrix(SS_STATE.symbols)),
                     "out: shape (6, 4)",
                     "derive.kernels.touchdown_reset, differentiated",
                 ),
                 Kernel(
+                    "touchdown_reset_time_derivative",
+                    "Explicit time derivative of touchdown_reset.",
+                    "the saltation matrix's time term (retraction, derive/variants.py)",
+                    _SS_T,
+                    time_derivative(td_reset),
+                    "out: shape (6,)",
+                    "derive.kernels.touchdown_reset, differentiated in t",
+                ),
+                Kernel(
                     "touchdown_step_length",
-                    "Step length c2 - c1 (m) fixed at touchdown.",
+                    "Step length c2 - c1 (m) fixed at touchdown (time t).",
                     "A.2 at touchdown (docs/conventions.md geometry)",
-                    _SS,
+                    _SS_T,
                     step,
                     "returns: c2 - c1 (m)",
                     "derive.kernels.touchdown_step_length",
                 ),
                 Kernel(
                     "touchdown_step_length_gradient",
-                    "Gradient of touchdown_step_length.",
+                    "Gradient of touchdown_step_length with respect to the state.",
                     "A.2 at touchdown, differentiated",
-                    _SS,
+                    _SS_T,
                     sp.Matrix([step]).jacobian(sp.Matrix(SS_STATE.symbols)).T,
                     "out: shape (4,)",
                     "derive.kernels.touchdown_step_length, differentiated",
+                ),
+                Kernel(
+                    "touchdown_step_length_time_derivative",
+                    "Explicit time derivative of touchdown_step_length (m/s).",
+                    "A.2 at touchdown, differentiated in t (retraction)",
+                    _SS_T,
+                    time_derivative(step),
+                    "returns: d(c2 - c1)/dt (m/s)",
+                    "derive.kernels.touchdown_step_length, differentiated in t",
                 ),
                 Kernel(
                     "liftoff_reset",
@@ -417,9 +458,9 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                 ),
                 Kernel(
                     "swing_limb_state",
-                    "State of the massless swing limb, held off the ground.",
-                    "docs/conventions.md, half cycle step 1 (theta2 = -Theta, L2 = L0)",
-                    (PARAMETERS,),
+                    "State of the massless swing limb at time t, off the ground.",
+                    "docs/conventions.md, half cycle step 1 (theta2 = -(Theta - omega t), L2 = L0)",
+                    (PARAMETERS, TIME),
                     swing_limb_state(),
                     "out: limb state, shape (4,)",
                     "derive.kernels.swing_limb_state",

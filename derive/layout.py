@@ -27,6 +27,12 @@ PARAMETERS: tuple[Quantity, ...] = (
     Quantity("R", "m", 0.3, "roller-foot radius"),
     Quantity("K", "N/m", 22000.0, "limb stiffness"),
     Quantity("Theta", "rad", math.radians(25.25), "limb impact angle (from vertical)"),
+    Quantity(
+        "omega",
+        "rad/s",
+        0.0,
+        "swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)",
+    ),
 )
 
 #: Single support: the stance limb's state (limb 1 before touchdown, limb 2 after lift-off).
@@ -59,7 +65,9 @@ class Event(NamedTuple):
 #: Guards of single support, in the order of the generated event vector.
 SINGLE_SUPPORT_EVENTS: tuple[Event, ...] = (
     Event(
-        "touchdown", -1, "swing roller reaches the ground: L cos(theta) - L0 cos(Theta) falls to 0"
+        "touchdown",
+        -1,
+        "swing roller reaches the ground: L cos(theta) - L0 cos(Theta - omega t) falls to 0",
     ),
     Event(
         "takeoff", +1, "stance spring reaches slack length L0 before the step is done", "takeoff"

@@ -18,9 +18,9 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from . import kernels
+from . import kernels, variants
 from .cartesian import mass_acceleration_point_feet
-from .symbols import PARAMS, H, K, M, R, g
+from .symbols import PARAMS, H, K, M, R, g, t
 
 
 @dataclass(frozen=True)
@@ -35,13 +35,15 @@ class ReferenceResult:
 
 @cache
 def _functions():
-    """Lambdified (state, params) -> value for the RHS, events and resets of derive.kernels."""
+    """Lambdified (t, state, params) -> value for the RHS, events and resets of derive.kernels
+    (t: time from the half cycle's upright start, which the swing angle of a retracting limb
+    depends on; derive/variants.py)."""
     ss, ds = kernels.SS_STATE.symbols, kernels.DS_STATE.symbols
 
     def make(expr, state):
-        expr = expr.subs(kernels.L0, H - R)
+        expr = variants.in_parameters(expr).subs(kernels.L0, H - R)
         return sp.lambdify(
-            (state, PARAMS),
+            (t, state, PARAMS),
             list(expr) if isinstance(expr, sp.MatrixBase) else expr,
             "math",
             cse=True,
@@ -59,8 +61,8 @@ def _functions():
 
 
 def _event(function, index, direction, p):
-    def event(_t, y):
-        return function(y, p)[index]
+    def event(time, y):
+        return function(time, y, p)[index]
 
     event.terminal = True
     event.direction = direction
@@ -88,7 +90,7 @@ def lambdified_half_cycle(
     for name, rhs, guards, armed in plan:
         events = [_event(guards, i, directions[name][i], p) for i in armed]
         sol = solve_ivp(
-            lambda _t, state, par=p, fun=rhs: fun(state, par),
+            lambda time, state, par=p, fun=rhs: fun(time, state, par),
             (t, t_max),
             y,
             method="DOP853",
@@ -104,10 +106,10 @@ def lambdified_half_cycle(
         state = sol.y_events[hit[0]][0]
         times[name] = t
         if name == "ss1":
-            step = f["step_length"](state, p)
-            y = list(f["touchdown_reset"](state, p))
+            step = f["step_length"](t, state, p)
+            y = list(f["touchdown_reset"](t, state, p))
         elif name == "ds":
-            y = list(f["liftoff_reset"](state, p))
+            y = list(f["liftoff_reset"](t, state, p))
         else:
             y = list(state)
     return ReferenceResult(times["ss1"], times["ds"], times["ss2"], step, np.array(y), nfev)

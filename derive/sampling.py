@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g
+from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g, omega, t
 
 
 def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
@@ -44,6 +44,8 @@ def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
                 limb.L_ddot: u(-5, 5),
             }
         )
+    # drawn last, so the samples above do not depend on the retraction variant
+    values[omega], values[t] = u(0.0, 2.0), u(0.0, 0.4)
     return values
 
 

@@ -15,12 +15,14 @@ from .layout import PARAMETERS
 
 t = sp.Symbol("t", real=True)
 
-#: Parameters in layout order: M, g, H, R, K, Theta.
+#: Parameters in layout order: M, g, H, R, K, Theta, omega.
 PARAMS: tuple[sp.Symbol, ...] = tuple(
-    sp.Symbol(q.name, nonnegative=True) if q.name == "R" else sp.Symbol(q.name, positive=True)
+    sp.Symbol(q.name, nonnegative=True)
+    if q.name in ("R", "omega")
+    else sp.Symbol(q.name, positive=True)
     for q in PARAMETERS
 )
-M, g, H, R, K, Theta = PARAMS
+M, g, H, R, K, Theta, omega = PARAMS
 
 #: Spring slack length; L0 = H - R (docs/conventions.md).  Kept as its own symbol, as in the paper.
 L0 = sp.Symbol("L0", positive=True)

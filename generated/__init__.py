@@ -1,14 +1,14 @@
 # Generated from templates/package_init.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 bd3c4770b0bc51c5
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 196d812a05380933
 """Numba kernels generated from the symbolic model in derive/ (installed as rollerwalk.generated).
 
 single_support: Single support: one stance limb, the swing spring slack (L2 = L0).
-    ss_rhs, ss_jacobian, ss_energy, ss_energy_parts, ss_events, ss_event_gradients, ss_start_margins
+    ss_rhs, ss_jacobian, ss_energy, ss_energy_parts, ss_events, ss_event_gradients, ss_event_time_derivatives, ss_start_margins
 double_support: Double support: trailing limb states plus the leading limb's configuration, closed loop by Eq. 2.
     ds_rhs, ds_jacobian, ds_energy, ds_energy_parts, ds_events, ds_event_gradients
 transitions: Reset maps at touchdown and lift-off, their Jacobians, and the step length.
-    touchdown_reset, touchdown_reset_jacobian, touchdown_step_length, touchdown_step_length_gradient, liftoff_reset, liftoff_reset_jacobian, upright_start
+    touchdown_reset, touchdown_reset_jacobian, touchdown_reset_time_derivative, touchdown_step_length, touchdown_step_length_gradient, touchdown_step_length_time_derivative, liftoff_reset, liftoff_reset_jacobian, upright_start
 limb: Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
     limb_outputs, swing_limb_state, slack_length
 """

@@ -21,7 +21,7 @@ def ds_rhs(x, p, out):
     Implements: Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2.
     Derived by: derive.lagrange.double_support_accelerations, derive.constraint.leading_rates (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: dx/dt, shape (6,)
     Total ops: 121
     """
@@ -82,7 +82,7 @@ def ds_jacobian(x, p, out):
     Implements: derivative of Eq. 1 and Eq. 2.
     Derived by: derive.lagrange.double_support_accelerations, derive.constraint.leading_rates, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (6, 6), row = rate
     Total ops: 394
     """
@@ -246,7 +246,7 @@ def ds_energy(x, p):
     Implements: Eq. 4.
     Derived by: derive.kinematics.total_energy (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     returns: TE (J)
     Total ops: 35
     """
@@ -282,7 +282,7 @@ def ds_energy_parts(x, p, out):
     Implements: Eq. 4, term by term (A.1, A.3).
     Derived by: derive.kernels.double_support_energy_parts (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (3,): kinetic (J), spring (J), gravitational (J)
     Total ops: 33
     """
@@ -320,7 +320,7 @@ def ds_events(x, p, out):
     Implements: docs/conventions.md events.
     Derived by: derive.kernels.double_support_events (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (4,): liftoff (+1), leading_unload (+1), falling_backward (-1), bottom_out (-1)
     Total ops: 4
     """
@@ -348,7 +348,7 @@ def ds_event_gradients(x, p, out):
     Implements: docs/conventions.md events.
     Derived by: derive.kernels.double_support_events, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (4, 6)
     Total ops: 4
     """

@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 dd4331c749962673
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 735c883fda89e1bd
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -10,11 +10,12 @@ P_H = 2  # H (m): height of the mass upright and unstretched; L0 = H - R
 P_R = 3  # R (m): roller-foot radius
 P_K = 4  # K (N/m): limb stiffness
 P_THETA = 5  # Theta (rad): limb impact angle (from vertical)
-N_PARAMS = 6
+P_OMEGA = 6  # omega (rad/s): swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)
+N_PARAMS = 7
 
-PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", )
-PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", )
-PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, )
+PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", "omega", )
+PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", "rad/s", )
+PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, 0.0, )
 
 # single-support state x[...] (the stance limb)
 SS_THETA = 0  # theta (rad): stance limb angle from vertical, + when mass ahead
@@ -35,7 +36,7 @@ N_DS = 6
 
 
 # single-support guards (index into ss_events), direction +1 rising / -1 falling
-SS_EV_TOUCHDOWN = 0  # swing roller reaches the ground: L cos(theta) - L0 cos(Theta) falls to 0
+SS_EV_TOUCHDOWN = 0  # swing roller reaches the ground: L cos(theta) - L0 cos(Theta - omega t) falls to 0
 SS_EV_TAKEOFF = 1  # stance spring reaches slack length L0 before the step is done
 SS_EV_UPRIGHT = 2  # stance limb passes the vertical: theta rises to 0
 SS_EV_FALLING_BACKWARD = 3  # stance limb angular velocity falls to 0
@@ -58,6 +59,10 @@ DS_EVENT_DIRECTIONS = (1, 1, -1, -1, )
 #: outcome code each guard reports when it ends a phase that it does not complete (0 = goal)
 DS_EVENT_OUTCOMES = (0, 4, 2, 3, )
 
+
+# model variants (derive/variants.py): each adds parameters; at their defaults it is the first
+VARIANT_NAMES = ("fixed_leg", "retraction", )
+VARIANT_PARAMETERS = ((), (P_OMEGA, ), )
 
 # phases of a half cycle, in order
 PHASE_SS1 = 0  # single support (limb 1): single support until touchdown

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 e26834d6cfb8cf33
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 6d188d65be9313c0
 """Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -21,7 +21,7 @@ def limb_outputs(x, p, out):
     Implements: A.2, B.1-B.5 (reaction along COP -> mass, axial part K (L0 - L)).
     Derived by: derive.kernels.limb_outputs (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (7,): x (m), y (m), x_dot (m/s), y_dot (m/s), fx (N), fy (N), x_cop (m)
     Total ops: 22
     """
@@ -53,12 +53,13 @@ def limb_outputs(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def swing_limb_state(p, out):
-    """State of the massless swing limb, held off the ground.
+def swing_limb_state(p, t, out):
+    """State of the massless swing limb at time t, off the ground.
 
-    Implements: docs/conventions.md, half cycle step 1 (theta2 = -Theta, L2 = L0).
+    Implements: docs/conventions.md, half cycle step 1 (theta2 = -(Theta - omega t), L2 = L0).
     Derived by: derive.kernels.swing_limb_state (docs/equations.md).
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: limb state, shape (4,)
     Total ops: 1
     """
@@ -66,11 +67,13 @@ def swing_limb_state(p, out):
     H = p[2]
     R = p[3]
     Theta = p[5]
+    omega = p[6]
     L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
     # outputs
-    out[0] = -Theta
+    out[0] = -Theta_td
     out[1] = L0
-    out[2] = 0
+    out[2] = omega
     out[3] = 0
 
 
@@ -80,7 +83,7 @@ def slack_length(p):
 
     Implements: docs/conventions.md symbols (L0 from H and R).
     Derived by: derive.symbols.L0 (docs/equations.md).
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     returns: L0 (m)
     Total ops: 0
     """

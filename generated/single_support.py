@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 cdce5e2669b47d70
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 8bdd5f7069c0dd32
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -21,7 +21,7 @@ def ss_rhs(x, p, out):
     Implements: Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'').
     Derived by: derive.lagrange.single_support_accelerations (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: dx/dt, shape (4,)
     Total ops: 55
     """
@@ -65,7 +65,7 @@ def ss_jacobian(x, p, out):
     Implements: derivative of Eq. 1 (variational equations).
     Derived by: derive.lagrange.single_support_accelerations, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (4, 4), row = rate
     Total ops: 139
     """
@@ -142,7 +142,7 @@ def ss_energy(x, p):
     Implements: Eq. 4.
     Derived by: derive.kinematics.total_energy (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     returns: TE (J)
     Total ops: 31
     """
@@ -176,7 +176,7 @@ def ss_energy_parts(x, p, out):
     Implements: Eq. 4, term by term (A.1, A.3).
     Derived by: derive.kernels.single_support_energy_parts (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (3,): kinetic (J), spring (J), gravitational (J)
     Total ops: 29
     """
@@ -206,13 +206,14 @@ def ss_energy_parts(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def ss_events(x, p, out):
-    """Guard values of single support.
+def ss_events(x, p, t, out):
+    """Guard values of single support at time t.
 
-    Implements: docs/conventions.md events.
+    Implements: docs/conventions.md events; touchdown at the swing angle (derive/variants.py).
     Derived by: derive.kernels.single_support_events (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: shape (5,): touchdown (-1), takeoff (+1), upright (+1), falling_backward (-1), bottom_out (-1)
     Total ops: 6
     """
@@ -223,13 +224,15 @@ def ss_events(x, p, out):
     H = p[2]
     R = p[3]
     Theta = p[5]
+    omega = p[6]
     L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
     # intermediate terms
-    cos_Theta = cos(Theta)
+    cos_Theta_td = cos(Theta_td)
     cos_theta = cos(theta)
     w0 = L*cos_theta
     # outputs
-    out[0] = -L0*cos_Theta + w0
+    out[0] = -L0*cos_Theta_td + w0
     out[1] = L - L0
     out[2] = theta
     out[3] = theta_dot
@@ -237,13 +240,14 @@ def ss_events(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def ss_event_gradients(x, p, out):
-    """Gradients of the single-support guards.
+def ss_event_gradients(x, p, t, out):
+    """Gradients of the single-support guards with respect to the state.
 
     Implements: docs/conventions.md events.
     Derived by: derive.kernels.single_support_events, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: shape (5, 4)
     Total ops: 4
     """
@@ -278,13 +282,42 @@ def ss_event_gradients(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def ss_event_time_derivatives(x, p, t, out):
+    """Explicit time derivatives dg/dt of the single-support guards.
+
+    Implements: the saltation matrix's time term (retraction, derive/variants.py).
+    Derived by: derive.kernels.single_support_events, differentiated in t (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (5,)
+    Total ops: 4
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    sin_Theta_td = sin(Theta_td)
+    # outputs
+    out[0] = -L0*omega*sin_Theta_td
+    out[1] = 0
+    out[2] = 0
+    out[3] = 0
+    out[4] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ss_start_margins(x, p, out):
     """Margins of a valid upright start (all must be > 0).
 
     Implements: docs/conventions.md, half cycle step 1.
     Derived by: derive.kernels.start_margins (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (3,): compressed (m), below_slack (m), swing_clearance (m)
     Total ops: 6
     """

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 37736bf8e645aa7d
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 047dc6ea97f054c2
 """Reset maps at touchdown and lift-off, their Jacobians, and the step length.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -15,13 +15,14 @@ from numba import njit
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def touchdown_reset(x, p, out):
-    """Single-support state at touchdown -> double-support state.
+def touchdown_reset(x, p, t, out):
+    """Single-support state at touchdown (time t) -> double-support state.
 
-    Implements: Fig. 2, touchdown (theta2 = -Theta, L2 = L0).
+    Implements: Fig. 2, touchdown (theta2 = -(Theta - omega t), L2 = L0).
     Derived by: derive.kernels.touchdown_reset (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: double-support state, shape (6,)
     Total ops: 1
     """
@@ -33,24 +34,27 @@ def touchdown_reset(x, p, out):
     H = p[2]
     R = p[3]
     Theta = p[5]
+    omega = p[6]
     L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
     # outputs
     out[0] = theta
     out[1] = L
     out[2] = theta_dot
     out[3] = L_dot
-    out[4] = -Theta
+    out[4] = -Theta_td
     out[5] = L0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def touchdown_reset_jacobian(x, p, out):
-    """Jacobian of touchdown_reset.
+def touchdown_reset_jacobian(x, p, t, out):
+    """Jacobian of touchdown_reset with respect to the state.
 
     Implements: Fig. 2.
     Derived by: derive.kernels.touchdown_reset, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: shape (6, 4)
     Total ops: 0
     """
@@ -83,13 +87,37 @@ def touchdown_reset_jacobian(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def touchdown_step_length(x, p):
-    """Step length c2 - c1 (m) fixed at touchdown.
+def touchdown_reset_time_derivative(x, p, t, out):
+    """Explicit time derivative of touchdown_reset.
+
+    Implements: the saltation matrix's time term (retraction, derive/variants.py).
+    Derived by: derive.kernels.touchdown_reset, differentiated in t (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (6,)
+    Total ops: 0
+    """
+    # inputs
+    omega = p[6]
+    # outputs
+    out[0] = 0
+    out[1] = 0
+    out[2] = 0
+    out[3] = 0
+    out[4] = omega
+    out[5] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def touchdown_step_length(x, p, t):
+    """Step length c2 - c1 (m) fixed at touchdown (time t).
 
     Implements: A.2 at touchdown (docs/conventions.md geometry).
     Derived by: derive.kernels.touchdown_step_length (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     returns: c2 - c1 (m)
     Total ops: 9
     """
@@ -99,22 +127,25 @@ def touchdown_step_length(x, p):
     H = p[2]
     R = p[3]
     Theta = p[5]
+    omega = p[6]
     L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
     # intermediate terms
-    sin_Theta = sin(Theta)
+    sin_Theta_td = sin(Theta_td)
     sin_theta = sin(theta)
     # outputs
-    return L*sin_theta + L0*sin_Theta + R*Theta + R*theta
+    return L*sin_theta + L0*sin_Theta_td + R*Theta_td + R*theta
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def touchdown_step_length_gradient(x, p, out):
-    """Gradient of touchdown_step_length.
+def touchdown_step_length_gradient(x, p, t, out):
+    """Gradient of touchdown_step_length with respect to the state.
 
     Implements: A.2 at touchdown, differentiated.
     Derived by: derive.kernels.touchdown_step_length, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
     out: shape (4,)
     Total ops: 4
     """
@@ -133,13 +164,38 @@ def touchdown_step_length_gradient(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def touchdown_step_length_time_derivative(x, p, t):
+    """Explicit time derivative of touchdown_step_length (m/s).
+
+    Implements: A.2 at touchdown, differentiated in t (retraction).
+    Derived by: derive.kernels.touchdown_step_length, differentiated in t (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    returns: d(c2 - c1)/dt (m/s)
+    Total ops: 5
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    cos_Theta_td = cos(Theta_td)
+    # outputs
+    return -omega*(L0*cos_Theta_td + R)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def liftoff_reset(x, p, out):
     """Double-support state at lift-off -> limb-2 single support.
 
     Implements: Eq. 2 (leading-limb rates).
     Derived by: derive.kernels.liftoff_reset (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: single-support state, shape (4,)
     Total ops: 34
     """
@@ -176,7 +232,7 @@ def liftoff_reset_jacobian(x, p, out):
     Implements: derivative of Eq. 2.
     Derived by: derive.kernels.liftoff_reset, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
     out: shape (4, 6)
     Total ops: 83
     """

@@ -16,7 +16,13 @@ VALUES = random_values(N_STATES, seed=7)
 
 
 def _inputs(kernel, i):
-    return [np.array([VALUES[s][i] for s in arg.symbols]) for arg in kernel.arguments]
+    """The kernel's arguments at sample i: flat arrays, or a float for a scalar (time t)."""
+    return [
+        float(VALUES[arg.symbols[0]][i])
+        if arg.scalar
+        else np.array([VALUES[s][i] for s in arg.symbols])
+        for arg in kernel.arguments
+    ]
 
 
 def _compiled(name):
@@ -43,7 +49,7 @@ def test_kernel_equals_lambdified_sympy(name):
     function = _compiled(name)
     got = np.array([_call(kernel, function, _inputs(kernel, i)) for i in range(N_STATES)])
     want = np.array(
-        [reference(*np.concatenate(_inputs(kernel, i))) for i in range(N_STATES)], dtype=float
+        [reference(*np.hstack(_inputs(kernel, i))) for i in range(N_STATES)], dtype=float
     )
     scale = np.maximum(np.abs(want).max(axis=0), 1e-300)
     assert np.all(np.abs(got - want) <= RTOL * scale), np.max(np.abs(got - want) / scale)
@@ -66,8 +72,8 @@ def test_jacobian_matches_central_differences(jacobian_name, function_name):
     jac_kernel, fun_kernel = kernels[jacobian_name], kernels[function_name]
     jac_fn, fun_fn = _compiled(jacobian_name), _compiled(function_name)
     for i in range(0, N_STATES, 10):
-        x, p = _inputs(fun_kernel, i)
-        exact = _call(jac_kernel, jac_fn, [x, p]).reshape(-1, x.size)
+        x, *rest = _inputs(fun_kernel, i)
+        exact = _call(jac_kernel, jac_fn, [x, *rest]).reshape(-1, x.size)
         numeric = np.empty_like(exact)
         for k in range(x.size):
             h = 1e-6 * (1.0 + abs(x[k]))
@@ -75,6 +81,30 @@ def test_jacobian_matches_central_differences(jacobian_name, function_name):
             plus[k] += h
             minus[k] -= h
             numeric[:, k] = (
-                _call(fun_kernel, fun_fn, [plus, p]) - _call(fun_kernel, fun_fn, [minus, p])
+                _call(fun_kernel, fun_fn, [plus, *rest]) - _call(fun_kernel, fun_fn, [minus, *rest])
             ) / (2 * h)
         np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * np.abs(exact).max())
+
+
+TIME_DERIVATIVE_PAIRS = [
+    ("ss_event_time_derivatives", "ss_events"),
+    ("touchdown_reset_time_derivative", "touchdown_reset"),
+    ("touchdown_step_length_time_derivative", "touchdown_step_length"),
+]
+
+
+@pytest.mark.parametrize("derivative_name, function_name", TIME_DERIVATIVE_PAIRS)
+def test_time_derivative_matches_central_differences(derivative_name, function_name):
+    """The explicit time terms of the retraction variant's guard, reset and step length."""
+    kernels = all_kernels()
+    der_kernel, fun_kernel = kernels[derivative_name], kernels[function_name]
+    der_fn, fun_fn = _compiled(derivative_name), _compiled(function_name)
+    for i in range(0, N_STATES, 10):
+        x, p, time = _inputs(fun_kernel, i)
+        exact = _call(der_kernel, der_fn, [x, p, time])
+        h = 1e-6
+        numeric = (
+            _call(fun_kernel, fun_fn, [x, p, time + h])
+            - _call(fun_kernel, fun_fn, [x, p, time - h])
+        ) / (2 * h)
+        np.testing.assert_allclose(exact, numeric, rtol=1e-6, atol=1e-8)

@@ -46,6 +46,12 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
     add("--mass", type=number, default=defaults.mass, help="point mass M (kg)")
     add("--height", type=number, default=defaults.height, help="upright unstretched height H (m)")
     add("--gravity", type=number, default=defaults.gravity, help="gravity g (m/s^2)")
+    add(
+        "--retraction",
+        type=number,
+        default=defaults.retraction,
+        help="swing-leg retraction rate omega (rad/s, >= 0; 0: the paper's fixed swing leg)",
+    )
     add("--rtol", type=number, default=1e-10, help="integrator relative tolerance")
     add("--json", action="store_true", help="print one JSON object instead of a table")
     add("--csv", metavar="PATH", help="write the half-cycle trajectory as CSV")
@@ -58,7 +64,8 @@ def format_table(result: dict) -> str:
     prm = result["parameters"]
     lines = [
         f"roller-foot spring-mass walker: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
-        f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m",
+        f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m"
+        + (f", retraction {prm['retraction']:g} rad/s" if prm["retraction"] else ""),
         f"requested speed {result['speed_requested']} m/s",
     ]
     if not result["converged"]:
@@ -75,6 +82,7 @@ def format_table(result: dict) -> str:
         ("double-support time", result["double_support_time"], "s"),
         ("stance time", result["stance_time"], "s"),
         ("COP excursion", result["cop_excursion"], "m"),
+        ("touchdown angle", result["touchdown_angle"], "deg"),
         ("total energy", result["total_energy"], "J"),
         ("peak Fy", result["peak_fy_bw"], "BW"),
         ("peak Fx (propulsive)", result["peak_fx_bw"], "BW"),
@@ -101,6 +109,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
             mass=args.mass,
             height=args.height,
             gravity=args.gravity,
+            retraction=args.retraction,
         )
         from ..solve.gait import solve
 

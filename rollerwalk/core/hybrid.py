@@ -19,14 +19,21 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.double_support import ds_event_gradients, ds_rhs
-from ..generated.single_support import ss_event_gradients, ss_rhs, ss_start_margins
+from ..generated.single_support import (
+    ss_event_gradients,
+    ss_event_time_derivatives,
+    ss_rhs,
+    ss_start_margins,
+)
 from ..generated.transitions import (
     liftoff_reset,
     liftoff_reset_jacobian,
     touchdown_reset,
     touchdown_reset_jacobian,
+    touchdown_reset_time_derivative,
     touchdown_step_length,
     touchdown_step_length_gradient,
+    touchdown_step_length_time_derivative,
 )
 from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
 from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2, STATE_SIZE
@@ -59,11 +66,13 @@ def _unpack(y, n, ncol):
 
 
 @njit(cache=True, error_model="numpy")
-def _event_time_sensitivity(grad, f_minus, phi_minus):
-    """dt_event/du = -(grad g . Phi) / (grad g . f)."""
+def _event_time_sensitivity(grad, g_t, f_minus, phi_minus):
+    """dt_event/du = -(grad g . Phi) / (grad g . f + dg/dt) (``g_t``: the guard's explicit
+    time derivative, zero but for a retracting swing limb's touchdown)."""
     gf = 0.0
     for k in range(f_minus.size):
         gf += grad[k] * f_minus[k]
+    gf += g_t
     ncol = phi_minus.shape[1]
     dt = np.empty(ncol)
     for c in range(ncol):
@@ -75,8 +84,9 @@ def _event_time_sensitivity(grad, f_minus, phi_minus):
 
 
 @njit(cache=True, error_model="numpy")
-def _saltation(phi_minus, f_minus, dt, reset_jac, f_plus):
-    """Phi+ = DR Phi- - (f+ - DR f-) dt/du."""
+def _saltation(phi_minus, f_minus, dt, reset_jac, reset_t, f_plus):
+    """Phi+ = DR Phi- - (f+ - DR f- - dR/dt) dt/du (``reset_t``: the reset's explicit time
+    derivative)."""
     n_new, n_old = reset_jac.shape
     ncol = phi_minus.shape[1]
     phi_plus = np.empty((n_new, ncol))
@@ -88,7 +98,7 @@ def _saltation(phi_minus, f_minus, dt, reset_jac, f_plus):
             acc = 0.0
             for k in range(n_old):
                 acc += reset_jac[i, k] * phi_minus[k, c]
-            phi_plus[i, c] = acc - (f_plus[i] - mapped_f) * dt[c]
+            phi_plus[i, c] = acc - (f_plus[i] - mapped_f - reset_t[i]) * dt[c]
     return phi_plus
 
 
@@ -244,28 +254,35 @@ def _run_phase(
         ds_rhs(x, p, f_minus)
         ds_event_gradients(x, p, grad_ds)
         grad = grad_ds[GOAL_EVENT[phase]]
+        g_t = 0.0  # the double-support guards do not depend on time
     else:
         grad_ss = np.empty((lay.N_SS_EVENTS, lay.N_SS))
+        g_t_ss = np.empty(lay.N_SS_EVENTS)
         ss_rhs(x, p, f_minus)
-        ss_event_gradients(x, p, grad_ss)
+        ss_event_gradients(x, p, t, grad_ss)
+        ss_event_time_derivatives(x, p, t, g_t_ss)
         grad = grad_ss[GOAL_EVENT[phase]]
-    dt = _event_time_sensitivity(grad, f_minus, phi)
+        g_t = g_t_ss[GOAL_EVENT[phase]]
+    dt = _event_time_sensitivity(grad, g_t, f_minus, phi)
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
     if phase == SS1:
         summary[lay.SUM_T_TOUCHDOWN] = t
-        summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p)
+        summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)
         step_gradient = np.empty(lay.N_SS)
-        touchdown_step_length_gradient(x, p, step_gradient)
+        touchdown_step_length_gradient(x, p, t, step_gradient)
+        step_t = touchdown_step_length_time_derivative(x, p, t)
         for c in range(ncol):
             acc = 0.0
             for k in range(lay.N_SS):
                 acc += step_gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
-            step_grad[c] = acc
+            step_grad[c] = acc + step_t * dt[c]
         x_new = np.empty(lay.N_DS)
-        touchdown_reset(x, p, x_new)
+        touchdown_reset(x, p, t, x_new)
         reset_jac = np.empty((lay.N_DS, lay.N_SS))
-        touchdown_reset_jacobian(x, p, reset_jac)
+        touchdown_reset_jacobian(x, p, t, reset_jac)
+        reset_t = np.empty(lay.N_DS)
+        touchdown_reset_time_derivative(x, p, t, reset_t)
         f_plus = np.empty(lay.N_DS)
         ds_rhs(x_new, p, f_plus)
     elif phase == DS:
@@ -275,6 +292,7 @@ def _run_phase(
         liftoff_reset(x, p, x_new)
         reset_jac = np.empty((lay.N_SS, lay.N_DS))
         liftoff_reset_jacobian(x, p, reset_jac)
+        reset_t = np.zeros(lay.N_SS)  # the lift-off reset does not depend on time
         f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
     else:
@@ -285,7 +303,7 @@ def _run_phase(
             for k in range(lay.N_SS):
                 phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
         return lay.OUT_OK, (t, y, h, nfev)
-    phi = _saltation(phi, f_minus, dt, reset_jac, f_plus)
+    phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x_new)
     return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev)

@@ -163,8 +163,9 @@ def _crossed(direction, g_old, g_new):
 
 
 @njit(**REFCOUNT_FREE)
-def _locate(phase, event, F, y_old, nx, h, p, g_old, g_new, work, g_work):
-    """Fraction x in (0, 1] of the step where guard ``event`` is zero (Illinois method)."""
+def _locate(phase, event, F, y_old, nx, t, h, p, g_old, g_new, work, g_work):
+    """Fraction x in (0, 1] of the step (t, t + h] where guard ``event`` is zero (Illinois
+    method)."""
     a, b = 0.0, 1.0
     ga, gb = g_old, g_new
     tol = EVENT_TIME_TOL / abs(h)
@@ -176,7 +177,7 @@ def _locate(phase, event, F, y_old, nx, h, p, g_old, g_new, work, g_work):
         if not (a < x < b):
             x = 0.5 * (a + b)
         dense_eval(F, y_old, x, work, nx)
-        phase_events(phase, work, p, g_work)
+        phase_events(phase, work, p, t + x * h, g_work)
         gx = g_work[event]
         if gx == 0.0 or abs(x - x_previous) < tol:
             break
@@ -218,7 +219,7 @@ def integrate_phase(
     g_work = np.empty(N_EVENTS_MAX)
     phase_rhs(phase, y, p, ncol, f, jac)
     nfev = 1
-    phase_events(phase, y, p, g_old)
+    phase_events(phase, y, p, t0, g_old)
     h = h_start
     if h <= 0.0:
         h = initial_step(phase, y, f, p, ncol, rtol, atol, work, jac)
@@ -248,7 +249,7 @@ def integrate_phase(
             factor = min(1.0, factor)
         rejected = False
 
-        phase_events(phase, y_new, p, g_new)
+        phase_events(phase, y_new, p, t + h, g_new)
         first_event = -1
         x_event = 2.0
         dense_ready = False  # an event step interpolates the whole augmented state
@@ -258,7 +259,7 @@ def integrate_phase(
                     _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, n)
                     nfev += 3
                     dense_ready = True
-                x = _locate(phase, e, F, y, nx, h, p, g_old[e], g_new[e], work, g_work)
+                x = _locate(phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
                 if x < x_event:
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0

@@ -75,9 +75,11 @@ def phase_rhs(phase, y, p, ncol, out, jac):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def phase_events(phase, y, p, out):
-    """Guard values of ``phase`` at state ``y`` (only the first n entries are read)."""
+def phase_events(phase, y, p, t, out):
+    """Guard values of ``phase`` at state ``y`` and time ``t`` from the half cycle's upright
+    start (only the first n entries of y are read; single-support touchdown depends on t
+    through the swing angle, derive/variants.py)."""
     if phase == DS:
         ds_events(y, p, out)
     else:
-        ss_events(y, p, out)
+        ss_events(y, p, t, out)

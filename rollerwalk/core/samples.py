@@ -3,7 +3,8 @@ COP and energy, one row per sample (columns :data:`COLUMNS`).
 
 Ground x is measured from roller 1's origin c1 = 0 (the mass is over it at t = 0); roller 2's
 origin is c2 = step length.  A limb not in contact is the massless swing limb held at
-theta = -Theta, L = L0 with zero reaction and no COP (NaN).
+theta = -(Theta - omega t), L = L0 (derive/variants.py; after lift-off it is shown at its next
+upright start) with zero reaction and no COP (NaN).
 """
 
 from __future__ import annotations
@@ -43,7 +44,8 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
     """Table (count, N_COLUMNS) of every recorded sample."""
     out = np.full((count, lay.N_COLUMNS), np.nan)
     swing = np.empty(lay.N_SS)
-    swing_limb_state(p, swing)
+    waiting = np.empty(lay.N_SS)  # limb 1 after lift-off, shown at its next upright start
+    swing_limb_state(p, 0.0, waiting)
     o1 = np.empty(lay.N_LIMB_OUTPUTS)
     o2 = np.empty(lay.N_LIMB_OUTPUTS)
     energy = np.empty(lay.N_ENERGY_PARTS)
@@ -60,11 +62,12 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
             ds_energy_parts(x, p, energy)
         elif phase == SS1:
             limb1 = x[: lay.N_SS]
+            swing_limb_state(p, rec_t[i], swing)
             limb2[:] = swing
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)
         else:
-            limb1 = swing
+            limb1 = waiting
             limb2[:] = x[: lay.N_SS]
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)

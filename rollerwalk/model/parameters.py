@@ -28,7 +28,9 @@ class ModelParameters:
 
     radius R (m), stiffness K (N/m), angle Theta (degrees from vertical), mass M (kg),
     height H (m, upright unstretched; the spring slack length L0 is the height less the
-    radius), gravity g (m/s^2).
+    radius), gravity g (m/s^2), retraction omega (rad/s, >= 0: the swing limb's angle from the
+    vertical is Theta - omega t from the upright start of each half cycle; 0 is the paper's
+    fixed swing limb).
     """
 
     radius: float = _DEFAULTS["R"]
@@ -37,6 +39,7 @@ class ModelParameters:
     mass: float = _DEFAULTS["M"]
     height: float = _DEFAULTS["H"]
     gravity: float = _DEFAULTS["g"]
+    retraction: float = _DEFAULTS["omega"]
 
     def __post_init__(self):
         for name in (f.name for f in fields(self)):
@@ -60,6 +63,18 @@ class ModelParameters:
             )
         if not 0 < self.angle < 90:
             raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
+        if self.retraction < 0:
+            raise ParameterError(f"retraction must be >= 0 rad/s, got {self.retraction!r}")
+
+    @property
+    def variant(self) -> str:
+        """The model variant these parameters select (derive/variants.py): the last declared
+        one with a parameter off its default, else the paper's fixed-leg model."""
+        p, chosen = self.to_array(), lay.VARIANT_NAMES[0]
+        for name, indices in zip(lay.VARIANT_NAMES[1:], lay.VARIANT_PARAMETERS[1:]):
+            if any(p[i] != lay.PARAM_DEFAULTS[i] for i in indices):
+                chosen = name
+        return chosen
 
     @property
     def slack_length(self) -> float:
@@ -80,6 +95,7 @@ class ModelParameters:
         p[lay.P_R] = self.radius
         p[lay.P_K] = self.stiffness
         p[lay.P_THETA] = math.radians(self.angle)
+        p[lay.P_OMEGA] = self.retraction
         return p
 
 

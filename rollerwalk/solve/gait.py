@@ -199,8 +199,18 @@ class Gait:
 
     @property
     def cop_excursion(self) -> float:
-        """Distance the contact point rolls in one stance, R (theta_liftoff + Theta), m."""
-        return self.params.radius * (self.half.theta1_liftoff + math.radians(self.params.angle))
+        """Distance the contact point rolls in one stance, R (theta_liftoff + Theta_td), m."""
+        return self.params.radius * (self.half.theta1_liftoff + self._touchdown_angle_rad)
+
+    @property
+    def _touchdown_angle_rad(self) -> float:
+        return math.radians(self.params.angle) - self.params.retraction * self.half.touchdown_time
+
+    @property
+    def touchdown_angle(self) -> float:
+        """The swing limb's angle from the vertical at touchdown, Theta - omega t_td (degrees;
+        Theta without retraction)."""
+        return math.degrees(self._touchdown_angle_rad)
 
     @property
     def total_energy(self) -> float:
@@ -288,7 +298,9 @@ class Gait:
                 mass=self.params.mass,
                 height=self.params.height,
                 gravity=self.params.gravity,
+                retraction=self.params.retraction,
             ),
+            variant=self.params.variant,
             speed_requested=self.speed_requested,
             initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
             residual_norm=self.residual_norm,
@@ -305,6 +317,7 @@ class Gait:
             stance_time=self.stance_time,
             total_energy=self.total_energy,
             cop_excursion=self.cop_excursion,
+            touchdown_angle=self.touchdown_angle,
             **(
                 self.peak_forces_bw()
                 if self.half.trajectory is not None
@@ -440,4 +453,5 @@ def _as_vector(params: ModelParameters) -> tuple[float, ...]:
         params.mass,
         params.height,
         params.gravity,
+        params.retraction,
     )
