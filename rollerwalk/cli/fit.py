@@ -28,6 +28,11 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
     add("--radius", type=float, default=0.3, help="roller radius R (m), fixed unless --fit-radius")
     add("--fit-radius", action="store_true", help="fit R in 0-0.4 m too")
+    add(
+        "--fit-retraction",
+        action="store_true",
+        help="fit the swing-leg retraction rate omega in 0-4 rad/s too",
+    )
     add("--height", type=float, default=1.0, help="model height H (m)")
     add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
@@ -48,6 +53,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             data,
             radius=args.radius,
             fit_radius=args.fit_radius,
+            fit_retraction=args.fit_retraction,
             height=args.height,
             grid_points=args.grid,
         )

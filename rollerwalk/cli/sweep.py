@@ -45,6 +45,12 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
     add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
     add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
     add("--angle", type=parse_axis, default=(25.25,), help="impact angle Theta (degrees)")
+    add(
+        "--retraction",
+        type=parse_axis,
+        default=(0.0,),
+        help="swing-leg retraction rate omega (rad/s, >= 0)",
+    )
     add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
     add("--mass", type=float, default=defaults.mass)
     add("--height", type=float, default=defaults.height)
@@ -68,6 +74,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
             args.stiffness,
             args.angle,
             args.speed,
+            retraction=args.retraction,
             mass=args.mass,
             height=args.height,
             gravity=args.gravity,

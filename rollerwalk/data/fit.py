@@ -31,6 +31,9 @@ FALLBACK_RELATIVE_SD = 0.05
 STIFFNESS_RANGE = (8000.0, 40000.0)  # N/m
 ANGLE_RANGE = (12.0, 34.0)  # deg
 RADIUS_RANGE = (0.0, 0.4)  # m, with fit_radius
+RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
+#: The early stance over which heel-strike braking is compared (% stance).
+EARLY_STANCE_PERCENT = 15.0
 GRID_POINTS = 25
 FIT_DT_OUT = 1e-3
 
@@ -55,6 +58,13 @@ class FitResult:
     step_length_sd: float
     notes: list[str]
 
+    @property
+    def early_fx_error_percent_bw(self) -> float:
+        """Mean model - data Fx over the first EARLY_STANCE_PERCENT of stance (% BW): negative
+        when the model brakes harder at heel strike than the data."""
+        early = self.data.percent <= EARLY_STANCE_PERCENT
+        return 100 * float(np.mean(self.fx_model[early] - self.data.fx_mean[early]))
+
     def to_dict(self) -> dict:
         return dict(
             source=self.data.source,
@@ -62,11 +72,14 @@ class FitResult:
             radius=self.params.radius,
             stiffness=self.params.stiffness,
             angle=self.params.angle,
+            retraction=self.params.retraction,
+            touchdown_angle=self.gait.touchdown_angle,
             mass=self.params.mass,
             height=self.params.height,
             speed=self.data.speed,
             rms_fx_percent_bw=self.rms_fx_percent_bw,
             rms_fy_percent_bw=self.rms_fy_percent_bw,
+            early_fx_error_percent_bw=self.early_fx_error_percent_bw,
             cost=self.cost,
             cadence_model=self.gait.cadence,
             cadence_data=self.data.cadence,
@@ -118,12 +131,14 @@ def fit(
     *,
     radius: float = 0.3,
     fit_radius: bool = False,
+    fit_retraction: bool = False,
     height: float = 1.0,
     grid_points: int = GRID_POINTS,
     workers: int | None = None,
     progress: bool = False,
 ) -> FitResult:
-    """Best (K, Theta[, R]) for ``data`` within its 1-SD cadence / step-length region."""
+    """Best (K, Theta[, R][, omega]) for ``data`` within its 1-SD cadence / step-length region
+    (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s)."""
     import pandas as pd
     from scipy.optimize import minimize
 
@@ -140,6 +155,7 @@ def fit(
         tuple(np.linspace(*STIFFNESS_RANGE, grid_points)),
         tuple(np.linspace(*ANGLE_RANGE, grid_points)),
         (data.speed,),
+        retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
         mass=mass,
         height=height,
     )
@@ -168,8 +184,9 @@ def fit(
 
     def params_of(x):
         r = x[2] / 100 if fit_radius else radius
+        omega = x[-1] if fit_retraction else 0.0
         return ModelParameters(
-            radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass, height=height
+            radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass, height=height, retraction=omega
         )
 
     cache = {}
@@ -195,7 +212,11 @@ def fit(
 
     best_x, best_cost = None, math.inf
     for row in region.itertuples():
-        x = np.array([row.stiffness / 1000, row.angle] + ([row.radius * 100] if fit_radius else []))
+        x = np.array(
+            [row.stiffness / 1000, row.angle]
+            + ([row.radius * 100] if fit_radius else [])
+            + ([row.retraction] if fit_retraction else [])
+        )
         value, _ = evaluate(x, guess=(row.L_initial, row.theta_dot_initial))
         if value < best_cost:
             best_x, best_cost = x, value
@@ -207,6 +228,7 @@ def fit(
             (ANGLE_RANGE[1] - ANGLE_RANGE[0]) / (grid_points - 1),
         ]
         + ([5.0] if fit_radius else [])
+        + ([1.0] if fit_retraction else [])
     )
     simplex = np.vstack([best_x] + [best_x + np.diag(step / 2)[k] for k in range(len(best_x))])
     result = minimize(
@@ -272,7 +294,13 @@ def format_report(result: FitResult) -> str:
     lines = [
         f"fit of {d['source']} ({d['n_stances']} stances) at {d['speed']} m/s",
         f"  R = {d['radius']:.3f} m, K = {d['stiffness']:.0f} N/m, Theta = {d['angle']:.2f} deg "
-        f"(M = {d['mass']} kg, H = {d['height']} m)",
+        f"(M = {d['mass']} kg, H = {d['height']} m)"
+        + (
+            f"; retraction {d['retraction']:.3f} rad/s, touchdown angle "
+            f"{d['touchdown_angle']:.2f} deg"
+            if d["retraction"]
+            else ""
+        ),
         f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
         "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
         f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "

@@ -25,7 +25,8 @@ import numpy as np
 
 from ..model.parameters import ModelParameters, ParameterError, check_speed
 
-AXES = ("radius", "stiffness", "angle", "speed")
+#: Grid axes, in index order (the last one varies fastest).
+AXES = ("radius", "stiffness", "angle", "speed", "retraction")
 #: Columns of a result row (one per grid point), in file order.
 COLUMNS = (
     "index",
@@ -33,6 +34,7 @@ COLUMNS = (
     "stiffness",
     "angle",
     "speed",
+    "retraction",
     "converged",
     "failure",
     "L_initial",
@@ -44,6 +46,7 @@ COLUMNS = (
     "stance_time",
     "total_energy",
     "cop_excursion",
+    "touchdown_angle",
     "peak_fy_bw",
     "peak_fx_bw",
     "min_fx_bw",
@@ -72,6 +75,7 @@ class Grid:
     stiffness: tuple[float, ...]
     angle: tuple[float, ...]
     speed: tuple[float, ...]
+    retraction: tuple[float, ...] = (0.0,)
     mass: float = ModelParameters().mass
     height: float = ModelParameters().height
     gravity: float = ModelParameters().gravity
@@ -83,8 +87,8 @@ class Grid:
         if any(len(v) == 0 for v in values):
             raise ParameterError("every axis needs at least one value")
         object.__setattr__(self, "axes_values", values)
-        for r, k, a, v in itertools.product(*({min(x), max(x)} for x in values)):
-            self.params(r, k, a)  # validates the corners (the domain is a box)
+        for r, k, a, v, w in itertools.product(*({min(x), max(x)} for x in values)):
+            self.params(r, k, a, w)  # validates the corners (the domain is a box)
             check_speed(v)
 
     @property
@@ -95,7 +99,7 @@ class Grid:
     def size(self) -> int:
         return math.prod(self.shape)
 
-    def params(self, radius, stiffness, angle) -> ModelParameters:
+    def params(self, radius, stiffness, angle, retraction=0.0) -> ModelParameters:
         return ModelParameters(
             radius=radius,
             stiffness=stiffness,
@@ -103,9 +107,11 @@ class Grid:
             mass=self.mass,
             height=self.height,
             gravity=self.gravity,
+            retraction=retraction,
         )
 
-    def point(self, index: int) -> tuple[float, float, float, float]:
+    def point(self, index: int) -> tuple[float, ...]:
+        """The axis values of grid point ``index``, in AXES order."""
         multi = np.unravel_index(index, self.shape)
         return tuple(self.axes_values[a][i] for a, i in enumerate(multi))
 
@@ -119,14 +125,10 @@ class Grid:
 
 
 def _row(index, point, gait) -> dict:
-    radius, stiffness, angle, speed = point
     row = dict.fromkeys(COLUMNS, "")
+    row.update(dict(zip(AXES, point)))
     row.update(
         index=index,
-        radius=radius,
-        stiffness=stiffness,
-        angle=angle,
-        speed=speed,
         converged=gait.converged,
         failure="" if gait.failure is None else gait.failure.name.lower(),
         L_initial=gait.initial_L,
@@ -143,6 +145,7 @@ def _row(index, point, gait) -> dict:
             stance_time=gait.stance_time,
             total_energy=gait.total_energy,
             cop_excursion=gait.cop_excursion,
+            touchdown_angle=gait.touchdown_angle,
             **gait.peak_forces_bw(),
         )
         row.update({k: float(v) for k, v in measures.items()}, stable=gait.stable)
@@ -159,22 +162,22 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
     rows = []
     guess = None
     for index in line:
-        point = grid.point(index)
-        params = grid.params(*point[:3])
+        radius, stiffness, angle, speed, retraction = grid.point(index)
+        params = grid.params(radius, stiffness, angle, retraction)
         gait = None
         if guess is not None:
-            gait = solve(params, point[3], rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT)
+            gait = solve(params, speed, rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT)
         if gait is None or not gait.converged:
             gait = solve(
                 params,
-                point[3],
+                speed,
                 rtol=grid.rtol,
                 dt_out=SWEEP_DT_OUT,
                 max_starts=SWEEP_STARTS,
                 coarse=True,
             )
         guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
-        rows.append(_row(index, point, gait))
+        rows.append(_row(index, grid.point(index), gait))
     return rows
 
 
