@@ -16,6 +16,8 @@ EXPECTED = [
     "fig6_stiffness",
     "fig6_angle",
     "fig7_table1",
+    "fig_retraction_family",
+    "fig_retraction_map",
 ]
 COMMITTED = Path(__file__).resolve().parent.parent / "figures"
 #: Two correct solves of one gait agree to the shooter's tolerance (|r| < 1e-9): gait measures
@@ -43,6 +45,10 @@ def test_figures_pipeline(tmp_path):
     assert "rollerwalk" in (out / "table1.md").read_text()
     text = results.read_text()
     assert "Table 1" in text and "limit cycles at" in text
+    assert "Swing-leg retraction" in text and "heel-strike hypothesis" in text
+    family = pd.read_csv(out / "fig_retraction_family.csv")
+    # every member of a family keeps its Table 1 orbit (massless limbs), to the shooter's tolerance
+    assert family["orbit_difference"].max() < 1e-9
     assert_committed_data_current(out)
 
 

@@ -160,3 +160,51 @@ def fit_figures(fits: list[dict], out: Path) -> None:
         if "result" in f:
             fit_figure(f["result"]).savefig(out / f"fit_{f['trial']}.png", dpi=110)
             plt.close("all")
+
+
+def retraction_family_figure(study: dict, out: Path) -> None:
+    """Largest non-trivial multiplier modulus along each Table 1 row's retraction family."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    for family in study["families"]:
+        row = family["row"]
+        label = f"{row.speed} m/s (K {row.stiffness / 1000:g} kN/m, Theta_td {row.angle} deg)"
+        axes[0].plot(family["omega"], family["modulus"], label=label)
+        axes[1].plot(family["angle"], family["modulus"], label=label)
+    for ax, xlabel in zip(
+        axes, ("retraction rate omega (rad/s)", "impact angle Theta at the upright start (deg)")
+    ):
+        ax.axhline(1.0, color="k", lw=0.8, ls="--")
+        ax.set(xlabel=xlabel, ylabel="largest |non-trivial Floquet multiplier|")
+        ax.legend(fontsize=8)
+    fig.suptitle(
+        "Retraction families: Theta = Theta_td + omega t_td keeps each Table 1 orbit "
+        "(forces unchanged); below the dashed line the gait is stable"
+    )
+    _save(fig, out, "fig_retraction_family")
+
+
+def retraction_map_figure(study: dict, out: Path) -> None:
+    """(Theta, omega) maps at each Table 1 row's R, K and speed: existence and stability."""
+    maps = study["maps"]
+    fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.6), constrained_layout=True)
+    for ax, entry in zip(np.atleast_1d(axes), maps):
+        grid, table, row = entry["grid"], entry["table"], entry["row"]
+        angle = np.array(grid.axes_values[2])
+        omega = np.array(grid.axes_values[4])
+        largest = table["max_nontrivial_multiplier"].to_numpy(dtype=float, copy=True)
+        largest[~table["converged"].to_numpy(dtype=bool)] = np.nan
+        largest = largest.reshape(len(angle), len(omega))  # (Theta, omega), omega fastest
+        mesh = ax.pcolormesh(
+            omega, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
+        )
+        if np.nanmin(largest) < 1 < np.nanmax(largest):
+            ax.contour(omega, angle, largest, levels=[1.0], colors="k", linewidths=1.0)
+        ax.set(
+            xlabel="retraction rate omega (rad/s)",
+            ylabel="impact angle Theta (deg)",
+            title=f"{row.speed} m/s, K {row.stiffness / 1000:g} kN/m: {entry['stable']} stable "
+            f"of {entry['limit_cycles']} gaits",
+        )
+    fig.colorbar(mesh, ax=axes, label="log10 largest |non-trivial multiplier| (blue: stable)")
+    fig.suptitle("Where limit cycles exist (coloured) and are stable (blue), R = 0.3 m")
+    _save(fig, out, "fig_retraction_map")

@@ -67,7 +67,108 @@ def _fit_lines(fits) -> list[str]:
     return lines
 
 
-def results_markdown(fig3, fig4, fig5, table, grid, fits, figures="../figures") -> str:
+def _retraction_lines(retraction, fits, image) -> list[str]:
+    """The retraction section: families, (Theta, omega) maps, the heel-strike refits."""
+    lines = [
+        "## Swing-leg retraction (the paper's first stated limitation)",
+        "",
+        "Variant `retraction` (derive/variants.py): from the upright start of each half cycle "
+        "the swing limb's angle is Theta - omega t. The limbs are massless, so a periodic "
+        "retracting gait has exactly the orbit and ground reactions of the fixed-leg gait at "
+        "its touchdown angle Theta_td = Theta - omega t_td (tests/test_retraction.py checks "
+        "this to 1e-10); what retraction changes is the return map around that orbit.",
+        "",
+        "**(a) Families that keep each Table 1 orbit**, Theta = Theta_td + omega t_td, omega "
+        "from 0 until Theta reaches 90 deg:",
+        "",
+        "| row | fixed leg: largest non-trivial multiplier | smallest along the family "
+        "(at omega, Theta) | stable from | orbit unchanged to |",
+        "|---|---|---|---|---|",
+    ]
+    for family in retraction["families"]:
+        row = family["row"]
+        modulus = np.array(family["modulus"])
+        best = int(np.argmin(modulus))
+        stable = [w for w, s in zip(family["omega"], family["stable"]) if s]
+        first = (
+            f"omega = {stable[0]:.2f} rad/s (Theta = "
+            f"{family['angle'][family['omega'].index(stable[0])]:.1f} deg)"
+            if stable
+            else "never, up to Theta = 90 deg"
+        )
+        lines.append(
+            f"| {row.speed} m/s | {abs(family['fixed'].multipliers[1:]).max():.3f} | "
+            f"{modulus[best]:.3f} (omega {family['omega'][best]:.2f} rad/s, Theta "
+            f"{family['angle'][best]:.1f} deg) | {first} | {max(family['orbit']):.1e} |"
+        )
+    lines += [
+        "",
+        image(
+            "fig_retraction_family",
+            "Largest non-trivial multiplier along each Table 1 row's retraction family",
+        ),
+        "",
+        "**(b) (Theta, omega) maps** at each row's R, K and speed "
+        "(`figures/fig_retraction_map_*.csv`). Each point shows the gait the sweep finds there "
+        "(continuation along omega from the default starts), which need not be the Table 1 "
+        "row's own family; a gait counts as stable when every non-trivial multiplier is "
+        "within 1e-6 of the unit disc:",
+        "",
+    ]
+    lines += [
+        f"* {m['row'].speed} m/s, K = {m['row'].stiffness:g} N/m: limit cycles at "
+        f"{m['limit_cycles']} of {m['points']} points, {m['stable']} of them stable."
+        for m in retraction["maps"]
+    ]
+    lines += [
+        "",
+        image(
+            "fig_retraction_map",
+            "Existence and stability over (Theta, omega) at each Table 1 row's R, K and speed",
+        ),
+        "",
+        "**The paper's heel-strike hypothesis, tested.** The paper expected retraction to "
+        "soften the braking force at heel strike. With massless limbs it cannot: the forces of "
+        "a periodic gait depend on Theta and omega only through Theta_td, so refitting the "
+        "shipped trials with omega free (`rollerwalk fit --fit-retraction`) lands on the same "
+        "touchdown angle, stiffness and forces as the fixed-leg fit (the objective is flat "
+        "along Theta - omega t_td = const); only the multipliers change:",
+        "",
+        "| trial | model | K (N/m) | Theta (deg) | omega (rad/s) | Theta_td (deg) | rms Fx / Fy "
+        "(% BW) | 0-15 % Fx error (% BW) | largest non-trivial multiplier | stable |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    refits = {f["trial"]: f for f in retraction["fits"]}
+    for fixed in fits:
+        for label, f in (("fixed leg", fixed), ("retraction", refits.get(fixed["trial"], {}))):
+            if "error" in f or not f:
+                lines.append(f"| {fixed['trial']} | {label} | no fit | | | | | | | |")
+                continue
+            lines.append(
+                f"| {fixed['trial']} | {label} | {f['stiffness']:.0f} | {f['angle']:.2f} | "
+                f"{f['retraction']:.2f} | {f['touchdown_angle']:.2f} | "
+                f"{f['rms_fx_percent_bw']:.2f} / {f['rms_fy_percent_bw']:.2f} | "
+                f"{f['early_fx_error_percent_bw']:+.2f} | "
+                f"{max(abs(complex(*z)) for z in f['floquet_multipliers'][1:]):.3f} | "
+                f"{'yes' if f['stable'] else 'no'} |"
+            )
+    lines += [
+        "",
+        "A negative early error means the model brakes harder than the subject in the first "
+        "15 % of stance. Softening heel-strike braking needs a model change that lets the "
+        "touchdown itself depend on more than the touchdown angle, for example a swing leg "
+        "with mass (its backward velocity at touchdown then enters the collision), leg "
+        "damping in the spring (force rises from zero more slowly after touchdown), or a "
+        "roller that touches down with a backward velocity relative to the ground (a "
+        "non-rolling contact phase). This is a finding, not yet code.",
+        "",
+    ]
+    return lines
+
+
+def results_markdown(
+    fig3, fig4, fig5, table, grid, fits, figures="../figures", retraction=None
+) -> str:
     """docs/results.md; ``figures`` is the figure directory relative to it (for the images)."""
 
     def image(name, caption):
@@ -172,6 +273,8 @@ def results_markdown(fig3, fig4, fig5, table, grid, fits, figures="../figures") 
         "take-off boundary), so those gaits do not exist (tests/test_shooter_grid.py).",
         "",
     ]
+    if retraction is not None:
+        lines += _retraction_lines(retraction, fits, image)
     lines += _fit_lines(fits)
     lines += [
         image(f"fit_{f['trial']}", f"Model fit to {f['trial']}") + "\n"

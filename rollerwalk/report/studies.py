@@ -234,3 +234,116 @@ def shooter_grid() -> dict:
                 ).converged:
                     confirmed_absent += 1
     return dict(total=total, converged=converged, confirmed_absent=confirmed_absent)
+
+
+#: Retraction family: omega values per Table 1 row, from 0 up to where Theta reaches 90 deg.
+FAMILY_POINTS = 60
+#: (Theta, omega) stability maps at each Table 1 row's R, K and speed: axes (start, stop, count).
+RETRACTION_MAP_ANGLES = (15.0, 60.0, 46)
+RETRACTION_MAP_RATES = (0.0, 6.0, 31)
+
+
+def retraction_family_study(out: Path) -> dict:
+    """For each Table 1 row, the retracting gaits that keep the fixed-leg gait's orbit:
+    Theta = Theta_td + omega t_td (Theta_td, t_td of the fixed-angle gait), omega from 0 until
+    Theta reaches 90 deg, with their non-trivial multipliers (fig_retraction_family.csv)."""
+    import math
+
+    from ..solve.gait import solve
+
+    rows, families = [], []
+    for row in TABLE1:
+        fixed = solve_preferred(stiffness=row.stiffness, angle=row.angle, speed=row.speed)
+        t_td = fixed.half.touchdown_time
+        omega_max = math.radians(90.0 - row.angle) / t_td
+        family = dict(row=row, fixed=fixed, omega=[], angle=[], modulus=[], stable=[], orbit=[])
+        for omega in np.linspace(0.0, omega_max, FAMILY_POINTS, endpoint=False):
+            angle = row.angle + math.degrees(omega * t_td)
+            gait = solve(
+                ModelParameters(
+                    **{
+                        **PREFERRED,
+                        "stiffness": row.stiffness,
+                        "angle": angle,
+                        "retraction": float(omega),
+                    }
+                ),
+                row.speed,
+                guess=(fixed.initial_L, fixed.initial_theta_dot),
+                dt_out=0,
+            )
+            if not gait.converged:
+                continue
+            modulus = float(np.abs(gait.multipliers[1:]).max())
+            orbit = abs(gait.initial_L - fixed.initial_L) + abs(
+                gait.initial_theta_dot - fixed.initial_theta_dot
+            )
+            for key, value in (
+                ("omega", float(omega)),
+                ("angle", angle),
+                ("modulus", modulus),
+                ("stable", bool(gait.stable)),
+                ("orbit", orbit),
+            ):
+                family[key].append(value)
+            rows.append((row.speed, omega, angle, modulus, float(gait.stable), orbit))
+        families.append(family)
+    write_csv(
+        out / "fig_retraction_family.csv",
+        ["speed", "retraction", "angle", "max_nontrivial_modulus", "stable", "orbit_difference"],
+        rows,
+    )
+    return dict(families=families)
+
+
+def retraction_map_study(out: Path, workers=None) -> dict:
+    """For each Table 1 row: a sweep of (Theta, omega) at the row's R, K and speed
+    (fig_retraction_map_<speed>.csv): where limit cycles exist and where they are stable."""
+    import pandas as pd
+
+    from ..solve.sweep import Grid, run
+
+    maps = []
+    for row in TABLE1:
+        grid = Grid(
+            (PREFERRED["radius"],),
+            (row.stiffness,),
+            tuple(np.linspace(*RETRACTION_MAP_ANGLES)),
+            (row.speed,),
+            retraction=tuple(np.linspace(*RETRACTION_MAP_RATES)),
+        )
+        path = out / f"fig_retraction_map_{row.speed}.csv"
+        if path.exists():
+            path.unlink()
+        run(grid, path, workers=workers, progress=False)
+        table = pd.read_csv(path).sort_values("index")
+        table.to_csv(path, index=False)
+        stable = table["converged"].astype(bool) & (table["stable"].astype(str) == "True")
+        maps.append(
+            dict(
+                row=row,
+                grid=grid,
+                table=table,
+                limit_cycles=int(table["converged"].sum()),
+                stable=int(stable.sum()),
+                points=grid.size,
+            )
+        )
+    return dict(maps=maps)
+
+
+def retraction_fit_study() -> list[dict]:
+    """The shipped trials refitted with the retraction rate free (--fit-retraction)."""
+    from ..data.fit import FitError, fit
+    from ..data.human import DataError, load
+
+    results = []
+    for path, mass, speed in HUMAN_TRIALS:
+        name = Path(path).parent.name
+        try:
+            result = fit(load(path, mass, speed), fit_retraction=True)
+        except (DataError, FitError) as error:
+            results.append(dict(trial=name, error=str(error)))
+            continue
+        results.append(dict(trial=name, **result.to_dict()))
+    return results
