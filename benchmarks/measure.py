@@ -218,6 +218,98 @@ def bench_map(repeats=3):
     return out
 
 
+#: The retraction variant beside the fixed leg: the preferred gait's parameters and the
+#: 50 x 50 map, with the swing leg retracting at this rate (rad/s).
+RETRACTION = 1.5
+
+
+def _interleaved(functions: dict, repeats: int, warmup: int = 2) -> dict:
+    """Median and minimum wall time of each function, timed in alternation (A B A B ...)."""
+    for _ in range(warmup):
+        for function in functions.values():
+            function()
+    samples = {name: [] for name in functions}
+    for _ in range(repeats):
+        for name, function in functions.items():
+            start = time.perf_counter()
+            function()
+            samples[name].append(time.perf_counter() - start)
+    return {name: dict(median_s=statistics.median(s), min_s=min(s)) for name, s in samples.items()}
+
+
+def _half_cycle_call(params, speed):
+    """A compiled half cycle (no sensitivities, no samples) from params' periodic start, and
+    its RHS evaluation count."""
+    gait = solve(params, speed)
+    p = params.to_array()
+    x0 = np.zeros(lay.N_SS)
+    x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
+    buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
+    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
+    empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty(0))
+
+    def call():
+        half_cycle(x0, p, RTOL, RTOL * 1e-2, T_MAX, 0, 0.0, *buffers, summary, x_final, *empty)
+
+    call()
+    return call, int(summary[lay.SUM_RHS_EVALUATIONS])
+
+
+def bench_retraction(repeats=3):
+    """The retraction variant against the fixed leg, interleaved: one half cycle (the preferred
+    gait's parameters, omega = RETRACTION) and the 50 x 50 map on all cores."""
+    import pandas as pd
+
+    base = dict(radius=0.3, stiffness=22000.0, angle=25.25)
+    fixed, fixed_nfev = _half_cycle_call(ModelParameters(**base), 1.35)
+    retracting, retracting_nfev = _half_cycle_call(
+        ModelParameters(**base, retraction=RETRACTION), 1.35
+    )
+    half = _interleaved(dict(fixed=fixed, retraction=retracting), 300)
+    workers = os.cpu_count() or 1
+    counts = {}
+
+    def map_run(name, grid):
+        def run_once():
+            with tempfile.TemporaryDirectory() as tmp:
+                path = Path(tmp) / "map.csv"
+                run(grid, path, workers=workers, progress=False)
+                counts[name] = int(pd.read_csv(path)["converged"].sum())
+
+        return run_once
+
+    maps = _interleaved(
+        dict(
+            fixed=map_run("fixed", Grid(**MAP)),
+            retraction=map_run("retraction", Grid(**MAP, retraction=(RETRACTION,))),
+        ),
+        repeats,
+        warmup=1,
+    )
+    points = Grid(**MAP).size
+    return dict(
+        retraction_rate=RETRACTION,
+        half_cycle={
+            name: dict(**half[name], rhs_evaluations=n, ns_per_rhs=half[name]["median_s"] / n * 1e9)
+            for name, n in (("fixed", fixed_nfev), ("retraction", retracting_nfev))
+        },
+        half_cycle_time_ratio=half["retraction"]["median_s"] / half["fixed"]["median_s"],
+        half_cycle_ns_per_rhs_ratio=(half["retraction"]["median_s"] / retracting_nfev)
+        / (half["fixed"]["median_s"] / fixed_nfev),
+        map={
+            name: dict(
+                **maps[name],
+                workers=workers,
+                points=points,
+                limit_cycles=counts[name],
+                limit_cycles_per_s=counts[name] / maps[name]["median_s"],
+            )
+            for name in ("fixed", "retraction")
+        },
+        map_time_per_point_ratio=maps["retraction"]["median_s"] / maps["fixed"]["median_s"],
+    )
+
+
 def bench_startup():
     command = [sys.executable, "-m", "rollerwalk.shoot", "--json"]
     env = dict(os.environ)

@@ -113,6 +113,7 @@ def markdown(results) -> str:
         "coarse default search) and count in the wall time but not in the limit cycles "
         "(profile below).",
         "",
+        *_retraction_lines(results.get("retraction")),
         "## Start-up of `python -m rollerwalk.shoot --json`",
         "",
         f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
@@ -146,3 +147,41 @@ def markdown(results) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def _met(ratio: float, limit: float = 1.2) -> str:
+    return "met" if ratio <= limit else "missed"
+
+
+def _retraction_lines(r) -> list[str]:
+    """The retraction variant beside the fixed leg (target: within 20 % of its speed)."""
+    if not r:
+        return []
+    h, m = r["half_cycle"], r["map"]
+    lines = [
+        f"## Retraction variant (omega = {r['retraction_rate']} rad/s) beside the fixed leg",
+        "",
+        "Interleaved repetitions in one run (fixed, retracting, fixed, ...): medians and minima.",
+        "",
+        "| | fixed leg | retraction | ratio |",
+        "|---|---|---|---|",
+        f"| half cycle (median / min) | {h['fixed']['median_s'] * 1e6:.1f} / "
+        f"{h['fixed']['min_s'] * 1e6:.1f} us | {h['retraction']['median_s'] * 1e6:.1f} / "
+        f"{h['retraction']['min_s'] * 1e6:.1f} us | {r['half_cycle_time_ratio']:.2f} |",
+        f"| ns per RHS evaluation | {h['fixed']['ns_per_rhs']:.0f} | "
+        f"{h['retraction']['ns_per_rhs']:.0f} | {r['half_cycle_ns_per_rhs_ratio']:.2f} |",
+        f"| 50 x 50 map, {m['fixed']['workers']} workers (median) | "
+        f"{m['fixed']['median_s']:.2f} s, "
+        f"{m['fixed']['limit_cycles_per_s']:.0f} limit cycles/s | "
+        f"{m['retraction']['median_s']:.2f} s, "
+        f"{m['retraction']['limit_cycles_per_s']:.0f} limit cycles/s | "
+        f"{r['map_time_per_point_ratio']:.2f} |",
+        "",
+        "Target: the retraction variant within 20 % of the fixed leg's speed (ratio <= 1.2): "
+        f"half cycle per RHS evaluation **{_met(r['half_cycle_ns_per_rhs_ratio'])}**, "
+        f"map per point **{_met(r['map_time_per_point_ratio'])}**. The "
+        "retracting gait is a different gait (other step length and RHS count), so the half "
+        "cycle is compared per RHS evaluation as well as in total.",
+        "",
+    ]
+    return lines

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-STUDIES = ("half_cycle", "limit_cycle", "map", "startup", "profile")
+STUDIES = ("half_cycle", "limit_cycle", "map", "retraction", "startup", "profile")
 
 
 def measure_all(names=STUDIES) -> dict:
