@@ -16,7 +16,15 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-STUDIES = ("half_cycle", "limit_cycle", "map", "retraction", "startup", "profile")
+#: Result key -> the study in benchmarks/measure.py that computes it, in run order.
+STUDIES = {
+    "half_cycle": "bench_half_cycle",
+    "limit_cycle": "bench_limit_cycles",
+    "map": "bench_map",
+    "retraction": "bench_retraction",
+    "startup": "bench_startup",
+    "profile": "bench_profile",
+}
 
 
 def measure_all(names=STUDIES) -> dict:
@@ -31,7 +39,7 @@ def measure_all(names=STUDIES) -> dict:
     )
     for name in names:
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
-        results[name], results["host"][name] = measure.host_state(getattr(measure, f"bench_{name}"))
+        results[name], results["host"][name] = measure.host_state(getattr(measure, STUDIES[name]))
     return results
 
 

@@ -121,3 +121,9 @@ def test_derive_summary_prints_the_equations_of_motion(tmp_path):
     out = _run([sys.executable, "-m", "derive", "summary"], tmp_path)
     assert out.returncode == 0, out.stderr
     assert "theta'' = " in out.stdout and "single_support.ss_rhs" in out.stdout
+
+
+def test_every_benchmark_study_exists():
+    from benchmarks import measure, run
+
+    assert all(callable(getattr(measure, study)) for study in run.STUDIES.values())
