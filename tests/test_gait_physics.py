@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from conftest import residual_jacobians
 
 from derive.reference import lambdified_half_cycle
 from rollerwalk import simulate
@@ -77,20 +78,7 @@ def test_map_jacobian_matches_finite_differences(preferred_gait):
 
 def test_residual_jacobian_matches_finite_differences(preferred_gait):
     """The shooter's exact 4x2 residual Jacobian (incl. the speed row) vs central differences."""
-    p = preferred_gait.params.to_array()
-    u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot]) * (1 + 1e-3)
-    jac = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2).jac
-    h = 1e-6
-    fd = np.column_stack(
-        [
-            (
-                residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
-                - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
-            )
-            / (2 * h)
-            for e in np.eye(2)
-        ]
-    )
+    jac, fd = residual_jacobians(preferred_gait, 1.35)
     np.testing.assert_allclose(jac, fd, atol=1e-6 * np.abs(fd).max())
 
 

@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import residual_jacobians
 
 from rollerwalk import ModelParameters, simulate, solve
-from rollerwalk.core.shooting import residual
 
 REFERENCE = json.loads((Path(__file__).parent / "data" / "fixed_leg_reference.json").read_text())
 PREFERRED = dict(radius=0.3, stiffness=22000.0, angle=25.25)
@@ -114,20 +114,7 @@ def test_retraction_multipliers_equal_finite_differences(retracting):
 
 
 def test_retraction_residual_jacobian_equals_finite_differences(retracting):
-    p = retracting.params.to_array()
-    u = np.array([retracting.initial_L, retracting.initial_theta_dot]) * (1 + 1e-3)
-    jac = residual(u, p, 1.35, 1e-12, 1e-14, 10.0, 2).jac
-    h = 1e-6
-    fd = np.column_stack(
-        [
-            (
-                residual(u + h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
-                - residual(u - h * e, p, 1.35, 1e-13, 1e-15, 10.0, 0).r
-            )
-            / (2 * h)
-            for e in np.eye(2)
-        ]
-    )
+    jac, fd = residual_jacobians(retracting, 1.35)
     np.testing.assert_allclose(jac, fd, rtol=1e-6, atol=1e-6 * np.abs(fd).max())
     # the time terms matter: without them the speed row would be off by far more
     assert abs(jac[3, 0]) > 1e-3
