@@ -12,7 +12,8 @@ import pandas as pd
 import pytest
 
 from rollerwalk import ModelParameters, solve
-from rollerwalk.solve.sweep import COLUMNS, Grid, finished_indices, run
+from rollerwalk.solve.sweep import COLUMNS, Grid, run
+from rollerwalk.solve.sweep_file import SweepFile
 
 SMALL = Grid(
     radius=(0.3,), stiffness=(20000.0, 22000.0, 24000.0), angle=(24.0, 25.25, 26.5), speed=(1.35,)
@@ -56,7 +57,8 @@ def test_torn_last_line_is_dropped(tmp_path):
     out = run(SMALL, tmp_path / "map.csv", workers=1, progress=False)
     text = out.read_text()
     out.write_text(text + "9,0.3,24000")  # a row cut short by a kill
-    assert finished_indices(out) == set(range(SMALL.size))
+    with SweepFile(out, SMALL, COLUMNS) as target:
+        assert target.done == set(range(SMALL.size))
     assert out.read_text() == text
 
 
@@ -87,7 +89,7 @@ def test_killed_sweep_resumes_without_lost_or_duplicated_rows(tmp_path):
         time.sleep(0.02)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
-    partial = finished_indices(out)
+    partial = pd.read_csv(out)
     assert 0 < len(partial) < 144, "the kill must land mid-sweep"
     subprocess.run(args, check=True, capture_output=True, timeout=600)
     table = pd.read_csv(out)
@@ -150,4 +152,5 @@ def test_not_a_sweep_table_is_refused(tmp_path):
         capture_output=True,
         text=True,
     )
-    assert out.returncode == 2 and "not a rollerwalk sweep table" in out.stderr
+    assert out.returncode == 2 and "is not a rollerwalk sweep" in out.stderr
+    assert bogus.read_text() == "a,b\n1,2\n"

@@ -11,12 +11,13 @@ Exit status: 0 done, 2 bad input.
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from ..model.parameters import ModelParameters, ParameterError
-from ..solve.sweep import Grid, run
+from ..solve.sweep import MAX_POINTS, Grid, SweepInterrupted, run
 from .common import Parser, exit_cli
 
 
@@ -28,6 +29,11 @@ def parse_axis(text: str) -> tuple[float, ...]:
             count = int(count)
             if count < 1:
                 raise ValueError
+            if count > MAX_POINTS:
+                raise argparse.ArgumentTypeError(
+                    f"axis {text!r} has {count:,} values, more than the {MAX_POINTS:,} points one "
+                    "sweep takes: split it into chunks (one --out each)"
+                )
             return tuple(float(v) for v in np.linspace(float(start), float(stop), count))
         return tuple(float(v) for v in text.split(","))
     except ValueError:
@@ -89,6 +95,9 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
             scheduler=args.scheduler,
             progress=not args.no_progress,
         )
+    except SweepInterrupted as stop:
+        print(f"{parser.prog}: {stop}", file=sys.stderr)
+        return stop.exit_status
     except (ParameterError, OSError) as error:
         parser.error(str(error))
     if out.suffix == ".parquet":

@@ -10,13 +10,18 @@ stopped and never repeats or loses a point.  A point without a gait is a row wit
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import itertools
 import math
 import os
+import queue
+import re
+import signal
 import sys
-from concurrent.futures import ProcessPoolExecutor, as_completed
+import threading
+import time
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
@@ -24,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ModelParameters, ParameterError, check_speed
+from .sweep_file import SweepFile
 
 #: Grid axes, in index order (the last one varies fastest).
 AXES = ("radius", "stiffness", "angle", "speed", "retraction")
@@ -86,6 +92,12 @@ class Grid:
         values = tuple(tuple(float(v) for v in getattr(self, a)) for a in AXES)
         if any(len(v) == 0 for v in values):
             raise ParameterError("every axis needs at least one value")
+        size = math.prod(len(v) for v in values)
+        if size > MAX_POINTS:
+            raise ParameterError(
+                f"the grid has {size:,} points, more than the {MAX_POINTS:,} one sweep takes: "
+                "split it into chunks (one --out each) or coarsen an axis"
+            )
         object.__setattr__(self, "axes_values", values)
         for r, k, a, v, w in itertools.product(*({min(x), max(x)} for x in values)):
             self.params(r, k, a, w)  # validates the corners (the domain is a box)
@@ -181,22 +193,6 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
     return rows
 
 
-def finished_indices(path: Path) -> set[int]:
-    """Indices already in the CSV at ``path``; a torn last line (from a kill) is removed."""
-    if not path.exists():
-        return set()
-    data = path.read_bytes()
-    if data and not data.endswith(b"\n"):
-        data = data[: data.rfind(b"\n") + 1]
-        path.write_bytes(data)
-    lines = data.decode().splitlines()
-    if not lines:
-        return set()
-    if lines[0].split(",") != list(COLUMNS):
-        raise ParameterError(f"{path} exists but is not a rollerwalk sweep table")
-    return {int(line.split(",", 1)[0]) for line in lines[1:] if line}
-
-
 def solve_line_csv(grid: Grid, line: list[int]) -> tuple[int, str]:
     """(number of rows, their CSV lines): what a worker sends back, so that the process
     writing the file does no per-row work while the workers compute."""
@@ -211,6 +207,22 @@ def _solve_line_remote(args):
     return solve_line_csv(grid, line)
 
 
+class SweepInterrupted(Exception):
+    """SIGINT or SIGTERM stopped a sweep; every row finished before it is in the file."""
+
+    def __init__(self, signum: int, written: int, total: int, out: Path):
+        self.signum, self.written, self.total, self.out = signum, written, total, out
+        name = signal.Signals(signum).name
+        super().__init__(
+            f"interrupted by {name}: {written} of {total} points are in {out}; run the same "
+            "command again to resume"
+        )
+
+    @property
+    def exit_status(self) -> int:
+        return 128 + self.signum
+
+
 def run(
     grid: Grid,
     out: Path,
@@ -219,24 +231,50 @@ def run(
     scheduler: str | None = None,
     progress: bool = True,
 ) -> Path:
-    """Solve every grid point not already in ``out`` (CSV), appending rows as lines finish."""
-    out = Path(out)
-    done = finished_indices(out)
-    todo = [[i for i in line if i not in done] for line in grid.lines()]
-    todo = [line for line in todo if line]
-    new_file = not out.exists() or out.stat().st_size == 0
-    with open(out, "a", newline="") as handle:
-        if new_file:
-            csv.DictWriter(handle, fieldnames=COLUMNS).writeheader()
-            handle.flush()
-        bar = _progress(grid.size, len(done), progress)
-        for count, text in _execute(grid, todo, workers, scheduler):
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-            bar.update(count)
-        bar.close()
-    return out
+    """Solve every grid point not already in ``out`` (CSV), appending rows as lines finish.
+
+    The file is a contract (:mod:`rollerwalk.solve.sweep_file`): a foreign file or a sweep of
+    another grid is refused untouched, and so is a second writer.  SIGINT/SIGTERM stop the
+    sweep within a second or two with every finished row written (:class:`SweepInterrupted`).
+    """
+    with SweepFile(out, grid, COLUMNS) as target:
+        todo = [[i for i in line if i not in target.done] for line in grid.lines()]
+        todo = [line for line in todo if line]
+        written = len(target.done)
+        bar = _progress(grid.size, written, progress)
+        try:
+            with _interrupts() as caught:
+                for count, text in _execute(grid, todo, workers, scheduler, caught):
+                    target.write(text)
+                    written += count
+                    bar.update(count)
+                    if caught:
+                        break
+        finally:
+            bar.close()
+        if caught:
+            raise SweepInterrupted(caught[0], written, grid.size, Path(out))
+    return Path(out)
+
+
+@contextlib.contextmanager
+def _interrupts():
+    """Record SIGINT / SIGTERM in the yielded list instead of raising (main thread only), so
+    the loop can stop the workers and keep what was written; the old handlers come back after."""
+    caught: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield caught
+        return
+
+    def handler(signum, _frame):
+        caught.append(signum)
+
+    previous = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield caught
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
 
 
 def _progress(total, initial, enabled):
@@ -252,30 +290,133 @@ def _progress(total, initial, enabled):
     )
 
 
-def _execute(grid, lines, workers, scheduler):
+#: Largest grid one sweep takes: its index is held in memory and its table is one file.
+MAX_POINTS = 1_000_000
+#: Dask: how long a scheduler may take to answer, and to be without workers, before the
+#: sweep stops with a message (s).
+SCHEDULER_TIMEOUT_S = 5.0
+WORKERLESS_TIMEOUT_S = 30.0
+#: How often the main loop wakes to notice a signal or a lost cluster (s).
+POLL_S = 0.25
+
+
+def _die_with_parent() -> None:
+    """In a sweep process: be killed when the sweep's main process dies (Linux
+    PR_SET_PDEATHSIG), and leave SIGINT / SIGTERM to the main process, which stops us."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1 = PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # not Linux: the parent still terminates the pool
+        pass
+    if os.getppid() == 1:  # the parent died before prctl took effect
+        os._exit(1)
+
+
+def _worker(grid, tasks, results) -> None:
+    """A sweep process: solve lines from ``tasks`` until the None sentinel."""
+    _die_with_parent()
+    while (line := tasks.get()) is not None:
+        results.put(solve_line_csv(grid, line))
+
+
+def _execute(grid, lines, workers, scheduler, caught):
     """Yield each line's (row count, CSV text) as it completes: Dask if a scheduler is given,
-    else processes."""
+    else forked processes.  Stops at once when ``caught`` (signals) is non-empty: the
+    processes are killed, whatever they were computing is dropped (it was not written)."""
     if not lines:
         return
     if scheduler:
-        try:
-            from dask.distributed import Client
-            from dask.distributed import as_completed as dask_completed
-        except ImportError:
-            raise ParameterError(
-                "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
-            ) from None
-        with Client(scheduler) as client:
-            futures = client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False)
-            for future in dask_completed(futures):
-                yield future.result()
+        yield from _execute_dask(grid, lines, scheduler, caught)
         return
-    workers = workers or os.cpu_count() or 1
+    workers = min(workers or os.cpu_count() or 1, len(lines))
     if workers == 1:
         for line in lines:
+            if caught:
+                return
             yield solve_line_csv(grid, line)
         return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("fork")) as pool:
-        futures = [pool.submit(solve_line_csv, grid, line) for line in lines]
-        for future in as_completed(futures):
-            yield future.result()
+    context = get_context("fork")
+    tasks, results = context.Queue(), context.Queue()
+    for line in lines:
+        tasks.put(line)
+    for _ in range(workers):
+        tasks.put(None)
+    processes = [
+        context.Process(target=_worker, args=(grid, tasks, results), daemon=True)
+        for _ in range(workers)
+    ]
+    for process in processes:
+        process.start()
+    try:
+        for _ in lines:
+            while True:
+                if caught:
+                    return
+                try:
+                    item = results.get(timeout=POLL_S)
+                    break
+                except queue.Empty:
+                    lost = [p for p in processes if p.exitcode not in (None, 0)]
+                    if lost and not caught:
+                        raise ParameterError(
+                            f"a sweep process died (exit code {lost[0].exitcode}); the rows "
+                            "finished so far are kept: run the same command to resume"
+                        ) from None
+            yield item
+    finally:
+        for process in processes:
+            if process.is_alive():
+                process.kill()
+        for process in processes:
+            process.join()
+        for q in (tasks, results):
+            q.cancel_join_thread()
+            q.close()
+
+
+def _execute_dask(grid, lines, scheduler, caught):
+    try:
+        from dask.distributed import Client
+        from dask.distributed import as_completed as dask_completed
+    except ImportError:
+        raise ParameterError(
+            "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
+        ) from None
+    if not re.fullmatch(r"(tcp|tls|inproc|ucx)://[^\s/:]+(:\d+)?", scheduler):
+        raise ParameterError(
+            f"--scheduler {scheduler!r} is not a Dask scheduler address (e.g. tcp://host:8786)"
+        )
+    try:
+        client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+    except (OSError, TimeoutError) as error:
+        raise ParameterError(f"no Dask scheduler answers at {scheduler}: {error}") from None
+    try:
+        futures = client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False)
+        pending = dask_completed(futures)
+        workerless_since = None
+        remaining = len(futures)
+        while remaining:
+            if caught:
+                return
+            batch = pending.next_batch(block=False)
+            if not batch:
+                if not client.scheduler_info().get("workers"):
+                    workerless_since = workerless_since or time.monotonic()
+                    if time.monotonic() - workerless_since > WORKERLESS_TIMEOUT_S:
+                        raise ParameterError(
+                            f"the Dask cluster at {scheduler} has had no workers for "
+                            f"{WORKERLESS_TIMEOUT_S:.0f} s; the rows finished so far are kept: "
+                            "start workers and run the same command to resume"
+                        )
+                else:
+                    workerless_since = None
+                time.sleep(POLL_S)
+                continue
+            for future in batch:
+                remaining -= 1
+                yield future.result()
+    finally:
+        client.close()

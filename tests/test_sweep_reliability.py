@@ -1,0 +1,235 @@
+"""Sweeps lose nothing and never crash (issue: lose nothing, never crash): the output file is
+a contract checked on resume, one writer at a time, signals stop a sweep within 2 s with every
+finished row kept, workers die with the sweep, write errors stop it at once, and grids too
+large to run are refused before any work."""
+
+import os
+import resource
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SWEEP = [sys.executable, "-m", "rollerwalk.sweep", "--no-progress"]
+#: 3600 points at rtol 1e-12, several seconds on one worker: long enough to interrupt.
+GRID = ["--stiffness", "15000:35000:60", "--angle", "20:30:60", "--rtol", "1e-12"]
+POINTS = 3600
+
+
+def _sweep(*args, timeout=600, **kwargs):
+    return subprocess.run(
+        [*SWEEP, *args], capture_output=True, text=True, timeout=timeout, **kwargs
+    )
+
+
+def _rows(path):
+    return path.read_text().count("\n") - 1 if path.exists() else 0
+
+
+def _start(out, *extra):
+    return subprocess.Popen(
+        [*SWEEP, *GRID, "--out", str(out), *extra],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+
+
+def _wait_rows(out, n, timeout=300):
+    deadline = time.time() + timeout
+    while time.time() < deadline and _rows(out) < n:
+        time.sleep(0.02)
+    assert _rows(out) >= n
+
+
+@pytest.mark.parametrize("content", [b"my notes\nkeep me\n", bytes(range(256)) * 8])
+def test_foreign_file_is_refused_untouched(tmp_path, content):
+    target = tmp_path / "notes.csv"
+    target.write_bytes(content)
+    out = _sweep("--out", str(target))
+    assert out.returncode == 2 and out.stderr.count("\n") == 1
+    assert "not a rollerwalk sweep" in out.stderr
+    assert target.read_bytes() == content
+
+
+def test_out_that_is_not_a_regular_file_is_refused(tmp_path):
+    fifo = tmp_path / "pipe.csv"
+    os.mkfifo(fifo)
+    out = _sweep("--out", str(fifo), timeout=30)
+    assert out.returncode == 2 and "not a regular file" in out.stderr
+
+
+@pytest.mark.parametrize(
+    "change, fragment",
+    [
+        (["--mass", "70"], "parameters.mass 80.0 -> 70.0"),
+        (["--rtol", "1e-9"], "parameters.rtol"),
+        (["--stiffness", "20000"], "axes.stiffness"),
+    ],
+)
+def test_resume_with_other_grid_or_parameters_is_refused(tmp_path, change, fragment):
+    out = tmp_path / "map.csv"
+    first = _sweep(
+        "--stiffness", "20000,22000", "--angle", "25", "--out", str(out), "--workers", "1"
+    )
+    assert first.returncode == 0, first.stderr
+    before = out.read_bytes()
+    args = ["--stiffness", "20000,22000", "--angle", "25", "--out", str(out), "--workers", "1"]
+    if change[0] == "--stiffness":
+        args[1] = change[1]
+    else:
+        args += change
+    again = _sweep(*args)
+    assert again.returncode == 2 and fragment in again.stderr, again.stderr
+    assert out.read_bytes() == before
+
+
+def test_second_writer_is_refused_and_every_point_is_written_once(tmp_path):
+    out = tmp_path / "map.csv"
+    first = _start(out, "--workers", "1")
+    _wait_rows(out, 5)
+    second = _sweep(*GRID, "--out", str(out), "--workers", "1", timeout=60)
+    assert second.returncode == 2 and "being written by another sweep" in second.stderr
+    assert first.wait(timeout=600) == 0
+    table = pd.read_csv(out)
+    assert len(table) == POINTS and table["index"].is_unique
+
+
+@pytest.mark.parametrize("signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signal_stops_within_2_s_keeps_every_row_and_resumes(tmp_path, signum, status):
+    out = tmp_path / "map.csv"
+    process = _start(out, "--workers", "2")
+    _wait_rows(out, 20)
+    os.killpg(process.pid, signum)  # as Ctrl-C does: the whole process group
+    start = time.time()
+    process.wait(timeout=30)
+    assert time.time() - start < 2.0
+    assert process.returncode == status
+    stderr = process.stderr.read()
+    assert stderr.count("\n") == 1 and "run the same command again to resume" in stderr
+    assert "Traceback" not in stderr
+    kept = pd.read_csv(out)
+    assert kept["index"].is_unique and 0 < len(kept) < POINTS
+    resumed = _sweep(*GRID, "--out", str(out), "--workers", "2")
+    assert resumed.returncode == 0, resumed.stderr
+    table = pd.read_csv(out)
+    assert len(table) == POINTS and table["index"].is_unique
+    pd.testing.assert_frame_equal(
+        table.set_index("index").loc[kept["index"]].reset_index(),
+        kept.reset_index(drop=True),
+        check_like=True,
+    )
+
+
+def _children(pid):
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                found.add(int(entry.name))
+    return found
+
+
+def _alive(pid):
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_workers_die_with_a_killed_sweep(tmp_path):
+    out = tmp_path / "map.csv"
+    process = _start(out, "--workers", "2")
+    _wait_rows(out, 5)
+    workers = _children(process.pid)
+    assert len(workers) >= 2
+    os.kill(process.pid, signal.SIGKILL)  # the main process only, not its group
+    process.wait()
+    deadline = time.time() + 10
+    while time.time() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.1)
+    assert not any(_alive(w) for w in workers)
+
+
+def test_a_write_error_stops_the_sweep_at_once_with_one_line(tmp_path):
+    """A file-size limit (RLIMIT_FSIZE, as a full disk would) makes the writes fail."""
+    out = tmp_path / "map.csv"
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (20_000, 20_000))
+
+    start = time.time()
+    result = subprocess.run(
+        [*SWEEP, *GRID, "--out", str(out), "--workers", "1"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        preexec_fn=limit,
+    )
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert "cannot write" in result.stderr and "resume" in result.stderr
+    assert _rows(out) < POINTS
+    assert time.time() - start < 30
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--stiffness", "15000:35000:10000000"],
+        ["--stiffness", "15000:35000:10000", "--angle", "20:30:10000", "--speed", "1:2:10000"],
+    ],
+)
+def test_oversized_grid_is_refused_before_any_work(tmp_path, args):
+    start = time.time()
+    out = _sweep(*args, "--out", str(tmp_path / "big.csv"), timeout=60)
+    assert out.returncode == 2 and out.stderr.count("\n") == 1
+    assert "split it into chunks" in out.stderr
+    assert not (tmp_path / "big.csv").exists()
+    assert time.time() - start < 10
+
+
+def test_fit_grid_too_large_is_refused(tmp_path):
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rollerwalk.fit",
+            str(ROOT / "data" / "gatk-subject7" / "rawdata.txt"),
+            "--mass",
+            "67",
+            "--speed",
+            "1",
+            "--grid",
+            "100000",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=tmp_path,
+    )
+    assert (
+        out.returncode == 2
+        and "split it into chunks" in out.stderr
+        and "Traceback" not in out.stderr
+    )
+
+
+@pytest.mark.parametrize("address", ["garbage", "http://127.0.0.1:8786", "tcp://127.0.0.1:9"])
+def test_bad_dask_scheduler_fails_within_5_s(tmp_path, address):
+    pytest.importorskip("distributed")
+    start = time.time()
+    out = _sweep("--out", str(tmp_path / "m.csv"), "--scheduler", address, timeout=60)
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
+    assert time.time() - start < 8  # 5 s for the scheduler plus the interpreter's start-up
