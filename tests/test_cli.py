@@ -98,3 +98,17 @@ def test_unwritable_output_path_is_reported(tmp_path):
     out = run("--csv", str(tmp_path / "missing-dir" / "x.csv"))
     assert out.returncode == 2 and "cannot write output" in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_json_of_a_failed_start_is_strict_json():
+    """No start simulates at 10 m/s: the residual is infinite and the start NaN; the output
+    must still parse with a strict parser (null, and not_finite says what it was)."""
+
+    def reject(constant):
+        raise ValueError(f"non-standard JSON constant {constant}")
+
+    out = run("--json", "--speed", "10")
+    assert out.returncode == 1
+    result = json.loads(out.stdout, parse_constant=reject)
+    assert result["converged"] is False and result["residual_norm"] is None
+    assert result["not_finite"]["residual_norm"] == "inf"

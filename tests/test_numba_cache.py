@@ -6,10 +6,12 @@ The digest covers rollerwalk/core/ and generated/; that is enough only while eve
 function lives there and the core imports nothing else of ours: both are checked here."""
 
 import ast
+import json
 import os
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -225,3 +227,70 @@ def test_editing_a_core_file_recompiles(tmp_path):
     phases.write_text(phases.read_text() + "# an edit\n")
     hits, misses, moved = _probe(copy)
     assert moved != first and misses >= 3 and hits == 0
+
+
+DAMAGE = {
+    "data truncated to half": (".nbc", lambda b: b[: len(b) // 2]),
+    "data garbage": (".nbc", lambda b: bytes(range(256)) * 4),
+    "data empty": (".nbc", lambda b: b""),
+    "index truncated to half": (".nbi", lambda b: b[: len(b) // 2]),
+    "index garbage": (".nbi", lambda b: b"\x80\x04garbage" * 10),
+    "index empty": (".nbi", lambda b: b""),
+}
+
+
+@pytest.fixture(scope="module")
+def warm_cache(tmp_path_factory):
+    """A copy of the warm cache of the current sources (so damaging it costs one small
+    recompile, not a full one)."""
+    _probe(ROOT)
+    source = cache.generated_dir() / "__pycache__" / "numba"
+    digest = cache.source_digest()
+    copy = tmp_path_factory.mktemp("cache") / digest
+    shutil.copytree(source / digest, copy)
+    return copy
+
+
+@pytest.mark.parametrize("damage", sorted(DAMAGE))
+def test_a_damaged_cache_entry_is_discarded_and_recompiled(warm_cache, tmp_path, damage):
+    suffix, corrupt = DAMAGE[damage]
+    cache_dir = tmp_path / "cache"
+    shutil.copytree(warm_cache, cache_dir)
+    # the energy kernel: called from Python for every gait's total energy, cheap to recompile
+    victims = sorted(cache_dir.rglob(f"single_support.ss_energy-*{suffix}"))
+    assert victims, sorted(p.name for p in cache_dir.rglob("*"))[:20]
+    for victim in victims:
+        victim.write_bytes(corrupt(victim.read_bytes()))
+    env = {k: v for k, v in os.environ.items()}
+    env["NUMBA_CACHE_DIR"] = str(cache_dir)
+    run = lambda: subprocess.run(  # noqa: E731
+        [sys.executable, "-m", "rollerwalk.shoot", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+        cwd=ROOT,
+    )
+    first = run()
+    assert first.returncode == 0, first.stderr
+    assert json.loads(first.stdout)["converged"] is True
+    if first.stderr:  # data that happens to be a valid empty pickle may just miss silently
+        assert first.stderr.count("\n") == 1 and "damaged compiled-kernel cache" in first.stderr
+    second = run()  # healed: no warning, same answer
+    assert second.returncode == 0 and not second.stderr
+    assert json.loads(second.stdout) == json.loads(first.stdout)
+
+
+def test_unwritable_cache_home_falls_back_to_a_temporary_folder(
+    fake_package, clean_cache_env, capsys, tmp_path
+):
+    """A read-only package and a home that cannot hold a cache (here its parent is a file,
+    which stops even root) fall back to a per-user temporary folder, said once."""
+    package, generated = fake_package
+    blocker = tmp_path / "not-a-folder"
+    blocker.write_text("")
+    clean_cache_env.setenv("XDG_CACHE_HOME", str(blocker / "cache"))
+    clean_cache_env.setattr(cache, "_writable", lambda d: False)
+    chosen = cache.configure(package, generated)
+    assert chosen.startswith(tempfile.gettempdir()) and os.access(chosen, os.W_OK)
+    assert capsys.readouterr().err.count("\n") == 1

@@ -8,14 +8,13 @@ Exit status: 0 fitted, 1 no fit, 2 bad input.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
 from ..data.human import DataError, load
 from ..model.parameters import ParameterError
-from .common import Parser, exit_cli
+from .common import Parser, exit_cli, strict_json
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
@@ -64,7 +63,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         return 1
     plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
     fit_figure(result).savefig(plot, dpi=110)
-    print(json.dumps(result.to_dict(), indent=2) if args.json else format_report(result))
+    print(strict_json(result.to_dict()) if args.json else format_report(result))
     if not args.json:
         print(f"  figure: {plot}")
     return 0

@@ -8,12 +8,11 @@ Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 
 from ..model import paper
 from ..model.parameters import ModelParameters, ParameterError
-from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number
+from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number, strict_json
 
 PAPER_PREFERRED = dict(
     radius=paper.RADIUS,
@@ -118,7 +117,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
         parser.error(str(error))
     result = gait.to_dict()
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(strict_json(result))
     else:
         print(format_table(result))
     if not gait.converged:

@@ -11,8 +11,13 @@ data/, report/, cli/) change freely.
 
 ``<base>`` is ``__pycache__/numba`` inside the generated kernels' folder (machine code beside the
 code it was compiled from; older digests there are removed), or, when the package is not
-writable, a per-user ``~/.cache/rollerwalk/numba``.  A
-``NUMBA_CACHE_DIR`` chosen by the user is left alone.
+writable, a per-user ``~/.cache/rollerwalk/numba``, or, when that cannot be created either (a
+service account without a home), a per-user folder in the temporary directory (said once on
+stderr).  A ``NUMBA_CACHE_DIR`` chosen by the user is left alone.
+
+The cache heals itself: a damaged or unreadable entry (a truncated or garbage ``.nbi`` index or
+``.nbc`` data file) is discarded with one warning line and the function is compiled again,
+instead of failing every later run (:func:`install_self_healing`).
 """
 
 from __future__ import annotations
@@ -20,6 +25,8 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
+import sys
+import tempfile
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parent.parent
@@ -73,7 +80,8 @@ def _remove_older(base: Path, keep: str) -> None:
 
 def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | None:
     """Point numba at the cache directory of the current sources; return it (None when the
-    user chose ``NUMBA_CACHE_DIR``)."""
+    user chose ``NUMBA_CACHE_DIR``).  Installs the self-healing cache loader either way."""
+    install_self_healing()
     if os.environ.get("NUMBA_CACHE_DIR"):
         return None
     generated = generated_dir() if generated is None else generated
@@ -85,7 +93,7 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
         base = (
             Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"
         )
-    cache_dir = str(base / digest)
+    cache_dir = _usable(base / digest)
     os.environ["NUMBA_CACHE_DIR"] = cache_dir
     try:  # numba may already be imported by the caller: update its live config too
         from numba.core import config
@@ -94,3 +102,83 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
     except ImportError:  # pragma: no cover - numba is a hard dependency
         pass
     return cache_dir
+
+
+def _usable(directory: Path) -> str:
+    """``directory`` if it can be created and written, else a per-user temporary one."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        if os.access(directory, os.W_OK):
+            return str(directory)
+    except OSError:
+        pass
+    fallback = Path(tempfile.gettempdir()) / f"rollerwalk-numba-{os.getuid()}" / directory.name
+    fallback.mkdir(parents=True, exist_ok=True)
+    print(
+        f"rollerwalk: {directory.parent} is not writable; caching compiled kernels in "
+        f"{fallback.parent} instead",
+        file=sys.stderr,
+    )
+    return str(fallback)
+
+
+_warned = False
+
+
+def _discard(path: str, error: BaseException) -> None:
+    """Remove a damaged cache file, saying so once per process."""
+    global _warned
+    try:
+        os.unlink(path)
+    except OSError:
+        pass
+    if not _warned:
+        _warned = True
+        print(
+            f"rollerwalk: discarded a damaged compiled-kernel cache entry ({Path(path).name}: "
+            f"{type(error).__name__}); compiling it again",
+            file=sys.stderr,
+        )
+
+
+def install_self_healing() -> None:
+    """Make numba treat a damaged cache entry as a cache miss (discarded, then recompiled and
+    saved anew) instead of raising UnpicklingError / EOFError on every later run."""
+    try:
+        from numba.core import caching
+    except ImportError:  # pragma: no cover - numba is a hard dependency
+        return
+    files, cache = caching.IndexDataCacheFile, caching.Cache
+    if getattr(files, "_rollerwalk_heals", False):
+        return
+    load_index, load_data, load_overload = files._load_index, files._load_data, cache._load_overload
+
+    def _load_index(self):
+        try:
+            return load_index(self)
+        except Exception as error:
+            _discard(self._index_path, error)
+            return {}
+
+    def _load_data(self, name):
+        try:
+            return load_data(self, name)
+        except OSError:
+            raise
+        except Exception as error:
+            _discard(self._data_path(name), error)
+            raise OSError("damaged cache data") from error  # numba's load() treats as a miss
+
+    def _load_overload(self, sig, target_context):
+        try:
+            return load_overload(self, sig, target_context)
+        except Exception as error:
+            _discard(self._cache_file._index_path, error)
+            return None
+
+    files._load_index, files._load_data, cache._load_overload = (
+        _load_index,
+        _load_data,
+        _load_overload,
+    )
+    files._rollerwalk_heals = True
