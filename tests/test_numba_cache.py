@@ -294,3 +294,64 @@ def test_unwritable_cache_home_falls_back_to_a_temporary_folder(
     chosen = cache.configure(package, generated)
     assert chosen.startswith(tempfile.gettempdir()) and os.access(chosen, os.W_OK)
     assert capsys.readouterr().err.count("\n") == 1
+
+
+DEBIAN_PYTHON = Path("/usr/bin/python3.11")
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(
+    os.geteuid() != 0 or not DEBIAN_PYTHON.exists(),
+    reason="needs root (to switch to uid 65534) and a system Python 3.11",
+)
+def test_read_only_install_as_a_service_account_without_home():
+    """The package installed read-only (as a wheel lays it out: rollerwalk/ with generated/
+    inside), run as uid 65534 with HOME=/nonexistent: the gait is printed; the compiled
+    kernels go to a per-user temporary folder, said in one line."""
+    import site
+
+    # pytest's tmp_path lies under a root-only folder: the service account needs its own
+    top = Path(tempfile.mkdtemp(prefix="rollerwalk-ro-"))
+    top.chmod(0o755)
+    site_dir = top / "site"
+    shutil.copytree(PACKAGE, site_dir / "rollerwalk", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(
+        ROOT / "generated",
+        site_dir / "rollerwalk" / "generated",
+        ignore=shutil.ignore_patterns("__pycache__"),
+    )
+    for path in [site_dir, *site_dir.rglob("*")]:
+        path.chmod(0o555 if path.is_dir() else 0o444)
+    dependencies = next(p for p in site.getsitepackages() if p.endswith("site-packages"))
+    scratch = Path(tempfile.gettempdir()) / "rollerwalk-numba-65534"
+    shutil.rmtree(scratch, ignore_errors=True)
+    env = {
+        "HOME": "/nonexistent",
+        "PATH": "/usr/bin:/bin",
+        "PYTHONPATH": f"{site_dir}:{dependencies}",
+    }
+    out = subprocess.run(
+        [
+            "setpriv",
+            "--reuid=65534",
+            "--regid=65534",
+            "--clear-groups",
+            str(DEBIAN_PYTHON),
+            "-m",
+            "rollerwalk.shoot",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+        cwd="/",
+    )
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["converged"] is True
+    assert out.stderr.count("\n") == 1 and "not writable" in out.stderr, out.stderr
+    assert list(scratch.rglob("*.nbi"))
+    shutil.rmtree(scratch, ignore_errors=True)
+    for path in [top, *top.rglob("*")]:
+        path.chmod(0o755)
+    shutil.rmtree(top, ignore_errors=True)
