@@ -124,3 +124,39 @@ def test_event_located_on_guard(preferred_gait):
         np.radians(params.angle)
     )
     assert abs(guard) < 1e-12
+
+
+@pytest.mark.slow
+def test_reported_residual_is_the_stored_half_cycles():
+    """The residual a Gait reports is that of the half cycle it stores (the final run with
+    sensitivities), and it is below the tolerance: before, a search converged on residual-only
+    runs could store a half cycle whose residual was up to 40x larger (8 of 461 gaits here)."""
+    from rollerwalk import ModelParameters, solve
+
+    rng = np.random.default_rng(1)
+    n = 1000
+    points = zip(
+        rng.uniform(12000, 40000, n),
+        rng.uniform(15, 32, n),
+        rng.uniform(0.8, 1.8, n),
+        rng.uniform(0, 0.45, n),
+    )
+    converged = 0
+    for stiffness, angle, speed, radius in points:
+        gait = solve(
+            ModelParameters(radius=radius, stiffness=stiffness, angle=angle), speed, dt_out=0
+        )
+        if not gait.converged:
+            continue
+        converged += 1
+        x = gait.half.final_state
+        r = [
+            x[1] - gait.initial_L,
+            x[2] - gait.initial_theta_dot,
+            x[3],
+            gait.step_length / gait.half_period - speed,
+        ]
+        stored = float(np.sqrt(np.sum(np.square(r))))
+        assert stored < 1e-9
+        assert stored == pytest.approx(gait.residual_norm, rel=1e-12)
+    assert converged > 400

@@ -373,6 +373,64 @@ def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
 
 
 @njit(cache=True, error_model="numpy")
+def _final_checked(
+    search,
+    p,
+    speed,
+    rtol,
+    atol,
+    t_max,
+    tol,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
+    summary,
+    x_final,
+    phi_final,
+):
+    """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
+    residual is the one reported: a search converged on residual-only runs may miss ``tol``
+    on the final run (it steps differently), so chord steps with the search's Jacobian refine
+    it there.  Returns (Search with the final run's |r|, final outcome, final phase)."""
+    ncol = phi_final.shape[1]
+    u = search.u
+    steps = 0
+    while True:
+        final, phase = _final_half_cycle(
+            u,
+            p,
+            rtol,
+            atol,
+            t_max,
+            ncol,
+            dt_out,
+            rec_t,
+            rec_y,
+            rec_phase,
+            rec_count,
+            summary,
+            x_final,
+            phi_final,
+        )
+        if final != lay.OUT_OK:
+            return search, final, phase
+        r = residual_of_run(u, speed, summary, x_final)
+        r_norm = _norm(r)
+        if r_norm < tol or steps == CHORD_ITERATIONS:
+            converged = r_norm < tol
+            failure = lay.OUT_OK if converged else lay.OUT_NOT_CONVERGED
+            return (
+                Search(converged, u, r_norm, search.iterations + steps, failure, search.jac),
+                final,
+                phase,
+            )
+        u = u - _gauss_newton_step(search.jac, r)
+        steps += 1
+
+
+@njit(cache=True, error_model="numpy")
 def _refine(
     coarse,
     optimistic,
@@ -446,13 +504,14 @@ def _refine(
         )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    final, phase = _final_half_cycle(
-        search.u,
+    search, final, phase = _final_checked(
+        search,
         p,
+        speed,
         rtol,
         atol,
         t_max,
-        ncol,
+        tol,
         dt_out,
         rec_t,
         rec_y,
@@ -512,13 +571,14 @@ def _search(
     search = levenberg_marquardt(start, p, speed, rtol, atol, t_max, tol)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    final, phase = _final_half_cycle(
-        search.u,
+    search, final, phase = _final_checked(
+        search,
         p,
+        speed,
         rtol,
         atol,
         t_max,
-        phi_final.shape[1],
+        tol,
         dt_out,
         rec_t,
         rec_y,
