@@ -114,7 +114,8 @@ def test_averaged_csv_in_newtons_is_refused(tmp_path):
 @pytest.mark.parametrize(
     "text, fragment",
     [
-        ("", "not a rollerwalk gait CSV"),
+        ("", "the file is empty"),
+        ("a,b\n1,2\n", "not a rollerwalk gait CSV"),
         (f"{CSV_MAGIC}\n# speed = 1.3\n", "header lacks"),
     ],
 )

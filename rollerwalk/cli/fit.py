@@ -8,6 +8,7 @@ Exit status: 0 fitted, 1 no fit, 2 bad input.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -15,6 +16,23 @@ from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
 from ..data.human import DataError, load
 from ..model.parameters import ParameterError
 from .common import Parser, exit_cli, strict_json
+
+#: Image formats the figure can be written in (matplotlib's, by extension).
+FIGURE_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff")
+
+
+def writable_output(path: Path, suffixes, option: str) -> None:
+    """Refuse, before any long work, an output that could not be written."""
+    if path.suffix.lower() not in suffixes:
+        raise ParameterError(
+            f"{option} {path}: unknown file type {path.suffix or '(none)'!r} "
+            f"(use {', '.join(suffixes)})"
+        )
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise ParameterError(f"{option} {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise ParameterError(f"{option} {path}: not writable")
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
@@ -45,6 +63,10 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
         if args.grid < 3:
             raise ParameterError("--grid must be >= 3")
+        plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
+        writable_output(plot, FIGURE_FORMATS, "--plot")
+        if args.export_csv:
+            writable_output(Path(args.export_csv), (".csv",), "--export-csv")
         data = load(args.file, args.mass, args.speed)
         if args.export_csv:
             data.to_csv(args.export_csv)
@@ -61,8 +83,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     except FitError as error:
         print(f"{parser.prog}: no fit: {error}", file=sys.stderr)
         return 1
-    plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
-    fit_figure(result).savefig(plot, dpi=110)
+    try:
+        fit_figure(result).savefig(plot, dpi=110)
+    except OSError as error:  # checked before the fit; the disk can still fill meanwhile
+        print(
+            f"{parser.prog}: error: cannot write {plot}: {error.strerror}; the fit:",
+            file=sys.stderr,
+        )
     print(strict_json(result.to_dict()) if args.json else format_report(result))
     if not args.json:
         print(f"  figure: {plot}")

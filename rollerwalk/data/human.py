@@ -17,6 +17,8 @@ COP excursions are measured in the belt frame (treadmill): lab COP + speed x tim
 from __future__ import annotations
 
 import math
+import stat
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -78,7 +80,9 @@ class GaitData:
             n_stances=self.n_stances,
         )
         header = "\n".join(
-            [CSV_MAGIC] + [f"# {k} = {v!r}" for k, v in meta.items()] + [",".join(CSV_COLUMNS)]
+            [CSV_MAGIC]
+            + [f"# {k} = {float(v)!r}" for k, v in meta.items()]
+            + [",".join(CSV_COLUMNS)]
         )
         np.savetxt(
             path,
@@ -131,6 +135,7 @@ def load_averaged_csv(path) -> GaitData:
         raise DataError(f"{path}: a data row is not numeric") from None
     if table.ndim != 2 or table.shape[0] < 10 or table.shape[1] != 5:
         raise DataError(f"{path}: need at least 10 rows of 5 columns")
+    _check_averaged(path, table, meta)
     if np.nanmax(table[:, 3]) > 5:
         raise DataError(
             f"{path}: vertical force peaks at {np.nanmax(table[:, 3]):.3g}: forces "
@@ -161,7 +166,81 @@ def load_averaged_csv(path) -> GaitData:
     )
 
 
+def _check_averaged(path: Path, table: np.ndarray, meta: dict) -> None:
+    """Refuse, in one line each, what would otherwise be fitted as garbled curves."""
+    names = ("percent_stance", *CSV_COLUMNS[1:])
+    for k, name in enumerate(names):
+        if not np.all(np.isfinite(table[:, k])):
+            raise DataError(f"{path}: column {name} has a value that is not a finite number")
+    for key in ("speed", "cadence", "step_length"):  # the SDs may be nan: not measurable
+        if not math.isfinite(meta[key]):
+            raise DataError(f"{path}: header value {key} = {meta[key]} is not a finite number")
+    percent = table[:, 0]
+    if np.any(np.diff(percent) <= 0):
+        raise DataError(
+            f"{path}: percent_stance must increase from row to row (rows out of order or repeated)"
+        )
+    if percent[0] < 0 or percent[-1] > 100:
+        raise DataError(
+            f"{path}: percent_stance must lie in 0-100, got {percent[0]:g}-{percent[-1]:g}"
+        )
+    if percent[-1] <= 1.0:
+        raise DataError(
+            f"{path}: percent_stance ends at {percent[-1]:g}: give percent (0-100), "
+            "not a fraction (0-1)"
+        )
+    if np.any(table[:, 2] < 0) or np.any(table[:, 4] < 0):
+        raise DataError(f"{path}: a standard deviation (fx_sd_bw or fy_sd_bw) is negative")
+    for key in ("speed", "cadence", "step_length"):
+        if meta[key] <= 0:
+            raise DataError(f"{path}: header {key} must be > 0, got {meta[key]:g}")
+    for key in ("cadence_sd", "step_length_sd"):
+        if meta[key] < 0 or meta[key] == math.inf:
+            raise DataError(
+                f"{path}: header {key} must be >= 0 and finite (or nan when not "
+                f"measured), got {meta[key]:g}"
+            )
+    _check_fx_sign(path, percent, table[:, 1])
+
+
+def _check_fx_sign(path, percent, fx) -> None:
+    """Walking brakes first and propels last (forward positive): the reverse means a flipped
+    forward axis."""
+    early, late = percent <= 20, percent >= 80
+    if early.any() and late.any() and fx[early].mean() > 0.01 and fx[late].mean() < -0.01:
+        raise DataError(
+            f"{path}: Fx is propulsive early in stance and braking late: the forward direction "
+            "looks flipped (Fx must be positive in the direction of travel)"
+        )
+
+
+#: Largest input file read (bytes): a year of 1 kHz force data is far below this.
+MAX_FILE_BYTES = 512 * 1024 * 1024
+
+
+def regular_file(path: Path) -> Path:
+    """``path`` if it is a regular file of a sane size, else one DataError line (a FIFO would
+    block for ever, /dev/zero read until memory runs out)."""
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        raise DataError(f"{path}: no such file") from None
+    except OSError as error:
+        raise DataError(f"{path}: cannot read ({error.strerror})") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise DataError(f"{path}: not a regular file")
+    if info.st_size == 0:
+        raise DataError(f"{path}: the file is empty")
+    if info.st_size > MAX_FILE_BYTES:
+        raise DataError(
+            f"{path}: {info.st_size / 1e6:.0f} MB is larger than the "
+            f"{MAX_FILE_BYTES / 1e6:.0f} MB one fit reads"
+        )
+    return path
+
+
 def _read_text(path: Path) -> str:
+    regular_file(path)
     try:
         return path.read_text()
     except (OSError, UnicodeDecodeError) as error:
@@ -303,9 +382,7 @@ def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -
         import ezc3d
     except ImportError:
         raise DataError("reading C3D needs the c3d extra: pip install 'rollerwalk[c3d]'") from None
-    path = Path(path)
-    if not path.is_file():
-        raise DataError(f"{path}: no such file")
+    path = regular_file(Path(path))
     try:
         c3d = ezc3d.c3d(str(path), extract_forceplat_data=True)
     except Exception as error:  # ezc3d raises bare exceptions for corrupt files
@@ -313,6 +390,7 @@ def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -
     plates = c3d["data"].get("platform", [])
     if not plates:
         raise DataError(f"{path}: the file has no force plates")
+    _check_complete(path, c3d)
     body_mass = body_mass or _c3d_body_mass(c3d)
     if not body_mass:
         raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
@@ -328,6 +406,29 @@ def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -
     start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
     events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d)]
     return ensemble(_Trial(rate, forward, vertical, cop, events), body_mass, speed, str(path))
+
+
+def _check_complete(path: Path, c3d) -> None:
+    """A C3D cut short still parses (ezc3d then shortens its own idea of the last frame), so
+    compare the frames the raw file header declares with the frames actually read."""
+    with open(path, "rb") as handle:
+        header = handle.read(512)
+        handle.seek(max(header[0] - 1, 0) * 512)
+        parameters = handle.read(4)
+    order = ">" if len(parameters) == 4 and parameters[3] == 86 else "<"  # 86: MIPS, big-endian
+    first, last = struct.unpack(order + "HH", header[6:10])
+    if last == 0xFFFF:  # more frames than 16 bits hold: the header cannot tell
+        return
+    declared = last - first + 1
+    points = np.asarray(c3d["data"]["points"])
+    analogs = np.asarray(c3d["data"]["analogs"])
+    per_frame = max(int(c3d["header"]["analogs"]["size"]), 1)
+    read = points.shape[-1] if points.size else analogs.shape[-1] // per_frame
+    if read < declared:
+        raise DataError(
+            f"{path}: the file is incomplete: its header declares {declared} frames "
+            f"but only {read} are stored (cut short?)"
+        )
 
 
 def _c3d_body_mass(c3d) -> float | None:
@@ -364,48 +465,73 @@ def load_force_table(
 ) -> GaitData:
     """A table of one plate with one foot at a time (e.g. GaitAnalysisToolKit's rawdata.txt):
     header row of names (a leading '%' is ignored), forces in N; COP = moment / vertical."""
-    path = Path(path)
-    lines = [line for line in _read_text(path).splitlines() if line.strip()]
-    if not lines:
-        raise DataError(f"{path}: empty file")
-    names = lines[0].lstrip("%#").replace(",", " ").split()
+    path = regular_file(Path(path))
+    try:
+        with open(path, encoding="utf-8", errors="strict") as handle:
+            skip, header = 0, ""
+            for header in handle:
+                skip += 1
+                if header.strip():
+                    break
+    except (OSError, UnicodeDecodeError) as error:
+        raise DataError(f"{path}: cannot read ({error})") from None
+    names = header.lstrip("%#").replace(",", " ").split()
     missing = [c for c in (time, forward, vertical) if c not in names]
     if missing:
         raise DataError(
             f"{path}: no column {', '.join(missing)} (columns: {', '.join(names[:8])} ...)"
         )
-    try:
-        data = np.array([[float(v) for v in line.replace(",", " ").split()] for line in lines[1:]])
-    except ValueError:
-        raise DataError(f"{path}: a data row is not numeric") from None
-    if data.ndim != 2 or data.shape[1] != len(names):
-        raise DataError(f"{path}: rows do not have {len(names)} columns")
-    t = data[:, names.index(time)]
+    wanted = [name for name in (time, forward, vertical, moment) if name in names]
+    try:  # only the columns used: memory about that of the numbers, not of the text
+        columns = np.loadtxt(
+            path,
+            skiprows=skip,
+            usecols=[names.index(n) for n in wanted],
+            delimiter="," if "," in header else None,
+            ndmin=2,
+        )
+    except ValueError as error:
+        raise DataError(f"{path}: a data row is not numeric or is short ({error})") from None
+    data = dict(zip(wanted, columns.T))
+    if len(data[time]) < 10:
+        raise DataError(f"{path}: need at least 10 data rows")
+    if not all(np.all(np.isfinite(data[c])) for c in (time, forward, vertical)):
+        raise DataError(
+            f"{path}: a value in {time}, {forward} or {vertical} is not a finite number"
+        )
+    t = data[time]
+    if np.any(np.diff(t) <= 0):
+        raise DataError(f"{path}: the time column {time} must increase from row to row")
     rate = 1.0 / float(np.median(np.diff(t)))
-    fy = data[:, names.index(vertical)]
+    fy = data[vertical]
     cop = None
-    if moment in names:
+    if moment in data:
         with np.errstate(divide="ignore", invalid="ignore"):
-            cop = np.where(np.abs(fy) > 1.0, data[:, names.index(moment)] / fy, 0.0)
-    return ensemble(
-        _Trial(rate, [data[:, names.index(forward)]], [fy], [cop], []), body_mass, speed, str(path)
-    )
+            cop = np.where(np.abs(fy) > 1.0, data[moment] / fy, 0.0)
+    return ensemble(_Trial(rate, [data[forward]], [fy], [cop], []), body_mass, speed, str(path))
 
 
 def load(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:
     """Pick the loader from the file: C3D by extension, averaged CSV by its first line, else a
     force table (which needs ``body_mass`` and ``speed``)."""
-    path = Path(path)
-    if not path.exists():
-        raise DataError(f"{path}: no such file")
+    path = regular_file(Path(path))
     if path.suffix.lower() == ".c3d":
-        return load_c3d(path, body_mass, speed)
+        data = load_c3d(path, body_mass, speed)
+        _check_fx_sign(path, data.percent, data.fx_mean)
+        return data
     head = _read_text(path).split("\n", 1)[0].strip()
     if head == CSV_MAGIC:
         data = load_averaged_csv(path)
+        if speed and not math.isclose(speed, data.speed, rel_tol=1e-9):
+            raise DataError(
+                f"{path}: the file gives speed {data.speed:g} m/s; --speed {speed:g} "
+                "conflicts with it (leave --speed out for averaged curves)"
+            )
         if body_mass:
             data.body_mass = body_mass
         return data
     if not body_mass or not speed:
         raise DataError(f"{path}: a force table needs --mass (kg) and --speed (m/s)")
-    return load_force_table(path, body_mass, speed)
+    data = load_force_table(path, body_mass, speed)
+    _check_fx_sign(path, data.percent, data.fx_mean)
+    return data
