@@ -233,3 +233,50 @@ def test_bad_dask_scheduler_fails_within_5_s(tmp_path, address):
     out = _sweep("--out", str(tmp_path / "m.csv"), "--scheduler", address, timeout=60)
     assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
     assert time.time() - start < 8  # 5 s for the scheduler plus the interpreter's start-up
+
+
+def _free_port():
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.slow
+def test_a_dask_cluster_that_loses_every_worker_is_reported(tmp_path):
+    """A scheduler and one worker (no nanny) on loopback; the worker is killed mid-sweep: the
+    sweep stops within the 30 s limit with one line instead of waiting for ever."""
+    pytest.importorskip("distributed")
+    dask = Path(sys.executable).parent / "dask"
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    scheduler = subprocess.Popen(
+        [str(dask), "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    worker = None
+    try:
+        time.sleep(2)
+        worker = subprocess.Popen(
+            [str(dask), "worker", address, "--no-nanny", "--nthreads", "1", "--no-dashboard"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            cwd=ROOT,
+        )
+        out = tmp_path / "m.csv"
+        sweep = _start(out, "--scheduler", address)
+        _wait_rows(out, 1, timeout=120)
+        worker.kill()
+        start = time.time()
+        sweep.wait(timeout=90)
+        assert time.time() - start < 45
+        stderr = sweep.stderr.read()
+        assert sweep.returncode == 2 and "no workers" in stderr, stderr
+        assert "Traceback" not in stderr
+    finally:
+        for process in (worker, scheduler):
+            if process is not None:
+                process.kill()
+                process.wait()

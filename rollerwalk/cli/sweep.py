@@ -11,6 +11,7 @@ Exit status: 0 done, 2 bad input.
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
@@ -72,6 +73,11 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
 def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
+    if args.scheduler:
+        # a lost cluster is reported in one line; distributed's and asyncio's log records of
+        # its connection teardown (tracebacks included) would only bury it
+        for name in ("distributed", "asyncio"):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
     out = Path(args.out)
     table = out.with_suffix(".partial.csv") if out.suffix == ".parquet" else out
     try:

@@ -380,7 +380,6 @@ def _execute(grid, lines, workers, scheduler, caught):
 def _execute_dask(grid, lines, scheduler, caught):
     try:
         from dask.distributed import Client
-        from dask.distributed import as_completed as dask_completed
     except ImportError:
         raise ParameterError(
             "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
@@ -389,20 +388,22 @@ def _execute_dask(grid, lines, scheduler, caught):
         raise ParameterError(
             f"--scheduler {scheduler!r} is not a Dask scheduler address (e.g. tcp://host:8786)"
         )
+    yield from _run_on_cluster(grid, lines, scheduler, caught, Client)
+
+
+def _run_on_cluster(grid, lines, scheduler, caught, Client):
     try:
         client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
     except (OSError, TimeoutError) as error:
         raise ParameterError(f"no Dask scheduler answers at {scheduler}: {error}") from None
     try:
-        futures = client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False)
-        pending = dask_completed(futures)
+        pending = list(client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False))
         workerless_since = None
-        remaining = len(futures)
-        while remaining:
+        while pending:
             if caught:
                 return
-            batch = pending.next_batch(block=False)
-            if not batch:
+            done = [future for future in pending if future.done()]
+            if not done:
                 if not client.scheduler_info().get("workers"):
                     workerless_since = workerless_since or time.monotonic()
                     if time.monotonic() - workerless_since > WORKERLESS_TIMEOUT_S:
@@ -415,8 +416,21 @@ def _execute_dask(grid, lines, scheduler, caught):
                     workerless_since = None
                 time.sleep(POLL_S)
                 continue
-            for future in batch:
-                remaining -= 1
-                yield future.result()
+            for future in done:
+                pending.remove(future)
+                try:  # the result lives on a worker: it is lost when every worker is
+                    result = future.result(timeout=WORKERLESS_TIMEOUT_S)
+                except TimeoutError:
+                    raise ParameterError(
+                        f"the Dask cluster at {scheduler} could not deliver a finished line for "
+                        f"{WORKERLESS_TIMEOUT_S:.0f} s (no workers?); the rows finished so far "
+                        "are kept: start workers and run the same command to resume"
+                    ) from None
+                except Exception as error:
+                    raise ParameterError(
+                        f"a line of the sweep failed on the Dask cluster ({error}); the rows "
+                        "finished so far are kept: run the same command to resume"
+                    ) from None
+                yield result
     finally:
         client.close()
