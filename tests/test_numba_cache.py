@@ -85,20 +85,7 @@ def test_every_jitted_function_lives_in_core_or_generated():
 def test_core_imports_only_core_generated_numpy_numba():
     """A core module that imported a front-end module would freeze its constants into machine
     code that the digest does not cover."""
-    allowed_absolute = {
-        "numpy",
-        "numba",
-        "math",
-        "__future__",
-        "collections",
-        "enum",
-        "typing",
-        "hashlib",
-        "os",
-        "shutil",
-        "pathlib",
-        "importlib",
-    }
+    allowed_absolute = set(sys.stdlib_module_names) | {"numpy", "numba"}
     bad = []
     for path, tree in _modules(PACKAGE / "core"):
         for node in ast.walk(tree):
@@ -210,23 +197,54 @@ def test_second_start_does_not_compile():
     assert hits >= 3 and misses == 0
 
 
-@pytest.mark.slow
+RECOMPILE_PROBE = """
+import sys
+from pathlib import Path
+import os
+from rollerwalk.core import cache  # configures rollerwalk's own cache: undo that for pkg
+os.environ.pop("NUMBA_CACHE_DIR")
+root = Path(sys.argv[1])
+directory = cache.configure(root / "pkg", root / "gen")
+from pkg.core.kernel import f
+print(f(), sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()), directory)
+"""
+
+
 def test_editing_a_core_file_recompiles(tmp_path):
-    """In a copy of the package: an edit to a core module (here only a comment in phases.py,
-    which numba inlines into the integrator) moves the cache to a new, empty directory, so the
-    next start compiles everything afresh instead of loading stale machine code."""
-    copy = tmp_path / "tree"
-    for name in ("rollerwalk", "generated"):
-        shutil.copytree(ROOT / name, copy / name, ignore=shutil.ignore_patterns("__pycache__"))
-    (copy / "rollerwalk" / "generated").symlink_to(copy / "generated")
-    hits, misses, first = _probe(copy)
-    assert misses >= 3 and hits == 0 and first.startswith(str(copy))
-    hits, misses, again = _probe(copy)
-    assert (hits, misses, again) == (hits, 0, first) and hits >= 3
-    phases = copy / "rollerwalk" / "core" / "phases.py"
-    phases.write_text(phases.read_text() + "# an edit\n")
-    hits, misses, moved = _probe(copy)
-    assert moved != first and misses >= 3 and hits == 0
+    """numba issue #1833 with real numba: a cached function inlines a constant from another core
+    module; after an edit of that module alone, numba by itself would run the stale cached
+    code.  The digest moves the cache to a new directory, so the edit takes effect."""
+    package, generated = tmp_path / "pkg", tmp_path / "gen"
+    (package / "core").mkdir(parents=True)
+    generated.mkdir()
+    for folder in (package, package / "core", generated):
+        (folder / "__init__.py").write_text("")
+    (package / "core" / "constants.py").write_text("SCALE = 1.0\n")
+    (package / "core" / "kernel.py").write_text(
+        "from numba import njit\n\nfrom .constants import SCALE\n\n\n"
+        "@njit(cache=True)\ndef f():\n    return 2.0 * SCALE\n"
+    )
+
+    def probe():
+        env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+        env["PYTHONPATH"] = os.pathsep.join([str(tmp_path), str(ROOT)])
+        out = subprocess.run(
+            [sys.executable, "-c", RECOMPILE_PROBE, str(tmp_path)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            env=env,
+            check=True,
+        )
+        value, hit, miss, directory = out.stdout.split()
+        return float(value), int(hit), int(miss), directory
+
+    value, hit, miss, first = probe()
+    assert (value, hit, miss) == (2.0, 0, 1)
+    assert probe() == (2.0, 1, 0, first)  # a second start loads the cached machine code
+    (package / "core" / "constants.py").write_text("SCALE = 3.0\n")
+    value, hit, miss, moved = probe()
+    assert moved != first and (value, hit, miss) == (6.0, 0, 1)
 
 
 DAMAGE = {

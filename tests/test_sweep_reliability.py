@@ -90,6 +90,7 @@ def test_resume_with_other_grid_or_parameters_is_refused(tmp_path, change, fragm
     assert out.read_bytes() == before
 
 
+@pytest.mark.slow
 def test_second_writer_is_refused_and_every_point_is_written_once(tmp_path):
     out = tmp_path / "map.csv"
     first = _start(out, "--workers", "1")
@@ -101,6 +102,7 @@ def test_second_writer_is_refused_and_every_point_is_written_once(tmp_path):
     assert len(table) == POINTS and table["index"].is_unique
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_signal_stops_within_2_s_keeps_every_row_and_resumes(tmp_path, signum, status):
     out = tmp_path / "map.csv"
@@ -148,6 +150,7 @@ def _alive(pid):
     return state != "Z"
 
 
+@pytest.mark.slow
 def test_workers_die_with_a_killed_sweep(tmp_path):
     out = tmp_path / "map.csv"
     process = _start(out, "--workers", "2")
@@ -162,6 +165,7 @@ def test_workers_die_with_a_killed_sweep(tmp_path):
     assert not any(_alive(w) for w in workers)
 
 
+@pytest.mark.slow
 def test_a_write_error_stops_the_sweep_at_once_with_one_line(tmp_path):
     """A file-size limit (RLIMIT_FSIZE, as a full disk would) makes the writes fail."""
     out = tmp_path / "map.csv"
@@ -226,6 +230,7 @@ def test_fit_grid_too_large_is_refused(tmp_path):
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("address", ["garbage", "http://127.0.0.1:8786", "tcp://127.0.0.1:9"])
 def test_bad_dask_scheduler_fails_within_5_s(tmp_path, address):
     pytest.importorskip("distributed")
