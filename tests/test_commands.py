@@ -53,7 +53,10 @@ def test_help_exits_0_and_writes_nothing(command, tmp_path):
     before = _outputs()
     out = _run(command, tmp_path)
     assert out.returncode == 0, out.stderr
-    assert "usage:" in out.stdout and not out.stderr
+    noise = [
+        line for line in out.stderr.splitlines() if "compiling the numerical kernels" not in line
+    ]
+    assert "usage:" in out.stdout and not noise  # (a cold cache announces its compile)
     assert list(tmp_path.iterdir()) == []
     after = _outputs()
     assert before == after

@@ -311,7 +311,8 @@ def test_unwritable_cache_home_falls_back_to_a_temporary_folder(
     clean_cache_env.setattr(cache, "_writable", lambda d: False)
     chosen = cache.configure(package, generated)
     assert chosen.startswith(tempfile.gettempdir()) and os.access(chosen, os.W_OK)
-    assert capsys.readouterr().err.count("\n") == 1
+    err = capsys.readouterr().err.splitlines()
+    assert [line for line in err if "not writable" in line] and len(err) == 2  # + first compile
 
 
 DEBIAN_PYTHON = Path("/usr/bin/python3.11")
@@ -367,9 +368,39 @@ def test_read_only_install_as_a_service_account_without_home():
     )
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["converged"] is True
-    assert out.stderr.count("\n") == 1 and "not writable" in out.stderr, out.stderr
+    # one line for the fallback folder, one announcing the first compile
+    assert out.stderr.count("\n") == 2 and "not writable" in out.stderr, out.stderr
+    assert "compiling the numerical kernels" in out.stderr
     assert list(scratch.rglob("*.nbi"))
     shutil.rmtree(scratch, ignore_errors=True)
     for path in [top, *top.rglob("*")]:
         path.chmod(0o755)
     shutil.rmtree(top, ignore_errors=True)
+
+
+def test_a_first_run_says_it_compiles(tmp_path):
+    """An empty cache: one line on stderr before numba's silent minute; a warm one: none."""
+    probe = "import rollerwalk"
+    env = {k: v for k, v in os.environ.items()}
+    env["NUMBA_CACHE_DIR"] = str(tmp_path / "empty")
+    cold = subprocess.run(
+        [sys.executable, "-c", probe],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+        cwd=ROOT,
+    )
+    assert cold.returncode == 0 and "compiling the numerical kernels" in cold.stderr
+    assert cold.stderr.count("\n") == 1
+    env.pop("NUMBA_CACHE_DIR")
+    _probe(ROOT)
+    warm = subprocess.run(
+        [sys.executable, "-c", probe],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+        cwd=ROOT,
+    )
+    assert warm.returncode == 0 and not warm.stderr

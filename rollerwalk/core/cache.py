@@ -83,6 +83,7 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
     user chose ``NUMBA_CACHE_DIR``).  Installs the self-healing cache loader either way."""
     install_self_healing()
     if os.environ.get("NUMBA_CACHE_DIR"):
+        _announce_first_compile(Path(os.environ["NUMBA_CACHE_DIR"]))
         return None
     generated = generated_dir() if generated is None else generated
     digest = source_digest(package / "core", generated)
@@ -94,6 +95,7 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
             Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "rollerwalk" / "numba"
         )
     cache_dir = _usable(base / digest)
+    _announce_first_compile(Path(cache_dir))
     os.environ["NUMBA_CACHE_DIR"] = cache_dir
     try:  # numba may already be imported by the caller: update its live config too
         from numba.core import config
@@ -182,3 +184,19 @@ def install_self_healing() -> None:
         _load_overload,
     )
     files._rollerwalk_heals = True
+
+
+#: What a first run costs, measured on this project's 2-core machines (docs/benchmarks.md).
+FIRST_COMPILE = "about a minute on 2 cores"
+
+
+def _announce_first_compile(directory: Path) -> None:
+    """One line on stderr when no compiled kernel is cached yet, so a first run does not sit
+    silent while numba compiles."""
+    if directory.is_dir() and next(directory.rglob("*.nbi"), None) is not None:
+        return
+    print(
+        f"rollerwalk: compiling the numerical kernels for these sources, once "
+        f"({FIRST_COMPILE}); later runs load them from {directory}",
+        file=sys.stderr,
+    )
