@@ -39,6 +39,13 @@ from .hybrid import half_cycle
 Search = namedtuple("Search", ["converged", "u", "r_norm", "iterations", "failure", "jac"])
 #: A whole solve: the winning (or closest) search, and the outcome and phase reached by the
 #: gait's final half cycle (whose outputs are written into the caller's arrays).
+#: Where a solve writes the gait's final half cycle (as :func:`hybrid.half_cycle` does): the
+#: sampling interval (s; 0 for no samples), the sample buffers, the summary, the final state
+#: and its sensitivities (their column count is the number of sensitivity columns).
+Outputs = namedtuple(
+    "Outputs",
+    ["dt_out", "rec_t", "rec_y", "rec_phase", "rec_count", "summary", "x_final", "phi_final"],
+)
 #: One residual evaluation: the half cycle's outcome code, r (N_RESIDUALS,), dr/du
 #: (N_RESIDUALS, N_UNKNOWNS; NaN without sensitivities), and that half cycle's summary, final
 #: state and sensitivities.
@@ -308,26 +315,13 @@ def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
 
 
 @njit(cache=True, error_model="numpy")
-def _final_half_cycle(
-    u,
-    p,
-    rtol,
-    atol,
-    t_max,
-    ncol,
-    dt_out,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-):
-    """The gait's half cycle with sensitivities and samples; returns (outcome, phase)."""
+def _final_half_cycle(u, p, rtol, atol, t_max, out):
+    """The gait's half cycle with sensitivities (``out.phi_final``'s columns) and samples
+    (every ``out.dt_out`` s), written into ``out``; returns (outcome, phase)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
-    rec_count[0] = 0
+    out.rec_count[0] = 0
+    ncol = out.phi_final.shape[1]
     return half_cycle(
         x0,
         p,
@@ -335,14 +329,14 @@ def _final_half_cycle(
         atol,
         t_max,
         ncol,
-        dt_out,
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
-        summary,
-        x_final,
-        phi_final,
+        out.dt_out,
+        out.rec_t,
+        out.rec_y,
+        out.rec_phase,
+        out.rec_count,
+        out.summary,
+        out.x_final,
+        out.phi_final,
         np.empty(ncol),
         np.empty(ncol),
     )
@@ -373,50 +367,18 @@ def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _final_checked(
-    search,
-    p,
-    speed,
-    rtol,
-    atol,
-    t_max,
-    tol,
-    dt_out,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-):
+def _final_checked(search, p, speed, rtol, atol, t_max, tol, out):
     """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
     residual is the one reported: a search converged on residual-only runs may miss ``tol``
     on the final run (it steps differently), so chord steps with the search's Jacobian refine
     it there.  Returns (Search with the final run's |r|, final outcome, final phase)."""
-    ncol = phi_final.shape[1]
     u = search.u
     steps = 0
     while True:
-        final, phase = _final_half_cycle(
-            u,
-            p,
-            rtol,
-            atol,
-            t_max,
-            ncol,
-            dt_out,
-            rec_t,
-            rec_y,
-            rec_phase,
-            rec_count,
-            summary,
-            x_final,
-            phi_final,
-        )
+        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, out)
         if final != lay.OUT_OK:
             return search, final, phase
-        r = residual_of_run(u, speed, summary, x_final)
+        r = residual_of_run(u, speed, out.summary, out.x_final)
         r_norm = _norm(r)
         if r_norm < tol or steps == CHORD_ITERATIONS:
             converged = r_norm < tol
@@ -431,52 +393,19 @@ def _final_checked(
 
 
 @njit(cache=True, error_model="numpy")
-def _refine(
-    coarse,
-    optimistic,
-    p,
-    speed,
-    rtol,
-    atol,
-    t_max,
-    tol,
-    dt_out,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-):
+def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
     for nearly every gait); when that check fails, the chord steps are redone with each one
     checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
     are refined that way from the outset.  Returns (Search, final outcome, final phase,
     optimistic for the next start)."""
-    ncol = phi_final.shape[1]
     outcome, r0, _, _, _, _ = residual(coarse.u, p, speed, rtol, atol, t_max, 0)
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
-        final, phase = _final_half_cycle(
-            u,
-            p,
-            rtol,
-            atol,
-            t_max,
-            ncol,
-            dt_out,
-            rec_t,
-            rec_y,
-            rec_phase,
-            rec_count,
-            summary,
-            x_final,
-            phi_final,
-        )
+        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, out)
         if final == lay.OUT_OK:
-            r_norm = _norm(residual_of_run(u, speed, summary, x_final))
+            r_norm = _norm(residual_of_run(u, speed, out.summary, out.x_final))
             if r_norm < tol:
                 return (
                     Search(True, u, r_norm, coarse.iterations + 1, lay.OUT_OK, coarse.jac),
@@ -504,45 +433,12 @@ def _refine(
         )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    search, final, phase = _final_checked(
-        search,
-        p,
-        speed,
-        rtol,
-        atol,
-        t_max,
-        tol,
-        dt_out,
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
-        summary,
-        x_final,
-        phi_final,
-    )
+    search, final, phase = _final_checked(search, p, speed, rtol, atol, t_max, tol, out)
     return search, final, phase, False
 
 
 @njit(cache=True, error_model="numpy")
-def _search(
-    start,
-    optimistic,
-    p,
-    speed,
-    rtol,
-    atol,
-    t_max,
-    tol,
-    dt_out,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-):
+def _search(start, optimistic, p, speed, rtol, atol, t_max, tol, out):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
         coarse = levenberg_marquardt(
@@ -550,73 +446,22 @@ def _search(
         )
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
-        return _refine(
-            coarse,
-            optimistic,
-            p,
-            speed,
-            rtol,
-            atol,
-            t_max,
-            tol,
-            dt_out,
-            rec_t,
-            rec_y,
-            rec_phase,
-            rec_count,
-            summary,
-            x_final,
-            phi_final,
-        )
+        return _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out)
     search = levenberg_marquardt(start, p, speed, rtol, atol, t_max, tol)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    search, final, phase = _final_checked(
-        search,
-        p,
-        speed,
-        rtol,
-        atol,
-        t_max,
-        tol,
-        dt_out,
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
-        summary,
-        x_final,
-        phi_final,
-    )
+    search, final, phase = _final_checked(search, p, speed, rtol, atol, t_max, tol, out)
     return search, final, phase, optimistic
 
 
 @njit(cache=True, error_model="numpy")
 def solve_periodic(
-    p,
-    speed,
-    rtol,
-    atol,
-    t_max,
-    tol,
-    guess,
-    compression,
-    rates,
-    interval,
-    max_starts,
-    dt_out,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
+    p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts, out
 ):
     """The shooter (module docstring) in one compiled call: from ``guess`` (L, theta_dot), or
     when it is NaN from the ``max_starts`` best ranked default starts; the gait's final half
-    cycle (sensitivity columns: phi_final's, samples every ``dt_out`` s) is written into the
-    output arrays as by :func:`hybrid.half_cycle`.
+    cycle (sensitivity columns: out.phi_final's, samples every ``out.dt_out`` s) is written
+    into ``out`` (an :data:`Outputs` record) as by :func:`hybrid.half_cycle`.
 
     Returns a Solution.  ``failure``: OK; the starts' typical outcome when no start simulates;
     the closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
@@ -635,22 +480,7 @@ def solve_periodic(
     optimistic = True
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
-            starts[k],
-            optimistic,
-            p,
-            speed,
-            rtol,
-            atol,
-            t_max,
-            tol,
-            dt_out,
-            rec_t,
-            rec_y,
-            rec_phase,
-            rec_count,
-            summary,
-            x_final,
-            phi_final,
+            starts[k], optimistic, p, speed, rtol, atol, t_max, tol, out
         )
         if search.converged:
             return Solution(

@@ -25,6 +25,7 @@ from ..core.shooting import (
     GUESS_COMPRESSION,
     GUESS_INTERVAL,
     GUESS_RATE,
+    Outputs,
     solve_periodic,
 )
 from ..generated import layout as lay
@@ -366,8 +367,7 @@ def solve(
         start,
         *grid,
         max_starts,
-        dt_out,
-        *out.arrays(),
+        Outputs(dt_out, *out.arrays()),
     )
     u = solution.u
     converged, failure = solution.converged, solution.failure
