@@ -194,21 +194,44 @@ def _render_layout(env) -> str:
     """Index constants of every flat array, and the phase / event / outcome tables."""
     tables = {name: getattr(layout, name) for name in dir(layout) if name.isupper()}
     outcome_codes = {o.name: i for i, o in enumerate(layout.OUTCOMES)}
-    events = {"single": layout.SINGLE_SUPPORT_EVENTS, "double": layout.DOUBLE_SUPPORT_EVENTS}
-    goal_events = {
-        ph.name: [e.name for e in events[ph.support]].index(ph.goal) for ph in layout.PHASES
+    events = {
+        "single": layout.SINGLE_SUPPORT_EVENTS,
+        "double": layout.DOUBLE_SUPPORT_EVENTS,
+        "flight": layout.FLIGHT_EVENTS,
     }
     state_sizes = {
         "single": len(layout.SINGLE_SUPPORT_STATE),
         "double": len(layout.DOUBLE_SUPPORT_STATE),
+        "flight": len(layout.FLIGHT_STATE),
     }
+    phase_codes = {ph.name: i for i, ph in enumerate(layout.PHASES)}
+    supports = {ph.name: ph.support for ph in layout.PHASES}
+    margin_names = [m.name for m in layout.START_MARGINS]
+    # per gait: (phase code, event index, next phase code or -1 for the end of the half cycle)
+    transitions = [
+        [
+            (
+                phase_codes[tr.phase],
+                [e.name for e in events[supports[tr.phase]]].index(tr.event),
+                phase_codes[tr.next] if tr.next else -1,
+            )
+            for tr in gait.transitions
+        ]
+        for gait in layout.GAITS
+    ]
+    required_margins = [
+        [name in gait.start_margins for name in margin_names] for gait in layout.GAITS
+    ]
+    for gait in layout.GAITS:
+        assert set(gait.start_margins) <= set(margin_names), gait
     return env.get_template("layout.py.jinja").render(
         header=_header("layout.py.jinja", _digest(*sorted(tables.items()), VARIANTS)),
         layout=layout,
         variants=VARIANTS,
         outcome_codes=outcome_codes,
-        goal_events=goal_events,
         state_sizes=state_sizes,
+        transitions=transitions,
+        required_margins=required_margins,
     )
 
 

@@ -16,6 +16,7 @@ from functools import cache
 import sympy as sp
 
 from . import layout, variants
+from . import flight
 from .constraint import leading_rates
 from .kinematics import (
     centre_of_pressure,
@@ -71,6 +72,7 @@ DS_STATE = Argument(
     (TRAILING.theta, TRAILING.L, TRAILING.theta_dot, TRAILING.L_dot, LEADING.theta, LEADING.L),
     layout.DOUBLE_SUPPORT_STATE,
 )
+FL_STATE = Argument("x", flight.FLIGHT, layout.FLIGHT_STATE)
 PARAMETERS = Argument("p", PARAMS, layout.PARAMETERS)
 UNKNOWNS = Argument("u", (STANCE.L, STANCE.theta_dot), layout.UNKNOWNS)
 TIME = Argument(
@@ -122,6 +124,11 @@ def double_support_events() -> sp.Matrix:
         "bottom_out": TRAILING.L * sp.cos(TRAILING.theta),
     }
     return _column(*(guards[e.name] for e in layout.DOUBLE_SUPPORT_EVENTS))
+
+
+def flight_events() -> sp.Matrix:
+    guards = {"touchdown": flight.touchdown_guard(), "bottom_out": flight.y - R}
+    return _column(*(guards[e.name] for e in layout.FLIGHT_EVENTS))
 
 
 def touchdown_reset() -> sp.Matrix:
@@ -194,6 +201,8 @@ def limb_outputs() -> sp.Matrix:
 _SS = (SS_STATE, PARAMETERS)
 _SS_T = (SS_STATE, PARAMETERS, TIME)
 _DS = (DS_STATE, PARAMETERS)
+_FL = (FL_STATE, PARAMETERS)
+_FL_T = (FL_STATE, PARAMETERS, TIME)
 _LAGRANGE = "derive.lagrange.{}_support_accelerations"
 _EVENTS = "derive.kernels.{}_support_events"
 
@@ -216,6 +225,12 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
     td_reset = touchdown_reset()
     lo_reset = liftoff_reset()
     step = touchdown_step_length()
+    fl_rhs = flight.flight_rhs()
+    fl_events = flight_events()
+    fl_parts = flight.flight_energy_parts()
+    to_reset = flight.takeoff_state()
+    land_reset = flight.touchdown_state()
+    land_step = flight.touchdown_step_length()
     parts = "out: shape (3,): " + _quantities_doc(layout.ENERGY_PARTS)
     return {
         "single_support": (
@@ -358,8 +373,78 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                 ),
             ),
         ),
+        "flight": (
+            "Flight: the mass flies ballistically, both limbs off the ground (running).",
+            (
+                Kernel(
+                    "fl_rhs",
+                    "Right-hand side dx/dt of flight.",
+                    "ballistic flight (gravity alone)",
+                    _FL,
+                    fl_rhs,
+                    "out: dx/dt, shape (4,)",
+                    "derive.flight.flight_rhs",
+                ),
+                Kernel(
+                    "fl_jacobian",
+                    "State Jacobian d(dx/dt)/dx of flight.",
+                    "ballistic flight, differentiated",
+                    _FL,
+                    fl_rhs.jacobian(sp.Matrix(FL_STATE.symbols)),
+                    "out: shape (4, 4), row = rate",
+                    "derive.flight.flight_rhs, differentiated",
+                ),
+                Kernel(
+                    "fl_energy",
+                    "Total energy TE in J (kinetic + gravity; both springs slack).",
+                    "Eq. 4 in flight",
+                    _FL,
+                    sum(fl_parts),
+                    "returns: TE (J)",
+                    "derive.flight.flight_energy_parts",
+                ),
+                Kernel(
+                    "fl_energy_parts",
+                    "Energy partition of flight in J.",
+                    "Eq. 4 in flight, term by term",
+                    _FL,
+                    fl_parts,
+                    parts,
+                    "derive.flight.flight_energy_parts",
+                ),
+                Kernel(
+                    "fl_events",
+                    "Guard values of flight at time t.",
+                    "docs/conventions.md events; touchdown at the swing angle (derive/variants.py)",
+                    _FL_T,
+                    fl_events,
+                    f"out: shape ({len(layout.FLIGHT_EVENTS)},): "
+                    + _events_doc(layout.FLIGHT_EVENTS),
+                    "derive.kernels.flight_events",
+                ),
+                Kernel(
+                    "fl_event_gradients",
+                    "Gradients of the flight guards with respect to the state.",
+                    "docs/conventions.md events",
+                    _FL_T,
+                    _event_gradients(fl_events, FL_STATE),
+                    f"out: shape ({len(layout.FLIGHT_EVENTS)}, 4)",
+                    "derive.kernels.flight_events, differentiated",
+                ),
+                Kernel(
+                    "fl_event_time_derivatives",
+                    "Explicit time derivatives dg/dt of the flight guards.",
+                    "the saltation matrix's time term (retraction, derive/variants.py)",
+                    _FL_T,
+                    time_derivative(fl_events),
+                    f"out: shape ({len(layout.FLIGHT_EVENTS)},)",
+                    "derive.kernels.flight_events, differentiated in t",
+                ),
+            ),
+        ),
         "transitions": (
-            "Reset maps at touchdown and lift-off, their Jacobians, and the step length.",
+            "Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step "
+            "length.",
             (
                 Kernel(
                     "touchdown_reset",
@@ -432,6 +517,80 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     lo_reset.jacobian(sp.Matrix(DS_STATE.symbols)),
                     "out: shape (4, 6)",
                     "derive.kernels.liftoff_reset, differentiated",
+                ),
+                Kernel(
+                    "takeoff_reset",
+                    "Single-support state at take-off -> flight state (origin: the stance "
+                    "roller's c).",
+                    "A.2 at take-off (mass position and velocity through the stance limb)",
+                    _SS,
+                    to_reset,
+                    "out: flight state, shape (4,)",
+                    "derive.flight.takeoff_state",
+                ),
+                Kernel(
+                    "takeoff_reset_jacobian",
+                    "Jacobian of takeoff_reset with respect to the state.",
+                    "A.2, differentiated",
+                    _SS,
+                    to_reset.jacobian(sp.Matrix(SS_STATE.symbols)),
+                    "out: shape (4, 4)",
+                    "derive.flight.takeoff_state, differentiated",
+                ),
+                Kernel(
+                    "landing_reset",
+                    "Flight state at touchdown (time t) -> single-support state of the limb "
+                    "that lands.",
+                    "A.2 inverted at theta = -(Theta - omega t), L = L0",
+                    _FL_T,
+                    land_reset,
+                    "out: single-support state, shape (4,)",
+                    "derive.flight.touchdown_state",
+                ),
+                Kernel(
+                    "landing_reset_jacobian",
+                    "Jacobian of landing_reset with respect to the state.",
+                    "A.2 inverted, differentiated",
+                    _FL_T,
+                    land_reset.jacobian(sp.Matrix(FL_STATE.symbols)),
+                    "out: shape (4, 4)",
+                    "derive.flight.touchdown_state, differentiated",
+                ),
+                Kernel(
+                    "landing_reset_time_derivative",
+                    "Explicit time derivative of landing_reset.",
+                    "the saltation matrix's time term (retraction, derive/variants.py)",
+                    _FL_T,
+                    time_derivative(land_reset),
+                    "out: shape (4,)",
+                    "derive.flight.touchdown_state, differentiated in t",
+                ),
+                Kernel(
+                    "landing_step_length",
+                    "Step length c2 - c1 (m) fixed at a touchdown from flight (time t).",
+                    "A.2 at touchdown (docs/conventions.md geometry)",
+                    _FL_T,
+                    land_step,
+                    "returns: c2 - c1 (m)",
+                    "derive.flight.touchdown_step_length",
+                ),
+                Kernel(
+                    "landing_step_length_gradient",
+                    "Gradient of landing_step_length with respect to the state.",
+                    "A.2 at touchdown, differentiated",
+                    _FL_T,
+                    sp.Matrix([land_step]).jacobian(sp.Matrix(FL_STATE.symbols)).T,
+                    "out: shape (4,)",
+                    "derive.flight.touchdown_step_length, differentiated",
+                ),
+                Kernel(
+                    "landing_step_length_time_derivative",
+                    "Explicit time derivative of landing_step_length (m/s).",
+                    "A.2 at touchdown, differentiated in t (retraction)",
+                    _FL_T,
+                    time_derivative(land_step),
+                    "returns: d(c2 - c1)/dt (m/s)",
+                    "derive.flight.touchdown_step_length, differentiated in t",
                 ),
                 Kernel(
                     "upright_start",

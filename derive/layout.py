@@ -98,18 +98,86 @@ DOUBLE_SUPPORT_EVENTS: tuple[Event, ...] = (
 )
 
 
+#: Flight: no limb on the ground; the mass from the roller origin of the limb that took off.
+FLIGHT_STATE: tuple[Quantity, ...] = (
+    Quantity("x", "m", math.nan, "mass x from the take-off limb's roller origin c"),
+    Quantity("y", "m", math.nan, "mass height"),
+    Quantity("x_dot", "m/s", math.nan, "mass forward velocity"),
+    Quantity("y_dot", "m/s", math.nan, "mass vertical velocity"),
+)
+
+#: Guards of flight.
+FLIGHT_EVENTS: tuple[Event, ...] = (
+    Event(
+        "touchdown",
+        -1,
+        "swing roller reaches the ground: y - R - L0 cos(Theta - omega t) falls to 0",
+    ),
+    Event(
+        "bottom_out",
+        -1,
+        "mass reaches roller-centre height before the swing roller touched down: y - R falls to 0",
+        "bottom_out",
+    ),
+)
+
+
 class Phase(NamedTuple):
-    name: str  # code name (SS1, DS, SS2)
-    support: str  # "single" or "double": which state and kernels it integrates
-    goal: str  # the event that ends it normally
+    name: str  # code name (SS1, DS, SS2, FL)
+    support: str  # "single", "double" or "flight": which state and kernels it integrates
     meaning: str
 
 
-#: The phases of one half cycle (Fig. 2), in order; every other armed guard is a failure.
+#: The phases of a half cycle (Fig. 2, and flight for running); which follows which is the
+#: gait's (GAITS).  Phase codes are the positions in this table.
 PHASES: tuple[Phase, ...] = (
-    Phase("SS1", "single", "touchdown", "single support (limb 1)"),
-    Phase("DS", "double", "liftoff", "double support"),
-    Phase("SS2", "single", "upright", "single support (limb 2)"),
+    Phase("SS1", "single", "single support (limb 1)"),
+    Phase("DS", "double", "double support"),
+    Phase("SS2", "single", "single support (limb 2)"),
+    Phase("FL", "flight", "flight"),
+)
+
+
+class Transition(NamedTuple):
+    phase: str  # a PHASES name
+    event: str  # a guard of that phase's support
+    next: str  # the phase it starts, or "" when it ends the half cycle
+
+
+class Gait(NamedTuple):
+    name: str
+    meaning: str
+    transitions: tuple[Transition, ...]  # from the upright start of limb 1 to that of limb 2
+    start_margins: tuple[str, ...]  # START_MARGINS an upright start must satisfy
+
+
+#: Gait kinds of a symmetric half cycle.  In a phase, the guards armed are the gait's
+#: transitions from it and every guard that reports a failure (an ``outcome``); the first
+#: armed guard to cross decides.  A walking half cycle holds the swing limb at its touchdown
+#: angle throughout single support (the paper's model); a running one places it there only
+#: in flight (in running, the mass at mid-stance is lower than its touchdown height, so a
+#: swing limb held at the touchdown angle would be in the ground).
+GAITS: tuple[Gait, ...] = (
+    Gait(
+        "walk",
+        "walking: single support, double support, single support (the paper's half cycle)",
+        (
+            Transition("SS1", "touchdown", "DS"),
+            Transition("DS", "liftoff", "SS2"),
+            Transition("SS2", "upright", ""),
+        ),
+        ("compressed", "below_slack", "swing_clearance"),
+    ),
+    Gait(
+        "run",
+        "running: single support, take-off into flight, touchdown, single support",
+        (
+            Transition("SS1", "takeoff", "FL"),
+            Transition("FL", "touchdown", "SS2"),
+            Transition("SS2", "upright", ""),
+        ),
+        ("compressed", "below_slack"),
+    ),
 )
 
 
@@ -179,11 +247,16 @@ RESIDUALS: tuple[Quantity, ...] = (
 #: What one compiled half cycle reports besides its final state (the ``summary`` array).
 SUMMARY: tuple[Quantity, ...] = (
     Quantity("t_touchdown", "s", math.nan, "touchdown of limb 2"),
-    Quantity("t_liftoff", "s", math.nan, "lift-off of limb 1"),
+    Quantity(
+        "t_liftoff",
+        "s",
+        math.nan,
+        "limb 1 leaves the ground (lift-off ending double support, or take-off into flight)",
+    ),
     Quantity("t_final", "s", math.nan, "limb 2 upright: the half period tf"),
-    Quantity("step_length", "m", math.nan, "c2 - c1, fixed at touchdown"),
+    Quantity("step_length", "m", math.nan, "c2 - c1, fixed at limb 2's touchdown"),
     Quantity("rhs_evaluations", "1", math.nan, "right-hand-side evaluations"),
-    Quantity("theta1_liftoff", "rad", math.nan, "trailing limb angle at lift-off"),
+    Quantity("theta1_liftoff", "rad", math.nan, "limb 1 angle when it leaves the ground"),
 )
 
 #: Outputs through one limb in contact (the ``limb_outputs`` kernel), origin at its roller's c.
@@ -208,7 +281,7 @@ ENERGY_PARTS: tuple[Quantity, ...] = (
 #: measured from roller 1's origin c1 = 0; roller 2's origin is at the step length.
 TRAJECTORY_COLUMNS: tuple[Quantity, ...] = (
     Quantity("t", "s", math.nan, "time from the upright start"),
-    Quantity("phase", "1", math.nan, "phase code: 0 SS1, 1 DS, 2 SS2"),
+    Quantity("phase", "1", math.nan, "phase code: 0 SS1, 1 DS, 2 SS2, 3 FL"),
     Quantity("theta1", "rad", math.nan, "limb 1 angle"),
     Quantity("L1", "m", math.nan, "limb 1 spring length"),
     Quantity("theta1_dot", "rad/s", math.nan, "limb 1 angular velocity"),

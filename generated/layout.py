@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 735c883fda89e1bd
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 654f778f10f94f38
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -60,19 +60,52 @@ DS_EVENT_DIRECTIONS = (1, 1, -1, -1, )
 DS_EVENT_OUTCOMES = (0, 4, 2, 3, )
 
 
+# flight state x[...] (the mass, from the take-off roller's origin)
+FL_X = 0  # x (m): mass x from the take-off limb's roller origin c
+FL_Y = 1  # y (m): mass height
+FL_X_DOT = 2  # x_dot (m/s): mass forward velocity
+FL_Y_DOT = 3  # y_dot (m/s): mass vertical velocity
+N_FL = 4
+
+
+# flight guards (index into fl_events), direction +1 rising / -1 falling
+FL_EV_TOUCHDOWN = 0  # swing roller reaches the ground: y - R - L0 cos(Theta - omega t) falls to 0
+FL_EV_BOTTOM_OUT = 1  # mass reaches roller-centre height before the swing roller touched down: y - R falls to 0
+N_FL_EVENTS = 2
+FL_EVENT_NAMES = ("touchdown", "bottom_out", )
+FL_EVENT_DIRECTIONS = (-1, -1, )
+#: outcome code each guard reports when it ends a phase that it does not complete (0 = goal)
+FL_EVENT_OUTCOMES = (0, 3, )
+
+
 # model variants (derive/variants.py): each adds parameters; at their defaults it is the first
 VARIANT_NAMES = ("fixed_leg", "retraction", )
 VARIANT_PARAMETERS = ((), (P_OMEGA, ), )
 
-# phases of a half cycle, in order
-PHASE_SS1 = 0  # single support (limb 1): single support until touchdown
-PHASE_DS = 1  # double support: double support until liftoff
-PHASE_SS2 = 2  # single support (limb 2): single support until upright
-N_PHASES = 3
-PHASE_NAMES = ("single support (limb 1)", "double support", "single support (limb 2)", )
-PHASE_IS_DOUBLE = (False, True, False, )
-PHASE_STATE_SIZE = (4, 6, 4, )
-PHASE_GOAL_EVENT = (0, 0, 2, )
+# phases of a half cycle
+PHASE_SS1 = 0  # single support (limb 1) (single)
+PHASE_DS = 1  # double support (double)
+PHASE_SS2 = 2  # single support (limb 2) (single)
+PHASE_FL = 3  # flight (flight)
+N_PHASES = 4
+PHASE_NAMES = ("single support (limb 1)", "double support", "single support (limb 2)", "flight", )
+PHASE_SUPPORT = ("single", "double", "single", "flight", )
+PHASE_STATE_SIZE = (4, 6, 4, 4, )
+
+# gait kinds: the transitions of each, (phase, event index, next phase or -1 for the end)
+GAIT_WALK = 0  # walking: single support, double support, single support (the paper's half cycle)
+GAIT_RUN = 1  # running: single support, take-off into flight, touchdown, single support
+N_GAITS = 2
+GAIT_NAMES = ("walk", "run", )
+GAIT_TRANSITIONS = (
+    ((0, 0, 1), (1, 0, 2), (2, 2, -1), ),
+    ((0, 1, 3), (3, 0, 2), (2, 2, -1), ),
+)
+#: per gait, per start margin (MARGIN_*): whether an upright start must satisfy it
+GAIT_START_MARGINS = (
+    (True, True, True, ),
+    (True, True, False, ),
+)
 
 # outcomes of a simulation (codes of rollerwalk's Outcome)
 OUT_OK = 0
@@ -121,11 +154,11 @@ N_RESIDUALS = 4
 
 # half-cycle summary[...]
 SUM_T_TOUCHDOWN = 0  # t_touchdown (s): touchdown of limb 2
-SUM_T_LIFTOFF = 1  # t_liftoff (s): lift-off of limb 1
+SUM_T_LIFTOFF = 1  # t_liftoff (s): limb 1 leaves the ground (lift-off ending double support, or take-off into flight)
 SUM_T_FINAL = 2  # t_final (s): limb 2 upright: the half period tf
-SUM_STEP_LENGTH = 3  # step_length (m): c2 - c1, fixed at touchdown
+SUM_STEP_LENGTH = 3  # step_length (m): c2 - c1, fixed at limb 2's touchdown
 SUM_RHS_EVALUATIONS = 4  # rhs_evaluations (1): right-hand-side evaluations
-SUM_THETA1_LIFTOFF = 5  # theta1_liftoff (rad): trailing limb angle at lift-off
+SUM_THETA1_LIFTOFF = 5  # theta1_liftoff (rad): limb 1 angle when it leaves the ground
 N_SUMMARY = 6
 
 
@@ -149,7 +182,7 @@ N_ENERGY_PARTS = 3
 
 # trajectory columns data[:, ...]
 COL_T = 0  # t (s): time from the upright start
-COL_PHASE = 1  # phase (1): phase code: 0 SS1, 1 DS, 2 SS2
+COL_PHASE = 1  # phase (1): phase code: 0 SS1, 1 DS, 2 SS2, 3 FL
 COL_THETA1 = 2  # theta1 (rad): limb 1 angle
 COL_L1 = 3  # L1 (m): limb 1 spring length
 COL_THETA1_DOT = 4  # theta1_dot (rad/s): limb 1 angular velocity

@@ -1,7 +1,7 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 047dc6ea97f054c2
-"""Reset maps at touchdown and lift-off, their Jacobians, and the step length.
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 9f03d552471a4b91
+"""Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
 constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
@@ -302,6 +302,261 @@ def liftoff_reset_jacobian(x, p, out):
     out[3, 3] = w25*w3
     out[3, 4] = L1_dot*L2*w8 + w11*w26 - w11*w27 - w16*(-L2*w1 - w23)
     out[3, 5] = -w17 - w26 + w27 + w5
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def takeoff_reset(x, p, out):
+    """Single-support state at take-off -> flight state (origin: the stance roller's c).
+
+    Implements: A.2 at take-off (mass position and velocity through the stance limb).
+    Derived by: derive.flight.takeoff_state (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: flight state, shape (4,)
+    Total ops: 15
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    R = p[3]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = L*sin_theta
+    w1 = L*cos_theta
+    # outputs
+    out[0] = R*theta + w0
+    out[1] = R + w1
+    out[2] = L_dot*sin_theta + R*theta_dot + theta_dot*w1
+    out[3] = L_dot*cos_theta - theta_dot*w0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def takeoff_reset_jacobian(x, p, out):
+    """Jacobian of takeoff_reset with respect to the state.
+
+    Implements: A.2, differentiated.
+    Derived by: derive.flight.takeoff_state, differentiated (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4)
+    Total ops: 16
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    R = p[3]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = L*cos_theta
+    w1 = R + w0
+    w2 = L*sin_theta
+    w3 = -w2
+    # outputs
+    out[0, 0] = w1
+    out[0, 1] = sin_theta
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = w3
+    out[1, 1] = cos_theta
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = L_dot*cos_theta - theta_dot*w2
+    out[2, 1] = cos_theta*theta_dot
+    out[2, 2] = w1
+    out[2, 3] = sin_theta
+    out[3, 0] = -L_dot*sin_theta - theta_dot*w0
+    out[3, 1] = -sin_theta*theta_dot
+    out[3, 2] = w3
+    out[3, 3] = cos_theta
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_reset(x, p, t, out):
+    """Flight state at touchdown (time t) -> single-support state of the limb that lands.
+
+    Implements: A.2 inverted at theta = -(Theta - omega t), L = L0.
+    Derived by: derive.flight.touchdown_state (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: single-support state, shape (4,)
+    Total ops: 17
+    """
+    # inputs
+    x_dot = x[2]
+    y_dot = x[3]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    sin_Theta_td = sin(Theta_td)
+    cos_Theta_td = cos(Theta_td)
+    w0 = 1/(L0 + R*cos_Theta_td)
+    # outputs
+    out[0] = -Theta_td
+    out[1] = L0
+    out[2] = w0*(cos_Theta_td*x_dot + sin_Theta_td*y_dot)
+    out[3] = w0*(-L0*sin_Theta_td*x_dot + y_dot*(L0*cos_Theta_td + R))
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_reset_jacobian(x, p, t, out):
+    """Jacobian of landing_reset with respect to the state.
+
+    Implements: A.2 inverted, differentiated.
+    Derived by: derive.flight.touchdown_state, differentiated (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4, 4)
+    Total ops: 12
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    sin_Theta_td = sin(Theta_td)
+    cos_Theta_td = cos(Theta_td)
+    w0 = 1/(L0 + R*cos_Theta_td)
+    w1 = sin_Theta_td*w0
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = cos_Theta_td*w0
+    out[2, 3] = w1
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = -L0*w1
+    out[3, 3] = w0*(L0*cos_Theta_td + R)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_reset_time_derivative(x, p, t, out):
+    """Explicit time derivative of landing_reset.
+
+    Implements: the saltation matrix's time term (retraction, derive/variants.py).
+    Derived by: derive.flight.touchdown_state, differentiated in t (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4,)
+    Total ops: 33
+    """
+    # inputs
+    x_dot = x[2]
+    y_dot = x[3]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    sin_Theta_td = sin(Theta_td)
+    cos_Theta_td = cos(Theta_td)
+    w0 = L0 + R*cos_Theta_td
+    w1 = 1/w0
+    w2 = sin_Theta_td*x_dot
+    w3 = cos_Theta_td*x_dot
+    w4 = sin_Theta_td*y_dot
+    w5 = R*sin_Theta_td/w0**2
+    # outputs
+    out[0] = omega
+    out[1] = 0
+    out[2] = -omega*(w1*(cos_Theta_td*y_dot - w2) + w5*(w3 + w4))
+    out[3] = -omega*(w1*(-L0*w3 - L0*w4) + w5*(-L0*w2 + y_dot*(L0*cos_Theta_td + R)))
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_step_length(x, p, t):
+    """Step length c2 - c1 (m) fixed at a touchdown from flight (time t).
+
+    Implements: A.2 at touchdown (docs/conventions.md geometry).
+    Derived by: derive.flight.touchdown_step_length (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    returns: c2 - c1 (m)
+    Total ops: 5
+    """
+    # inputs
+    x = x[0]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    sin_Theta_td = sin(Theta_td)
+    # outputs
+    return L0*sin_Theta_td + R*Theta_td + x
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_step_length_gradient(x, p, t, out):
+    """Gradient of landing_step_length with respect to the state.
+
+    Implements: A.2 at touchdown, differentiated.
+    Derived by: derive.flight.touchdown_step_length, differentiated (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4,)
+    Total ops: 0
+    """
+    # inputs
+    # outputs
+    out[0] = 1
+    out[1] = 0
+    out[2] = 0
+    out[3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_step_length_time_derivative(x, p, t):
+    """Explicit time derivative of landing_step_length (m/s).
+
+    Implements: A.2 at touchdown, differentiated in t (retraction).
+    Derived by: derive.flight.touchdown_step_length, differentiated in t (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    returns: d(c2 - c1)/dt (m/s)
+    Total ops: 5
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # spring slack length (m)
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # intermediate terms
+    cos_Theta_td = cos(Theta_td)
+    # outputs
+    return -omega*(L0*cos_Theta_td + R)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

@@ -1,5 +1,6 @@
-"""One half gait cycle as one compiled call (Fig. 2): SS1 -> touchdown -> DS -> lift-off -> SS2
--> upright.
+"""One half gait cycle as one compiled call, from the upright instant of limb 1 to that of
+limb 2: walking (Fig. 2) SS1 -> touchdown -> DS -> lift-off -> SS2 -> upright, running
+SS1 -> take-off -> FL -> touchdown -> SS2 -> upright (derive/layout.py GAITS).
 
 The start is the upright single-support state x0 = (theta = 0, L, theta_dot, L_dot) of limb 1
 (roller origin c1 = 0).  With ``ncol = 3`` the variational equations carry Phi = dx/du for the
@@ -19,6 +20,7 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.double_support import ds_event_gradients, ds_rhs
+from ..generated.flight import fl_event_gradients, fl_event_time_derivatives, fl_rhs
 from ..generated.single_support import (
     ss_event_gradients,
     ss_event_time_derivatives,
@@ -26,8 +28,16 @@ from ..generated.single_support import (
     ss_start_margins,
 )
 from ..generated.transitions import (
+    landing_reset,
+    landing_reset_jacobian,
+    landing_reset_time_derivative,
+    landing_step_length,
+    landing_step_length_gradient,
+    landing_step_length_time_derivative,
     liftoff_reset,
     liftoff_reset_jacobian,
+    takeoff_reset,
+    takeoff_reset_jacobian,
     touchdown_reset,
     touchdown_reset_jacobian,
     touchdown_reset_time_derivative,
@@ -36,7 +46,17 @@ from ..generated.transitions import (
     touchdown_step_length_time_derivative,
 )
 from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
-from .phases import DS, EVENT_OUTCOME, GOAL_EVENT, SS1, SS2, STATE_SIZE
+from .phases import (
+    DS,
+    END_OF_HALF_CYCLE,
+    EVENT_NEXT,
+    EVENT_OUTCOME,
+    FL,
+    NOT_A_TRANSITION,
+    SS1,
+    START_MARGIN_REQUIRED,
+    STATE_SIZE,
+)
 
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
@@ -114,13 +134,13 @@ def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
 
 
 @njit(cache=True, error_model="numpy")
-def start_is_valid(x0, p):
-    """0 < L < L0 and the swing roller above the ground at the upright start (the generated
-    ``ss_start_margins`` all positive)."""
+def start_is_valid(x0, p, gait):
+    """The upright start satisfies the start margins ``gait`` requires (the generated
+    ``ss_start_margins``: 0 < L < L0, and for walking the swing roller above the ground)."""
     margins = np.empty(lay.N_START_MARGINS)
     ss_start_margins(x0, p, margins)
     for k in range(lay.N_START_MARGINS):
-        if not margins[k] > 0.0:
+        if START_MARGIN_REQUIRED[gait, k] and not margins[k] > 0.0:
             return False
     return True
 
@@ -129,6 +149,7 @@ def start_is_valid(x0, p):
 def half_cycle(
     x0,
     p,
+    gait,
     rtol,
     atol,
     t_max,
@@ -144,16 +165,17 @@ def half_cycle(
     step_grad,
     t_final_grad,
 ):
-    """Run one half cycle from the upright state ``x0`` of limb 1.
+    """Run one half cycle of ``gait`` (GAIT_WALK or GAIT_RUN) from the upright state ``x0``
+    of limb 1.
 
-    Writes ``summary`` (layout ``SUM_*``: touchdown, lift-off and final times in s, step
-    length in m, RHS evaluations, theta1 at lift-off in rad), the final limb-2 state ``x_final``
-    (4,), and, for ncol > 0, the
+    Writes ``summary`` (layout ``SUM_*``: limb 2's touchdown, limb 1's lift-off or take-off
+    and the final time in s, step length in m, RHS evaluations, theta1 when limb 1 leaves the
+    ground in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
     sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
     respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
     """
     summary[:] = np.nan
-    if not start_is_valid(x0, p):
+    if not start_is_valid(x0, p, gait):
         return lay.OUT_INVALID_START, SS1
     if x0[lay.SS_THETA_DOT] <= 0.0:
         return lay.OUT_FALLING_BACKWARD, SS1
@@ -164,12 +186,14 @@ def half_cycle(
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
     state = (0.0, y, -1.0, 0)
-    for phase in (SS1, DS, SS2):
+    phase = SS1
+    while True:
         # two call sites, so two compiled copies of the phase loop: one specialised to double
-        # support, one shared by the single-support phases (phase != DS is known in it)
+        # support, one shared by the 4-state phases (phase != DS is known in it)
         if phase == DS:
-            code, state = _run_phase(
+            code, state, following = _run_phase(
                 DS,
+                gait,
                 state,
                 p,
                 rtol,
@@ -188,8 +212,9 @@ def half_cycle(
                 t_final_grad,
             )
         else:
-            code, state = _run_phase(
+            code, state, following = _run_phase(
                 phase,
+                gait,
                 state,
                 p,
                 rtol,
@@ -207,14 +232,26 @@ def half_cycle(
                 step_grad,
                 t_final_grad,
             )
-        if code != lay.OUT_OK:
+        if code != lay.OUT_OK or following == END_OF_HALF_CYCLE:
             return code, phase
-    return code, SS2
+        phase = following
+
+
+@njit(cache=True, error_model="numpy")
+def _step_length_sensitivity(gradient, step_t, phi, f_minus, dt, step_grad):
+    """step_grad = d(step length)/du at an event: the gradient applied to the state at the
+    event time, Phi + f dt/du, plus the explicit time term (retraction)."""
+    for c in range(phi.shape[1]):
+        acc = 0.0
+        for k in range(gradient.size):
+            acc += gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
+        step_grad[c] = acc + step_t * dt[c]
 
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
 def _run_phase(
     phase,
+    gait,
     state,
     p,
     rtol,
@@ -233,19 +270,35 @@ def _run_phase(
     t_final_grad,
 ):
     """Integrate ``phase`` from ``state`` = (t, augmented y, next step size, RHS evaluations)
-    to its goal event and carry state and sensitivities across the transition (or, after SS2,
-    write the outputs).  Returns (Outcome code, state at the start of the next phase)."""
+    to the first armed guard and carry state and sensitivities across the transition it
+    starts (or, at the end of the half cycle, write the outputs).  Returns (Outcome code,
+    state at the start of the next phase, next phase or END_OF_HALF_CYCLE)."""
     t, y, h, nfev = state
     status, event, t, y, h, n_calls = integrate_phase(
-        phase, t, y, p, ncol, rtol, atol, t_max, h, dt_out, rec_t, rec_y, rec_phase, rec_count
+        phase,
+        gait,
+        t,
+        y,
+        p,
+        ncol,
+        rtol,
+        atol,
+        t_max,
+        h,
+        dt_out,
+        rec_t,
+        rec_y,
+        rec_phase,
+        rec_count,
     )
     nfev += n_calls
     summary[lay.SUM_RHS_EVALUATIONS] = nfev
     if status != REACHED_EVENT:
         code = lay.OUT_TIME_LIMIT if status == HIT_TIME_LIMIT else lay.OUT_INTEGRATION_FAILURE
-        return code, (t, y, h, nfev)
-    if event != GOAL_EVENT[phase]:
-        return EVENT_OUTCOME[phase, event], (t, y, h, nfev)
+        return code, (t, y, h, nfev), NOT_A_TRANSITION
+    following = EVENT_NEXT[gait, phase, event]
+    if following == NOT_A_TRANSITION:
+        return EVENT_OUTCOME[phase, event], (t, y, h, nfev), following
     n = STATE_SIZE[phase]
     x, phi = _unpack(y, n, ncol)
     f_minus = np.empty(n)
@@ -253,30 +306,42 @@ def _run_phase(
         grad_ds = np.empty((lay.N_DS_EVENTS, lay.N_DS))
         ds_rhs(x, p, f_minus)
         ds_event_gradients(x, p, grad_ds)
-        grad = grad_ds[GOAL_EVENT[phase]]
+        grad = grad_ds[event]
         g_t = 0.0  # the double-support guards do not depend on time
+    elif phase == FL:
+        grad_fl = np.empty((lay.N_FL_EVENTS, lay.N_FL))
+        g_t_fl = np.empty(lay.N_FL_EVENTS)
+        fl_rhs(x, p, f_minus)
+        fl_event_gradients(x, p, t, grad_fl)
+        fl_event_time_derivatives(x, p, t, g_t_fl)
+        grad = grad_fl[event]
+        g_t = g_t_fl[event]
     else:
         grad_ss = np.empty((lay.N_SS_EVENTS, lay.N_SS))
         g_t_ss = np.empty(lay.N_SS_EVENTS)
         ss_rhs(x, p, f_minus)
         ss_event_gradients(x, p, t, grad_ss)
         ss_event_time_derivatives(x, p, t, g_t_ss)
-        grad = grad_ss[GOAL_EVENT[phase]]
-        g_t = g_t_ss[GOAL_EVENT[phase]]
+        grad = grad_ss[event]
+        g_t = g_t_ss[event]
     dt = _event_time_sensitivity(grad, g_t, f_minus, phi)
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
-    if phase == SS1:
+    if following == END_OF_HALF_CYCLE:
+        summary[lay.SUM_T_FINAL] = t
+        x_final[:] = x
+        for c in range(ncol):
+            t_final_grad[c] = dt[c]
+            for k in range(lay.N_SS):
+                phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
+        return lay.OUT_OK, (t, y, h, nfev), following
+    if following == DS:  # touchdown from single support
         summary[lay.SUM_T_TOUCHDOWN] = t
         summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)
         step_gradient = np.empty(lay.N_SS)
         touchdown_step_length_gradient(x, p, t, step_gradient)
         step_t = touchdown_step_length_time_derivative(x, p, t)
-        for c in range(ncol):
-            acc = 0.0
-            for k in range(lay.N_SS):
-                acc += step_gradient[k] * (phi[k, c] + f_minus[k] * dt[c])
-            step_grad[c] = acc + step_t * dt[c]
+        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
         x_new = np.empty(lay.N_DS)
         touchdown_reset(x, p, t, x_new)
         reset_jac = np.empty((lay.N_DS, lay.N_SS))
@@ -285,7 +350,7 @@ def _run_phase(
         touchdown_reset_time_derivative(x, p, t, reset_t)
         f_plus = np.empty(lay.N_DS)
         ds_rhs(x_new, p, f_plus)
-    elif phase == DS:
+    elif phase == DS:  # lift-off of the trailing limb
         summary[lay.SUM_T_LIFTOFF] = t
         summary[lay.SUM_THETA1_LIFTOFF] = x[lay.DS_THETA1]
         x_new = np.empty(lay.N_SS)
@@ -295,15 +360,32 @@ def _run_phase(
         reset_t = np.zeros(lay.N_SS)  # the lift-off reset does not depend on time
         f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
-    else:
-        summary[lay.SUM_T_FINAL] = t
-        x_final[:] = x
-        for c in range(ncol):
-            t_final_grad[c] = dt[c]
-            for k in range(lay.N_SS):
-                phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
-        return lay.OUT_OK, (t, y, h, nfev)
+    elif following == FL:  # take-off from single support
+        summary[lay.SUM_T_LIFTOFF] = t
+        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.SS_THETA]
+        x_new = np.empty(lay.N_FL)
+        takeoff_reset(x, p, x_new)
+        reset_jac = np.empty((lay.N_FL, lay.N_SS))
+        takeoff_reset_jacobian(x, p, reset_jac)
+        reset_t = np.zeros(lay.N_FL)  # the take-off reset does not depend on time
+        f_plus = np.empty(lay.N_FL)
+        fl_rhs(x_new, p, f_plus)
+    else:  # touchdown from flight
+        summary[lay.SUM_T_TOUCHDOWN] = t
+        summary[lay.SUM_STEP_LENGTH] = landing_step_length(x, p, t)
+        step_gradient = np.empty(lay.N_FL)
+        landing_step_length_gradient(x, p, t, step_gradient)
+        step_t = landing_step_length_time_derivative(x, p, t)
+        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
+        x_new = np.empty(lay.N_SS)
+        landing_reset(x, p, t, x_new)
+        reset_jac = np.empty((lay.N_SS, lay.N_FL))
+        landing_reset_jacobian(x, p, t, reset_jac)
+        reset_t = np.empty(lay.N_SS)
+        landing_reset_time_derivative(x, p, t, reset_t)
+        f_plus = np.empty(lay.N_SS)
+        ss_rhs(x_new, p, f_plus)
     phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, phase + 1, x_new)
-    return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev)
+        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
+    return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following

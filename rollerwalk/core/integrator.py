@@ -38,8 +38,8 @@ MAX_STEPS = 100_000
 
 #: The step loop (integrate_phase) is inlined into its caller at numba-IR level, so each call
 #: site compiles to its own loop in which the phase dispatch folds away
-#: (:func:`rollerwalk.hybrid.half_cycle` has one site for double support and one for single
-#: support).  Measured side by side: ~3 % less time per half cycle and per solve, at no
+#: (:func:`rollerwalk.hybrid.half_cycle` has one site for double support and one for the
+#: 4-state phases, single support and flight).  Measured side by side: ~3 % less time per half cycle and per solve, at no
 #: measurable compile-time cost (~15 % while the stage loop was inlined too, before it became
 #: a reference-count-free function; a third copy, one per phase, gained nothing more).
 PHASE_SPECIALISED = "always"
@@ -197,9 +197,23 @@ def _locate(phase, event, F, y_old, nx, t, h, p, g_old, g_new, work, g_work):
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
 def integrate_phase(
-    phase, t0, y0, p, ncol, rtol, atol, t_max, h_start, dt_out, rec_t, rec_y, rec_phase, rec_count
+    phase,
+    gait,
+    t0,
+    y0,
+    p,
+    ncol,
+    rtol,
+    atol,
+    t_max,
+    h_start,
+    dt_out,
+    rec_t,
+    rec_y,
+    rec_phase,
+    rec_count,
 ):
-    """Integrate ``phase`` from (t0, y0) to the first armed event.
+    """Integrate ``phase`` from (t0, y0) to the first event armed in it for ``gait``.
 
     Returns (status, event index, t_event, y_event, next step size, RHS evaluations).  When
     ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays.
@@ -254,7 +268,7 @@ def integrate_phase(
         x_event = 2.0
         dense_ready = False  # an event step interpolates the whole augmented state
         for e in range(N_EVENTS_MAX):
-            if EVENT_ARMED[phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
+            if EVENT_ARMED[gait, phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
                 if not dense_ready:
                     _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, n)
                     nfev += 3

@@ -1,12 +1,14 @@
-"""The three phases of a half cycle and what is armed in each (docs/conventions.md, Fig. 2).
+"""The phases of a half cycle and what is armed in each (docs/conventions.md, Fig. 2).
 
-Phase codes: SS1 = single support on limb 1 until touchdown, DS = double support until the
-trailing limb lifts off, SS2 = single support on limb 2 until it is upright.  The compiled
-integrator calls :func:`phase_rhs` and :func:`phase_events`, which dispatch to the generated
-kernels (numba does not cache functions passed as arguments, so dispatch is by code).  Both
-are inlined into their callers (``inline="always"``) so that, where the phase is known, the
-dispatch folds away (see ``integrator.PHASE_SPECIALISED``); inside the integrator's
-reference-count-free Runge-Kutta step the phase is a run-time argument (a branch per stage).
+Phase codes: SS1 = single support on limb 1, DS = double support, SS2 = single support on
+limb 2 until it is upright, FL = flight.  Which phase follows which is the gait's
+(derive/layout.py GAITS): a walking half cycle is SS1 -> touchdown -> DS -> lift-off -> SS2,
+a running one SS1 -> take-off -> FL -> touchdown -> SS2.  The compiled integrator calls
+:func:`phase_rhs` and :func:`phase_events`, which dispatch to the generated kernels (numba
+does not cache functions passed as arguments, so dispatch is by code).  Both are inlined into
+their callers (``inline="always"``) so that, where the phase is known, the dispatch folds away
+(see ``integrator.PHASE_SPECIALISED``); inside the integrator's reference-count-free
+Runge-Kutta step the phase is a run-time argument (a branch per stage).
 
 An augmented state is ``[x, Phi]``: the phase state x (4 or 6) followed, when ``ncol > 0``,
 by the row-major sensitivity matrix Phi = dx/du (n x ncol) of the variational equations.
@@ -19,38 +21,53 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.double_support import ds_events, ds_jacobian, ds_rhs
+from ..generated.flight import fl_events, fl_jacobian, fl_rhs
 from ..generated.single_support import ss_events, ss_jacobian, ss_rhs
 
-SS1, DS, SS2 = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2
+SS1, DS, SS2, FL = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2, lay.PHASE_FL
 PHASE_NAMES = lay.PHASE_NAMES
-N_EVENTS_MAX = max(lay.N_SS_EVENTS, lay.N_DS_EVENTS)
+N_EVENTS_MAX = max(lay.N_SS_EVENTS, lay.N_DS_EVENTS, lay.N_FL_EVENTS)
+#: EVENT_NEXT value of a guard that is not one of the gait's transitions (it reports a
+#: failure), and of the transition that ends the half cycle.
+NOT_A_TRANSITION, END_OF_HALF_CYCLE = -2, -1
 
 #: State dimension of each phase.
 STATE_SIZE = np.array(lay.PHASE_STATE_SIZE, dtype=np.int64)
-#: Index of the event that ends each phase normally.
-GOAL_EVENT = np.array(lay.PHASE_GOAL_EVENT, dtype=np.int64)
+#: Per gait and start margin (MARGIN_*): whether an upright start must satisfy it.
+START_MARGIN_REQUIRED = np.array(lay.GAIT_START_MARGINS, dtype=np.bool_)
+
+_EVENTS_OF_SUPPORT = {
+    "single": (lay.SS_EVENT_DIRECTIONS, lay.SS_EVENT_OUTCOMES),
+    "double": (lay.DS_EVENT_DIRECTIONS, lay.DS_EVENT_OUTCOMES),
+    "flight": (lay.FL_EVENT_DIRECTIONS, lay.FL_EVENT_OUTCOMES),
+}
 
 
 def _event_tables():
-    """Per phase and event: armed (the phase's goal, or a guard that reports a failure), its
-    crossing direction, and the outcome it reports (all from derive/layout.py)."""
-    armed = np.zeros((lay.N_PHASES, N_EVENTS_MAX), dtype=np.bool_)
-    direction = np.zeros((lay.N_PHASES, N_EVENTS_MAX), dtype=np.int64)
-    outcome = np.full((lay.N_PHASES, N_EVENTS_MAX), lay.OUT_OK, dtype=np.int64)
+    """Per gait, phase and event: armed (one of the gait's transitions, or a guard that
+    reports a failure), the phase it starts (or END_OF_HALF_CYCLE / NOT_A_TRANSITION); per
+    phase and event: the crossing direction and the outcome a failure reports (all from
+    derive/layout.py)."""
+    shape = (lay.N_GAITS, lay.N_PHASES, N_EVENTS_MAX)
+    armed = np.zeros(shape, dtype=np.bool_)
+    following = np.full(shape, NOT_A_TRANSITION, dtype=np.int64)
+    direction = np.zeros(shape[1:], dtype=np.int64)
+    outcome = np.full(shape[1:], lay.OUT_OK, dtype=np.int64)
     for phase in range(lay.N_PHASES):
-        if lay.PHASE_IS_DOUBLE[phase]:
-            dirs, outcomes = lay.DS_EVENT_DIRECTIONS, lay.DS_EVENT_OUTCOMES
-        else:
-            dirs, outcomes = lay.SS_EVENT_DIRECTIONS, lay.SS_EVENT_OUTCOMES
+        dirs, outcomes = _EVENTS_OF_SUPPORT[lay.PHASE_SUPPORT[phase]]
         direction[phase, : len(dirs)] = dirs
         outcome[phase, : len(outcomes)] = outcomes
-        armed[phase, : len(outcomes)] = np.array(outcomes) != lay.OUT_OK
-        armed[phase, GOAL_EVENT[phase]] = True
-    return armed, direction, outcome
+        armed[:, phase, : len(outcomes)] = np.array(outcomes) != lay.OUT_OK
+    for gait, transitions in enumerate(lay.GAIT_TRANSITIONS):
+        for phase, event, next_phase in transitions:
+            armed[gait, phase, event] = True
+            following[gait, phase, event] = next_phase
+    return armed, following, direction, outcome
 
 
-#: armed[phase, event], direction[phase, event] (+1 rising, -1 falling), outcome[phase, event]
-EVENT_ARMED, EVENT_DIRECTION, EVENT_OUTCOME = _event_tables()
+#: armed[gait, phase, event], next phase EVENT_NEXT[gait, phase, event], direction[phase,
+#: event] (+1 rising, -1 falling), outcome[phase, event] of a guard that is not a transition
+EVENT_ARMED, EVENT_NEXT, EVENT_DIRECTION, EVENT_OUTCOME = _event_tables()
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -61,6 +78,11 @@ def phase_rhs(phase, y, p, ncol, out, jac):
         ds_rhs(y, p, out)
         if ncol > 0:
             ds_jacobian(y, p, jac)
+    elif phase == FL:
+        n = lay.N_FL
+        fl_rhs(y, p, out)
+        if ncol > 0:
+            fl_jacobian(y, p, jac)
     else:
         n = lay.N_SS
         ss_rhs(y, p, out)
@@ -77,9 +99,11 @@ def phase_rhs(phase, y, p, ncol, out, jac):
 @njit(cache=True, error_model="numpy", inline="always")
 def phase_events(phase, y, p, t, out):
     """Guard values of ``phase`` at state ``y`` and time ``t`` from the half cycle's upright
-    start (only the first n entries of y are read; single-support touchdown depends on t
-    through the swing angle, derive/variants.py)."""
+    start (only the first n entries of y are read; a touchdown guard depends on t through the
+    swing angle, derive/variants.py)."""
     if phase == DS:
         ds_events(y, p, out)
+    elif phase == FL:
+        fl_events(y, p, t, out)
     else:
         ss_events(y, p, t, out)

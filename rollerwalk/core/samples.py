@@ -3,8 +3,9 @@ COP and energy, one row per sample (columns :data:`COLUMNS`).
 
 Ground x is measured from roller 1's origin c1 = 0 (the mass is over it at t = 0); roller 2's
 origin is c2 = step length.  A limb not in contact is the massless swing limb held at
-theta = -(Theta - omega t), L = L0 (derive/variants.py; after lift-off it is shown at its next
-upright start) with zero reaction and no COP (NaN).
+theta = -(Theta - omega t), L = L0 (derive/variants.py; after it leaves the ground it is shown
+at its next upright start) with zero reaction and no COP (NaN); in flight the mass columns
+are the flight state itself.
 """
 
 from __future__ import annotations
@@ -14,10 +15,11 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.double_support import ds_energy, ds_energy_parts
+from ..generated.flight import fl_energy, fl_energy_parts
 from ..generated.limb import limb_outputs, swing_limb_state
 from ..generated.single_support import ss_energy, ss_energy_parts
 from ..generated.transitions import liftoff_reset
-from .phases import DS, SS1
+from .phases import DS, FL, SS1
 
 #: Columns of :attr:`Trajectory.data` and their units (derive/layout.py TRAJECTORY_COLUMNS).
 COLUMNS = lay.COLUMN_NAMES
@@ -35,6 +37,12 @@ assert (lay.COL_X, lay.COL_Y, lay.COL_X_DOT, lay.COL_Y_DOT) == tuple(
 assert (lay.COL_KINETIC_ENERGY, lay.COL_SPRING_ENERGY, lay.COL_GRAVITATIONAL_ENERGY) == tuple(
     lay.COL_KINETIC_ENERGY + k
     for k in (lay.ENERGY_KINETIC, lay.ENERGY_SPRING, lay.ENERGY_GRAVITATIONAL)
+)
+assert (lay.FL_X, lay.FL_Y, lay.FL_X_DOT, lay.FL_Y_DOT) == (
+    lay.LIMB_X,
+    lay.LIMB_Y,
+    lay.LIMB_X_DOT,
+    lay.LIMB_Y_DOT,
 )
 _N_MASS = lay.LIMB_Y_DOT + 1
 
@@ -60,6 +68,12 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
             liftoff_reset(x, p, limb2)
             total = ds_energy(x, p)
             ds_energy_parts(x, p, energy)
+        elif phase == FL:
+            limb1 = waiting
+            swing_limb_state(p, rec_t[i], swing)
+            limb2[:] = swing
+            total = fl_energy(x, p)
+            fl_energy_parts(x, p, energy)
         elif phase == SS1:
             limb1 = x[: lay.N_SS]
             swing_limb_state(p, rec_t[i], swing)
@@ -83,7 +97,11 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         else:
             out[i, lay.COL_FX1] = 0.0
             out[i, lay.COL_FY1] = 0.0
-        if phase != SS1:  # limb 2 in contact, origin at the step length
+        if phase == FL:  # the mass from limb 1's origin, no limb in contact
+            out[i, lay.COL_X : lay.COL_X + _N_MASS] = x[: lay.N_FL]
+            out[i, lay.COL_FX2] = 0.0
+            out[i, lay.COL_FY2] = 0.0
+        elif phase != SS1:  # limb 2 in contact, origin at the step length
             if phase != DS:
                 out[i, lay.COL_X : lay.COL_X + _N_MASS] = o2[:_N_MASS]
                 out[i, lay.COL_X] += step_length

@@ -94,7 +94,7 @@ CHORD_CONTRACTION = 0.1
 
 
 @njit(cache=True, error_model="numpy")
-def residual(u, p, speed, rtol, atol, t_max, ncol):
+def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
     """The Residual record for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
@@ -110,6 +110,7 @@ def residual(u, p, speed, rtol, atol, t_max, ncol):
     outcome, _ = half_cycle(
         x0,
         p,
+        gait,
         rtol,
         atol,
         t_max,
@@ -194,10 +195,10 @@ def _stalled(history, iteration, r_norm, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
+def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol):
     """Levenberg-Marquardt from u0 with the exact residual Jacobian; returns a Search."""
     u = u0.copy()
-    outcome, r, jac, _, _, _ = residual(u, p, speed, rtol, atol, t_max, lay.N_UNKNOWNS)
+    outcome, r, jac, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS)
     if outcome != lay.OUT_OK:
         return Search(False, u, np.inf, 0, outcome, jac)
     r_norm = _norm(r)
@@ -224,7 +225,7 @@ def levenberg_marquardt(u0, p, speed, rtol, atol, t_max, tol):
                     scale = min(scale, MAX_STEP[k] / abs(step[k]))
             trial = u + scale * step
             t_outcome, t_r, t_jac, _, _, _ = residual(
-                trial, p, speed, rtol, atol, t_max, lay.N_UNKNOWNS
+                trial, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
             )
             if t_outcome == lay.OUT_OK and _norm(t_r) < r_norm:
                 u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
@@ -255,7 +256,7 @@ RANKING_RTOL = 1e-6
 
 
 @njit(cache=True, error_model="numpy")
-def default_guesses(p, speed, t_max, compression, rates, interval):
+def default_guesses(p, gait, speed, t_max, compression, rates, interval):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
     Lengths L = L0 - compression * M g / K and L0 cos(Theta) + interval * (L0 - L0 cos(Theta)),
@@ -276,7 +277,7 @@ def default_guesses(p, speed, t_max, compression, rates, interval):
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
             outcome, r, _, _, _, _ = residual(
-                u, p, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, 0
+                u, p, gait, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, 0
             )
             guesses[k] = u
             outcomes[k] = outcome
@@ -299,13 +300,13 @@ def typical_failure(outcomes):
 
 
 @njit(cache=True, error_model="numpy")
-def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
+def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts):
     """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
     of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
     when none of them simulates: then n = 0)."""
     if np.isfinite(guess[0]):
         return guess.reshape(1, lay.N_UNKNOWNS).copy(), lay.OUT_OK
-    ranked, norms, outcomes = default_guesses(p, speed, t_max, compression, rates, interval)
+    ranked, norms, outcomes = default_guesses(p, gait, speed, t_max, compression, rates, interval)
     n_finite = 0
     for norm in norms:
         n_finite += np.isfinite(norm)
@@ -315,7 +316,7 @@ def _starts(p, speed, t_max, guess, compression, rates, interval, max_starts):
 
 
 @njit(cache=True, error_model="numpy")
-def _final_half_cycle(u, p, rtol, atol, t_max, out):
+def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
     """The gait's half cycle with sensitivities (``out.phi_final``'s columns) and samples
     (every ``out.dt_out`` s), written into ``out``; returns (outcome, phase)."""
     x0 = np.empty(lay.N_SS)
@@ -325,6 +326,7 @@ def _final_half_cycle(u, p, rtol, atol, t_max, out):
     return half_cycle(
         x0,
         p,
+        gait,
         rtol,
         atol,
         t_max,
@@ -343,7 +345,7 @@ def _final_half_cycle(u, p, rtol, atol, t_max, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
+def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
     """Chord steps from u0 (whose residual is r0) with the fixed Jacobian ``jac``, each checked
     by a residual-only half cycle.  Returns (converged, u, |r|, steps taken)."""
     u = u0.copy()
@@ -351,7 +353,7 @@ def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
     previous = np.inf
     for steps in range(CHORD_ITERATIONS + 1):
         if steps > 0:
-            outcome, r, _, _, _, _ = residual(u, p, speed, rtol, atol, t_max, 0)
+            outcome, r, _, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, 0)
             if outcome != lay.OUT_OK:
                 return False, u, np.inf, steps
         r_norm = _norm(r)
@@ -367,7 +369,7 @@ def _chord_steps(u0, r0, jac, p, speed, rtol, atol, t_max, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def _final_checked(search, p, speed, rtol, atol, t_max, tol, out):
+def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
     """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
     residual is the one reported: a search converged on residual-only runs may miss ``tol``
     on the final run (it steps differently), so chord steps with the search's Jacobian refine
@@ -375,7 +377,7 @@ def _final_checked(search, p, speed, rtol, atol, t_max, tol, out):
     u = search.u
     steps = 0
     while True:
-        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, out)
+        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out)
         if final != lay.OUT_OK:
             return search, final, phase
         r = residual_of_run(u, speed, out.summary, out.x_final)
@@ -393,17 +395,17 @@ def _final_checked(search, p, speed, rtol, atol, t_max, tol, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out):
+def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
     for nearly every gait); when that check fails, the chord steps are redone with each one
     checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
     are refined that way from the outset.  Returns (Search, final outcome, final phase,
     optimistic for the next start)."""
-    outcome, r0, _, _, _, _ = residual(coarse.u, p, speed, rtol, atol, t_max, 0)
+    outcome, r0, _, _, _, _ = residual(coarse.u, p, gait, speed, rtol, atol, t_max, 0)
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
-        final, phase = _final_half_cycle(u, p, rtol, atol, t_max, out)
+        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out)
         if final == lay.OUT_OK:
             r_norm = _norm(residual_of_run(u, speed, out.summary, out.x_final))
             if r_norm < tol:
@@ -416,13 +418,13 @@ def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out):
     if outcome != lay.OUT_OK:
         r0 = np.full(lay.N_RESIDUALS, np.inf)
     converged, u, r_norm, steps = _chord_steps(
-        coarse.u, r0, coarse.jac, p, speed, rtol, atol, t_max, tol
+        coarse.u, r0, coarse.jac, p, gait, speed, rtol, atol, t_max, tol
     )
     iterations = coarse.iterations + steps
     if converged:
         search = Search(True, u, r_norm, iterations, lay.OUT_OK, coarse.jac)
     else:
-        full = levenberg_marquardt(coarse.u, p, speed, rtol, atol, t_max, tol)
+        full = levenberg_marquardt(coarse.u, p, gait, speed, rtol, atol, t_max, tol)
         search = Search(
             full.converged,
             full.u,
@@ -433,30 +435,30 @@ def _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out):
         )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    search, final, phase = _final_checked(search, p, speed, rtol, atol, t_max, tol, out)
+    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out)
     return search, final, phase, False
 
 
 @njit(cache=True, error_model="numpy")
-def _search(start, optimistic, p, speed, rtol, atol, t_max, tol, out):
+def _search(start, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
         coarse = levenberg_marquardt(
-            start, p, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, t_max, COARSE_TOL
+            start, p, gait, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, t_max, COARSE_TOL
         )
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
-        return _refine(coarse, optimistic, p, speed, rtol, atol, t_max, tol, out)
-    search = levenberg_marquardt(start, p, speed, rtol, atol, t_max, tol)
+        return _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out)
+    search = levenberg_marquardt(start, p, gait, speed, rtol, atol, t_max, tol)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    search, final, phase = _final_checked(search, p, speed, rtol, atol, t_max, tol, out)
+    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out)
     return search, final, phase, optimistic
 
 
 @njit(cache=True, error_model="numpy")
 def solve_periodic(
-    p, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts, out
+    p, gait, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts, out
 ):
     """The shooter (module docstring) in one compiled call: from ``guess`` (L, theta_dot), or
     when it is NaN from the ``max_starts`` best ranked default starts; the gait's final half
@@ -466,7 +468,7 @@ def solve_periodic(
     Returns a Solution.  ``failure``: OK; the starts' typical outcome when no start simulates;
     the closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
-    starts, failure = _starts(p, speed, t_max, guess, compression, rates, interval, max_starts)
+    starts, failure = _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts)
     if failure != lay.OUT_OK:
         return Solution(False, np.full(lay.N_UNKNOWNS, np.nan), np.inf, 0, failure, lay.OUT_OK, 0)
     closest = Search(
@@ -480,7 +482,7 @@ def solve_periodic(
     optimistic = True
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
-            starts[k], optimistic, p, speed, rtol, atol, t_max, tol, out
+            starts[k], optimistic, p, gait, speed, rtol, atol, t_max, tol, out
         )
         if search.converged:
             return Solution(

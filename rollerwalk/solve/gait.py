@@ -40,6 +40,15 @@ T_MAX = 10.0
 RESIDUAL_TOL = 1e-9
 #: How many ranked default starts the shooter tries before reporting no limit cycle.
 MAX_STARTS = 12
+#: Gait kinds of a half cycle (derive/layout.py GAITS); ``solve`` also takes "any".
+GAIT_KINDS = lay.GAIT_NAMES
+
+
+def gait_code(kind: str) -> int:
+    """Layout code (GAIT_*) of a gait kind name."""
+    if kind not in GAIT_KINDS:
+        raise ParameterError(f"gait must be one of {', '.join(GAIT_KINDS)}, got {kind!r}")
+    return GAIT_KINDS.index(kind)
 
 
 @dataclass(frozen=True)
@@ -48,6 +57,7 @@ class HalfCycle:
 
     params: ModelParameters
     initial_state: tuple[float, float, float]
+    kind: str  # "walk" or "run" (GAIT_KINDS)
     outcome: Outcome
     phase_reached: str
     touchdown_time: float
@@ -72,12 +82,15 @@ def simulate(
     dt_out: float = 1e-3,
     t_max: float = T_MAX,
     variational: bool = False,
+    gait: str = "walk",
 ) -> HalfCycle:
-    """Simulate one half cycle; sample the trajectory every ``dt_out`` s (0: no samples).
+    """Simulate one half cycle of ``gait`` ("walk" or "run"); sample the trajectory every
+    ``dt_out`` s (0: no samples).
 
     ``variational=True`` also integrates the sensitivities of the final state to the initial
     (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
     rtol = check_rtol(rtol)
+    code = gait_code(gait)
     p = params.to_array()
     x0 = np.zeros(lay.N_SS)  # upright: theta = 0
     x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = float(L), float(theta_dot), float(L_dot)
@@ -86,6 +99,7 @@ def simulate(
     outcome, phase = half_cycle(
         x0,
         p,
+        code,
         rtol,
         rtol * ATOL_PER_RTOL,
         t_max,
@@ -95,7 +109,7 @@ def simulate(
         np.empty(ncol),
         np.empty(ncol),
     )
-    return out.half_cycle(params, p, x0[lay.SS_L :], outcome, phase, dt_out)
+    return out.half_cycle(params, p, x0[lay.SS_L :], gait, outcome, phase, dt_out)
 
 
 class _Outputs:
@@ -123,7 +137,7 @@ class _Outputs:
             self.phi_final,
         )
 
-    def half_cycle(self, params, p, initial_state, outcome, phase, dt_out) -> HalfCycle:
+    def half_cycle(self, params, p, initial_state, kind, outcome, phase, dt_out) -> HalfCycle:
         summary = self.summary
         trajectory = None
         if dt_out > 0:
@@ -139,6 +153,7 @@ class _Outputs:
         return HalfCycle(
             params,
             tuple(float(v) for v in initial_state),
+            kind,
             Outcome(outcome),
             PHASE_NAMES[phase],
             float(summary[lay.SUM_T_TOUCHDOWN]),
@@ -167,6 +182,8 @@ class Gait:
     iterations: int
     half: HalfCycle | None = None
     multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
+    #: "walk" or "run": the kind found, or the kind searched for when none was found
+    kind: str = "walk"
 
     # --- gait measures (docs/conventions.md) ---
     @property
@@ -191,12 +208,25 @@ class Gait:
 
     @property
     def double_support_time(self) -> float:
-        return self.half.liftoff_time - self.half.touchdown_time
+        """Both limbs on the ground, s (0 for a run)."""
+        return max(self.half.liftoff_time - self.half.touchdown_time, 0.0)
+
+    @property
+    def flight_time(self) -> float:
+        """Both limbs off the ground, s (0 for a walk)."""
+        return max(self.half.touchdown_time - self.half.liftoff_time, 0.0)
 
     @property
     def stance_time(self) -> float:
-        """Touchdown to lift-off of one limb: t_f + double-support time (s)."""
-        return self.half_period + self.double_support_time
+        """Touchdown to lift-off of one limb (contact time): t_f + double-support time -
+        flight time (s)."""
+        return self.half_period + (self.half.liftoff_time - self.half.touchdown_time)
+
+    @property
+    def duty_factor(self) -> float:
+        """Fraction of the stride a limb is on the ground, stance time / (2 t_f): above 1/2
+        for a walk, below for a run."""
+        return self.stance_time / (2.0 * self.half_period)
 
     @property
     def cop_excursion(self) -> float:
@@ -302,6 +332,7 @@ class Gait:
                 retraction=self.params.retraction,
             ),
             variant=self.params.variant,
+            gait=self.kind,
             speed_requested=self.speed_requested,
             initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
             residual_norm=self.residual_norm,
@@ -315,7 +346,9 @@ class Gait:
             half_period=self.half_period,
             speed=self.speed,
             double_support_time=self.double_support_time,
+            flight_time=self.flight_time,
             stance_time=self.stance_time,
+            duty_factor=self.duty_factor,
             total_energy=self.total_energy,
             cop_excursion=self.cop_excursion,
             touchdown_angle=self.touchdown_angle,
@@ -339,14 +372,27 @@ def solve(
     dt_out: float = 1e-3,
     max_starts: int = MAX_STARTS,
     coarse: bool = False,
+    gait: str = "walk",
 ) -> Gait:
     """Find the symmetric period-one gait of ``params`` at mean ``speed`` (m/s).
 
-    ``guess`` = (L1(0) in m, theta1_dot(0) in rad/s); by default the ``max_starts`` best of a
-    ranked grid of starts are tried (``coarse``: a smaller grid, for sweeps that mostly
-    warm-start).  ``dt_out`` is the trajectory sampling interval (s).
+    ``gait``: "walk" (double support, the paper's), "run" (flight), or "any" (the walk where
+    one is found, else the run; with neither, the closer attempt).  ``guess`` = (L1(0) in m,
+    theta1_dot(0) in rad/s); by default the ``max_starts`` best of a ranked grid of starts
+    are tried (``coarse``: a smaller grid, for sweeps that mostly warm-start).  ``dt_out`` is
+    the trajectory sampling interval (s).
     Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
     """
+    if gait == "any":
+        options = dict(rtol=rtol, guess=guess, dt_out=dt_out, max_starts=max_starts)
+        walk = solve(params, speed, coarse=coarse, gait="walk", **options)
+        if walk.converged:
+            return walk
+        run = solve(params, speed, coarse=coarse, gait="run", **options)
+        if run.converged or run.residual_norm < walk.residual_norm:
+            return run
+        return walk
+    code = gait_code(gait)
     speed = check_speed(speed)
     rtol = check_rtol(rtol)
     p = params.to_array()
@@ -359,6 +405,7 @@ def solve(
     out = _Outputs(dt_out, T_MAX, NCOL_FULL)
     solution = solve_periodic(
         p,
+        code,
         speed,
         rtol,
         rtol * ATOL_PER_RTOL,
@@ -385,11 +432,13 @@ def solve(
             float(u[lay.U_THETA_DOT]),
             float(solution.r_norm),
             int(solution.iterations),
+            kind=gait,
         )
     half = out.half_cycle(
         params,
         p,
         (u[lay.U_L], u[lay.U_THETA_DOT], 0.0),
+        gait,
         solution.final_outcome,
         solution.final_phase,
         dt_out,
@@ -405,6 +454,7 @@ def solve(
         int(solution.iterations),
         half,
         floquet_multipliers(half.sensitivity),
+        kind=gait,
     )
 
 
@@ -427,22 +477,28 @@ def continuation(
     *,
     steps: int = 20,
     rtol: float = 1e-10,
+    gait: str = "walk",
 ) -> Gait:
     """Follow the gait of ``start`` to ``end`` in ``steps`` straight-line parameter steps, each
     warm-started from the last: an independent search that finds gaits a default guess misses,
     and loses the gait where its family ends (the returned Gait then says why)."""
-    gait = solve(start, speed, rtol=rtol)
-    if not gait.converged:
-        return gait
+    found = solve(start, speed, rtol=rtol, gait=gait)
+    if not found.converged:
+        return found
     a, b = np.array(_as_vector(start)), np.array(_as_vector(end))
     for s in np.linspace(0.0, 1.0, steps + 1)[1:]:
         params = ModelParameters(*(a + s * (b - a)))
-        gait = solve(
-            params, speed, rtol=rtol, guess=(gait.initial_L, gait.initial_theta_dot), dt_out=0.01
+        found = solve(
+            params,
+            speed,
+            rtol=rtol,
+            guess=(found.initial_L, found.initial_theta_dot),
+            dt_out=0.01,
+            gait=gait,
         )
-        if not gait.converged:
-            return gait
-    return gait
+        if not found.converged:
+            return found
+    return found
 
 
 def _as_vector(params: ModelParameters) -> tuple[float, ...]:
