@@ -250,7 +250,20 @@ def _half_cycle_call(params, speed):
     empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty(0))
 
     def call():
-        half_cycle(x0, p, lay.GAIT_WALK, RTOL, RTOL * 1e-2, T_MAX, 0, 0.0, *buffers, summary, x_final, *empty)
+        half_cycle(
+            x0,
+            p,
+            lay.GAIT_WALK,
+            RTOL,
+            RTOL * 1e-2,
+            T_MAX,
+            0,
+            0.0,
+            *buffers,
+            summary,
+            x_final,
+            *empty,
+        )
 
     call()
     return call, int(summary[lay.SUM_RHS_EVALUATIONS])

@@ -15,8 +15,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import layout, variants
-from . import flight
+from . import flight, layout, variants
 from .constraint import leading_rates
 from .kinematics import (
     centre_of_pressure,
@@ -443,8 +442,7 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
             ),
         ),
         "transitions": (
-            "Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step "
-            "length.",
+            "Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.",
             (
                 Kernel(
                     "touchdown_reset",

@@ -2,7 +2,8 @@
 
 Admissible: a walking-like stance, 0 <= R <= 0.4 m, springs compressed (L < L0 = H - R),
 trailing limb ahead of its roller (theta1 > 0), leading limb behind (theta2 < 0) and the
-closed loop satisfied in height (L1 cos theta1 = L2 cos theta2).
+closed loop satisfied in height (L1 cos theta1 = L2 cos theta2); in flight, the mass above
+its roller-centre height.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from . import flight
 from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g, omega, t
 
 
@@ -46,6 +48,9 @@ def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
         )
     # drawn last, so the samples above do not depend on the retraction variant
     values[omega], values[t] = u(0.0, 2.0), u(0.0, 0.4)
+    # flight (running), drawn after everything above for the same reason
+    values[flight.x], values[flight.y] = u(-0.5, 1.5), values[R] + values[L0] * u(0.8, 1.0)
+    values[flight.x_dot], values[flight.y_dot] = u(0.5, 6.0), u(-2.0, 2.0)
     return values
 
 

@@ -29,20 +29,23 @@ def preferred_gait(table1_gaits):
 
 def residual_jacobians(gait, speed):
     """(exact, central-difference) 4x2 Jacobians of the shooter's residual near ``gait``'s
-    start: the variational route against residual-only half cycles at tighter tolerance."""
+    start (its kind, walk or run): the variational route against residual-only half cycles
+    at tighter tolerance."""
     import numpy as np
 
     from rollerwalk.core.shooting import residual
+    from rollerwalk.solve.gait import gait_code
 
+    kind = gait_code(gait.kind)
     p = gait.params.to_array()
     u = np.array([gait.initial_L, gait.initial_theta_dot]) * (1 + 1e-3)
-    exact = residual(u, p, speed, 1e-12, 1e-14, 10.0, 2).jac
+    exact = residual(u, p, kind, speed, 1e-12, 1e-14, 10.0, 2).jac
     h = 1e-6
     fd = np.column_stack(
         [
             (
-                residual(u + h * e, p, speed, 1e-13, 1e-15, 10.0, 0).r
-                - residual(u - h * e, p, speed, 1e-13, 1e-15, 10.0, 0).r
+                residual(u + h * e, p, kind, speed, 1e-13, 1e-15, 10.0, 0).r
+                - residual(u - h * e, p, kind, speed, 1e-13, 1e-15, 10.0, 0).r
             )
             / (2 * h)
             for e in np.eye(2)

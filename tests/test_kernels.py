@@ -63,6 +63,11 @@ JACOBIAN_PAIRS = [
     ("touchdown_reset_jacobian", "touchdown_reset"),
     ("liftoff_reset_jacobian", "liftoff_reset"),
     ("touchdown_step_length_gradient", "touchdown_step_length"),
+    ("fl_jacobian", "fl_rhs"),
+    ("fl_event_gradients", "fl_events"),
+    ("takeoff_reset_jacobian", "takeoff_reset"),
+    ("landing_reset_jacobian", "landing_reset"),
+    ("landing_step_length_gradient", "landing_step_length"),
 ]
 
 
@@ -90,6 +95,9 @@ TIME_DERIVATIVE_PAIRS = [
     ("ss_event_time_derivatives", "ss_events"),
     ("touchdown_reset_time_derivative", "touchdown_reset"),
     ("touchdown_step_length_time_derivative", "touchdown_step_length"),
+    ("fl_event_time_derivatives", "fl_events"),
+    ("landing_reset_time_derivative", "landing_reset"),
+    ("landing_step_length_time_derivative", "landing_step_length"),
 ]
 
 

@@ -39,9 +39,10 @@ MAX_STEPS = 100_000
 #: The step loop (integrate_phase) is inlined into its caller at numba-IR level, so each call
 #: site compiles to its own loop in which the phase dispatch folds away
 #: (:func:`rollerwalk.hybrid.half_cycle` has one site for double support and one for the
-#: 4-state phases, single support and flight).  Measured side by side: ~3 % less time per half cycle and per solve, at no
-#: measurable compile-time cost (~15 % while the stage loop was inlined too, before it became
-#: a reference-count-free function; a third copy, one per phase, gained nothing more).
+#: 4-state phases, single support and flight).  Measured side by side: ~3 % less time per
+#: half cycle and per solve, at no measurable compile-time cost (~15 % while the stage loop
+#: was inlined too, before it became a reference-count-free function; a third copy, one per
+#: phase, gained nothing more).
 PHASE_SPECIALISED = "always"
 #: Options of the step-loop helpers: no allocation inside, so no reference counting needed.
 REFCOUNT_FREE = dict(cache=True, error_model="numpy", _nrt=False)
@@ -268,7 +269,9 @@ def integrate_phase(
         x_event = 2.0
         dense_ready = False  # an event step interpolates the whole augmented state
         for e in range(N_EVENTS_MAX):
-            if EVENT_ARMED[gait, phase, e] and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e]):
+            if EVENT_ARMED[gait, phase, e] and _crossed(
+                EVENT_DIRECTION[phase, e], g_old[e], g_new[e]
+            ):
                 if not dense_ready:
                     _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, n)
                     nfev += 3

@@ -468,7 +468,9 @@ def solve_periodic(
     Returns a Solution.  ``failure``: OK; the starts' typical outcome when no start simulates;
     the closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
-    starts, failure = _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts)
+    starts, failure = _starts(
+        p, gait, speed, t_max, guess, compression, rates, interval, max_starts
+    )
     if failure != lay.OUT_OK:
         return Solution(False, np.full(lay.N_UNKNOWNS, np.nan), np.inf, 0, failure, lay.OUT_OK, 0)
     closest = Search(
