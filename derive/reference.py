@@ -5,7 +5,8 @@
   ``scipy.integrate.solve_ivp`` and terminal events.
 * :func:`point_feet_half_cycle` is an independent route for R = 0: Newton's law for the mass in
   Cartesian coordinates with straight springs from point feet (derive/cartesian.py) - no limb
-  angles, no Lagrangian, no loop-closure Jacobian.
+  angles, no Lagrangian, no loop-closure Jacobian; :func:`point_feet_running_half_cycle` is
+  the same for running (stance, ballistic flight, stance: the spring-mass runner).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from . import kernels, variants
+from . import flight, kernels, variants
 from .cartesian import mass_acceleration_point_feet
 from .symbols import PARAMS, H, K, M, R, g, t
 
@@ -38,7 +39,7 @@ def _functions():
     """Lambdified (t, state, params) -> value for the RHS, events and resets of derive.kernels
     (t: time from the half cycle's upright start, which the swing angle of a retracting limb
     depends on; derive/variants.py)."""
-    ss, ds = kernels.SS_STATE.symbols, kernels.DS_STATE.symbols
+    ss, ds, fl = kernels.SS_STATE.symbols, kernels.DS_STATE.symbols, kernels.FL_STATE.symbols
 
     def make(expr, state):
         expr = variants.in_parameters(expr).subs(kernels.L0, H - R)
@@ -57,6 +58,11 @@ def _functions():
         touchdown_reset=make(kernels.touchdown_reset(), ss),
         step_length=make(kernels.touchdown_step_length(), ss),
         liftoff_reset=make(kernels.liftoff_reset(), ds),
+        fl_rhs=make(flight.flight_rhs(), fl),
+        fl_events=make(kernels.flight_events(), fl),
+        takeoff_reset=make(flight.takeoff_state(), ss),
+        landing_reset=make(flight.touchdown_state(), fl),
+        landing_step_length=make(flight.touchdown_step_length(), fl),
     )
 
 
@@ -70,25 +76,34 @@ def _event(function, index, direction, p):
 
 
 def lambdified_half_cycle(
-    p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12, t_max=10.0
+    p, L, theta_dot, L_dot=0.0, *, rtol=1e-10, atol=1e-12, t_max=10.0, gait="walk"
 ) -> ReferenceResult | None:
-    """One half cycle with solve_ivp(DOP853); None if any phase ends on a failure guard."""
+    """One half cycle of ``gait`` ("walk" or "run") with solve_ivp(DOP853); None if any phase
+    ends on a failure guard.  For a run, ``touchdown_time`` is the landing from flight and
+    ``liftoff_time`` the take-off."""
     f = _functions()
     p = tuple(float(v) for v in p)
     nfev = 0
-    goals = {"ss1": 0, "ds": 0, "ss2": 2}  # touchdown, liftoff, upright
-    plan = (
-        ("ss1", f["ss_rhs"], f["ss_events"], (0, 1, 3, 4)),
-        ("ds", f["ds_rhs"], f["ds_events"], (0, 1, 2, 3)),
-        ("ss2", f["ss_rhs"], f["ss_events"], (2, 1, 3, 4)),
-    )
-    directions = {"ss1": (-1, 1, 1, -1, -1), "ds": (1, 1, -1, -1), "ss2": (-1, 1, 1, -1, -1)}
+    ss_directions = (-1, 1, 1, -1, -1)
+    # (phase, rhs, guards, armed guard indices, their directions, goal guard)
+    if gait == "walk":
+        plan = (
+            ("ss1", f["ss_rhs"], f["ss_events"], (0, 1, 3, 4), ss_directions, 0),  # touchdown
+            ("ds", f["ds_rhs"], f["ds_events"], (0, 1, 2, 3), (1, 1, -1, -1), 0),  # liftoff
+            ("ss2", f["ss_rhs"], f["ss_events"], (2, 1, 3, 4), ss_directions, 2),  # upright
+        )
+    else:
+        plan = (
+            ("ss1", f["ss_rhs"], f["ss_events"], (1, 3, 4), ss_directions, 1),  # take-off
+            ("fl", f["fl_rhs"], f["fl_events"], (0, 1), (-1, -1), 0),  # touchdown
+            ("ss2", f["ss_rhs"], f["ss_events"], (2, 1, 3, 4), ss_directions, 2),  # upright
+        )
     y = [0.0, float(L), float(theta_dot), float(L_dot)]
     t = 0.0
     times = {}
     step = math.nan
-    for name, rhs, guards, armed in plan:
-        events = [_event(guards, i, directions[name][i], p) for i in armed]
+    for name, rhs, guards, armed, directions, goal in plan:
+        events = [_event(guards, i, directions[i], p) for i in armed]
         sol = solve_ivp(
             lambda time, state, par=p, fun=rhs: fun(time, state, par),
             (t, t_max),
@@ -100,19 +115,26 @@ def lambdified_half_cycle(
         )
         nfev += sol.nfev
         hit = [k for k, te in enumerate(sol.t_events) if len(te)]
-        if not hit or armed[hit[0]] != goals[name]:
+        if not hit or armed[hit[0]] != goal:
             return None
         t = float(sol.t_events[hit[0]][0])
         state = sol.y_events[hit[0]][0]
         times[name] = t
-        if name == "ss1":
+        if name == "ss1" and gait == "walk":
             step = f["step_length"](t, state, p)
             y = list(f["touchdown_reset"](t, state, p))
+        elif name == "ss1":
+            y = list(f["takeoff_reset"](t, state, p))
         elif name == "ds":
             y = list(f["liftoff_reset"](t, state, p))
+        elif name == "fl":
+            step = f["landing_step_length"](t, state, p)
+            y = list(f["landing_reset"](t, state, p))
         else:
             y = list(state)
-    return ReferenceResult(times["ss1"], times["ds"], times["ss2"], step, np.array(y), nfev)
+    if gait == "walk":
+        return ReferenceResult(times["ss1"], times["ds"], times["ss2"], step, np.array(y), nfev)
+    return ReferenceResult(times["fl"], times["ss1"], times["ss2"], step, np.array(y), nfev)
 
 
 @cache
@@ -167,3 +189,50 @@ def point_feet_half_cycle(
     upright.direction = 1
     t_f, s_f, n3 = integrate(single, s_lo, t_lo, (foot2, 0.0), upright)
     return ReferenceResult(t_td, t_lo, t_f, foot2, s_f, n1 + n2 + n3)
+
+
+def point_feet_running_half_cycle(
+    mass, gravity, height, stiffness, angle, L, theta_dot, *, rtol=1e-12, atol=1e-14
+) -> ReferenceResult:
+    """R = 0 running half cycle in Cartesian coordinates: stance on foot 1 (x = 0) from the
+    upright instant until the spring is slack, ballistic flight until the other leg, slack at
+    ``angle`` from the vertical, reaches the ground, stance on foot 2 until the mass is over
+    it.  ``liftoff_time`` is the take-off time."""
+    single, _ = _point_feet_acceleration()
+    slack = height
+    touchdown_height = slack * math.cos(angle)
+
+    def phase(acceleration, y0, t0, foot, event):
+        def rhs(_t, s):
+            if acceleration is None:  # flight: gravity alone
+                return [s[2], s[3], 0.0, -gravity]
+            ax, ay = acceleration(s[0], s[1], foot, 0.0, mass, gravity, height, stiffness)
+            return [s[2], s[3], ax, ay]
+
+        event.terminal = True
+        sol = solve_ivp(
+            rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol, events=[event]
+        )
+        if not len(sol.t_events[0]):
+            raise RuntimeError("point-foot running reference: phase did not end")
+        return float(sol.t_events[0][0]), sol.y_events[0][0], sol.nfev
+
+    def takeoff(_t, s):
+        return math.hypot(s[0], s[1]) - slack
+
+    takeoff.direction = 1
+    t_to, s_to, n1 = phase(single, [0.0, L, L * theta_dot, 0.0], 0.0, 0.0, takeoff)
+
+    def touchdown(_t, s):
+        return s[1] - touchdown_height
+
+    touchdown.direction = -1
+    t_td, s_td, n2 = phase(None, s_to, t_to, 0.0, touchdown)
+    foot2 = s_td[0] + slack * math.sin(angle)
+
+    def upright(_t, s):
+        return s[0] - foot2
+
+    upright.direction = 1
+    t_f, s_f, n3 = phase(single, s_td, t_td, foot2, upright)
+    return ReferenceResult(t_td, t_to, t_f, foot2, s_f, n1 + n2 + n3)

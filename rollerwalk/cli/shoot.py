@@ -1,6 +1,7 @@
 """Solve a periodic roller-foot gait from the command line.
 
     python -m rollerwalk.shoot --radius 0.3 --stiffness 22000 --angle 25.25 --speed 1.35
+    python -m rollerwalk.shoot --gait run --radius 0 --stiffness 20000 --angle 22 --speed 5
 
 Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input.
 """
@@ -41,7 +42,7 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
         default=PAPER_PREFERRED["angle"],
         help="impact angle Theta (degrees)",
     )
-    add("--speed", type=number, default=PAPER_PREFERRED["speed"], help="mean walking speed v (m/s)")
+    add("--speed", type=number, default=PAPER_PREFERRED["speed"], help="mean speed v (m/s)")
     add("--mass", type=number, default=defaults.mass, help="point mass M (kg)")
     add("--height", type=number, default=defaults.height, help="upright unstretched height H (m)")
     add("--gravity", type=number, default=defaults.gravity, help="gravity g (m/s^2)")
@@ -50,6 +51,13 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
         type=number,
         default=defaults.retraction,
         help="swing-leg retraction rate omega (rad/s, >= 0; 0: the paper's fixed swing leg)",
+    )
+    add(
+        "--gait",
+        choices=("walk", "run", "any"),
+        default="walk",
+        help="gait kind: walk (double support, the paper's), run (flight), any (the walk if "
+        "one exists, else the run)",
     )
     add("--rtol", type=number, default=1e-10, help="integrator relative tolerance")
     add("--json", action="store_true", help="print one JSON object instead of a table")
@@ -62,10 +70,10 @@ def format_table(result: dict) -> str:
     """Readable plain-text summary of :meth:`Gait.to_dict`."""
     prm = result["parameters"]
     lines = [
-        f"roller-foot spring-mass walker: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
+        f"roller-foot spring-mass model: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
         f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m"
         + (f", retraction {prm['retraction']:g} rad/s" if prm["retraction"] else ""),
-        f"requested speed {result['speed_requested']} m/s",
+        f"gait {result['gait']}, requested speed {result['speed_requested']} m/s",
     ]
     if not result["converged"]:
         lines.append(f"no limit cycle: {result['failure_message']}")
@@ -79,7 +87,9 @@ def format_table(result: dict) -> str:
         ("half period t_f", result["half_period"], "s"),
         ("mean speed", result["speed"], "m/s"),
         ("double-support time", result["double_support_time"], "s"),
-        ("stance time", result["stance_time"], "s"),
+        ("flight time", result["flight_time"], "s"),
+        ("contact (stance) time", result["stance_time"], "s"),
+        ("duty factor", result["duty_factor"], ""),
         ("COP excursion", result["cop_excursion"], "m"),
         ("touchdown angle", result["touchdown_angle"], "deg"),
         ("total energy", result["total_energy"], "J"),
@@ -112,7 +122,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
         )
         from ..solve.gait import solve
 
-        gait = solve(params, args.speed, rtol=args.rtol)
+        gait = solve(params, args.speed, rtol=args.rtol, gait=args.gait)
     except ParameterError as error:
         parser.error(str(error))
     result = gait.to_dict()

@@ -62,6 +62,12 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
     add("--mass", type=float, default=defaults.mass)
     add("--height", type=float, default=defaults.height)
     add("--gravity", type=float, default=defaults.gravity)
+    add(
+        "--gait",
+        choices=("walk", "run", "any"),
+        default="walk",
+        help="gait kind to map: walk (the paper's), run (flight), any (either, per point)",
+    )
     add("--rtol", type=float, default=1e-10)
     add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
     add("--workers", type=int, default=None, help="processes (default: all cores)")
@@ -91,6 +97,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
             height=args.height,
             gravity=args.gravity,
             rtol=args.rtol,
+            gait=args.gait,
         )
         if args.workers is not None and args.workers < 1:
             raise ParameterError("--workers must be >= 1")

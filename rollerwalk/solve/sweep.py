@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_speed
 from .sweep_file import SweepFile
 
@@ -43,13 +44,16 @@ COLUMNS = (
     "retraction",
     "converged",
     "failure",
+    "gait",
     "L_initial",
     "theta_dot_initial",
     "step_length",
     "cadence",
     "half_period",
     "double_support_time",
+    "flight_time",
     "stance_time",
+    "duty_factor",
     "total_energy",
     "cop_excursion",
     "touchdown_angle",
@@ -86,6 +90,7 @@ class Grid:
     height: float = ModelParameters().height
     gravity: float = ModelParameters().gravity
     rtol: float = 1e-10
+    gait: str = "walk"  # the kind searched for: walk, run or any (gait.solve)
     axes_values: tuple = field(init=False, repr=False)
 
     def __post_init__(self):
@@ -98,6 +103,8 @@ class Grid:
                 f"the grid has {size:,} points, more than the {MAX_POINTS:,} one sweep takes: "
                 "split it into chunks (one --out each) or coarsen an axis"
             )
+        if self.gait not in (*GAIT_NAMES, "any"):
+            raise ParameterError(f"gait must be walk, run or any, got {self.gait!r}")
         object.__setattr__(self, "axes_values", values)
         for r, k, a, v, w in itertools.product(*({min(x), max(x)} for x in values)):
             self.params(r, k, a, w)  # validates the corners (the domain is a box)
@@ -143,6 +150,7 @@ def _row(index, point, gait) -> dict:
         index=index,
         converged=gait.converged,
         failure="" if gait.failure is None else gait.failure.name.lower(),
+        gait=gait.kind if gait.converged else "",
         L_initial=gait.initial_L,
         theta_dot_initial=gait.initial_theta_dot,
         residual_norm=gait.residual_norm,
@@ -154,7 +162,9 @@ def _row(index, point, gait) -> dict:
             cadence=gait.cadence,
             half_period=gait.half_period,
             double_support_time=gait.double_support_time,
+            flight_time=gait.flight_time,
             stance_time=gait.stance_time,
+            duty_factor=gait.duty_factor,
             total_energy=gait.total_energy,
             cop_excursion=gait.cop_excursion,
             touchdown_angle=gait.touchdown_angle,
@@ -173,12 +183,13 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
 
     rows = []
     guess = None
+    kind = grid.gait
     for index in line:
         radius, stiffness, angle, speed, retraction = grid.point(index)
         params = grid.params(radius, stiffness, angle, retraction)
         gait = None
         if guess is not None:
-            gait = solve(params, speed, rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT)
+            gait = solve(params, speed, rtol=grid.rtol, guess=guess, dt_out=SWEEP_DT_OUT, gait=kind)
         if gait is None or not gait.converged:
             gait = solve(
                 params,
@@ -187,8 +198,11 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
                 dt_out=SWEEP_DT_OUT,
                 max_starts=SWEEP_STARTS,
                 coarse=True,
+                gait=kind,
             )
         guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
+        # on a map of either kind, the neighbour's kind is the best guess for the next point
+        kind = gait.kind if gait.converged and grid.gait == "any" else grid.gait
         rows.append(_row(index, grid.point(index), gait))
     return rows
 

@@ -49,7 +49,9 @@ def describe(grid, columns) -> dict:
         version=FORMAT_VERSION,
         columns=list(columns),
         axes={axis: list(values) for axis, values in zip(AXES, grid.axes_values)},
-        parameters=dict(mass=grid.mass, height=grid.height, gravity=grid.gravity, rtol=grid.rtol),
+        parameters=dict(
+            mass=grid.mass, height=grid.height, gravity=grid.gravity, rtol=grid.rtol, gait=grid.gait
+        ),
     )
 
 
