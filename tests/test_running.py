@@ -160,3 +160,38 @@ def test_unknown_gait_kind_is_a_one_line_error():
 
     with pytest.raises(ParameterError, match="gait must be one of walk, run"):
         solve(ModelParameters(), 1.35, gait="hop")
+
+
+def _runs_over_angle(stiffness, speed):
+    """Running limit cycles at R = 0 over Theta = 10..34 deg in 0.5 deg steps."""
+    gaits = []
+    for angle in np.arange(10.0, 34.0, 0.5):
+        params = ModelParameters(radius=0.0, stiffness=stiffness, angle=float(angle))
+        gait = solve(params, speed, gait="run")
+        if gait.converged:
+            gaits.append(gait)
+    return gaits
+
+
+def test_self_stable_running_reproduces_seyfarth_2002():
+    """Seyfarth, Geyer, Guenther & Blickhan 2002 (J Biomech 35:649), abstract: the point-foot
+    spring-mass runner is self-stable "for certain angles of attack ... if the leg stiffness
+    was properly adjusted and a minimum running speed was exceeded"; "at a given speed,
+    running techniques fulfilling a stable movement pattern are characterized by an almost
+    constant maximum leg force"; "with increasing speed, the leg adjustment becomes less
+    critical".  Their maps are at fixed system energy, ours at fixed mean speed (M = 80 kg,
+    L0 = 1 m as theirs).  Observed: at 5 m/s the most stable run for K = 12-50 kN/m (Theta
+    29 -> 14 deg) peaks at 2.63-2.90 BW (+-5 %); at 3 m/s no run is stable; 1 stable angle
+    per stiffness at 3.5 m/s, 5-7 at 5 m/s."""
+    peaks = []
+    for stiffness in (12000.0, 20000.0, 30000.0, 50000.0):
+        fast = [g for g in _runs_over_angle(stiffness, 5.0) if g.stable]
+        slow = [g for g in _runs_over_angle(stiffness, 3.0) if g.stable]
+        medium = [g for g in _runs_over_angle(stiffness, 3.5) if g.stable]
+        assert fast, f"no stable run at 5 m/s, K = {stiffness}"
+        assert not slow, f"a stable run at 3 m/s, K = {stiffness}: below the minimum speed"
+        assert len(fast) > len(medium) + 2  # the stable angle range widens with speed
+        most_stable = min(fast, key=lambda g: abs(g.multipliers[1]))
+        peaks.append(most_stable.peak_forces_bw()["peak_fy_bw"])
+    peaks = np.array(peaks)
+    assert np.ptp(peaks) < 0.2 * peaks.mean(), peaks  # stiffness varies 4-fold

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .plotting import plt
-from .studies import PREFERRED, SPEED, TABLE1
+from .studies import GAIT_MAP_ANGLE, GAIT_MAP_STIFFNESS, PREFERRED, SPEED, TABLE1
 
 
 def _save(fig, out: Path, name: str) -> None:
@@ -208,3 +208,55 @@ def retraction_map_figure(study: dict, out: Path) -> None:
     fig.colorbar(mesh, ax=axes, label="log10 largest |non-trivial multiplier| (blue: stable)")
     fig.suptitle("Where limit cycles exist (coloured) and are stable (blue), R = 0.3 m")
     _save(fig, out, "fig_retraction_map")
+
+
+def gait_map_figure(study: dict, out: Path) -> None:
+    """Walk / run / both over speed x impact angle and speed x stiffness, per radius; stable
+    gaits marked (o: stable walk, x: stable run)."""
+    from matplotlib.colors import ListedColormap
+
+    panels = study["panels"]
+    radii = sorted({p["radius"] for p in panels})
+    fig, axes = plt.subplots(
+        len(radii), 2, figsize=(12, 4.6 * len(radii)), constrained_layout=True, squeeze=False
+    )
+    colours = ListedColormap(["white", "tab:blue", "tab:orange", "tab:purple"])
+    for panel in panels:
+        ax = axes[radii.index(panel["radius"]), 0 if panel["panel"] == "angle" else 1]
+        found, stable = panel["found"], panel["stable"]
+        code = found["walk"] * 1 + found["run"] * 2
+        other = panel["other"] / (1000 if panel["panel"] == "stiffness" else 1)
+        speeds = panel["speeds"]
+        ax.pcolormesh(speeds, other, code, cmap=colours, vmin=-0.5, vmax=3.5, shading="nearest")
+        for kind, marker in (("walk", "o"), ("run", "x")):
+            rows, cols = np.nonzero(stable[kind])
+            ax.plot(speeds[cols], other[rows], "k" + marker, ms=3.5, label=f"stable {kind}")
+        ax.axvline(study["human_transition_speed"], color="k", ls="--", lw=1)
+        ax.set(
+            xlabel="mean speed v (m/s)",
+            ylabel="impact angle Theta (deg)"
+            if panel["panel"] == "angle"
+            else "limb stiffness K (kN/m)",
+            title=f"R = {panel['radius']:g} m, "
+            + (
+                f"K = {GAIT_MAP_STIFFNESS / 1000:g} kN/m"
+                if panel["panel"] == "angle"
+                else f"Theta = {GAIT_MAP_ANGLE:g} deg"
+            )
+            + f": {panel['counts']['walk']} walks, {panel['counts']['run']} runs, "
+            f"{panel['both']} both",
+        )
+    handles = [
+        plt.Rectangle((0, 0), 1, 1, color=c) for c in ("tab:blue", "tab:orange", "tab:purple")
+    ]
+    axes[0, 0].legend(
+        handles + axes[0, 0].get_lines()[:2],
+        ["walk only", "run only", "both", "stable walk", "stable run"],
+        fontsize=8,
+        loc="upper right",
+    )
+    fig.suptitle(
+        "Walking and running limit cycles of the roller-foot spring-mass model "
+        "(dashed: human walk-run transition, Froude 0.5)"
+    )
+    _save(fig, out, "fig_gait_map")

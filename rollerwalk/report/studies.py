@@ -8,6 +8,7 @@ preferred-speed values (K = 22 kN/m, Theta = 25.25 deg), stated on each figure.
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -347,3 +348,82 @@ def retraction_fit_study() -> list[dict]:
             continue
         results.append(dict(trial=name, **result.to_dict()))
     return results
+
+
+#: The walk/run map (issue 18): speeds (m/s), impact angles (deg) at GAIT_MAP_STIFFNESS, and
+#: stiffnesses (N/m) at GAIT_MAP_ANGLE, each (start, stop, count), for each radius (m).
+GAIT_MAP_SPEEDS = (0.5, 5.0, 19)
+GAIT_MAP_ANGLES = (10.0, 34.0, 25)
+GAIT_MAP_STIFFNESSES = (10000.0, 40000.0, 16)
+GAIT_MAP_STIFFNESS = 20000.0
+GAIT_MAP_ANGLE = 22.0
+GAIT_MAP_RADII = (0.0, 0.3)
+#: The human walk-run transition: Froude number v^2 / (g l) ~ 0.5 (Alexander 1989, Physiol
+#: Rev 69:1199), 2.2 m/s for a 1 m leg; measured ~1.9-2.0 m/s (Thorstensson & Roberthson
+#: 1987, Acta Physiol Scand 131:211).
+HUMAN_TRANSITION_FROUDE = 0.5
+
+
+def _kind_table(path: Path, grid, workers) -> pd.DataFrame:  # noqa: F821
+    import pandas as pd
+
+    from ..solve.sweep import run
+
+    if path.exists():
+        path.unlink()
+    run(grid, path, workers=workers, progress=False)
+    table = pd.read_csv(path).sort_values("index")
+    table.to_csv(path, index=False)
+    return table
+
+
+def gait_map_study(out: Path, workers=None) -> dict:
+    """Where walking and running limit cycles exist, both at once, and are stable, over speed
+    x impact angle (K = GAIT_MAP_STIFFNESS) and speed x stiffness (Theta = GAIT_MAP_ANGLE) at
+    each radius: one sweep per gait kind (fig_gait_map_<panel>_R<r>_<kind>.csv)."""
+    from ..solve.sweep import Grid
+
+    speeds = tuple(np.linspace(*GAIT_MAP_SPEEDS))
+    panels = []
+    for radius in GAIT_MAP_RADII:
+        for panel, stiffness, angle in (
+            ("angle", (GAIT_MAP_STIFFNESS,), tuple(np.linspace(*GAIT_MAP_ANGLES))),
+            ("stiffness", tuple(np.linspace(*GAIT_MAP_STIFFNESSES)), (GAIT_MAP_ANGLE,)),
+        ):
+            tables = {}
+            for kind in ("walk", "run"):
+                grid = Grid((radius,), stiffness, angle, speeds, gait=kind)
+                name = f"fig_gait_map_{panel}_R{radius:g}_{kind}.csv"
+                tables[kind] = _kind_table(out / name, grid, workers)
+            panels.append(_gait_panel(radius, panel, grid, tables))
+    froude_speed = math.sqrt(HUMAN_TRANSITION_FROUDE * ModelParameters().gravity * 1.0)
+    return dict(panels=panels, human_transition_speed=froude_speed)
+
+
+def _gait_panel(radius, panel, grid, tables) -> dict:
+    """Existence and stability of each kind on one plane, shaped (other axis, speed)."""
+    axis = 1 if panel == "stiffness" else 2
+    shape = (len(grid.axes_values[axis]), len(grid.axes_values[3]))
+    found = {}
+    stable = {}
+    for kind, table in tables.items():
+        found[kind] = table["converged"].to_numpy(dtype=bool).reshape(shape)
+        stable[kind] = (table["stable"].astype(str) == "True").to_numpy().reshape(shape)
+    speeds = np.array(grid.axes_values[3])
+    walk_speeds = speeds[found["walk"].any(axis=0)]
+    run_speeds = speeds[found["run"].any(axis=0)]
+    stable_run_speeds = speeds[stable["run"].any(axis=0)]
+    return dict(
+        radius=radius,
+        panel=panel,
+        other=np.array(grid.axes_values[axis]),
+        speeds=speeds,
+        found=found,
+        stable=stable,
+        both=int((found["walk"] & found["run"]).sum()),
+        counts={k: int(v.sum()) for k, v in found.items()},
+        stable_counts={k: int(v.sum()) for k, v in stable.items()},
+        fastest_walk=float(walk_speeds.max()) if walk_speeds.size else math.nan,
+        slowest_run=float(run_speeds.min()) if run_speeds.size else math.nan,
+        slowest_stable_run=float(stable_run_speeds.min()) if stable_run_speeds.size else math.nan,
+    )
