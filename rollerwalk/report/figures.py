@@ -38,6 +38,9 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     render.retraction_family_figure(family, out)
     maps = studies.retraction_map_study(out, workers)
     render.retraction_map_figure(maps, out)
+    running = studies.gait_map_study(out, workers)
+    render.gait_map_figure(running, out)
+    render.running_stance_figure(running["stance"], out)
     grid = studies.shooter_grid()
     fits = studies.human_fit_study()
     render.fit_figures(fits, out)
@@ -47,5 +50,7 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     results.parent.mkdir(parents=True, exist_ok=True)
     relative = Path(os.path.relpath(out.resolve(), results.resolve().parent)).as_posix()
     results.write_text(
-        results_markdown(energy, radius, plane, table1["table"], grid, fits, relative, retraction)
+        results_markdown(
+            energy, radius, plane, table1["table"], grid, fits, relative, retraction, running
+        )
     )

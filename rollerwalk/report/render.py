@@ -260,3 +260,20 @@ def gait_map_figure(study: dict, out: Path) -> None:
         "(dashed: human walk-run transition, Froude 0.5)"
     )
     _save(fig, out, "fig_gait_map")
+
+
+def running_stance_figure(study: dict, out: Path) -> None:
+    """One stance of the preferred walk beside one of the example run: Fx, Fy over % stance."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), constrained_layout=True)
+    for gait in (study["walk"], study["run"]):
+        p = gait.params
+        label = (
+            f"{gait.kind}: R {p.radius:g} m, K {p.stiffness / 1000:g} kN/m, Theta {p.angle:g} "
+            f"deg, {gait.speed:.2f} m/s, duty factor {gait.duty_factor:.2f}"
+        )
+        _plot_stance(axes, gait, label)
+    axes[0].set(xlabel="% stance", ylabel="Fx (BW)", title="fore-aft ground reaction")
+    axes[1].set(xlabel="% stance", ylabel="Fy (BW)", title="vertical ground reaction")
+    axes[1].legend(fontsize=8)
+    fig.suptitle("A walking stance (double hump) and a running stance (single hump)")
+    _save(fig, out, "fig_running_stance")

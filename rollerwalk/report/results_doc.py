@@ -166,8 +166,93 @@ def _retraction_lines(retraction, fits, image) -> list[str]:
     return lines
 
 
+def _running_lines(running, image) -> list[str]:
+    """The walk/run map and the running stance (issue 18)."""
+    panels, stance = running["panels"], running["stance"]
+    human = running["human_transition_speed"]
+
+    def describe(p):
+        where = (
+            f"K = {p['fixed'] / 1000:g} kN/m, Theta {p['other'][0]:g}-{p['other'][-1]:g} deg"
+            if p["panel"] == "angle"
+            else f"Theta = {p['fixed']:g} deg, K {p['other'][0] / 1000:g}-"
+            f"{p['other'][-1] / 1000:g} kN/m"
+        )
+        return (
+            f"| {p['radius']:g} | {where} | {p['counts']['walk']} ({p['stable_counts']['walk']}) "
+            f"| {p['counts']['run']} ({p['stable_counts']['run']}) | {p['both']} | "
+            f"{p['fastest_human_walk']:g} | {p['slowest_run']:g} | {p['slowest_stable_run']:g} |"
+        )
+
+    run = stance["run"]
+    return [
+        "## Walking and running (flight phase; not in the paper)",
+        "",
+        "With a flight phase the same model runs: single support, take-off when the stance "
+        "spring is slack, ballistic flight, touchdown when the swing roller (spring slack, "
+        "at Theta - omega t) meets the ground, single support (docs/physics.md). A walking "
+        "half cycle holds the swing limb at its touchdown angle through single support (the "
+        "paper's model); a running one places it there only in flight. Each point of the "
+        "maps below is solved for both kinds (speed 0.5-5 m/s); cells are where each kind's "
+        "sweep found a limit cycle (continuation along speed plus two coarse starts: a "
+        "missed cell is a shooter miss, not proof of absence).",
+        "",
+        "| R (m) | plane | walks (stable) | runs (stable) | both | fastest walk with duty "
+        "factor < 0.75 (m/s) | slowest run (m/s) | slowest stable run (m/s) |",
+        "|---|---|---|---|---|---|---|---|",
+        *[describe(p) for p in panels],
+        "",
+        image(
+            "fig_gait_map",
+            "Walking and running limit cycles over speed x angle and speed x stiffness",
+        ),
+        "",
+        f"* **Walk-run transition.** Human walkers switch to running near Froude number "
+        f"v^2 / (g l) = 0.5 (Alexander 1989, Physiol Rev 69:1199), {human:.2f} m/s for a 1 m "
+        "leg (measured 1.9-2.0 m/s, Thorstensson & Roberthson 1987). In the model, "
+        "human-like walks (duty factor < 0.75) end at "
+        f"{min(p['fastest_human_walk'] for p in panels):g}-"
+        f"{max(p['fastest_human_walk'] for p in panels):g} m/s and runs begin at "
+        f"{min(p['slowest_run'] for p in panels):g}-{max(p['slowest_run'] for p in panels):g} "
+        "m/s, so both kinds coexist around the human transition speed (purple cells); but "
+        "no run is *stable* below "
+        f"{min(p['slowest_stable_run'] for p in panels):g} m/s, well above it: the passive "
+        "model does not predict the human transition by stability alone.",
+        "* **A shuffle band.** A narrow band of walking limit cycles at small impact angles "
+        "(Theta ~ 14-19 deg) extends to 5 m/s: steps of a few dm at 10+ steps/s, duty "
+        "factor > 0.85, the centre of mass level within a millimetre (the swing roller "
+        "touches down almost as soon as the stance limb is upright). They are genuine "
+        "limit cycles of the model, but nothing like human gait; the table's walk column "
+        "excludes them by duty factor.",
+        "* **Self-stable running (Seyfarth et al. 2002).** At R = 0 the model is the "
+        "spring-mass runner of Seyfarth, Geyer, Guenther & Blickhan (2002, J Biomech "
+        "35:649). Their abstract's findings hold on our numbers (tests/test_running.py): "
+        "self-stable running needs a minimum speed (no stable run at 3 m/s, the first at "
+        "3.5 m/s); at a given speed the most stable techniques have an almost constant peak "
+        "force (2.63-2.90 BW at 5 m/s while K varies 12-50 kN/m and Theta 29-14 deg); the "
+        "stable angle range widens with speed (1 stable angle per stiffness at 3.5 m/s, "
+        "5-7 at 5 m/s). Their maps are at fixed system energy, ours at fixed mean speed, so "
+        "we compare the statements, not their figure's boundary line by line (we had the "
+        "paper's abstract, not its figure data). At 5 m/s, K = 20 kN/m the stable angles "
+        "of attack are 66.0-68.5 deg from the horizontal (Theta 21.5-24 deg).",
+        "* **The cross-check.** At R = 0, running half cycles agree with the Cartesian "
+        "spring-mass runner integrated by SciPy (straight springs, ballistic flight, no limb "
+        "angles) to 1e-10 in period and stride (observed <= 2e-12; the issue asked 1e-7), "
+        "and roller-foot runs with SciPy on the lambdified model likewise.",
+        "",
+        f"The running gait of the README (R = {run.params.radius:g} m, K = "
+        f"{run.params.stiffness / 1000:g} kN/m, Theta = {run.params.angle:g} deg, 5 m/s): "
+        f"flight {run.flight_time * 1000:.0f} ms, contact {run.stance_time * 1000:.0f} ms, "
+        f"duty factor {run.duty_factor:.3f}, peak Fy {run.peak_forces_bw()['peak_fy_bw']:.2f} "
+        f"BW; non-trivial multipliers: {_describe_multipliers(run.multipliers)}.",
+        "",
+        image("fig_running_stance", "A running stance beside a walking one"),
+        "",
+    ]
+
+
 def results_markdown(
-    fig3, fig4, fig5, table, grid, fits, figures="../figures", retraction=None
+    fig3, fig4, fig5, table, grid, fits, figures="../figures", retraction=None, running=None
 ) -> str:
     """docs/results.md; ``figures`` is the figure directory relative to it (for the images)."""
 
@@ -275,6 +360,8 @@ def results_markdown(
     ]
     if retraction is not None:
         lines += _retraction_lines(retraction, fits, image)
+    if running is not None:
+        lines += _running_lines(running, image)
     lines += _fit_lines(fits)
     lines += [
         image(f"fit_{f['trial']}", f"Model fit to {f['trial']}") + "\n"

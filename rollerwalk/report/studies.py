@@ -362,6 +362,11 @@ GAIT_MAP_RADII = (0.0, 0.3)
 #: Rev 69:1199), 2.2 m/s for a 1 m leg; measured ~1.9-2.0 m/s (Thorstensson & Roberthson
 #: 1987, Acta Physiol Scand 131:211).
 HUMAN_TRANSITION_FROUDE = 0.5
+#: Walks with a duty factor below this are human-like (humans walk at ~0.6; the model's
+#: shuffle band of tiny fast steps is above 0.85, docs/results.md).
+HUMAN_DUTY_FACTOR = 0.75
+#: The running gait of the README and of the running-stance figure.
+RUN_EXAMPLE = dict(radius=0.0, stiffness=20000.0, angle=22.0, speed=5.0)
 
 
 def _kind_table(path: Path, grid, workers) -> pd.DataFrame:  # noqa: F821
@@ -397,11 +402,30 @@ def gait_map_study(out: Path, workers=None) -> dict:
                 tables[kind] = _kind_table(out / name, grid, workers)
             panels.append(_gait_panel(radius, panel, grid, tables))
     froude_speed = math.sqrt(HUMAN_TRANSITION_FROUDE * ModelParameters().gravity * 1.0)
-    return dict(panels=panels, human_transition_speed=froude_speed)
+    return dict(
+        panels=panels, human_transition_speed=froude_speed, stance=running_stance_study(out)
+    )
+
+
+def running_stance_study(out: Path) -> dict:
+    """The Table 1 preferred walk and RUN_EXAMPLE's run, one stance each
+    (fig_running_stance.csv)."""
+    from ..solve.gait import solve
+
+    walk = solve_preferred()
+    example = {k: v for k, v in RUN_EXAMPLE.items() if k != "speed"}
+    run = solve(ModelParameters(**example), RUN_EXAMPLE["speed"], gait="run")
+    if not run.converged:
+        raise RuntimeError(f"the example run has no limit cycle: {run.failure_message}")
+    rows = stance_rows((0, walk.speed), walk) + stance_rows((1, run.speed), run)
+    write_csv(out / "fig_running_stance.csv", ["run", "speed", *STANCE_COLUMNS], rows)
+    return dict(walk=walk, run=run)
 
 
 def _gait_panel(radius, panel, grid, tables) -> dict:
     """Existence and stability of each kind on one plane, shaped (other axis, speed)."""
+    import pandas as pd
+
     axis = 1 if panel == "stiffness" else 2
     shape = (len(grid.axes_values[axis]), len(grid.axes_values[3]))
     found = {}
@@ -410,6 +434,11 @@ def _gait_panel(radius, panel, grid, tables) -> dict:
         found[kind] = table["converged"].to_numpy(dtype=bool).reshape(shape)
         stable[kind] = (table["stable"].astype(str) == "True").to_numpy().reshape(shape)
     speeds = np.array(grid.axes_values[3])
+    table = tables["walk"]
+    human_like = found["walk"] & (
+        pd.to_numeric(table["duty_factor"], errors="coerce").to_numpy() < HUMAN_DUTY_FACTOR
+    ).reshape(shape)
+    human_walk_speeds = speeds[human_like.any(axis=0)]
     walk_speeds = speeds[found["walk"].any(axis=0)]
     run_speeds = speeds[found["run"].any(axis=0)]
     stable_run_speeds = speeds[stable["run"].any(axis=0)]
@@ -423,7 +452,9 @@ def _gait_panel(radius, panel, grid, tables) -> dict:
         both=int((found["walk"] & found["run"]).sum()),
         counts={k: int(v.sum()) for k, v in found.items()},
         stable_counts={k: int(v.sum()) for k, v in stable.items()},
+        fixed=float(grid.axes_values[2 if panel == "stiffness" else 1][0]),
         fastest_walk=float(walk_speeds.max()) if walk_speeds.size else math.nan,
+        fastest_human_walk=float(human_walk_speeds.max()) if human_walk_speeds.size else math.nan,
         slowest_run=float(run_speeds.min()) if run_speeds.size else math.nan,
         slowest_stable_run=float(stable_run_speeds.min()) if stable_run_speeds.size else math.nan,
     )
