@@ -195,3 +195,27 @@ def test_self_stable_running_reproduces_seyfarth_2002():
         peaks.append(most_stable.peak_forces_bw()["peak_fy_bw"])
     peaks = np.array(peaks)
     assert np.ptp(peaks) < 0.2 * peaks.mean(), peaks  # stiffness varies 4-fold
+
+
+def test_sweep_maps_runs_and_refuses_an_unknown_gait(tmp_path, capsys):
+    import pandas as pd
+
+    from rollerwalk.cli.sweep import main as sweep_main
+
+    out = tmp_path / "runs.csv"
+    argv = [
+        *"--radius 0 --stiffness 20000 --angle 21:23:3 --speed 5 --gait run".split(),
+        *"--workers 1 --no-progress --out".split(),
+        str(out),
+    ]
+    assert sweep_main(argv) == 0
+    table = pd.read_csv(out).sort_values("angle")
+    assert table["converged"].all() and (table["gait"] == "run").all()
+    assert (table["flight_time"] > 0).all() and (table["duty_factor"] < 0.5).all()
+    middle = table.iloc[1]
+    single = solve(ModelParameters(radius=0.0, stiffness=20000.0, angle=22.0), 5.0, gait="run")
+    assert middle["step_length"] == pytest.approx(single.step_length, rel=1e-9)
+    with pytest.raises(SystemExit) as stop:
+        sweep_main([*argv[:-1], str(tmp_path / "other.csv"), "--gait", "hop"])
+    assert stop.value.code == 2
+    assert "invalid choice: 'hop'" in capsys.readouterr().err

@@ -1,5 +1,8 @@
 """Limit-cycle shooting: find L1(0), theta1_dot(0) (with L1_dot(0) = 0) of a periodic gait.
 
+Every function takes the gait kind ``gait`` (layout GAIT_WALK or GAIT_RUN): which half cycle
+(hybrid.py) the residual runs; the unknowns, residual and strategy are the same for both.
+
 Residual of the half-cycle map (docs/conventions.md), for unknowns u = (L, theta_dot) at the
 upright start of limb 1 (layout ``U_*``, ``RES_*``):
 
