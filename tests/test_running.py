@@ -129,13 +129,21 @@ def test_running_multipliers_equal_eigenvalues_of_the_simulated_return_map(run_5
 
 
 def test_a_walking_start_that_takes_off_flies_as_a_run():
-    """Where the walking model stops with take-off, the running half cycle goes on into
-    flight: the same start, the same single support up to the take-off time."""
+    """Flight is reached where the walking model reports take-off: from the same start the
+    walking half cycle stops with TAKEOFF, the running one flies on; up to the take-off the
+    two integrate the same single support, sample for sample, bit for bit."""
     params = ModelParameters(radius=0.0, stiffness=20000.0, angle=22.0)
-    walk = simulate(params, 0.8938545518627143, 5.446099802607796, dt_out=0)
-    run = simulate(params, 0.8938545518627143, 5.446099802607796, dt_out=0, gait="run")
-    assert walk.outcome.name == "INVALID_START"  # swing roller in the ground at mid-stance
+    walk = simulate(params, 0.95, 5.0, dt_out=1e-3)
+    run = simulate(params, 0.95, 5.0, dt_out=1e-3, gait="run")
+    assert walk.outcome.name == "TAKEOFF"
     assert run.outcome.name == "OK" and run.liftoff_time < run.touchdown_time
+    before = walk.trajectory.data
+    assert before[-1, 0] <= run.liftoff_time
+    np.testing.assert_array_equal(before, run.trajectory.data[: len(before)])
+    # a run's mid-stance is below its touchdown height: no walking start exists there
+    assert simulate(params, 0.8938545518627143, 5.446099802607796, dt_out=0).outcome.name == (
+        "INVALID_START"
+    )
 
 
 def test_any_gait_finds_the_walk_where_one_exists_else_the_run(preferred_gait, run_5ms):
