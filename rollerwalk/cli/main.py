@@ -18,6 +18,7 @@ COMMANDS = {
     "sweep": ("sweep", "map limit cycles over a grid of parameters (parallel, resumable)"),
     "fit": ("fit", "fit the model to measured walking (C3D, force table, averaged CSV)"),
     "figures": ("figures", "regenerate the paper's figures, our maps and docs/results.md"),
+    "explore": ("explore", "explore the model in the browser: sliders, live gait and stability"),
 }
 
 

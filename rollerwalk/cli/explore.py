@@ -1,0 +1,112 @@
+"""Explore the model in the browser: sliders for every parameter, the gait re-solved live.
+
+    python -m rollerwalk.explore --port 5006     # then open http://127.0.0.1:5006
+
+Serves on 127.0.0.1 only (``--address`` to change), prints the URL and opens no browser
+unless ``--open``.  ``--data`` shows a measured data set (C3D, force table or averaged CSV,
+as ``fit`` reads them) beside the model's forces; by default the repository's GATK trial
+when it is there.  Ctrl-C stops the server.  Exit status: 0 stopped, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .common import EXIT_OK, EXIT_USAGE, Parser, number
+
+#: The measured trial shown by default (in a clone of the repository), with its subject's
+#: body mass (kg) and treadmill speed (m/s) as `make figures` uses them.
+DEFAULT_DATA = (Path(__file__).resolve().parents[2] / "data/gatk-subject7/rawdata.txt", 67.2, 0.98)
+
+
+def build_parser(prog: str = "python -m rollerwalk.explore") -> argparse.ArgumentParser:
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    add = parser.add_argument
+    add("--port", type=int, default=5006, help="TCP port (default 5006)")
+    add("--address", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    add("--open", action="store_true", help="open the page in the default browser")
+    add("--data", metavar="PATH", help="measured walking shown beside the model's forces")
+    add("--data-mass", type=number, help="body mass of --data (kg), when the file lacks it")
+    add("--data-speed", type=number, help="walking speed of --data (m/s), when the file lacks it")
+    add("--no-data", action="store_true", help="show no measured data")
+    return parser
+
+
+def _human(args, parser):
+    from ..data.human import DataError, load
+
+    if args.no_data:
+        return None
+    if args.data:
+        try:
+            return load(args.data, args.data_mass, args.data_speed)
+        except (DataError, OSError) as error:
+            parser.error(f"cannot use --data: {error}")
+    path, mass, speed = DEFAULT_DATA
+    if not path.is_file():
+        return None
+    try:
+        return load(path, mass, speed)
+    except (DataError, OSError):
+        return None
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
+    parser = build_parser(prog)
+    args = parser.parse_args(argv)
+    if not 0 < args.port < 65536:
+        parser.error(f"--port must be in 1-65535, got {args.port}")
+    human = _human(args, parser)
+    try:
+        import panel as pn
+    except ImportError:
+        print(
+            f"{parser.prog}: error: the explorer needs Panel: pip install 'rollerwalk[explore]'",
+            file=sys.stderr,
+        )
+        return EXIT_USAGE
+    from ..explore.app import build_page
+
+    def page():
+        return build_page(human)
+
+    origins = [f"{args.address}:{args.port}", f"localhost:{args.port}", f"127.0.0.1:{args.port}"]
+    try:
+        server = pn.serve(
+            {"/": page},
+            port=args.port,
+            address=args.address,
+            websocket_origin=origins,
+            show=False,
+            start=False,
+            title="rollerwalk explorer",
+            print=False,
+        )
+    except OSError as error:
+        print(
+            f"{parser.prog}: error: cannot serve on {args.address}:{args.port}: {error}",
+            file=sys.stderr,
+        )
+        return EXIT_USAGE
+    url = f"http://{args.address}:{args.port}/"
+    print(f"rollerwalk explorer at {url} (Ctrl-C stops it)", flush=True)
+    if args.open:
+        import webbrowser
+
+        webbrowser.open(url)
+    try:
+        server.start()
+        server.io_loop.start()
+    except KeyboardInterrupt:
+        print("stopped", file=sys.stderr)
+    return EXIT_OK
+
+
+if __name__ == "__main__":
+    from .common import exit_cli
+
+    exit_cli(main())

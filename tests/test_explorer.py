@@ -1,0 +1,341 @@
+"""The explorer (issue 15) in a real browser: Debian's headless Chromium driven by Selenium
+against ``python -m rollerwalk.explore`` on a free local port.
+
+CI (``.ci/run``) installs chromium and chromium-driver with apt-get; without them these tests
+are skipped locally, never in CI (``CI`` set).  Every number the page shows is checked against
+``rollerwalk.solve`` / ``shoot --json`` for the same inputs.
+"""
+
+import io
+import json
+import os
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from rollerwalk import ModelParameters, solve
+from rollerwalk.explore.view import NUMBERS, gait_view, stability_map
+
+CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
+BROWSER_FLAGS = (
+    "--headless=new --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic "
+    "--no-first-run --disable-background-networking --disable-component-update --disable-sync "
+    "--window-size=1600,1800"
+).split()
+#: Finds an element through the page's nested shadow roots: arguments[0] a CSS selector of
+#: the host, arguments[1] a selector inside the host's own shadow root ('' for the host).
+FIND = """
+function deep(sel, root) {
+  let el = root.querySelector(sel);
+  if (el) return el;
+  for (const n of root.querySelectorAll('*')) {
+    if (n.shadowRoot) { el = deep(sel, n.shadowRoot); if (el) return el; }
+  }
+  return null;
+}
+const host = deep(arguments[0], document);
+if (!host) return null;
+if (arguments[1] === '') return host;
+return (host.shadowRoot || host).querySelector(arguments[1]);
+"""
+WAIT_S = 90.0  # a first solve in a fresh server may load the compiled kernels
+
+
+def _browser_available() -> bool:
+    return os.path.exists(CHROMIUM) and os.path.exists(CHROMEDRIVER)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server():
+    port = _free_port()
+    process = subprocess.Popen(
+        [sys.executable, "-m", "rollerwalk.explore", "--port", str(port)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    url = None
+    deadline = time.time() + WAIT_S
+    while time.time() < deadline:
+        line = process.stdout.readline()
+        if "rollerwalk explorer at" in line:
+            url = line.split(" at ")[1].split()[0]
+            break
+        if process.poll() is not None:
+            break
+    assert url == f"http://127.0.0.1:{port}/", f"server did not start: {line!r}"
+    yield url, process
+    process.terminate()
+    process.wait(timeout=10)
+
+
+def _chrome():
+    if not _browser_available() and not os.environ.get("CI"):
+        pytest.skip("Debian chromium + chromium-driver not installed (CI installs them)")
+    from selenium import webdriver
+    from selenium.webdriver.chrome.options import Options
+    from selenium.webdriver.chrome.service import Service
+
+    options = Options()
+    options.binary_location = CHROMIUM
+    for flag in BROWSER_FLAGS:
+        options.add_argument(flag)
+    return webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    driver = _chrome()
+    yield driver
+    driver.quit()
+
+
+def find(driver, host, inner=""):
+    return driver.execute_script(FIND, host, inner)
+
+
+def wait_for(condition, timeout=WAIT_S, what="condition"):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        value = condition()
+        if value:
+            return value
+        time.sleep(0.2)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def shown(driver, element_id):
+    element = find(driver, f"#{element_id}")
+    return element.text if element is not None else None
+
+
+def _open(driver, url):
+    driver.get(url)
+    wait_for(lambda: shown(driver, "step_length") or shown(driver, "status"), what="first gait")
+
+
+def _expected(gait) -> dict:
+    result = gait.to_dict()
+    return {name: f"{result[name]:.6g}" for name in NUMBERS}
+
+
+def _page_numbers(driver) -> dict:
+    return {name: shown(driver, name) for name in NUMBERS}
+
+
+def _input(driver, name):
+    return find(driver, f".{name}", "input")
+
+
+def _type(driver, name, value):
+    """Select the number box's text and type ``value`` + Enter, as a user does (keys go to the
+    focused box; WebElement.send_keys would put the caret at the end first)."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+
+    box = _input(driver, name)
+    driver.execute_script("arguments[0].focus(); arguments[0].select();", box)
+    ActionChains(driver).send_keys(str(value)).send_keys(Keys.ENTER).perform()
+    wait_for(lambda: _input(driver, name).get_attribute("value") == str(value), what=name)
+
+
+def test_every_number_of_the_preferred_gait_matches_shoot_json(server, browser):
+    url, _ = server
+    _open(browser, url)
+    out = subprocess.run(
+        [sys.executable, "-m", "rollerwalk.shoot", "--json"], capture_output=True, text=True
+    )
+    result = json.loads(out.stdout)
+    want = {name: f"{result[name]:.6g}" for name in NUMBERS}
+    wait_for(lambda: _page_numbers(browser) == want, what=f"the numbers {want}")
+    verdict = shown(browser, "verdict")
+    assert verdict.startswith("unstable") and "1.908" in verdict
+
+
+def test_moving_the_stiffness_slider_resolves_the_gait(server, browser):
+    from selenium.webdriver.common.keys import Keys
+
+    url, _ = server
+    _open(browser, url)
+    handle = find(browser, ".stiffness-slider", ".noUi-handle")
+    for _ in range(8):
+        handle.send_keys(Keys.ARROW_RIGHT)
+    wait_for(lambda: _input(browser, "stiffness").get_attribute("value") == "24000", what="K")
+    want = _expected(solve(ModelParameters(radius=0.3, stiffness=24000.0, angle=25.25), 1.35))
+    wait_for(lambda: _page_numbers(browser) == want, what="the gait at K = 24000")
+
+
+def test_twenty_rapid_moves_show_the_last_ones_gait(server, browser):
+    from selenium.webdriver.common.keys import Keys
+
+    url, _ = server
+    _open(browser, url)
+    handle = find(browser, ".angle-slider", ".noUi-handle")
+    for _ in range(20):
+        handle.send_keys(Keys.ARROW_LEFT)  # 0.05 deg each
+    wait_for(lambda: _input(browser, "angle").get_attribute("value") == "24.25", what="Theta")
+    want = _expected(solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=24.25), 1.35))
+    wait_for(lambda: _page_numbers(browser) == want, what="the last move's gait")
+    assert find(browser, ".stiffness", "input").is_enabled()  # still responsive
+
+
+def test_an_impossible_gait_shows_the_reason(server, browser):
+    url, _ = server
+    _open(browser, url)
+    _type(browser, "stiffness", 60000)
+    text = wait_for(
+        lambda: (
+            (shown(browser, "status") or "").startswith("No limit cycle")
+            and shown(browser, "status")
+        ),
+        what="the reason",
+    )
+    assert solve(ModelParameters(stiffness=60000.0), 1.35).failure_message in text
+
+
+def test_out_of_range_input_is_refused_with_a_message(server, browser):
+    url, _ = server
+    _open(browser, url)
+    before = _page_numbers(browser)
+    _type(browser, "angle", 95)
+    wait_for(lambda: "refused" in (shown(browser, "message") or ""), what="the message")
+    assert "angle must be in (0, 90) degrees" in shown(browser, "message")
+    assert _page_numbers(browser) == before  # the last valid gait stays on the page
+
+
+def test_a_shared_url_restores_the_view(server, browser):
+    url, _ = server
+    shared = f"{url}?stiffness=20000&angle=24&speed=1.2&gait=walk"
+    want = _expected(solve(ModelParameters(radius=0.3, stiffness=20000.0, angle=24.0), 1.2))
+    for _ in range(2):  # the link, then a reload
+        _open(browser, shared)
+        wait_for(lambda: _page_numbers(browser) == want, what="the shared gait")
+        assert _input(browser, "stiffness").get_attribute("value") == "20000"
+        assert _input(browser, "speed").get_attribute("value") == "1.2"
+
+
+def test_a_run_is_shown_with_its_flight(server, browser):
+    url, _ = server
+    _open(browser, f"{url}?radius=0&stiffness=20000&angle=22&speed=5&gait=run")
+    want = _expected(
+        solve(ModelParameters(radius=0.0, stiffness=20000.0, angle=22.0), 5.0, gait="run")
+    )
+    wait_for(lambda: _page_numbers(browser) == want, what="the run")
+    assert float(shown(browser, "flight_time")) > 0
+
+
+def test_plot_areas_are_not_blank(server, browser, tmp_path):
+    from PIL import Image
+
+    url, _ = server
+    _open(browser, url)
+    wait_for(lambda: shown(browser, "step_length"), what="a gait")
+    wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
+    time.sleep(1.0)
+    png = browser.get_screenshot_as_png()
+    (tmp_path / "explorer.png").write_bytes(png)
+    image = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+    canvases = browser.execute_script(
+        """
+        const found = [];
+        function walk(root) {
+          for (const n of root.querySelectorAll('*')) {
+            if (n.tagName === 'CANVAS') found.push(n.getBoundingClientRect().toJSON());
+            if (n.shadowRoot) walk(n.shadowRoot);
+          }
+        }
+        walk(document);
+        return found;
+        """
+    )
+    plots = [c for c in canvases if c["width"] > 200 and c["height"] > 150]
+    assert len(plots) >= 7  # GRF x2, COP, energy, multipliers, stride, map
+    scale = image.shape[1] / browser.execute_script("return window.innerWidth")
+    for rect in plots:
+        top, left = int(rect["y"] * scale), int(rect["x"] * scale)
+        crop = image[
+            top : top + int(rect["height"] * scale), left : left + int(rect["width"] * scale)
+        ]
+        if crop.size == 0:
+            continue  # below the fold
+        colours = len(np.unique(crop.reshape(-1, 3), axis=0))
+        assert colours > 20, f"a plot at {rect} looks blank ({colours} colours)"
+
+
+def test_the_server_survives_a_browser_that_leaves_mid_update(server):
+    url, process = server
+    leaving = _chrome()
+    try:
+        leaving.get(url)
+        wait_for(lambda: shown(leaving, "step_length"), what="a gait")
+        _type(leaving, "stiffness", 30000)  # an update (and a new map) starts ...
+    finally:
+        leaving.quit()  # ... and the browser is gone
+    time.sleep(1.0)
+    assert process.poll() is None
+    fresh = _chrome()
+    try:
+        _open(fresh, url)
+        want = _expected(solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35))
+        wait_for(lambda: _page_numbers(fresh) == want, what="a fresh page")
+    finally:
+        fresh.quit()
+
+
+# ----- without a browser: the view the page draws, and the command line -----
+
+
+def test_view_numbers_are_the_gaits():
+    view = gait_view({"stiffness": 21000.0, "angle": 23.5, "speed": 1.07})
+    gait = solve(ModelParameters(radius=0.3, stiffness=21000.0, angle=23.5), 1.07)
+    assert view.converged and view.numbers == {k: gait.to_dict()[k] for k in NUMBERS}
+    # the stride's second half is the first mirrored one step on
+    frames = view.frames
+    half = len(frames["x"]) // 2
+    np.testing.assert_allclose(frames["x"][half:], frames["x"][:half] + gait.step_length)
+    np.testing.assert_allclose(
+        frames["limb1_x"][half:], frames["limb2_x"][:half] + gait.step_length
+    )
+    # a limb in contact has its roller centre at roller height
+    assert np.allclose(frames["limb1_y"][:5], 0.3)
+
+
+def test_stability_map_cells_are_the_gaits():
+    result = stability_map({"speed": 1.35})
+    i, j = 10, 15  # (Theta, K) cell
+    gait = solve(
+        ModelParameters(radius=0.3, stiffness=result["stiffness"][j], angle=result["angle"][i]),
+        1.35,
+    )
+    value = result["largest"][i, j]
+    if gait.converged:
+        assert value == pytest.approx(float(np.abs(gait.multipliers[1:]).max()), rel=1e-6)
+    else:
+        assert np.isnan(value)
+    assert np.isfinite(result["largest"]).sum() > 100
+
+
+def test_bad_port_is_a_one_line_error():
+    out = subprocess.run(
+        [sys.executable, "-m", "rollerwalk.explore", "--port", "0"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 2
+    assert out.stderr.strip().splitlines()[-1].endswith("--port must be in 1-65535, got 0")
+
+
+def test_ci_runs_the_browser_tests():
+    """In CI the browser tests must run, not skip: .ci/run installs the browser."""
+    if os.environ.get("CI"):
+        assert _browser_available(), "CI must install chromium and chromium-driver"
