@@ -27,7 +27,7 @@ BROWSER_FLAGS = (
     "--window-size=1600,1800"
 ).split()
 #: Finds an element through the page's nested shadow roots: arguments[0] a CSS selector of
-#: the host, arguments[1] a selector inside the host's own shadow root ('' for the host).
+#: the host, arguments[1] a selector inside the host's shadow roots ('' for the host).
 FIND = """
 function deep(sel, root) {
   let el = root.querySelector(sel);
@@ -40,7 +40,7 @@ function deep(sel, root) {
 const host = deep(arguments[0], document);
 if (!host) return null;
 if (arguments[1] === '') return host;
-return (host.shadowRoot || host).querySelector(arguments[1]);
+return deep(arguments[1], host.shadowRoot || host);
 """
 WAIT_S = 90.0  # a first solve in a fresh server may load the compiled kernels
 
@@ -115,8 +115,13 @@ def wait_for(condition, timeout=WAIT_S, what="condition"):
 
 
 def shown(driver, element_id):
-    element = find(driver, f"#{element_id}")
-    return element.text if element is not None else None
+    """The text of the element with this id, read in one script (the page re-renders panes
+    while it updates, so a held element reference can go stale)."""
+    return driver.execute_script(
+        FIND.replace("if (arguments[1] === '') return host;", "return host.textContent;"),
+        f"#{element_id}",
+        "",
+    )
 
 
 def _open(driver, url):
@@ -137,6 +142,15 @@ def _input(driver, name):
     return find(driver, f".{name}", "input")
 
 
+def value_of(driver, name):
+    """The text in the number box of input ``name``, read in one script."""
+    script = FIND.replace(
+        "return deep(arguments[1], host.shadowRoot || host);",
+        "return deep(arguments[1], host.shadowRoot || host).value;",
+    )
+    return driver.execute_script(script, f".{name}", "input")
+
+
 def _type(driver, name, value):
     """Select the number box's text and type ``value`` + Enter, as a user does (keys go to the
     focused box; WebElement.send_keys would put the caret at the end first)."""
@@ -146,7 +160,7 @@ def _type(driver, name, value):
     box = _input(driver, name)
     driver.execute_script("arguments[0].focus(); arguments[0].select();", box)
     ActionChains(driver).send_keys(str(value)).send_keys(Keys.ENTER).perform()
-    wait_for(lambda: _input(driver, name).get_attribute("value") == str(value), what=name)
+    wait_for(lambda: value_of(driver, name) == str(value), what=name)
 
 
 def test_every_number_of_the_preferred_gait_matches_shoot_json(server, browser):
@@ -170,7 +184,7 @@ def test_moving_the_stiffness_slider_resolves_the_gait(server, browser):
     handle = find(browser, ".stiffness-slider", ".noUi-handle")
     for _ in range(8):
         handle.send_keys(Keys.ARROW_RIGHT)
-    wait_for(lambda: _input(browser, "stiffness").get_attribute("value") == "24000", what="K")
+    wait_for(lambda: value_of(browser, "stiffness") == "24000", what="K")
     want = _expected(solve(ModelParameters(radius=0.3, stiffness=24000.0, angle=25.25), 1.35))
     wait_for(lambda: _page_numbers(browser) == want, what="the gait at K = 24000")
 
@@ -183,7 +197,7 @@ def test_twenty_rapid_moves_show_the_last_ones_gait(server, browser):
     handle = find(browser, ".angle-slider", ".noUi-handle")
     for _ in range(20):
         handle.send_keys(Keys.ARROW_LEFT)  # 0.05 deg each
-    wait_for(lambda: _input(browser, "angle").get_attribute("value") == "24.25", what="Theta")
+    wait_for(lambda: value_of(browser, "angle") == "24.25", what="Theta")
     want = _expected(solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=24.25), 1.35))
     wait_for(lambda: _page_numbers(browser) == want, what="the last move's gait")
     assert find(browser, ".stiffness", "input").is_enabled()  # still responsive
@@ -220,8 +234,8 @@ def test_a_shared_url_restores_the_view(server, browser):
     for _ in range(2):  # the link, then a reload
         _open(browser, shared)
         wait_for(lambda: _page_numbers(browser) == want, what="the shared gait")
-        assert _input(browser, "stiffness").get_attribute("value") == "20000"
-        assert _input(browser, "speed").get_attribute("value") == "1.2"
+        assert value_of(browser, "stiffness") == "20000"
+        assert value_of(browser, "speed") == "1.2"
 
 
 def test_a_run_is_shown_with_its_flight(server, browser):
@@ -339,3 +353,39 @@ def test_ci_runs_the_browser_tests():
     """In CI the browser tests must run, not skip: .ci/run installs the browser."""
     if os.environ.get("CI"):
         assert _browser_available(), "CI must install chromium and chromium-driver"
+
+
+def test_a_click_on_the_map_picks_that_gait(server, browser):
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    url, _ = server
+    _open(browser, url)
+    wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
+    canvas = find(browser, ".map-figure", "canvas")
+    ActionChains(browser).move_to_element(canvas).click().perform()  # the map's centre
+    wait_for(lambda: value_of(browser, "stiffness") != "22000", what="K")
+    K = float(value_of(browser, "stiffness"))
+    angle = float(value_of(browser, "angle"))
+    assert 10000 < K < 40000 and 12 < angle < 34
+    gait = solve(ModelParameters(radius=0.3, stiffness=K, angle=angle), 1.35)
+    if gait.converged:
+        wait_for(lambda: _page_numbers(browser) == _expected(gait), what="the picked gait")
+    else:
+        wait_for(lambda: (shown(browser, "status") or "").startswith("No limit"), what="reason")
+
+
+def test_downloads_are_what_shoot_writes(tmp_path):
+    """The page's CSV and JSON downloads have the content of shoot --csv / --json."""
+    from rollerwalk.explore.app import Explorer
+
+    explorer = Explorer()
+    explorer.view = gait_view({})
+    csv_path = tmp_path / "shoot.csv"
+    out = subprocess.run(
+        [sys.executable, "-m", "rollerwalk.shoot", "--json", "--csv", str(csv_path)],
+        capture_output=True,
+        text=True,
+    )
+    assert explorer._csv().getvalue() == csv_path.read_text()
+    assert json.loads(explorer._json().getvalue()) == json.loads(out.stdout)
+    assert explorer._png().getvalue()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -59,13 +59,13 @@ class Explorer:
         self.view = None
         self.inputs = {
             name: pn.widgets.FloatInput(
-                name=f"{label} ({unit})", value=default, step=step, width=160, css_classes=[name]
+                label=f"{label} ({unit})", value=default, step=step, width=160, css_classes=[name]
             )
             for name, (label, unit, default, _, _, step) in INPUTS.items()
         }
         self.sliders = {
             name: pn.widgets.FloatSlider(
-                name=label,
+                label=label,
                 start=start,
                 end=end,
                 step=step,
@@ -76,7 +76,7 @@ class Explorer:
             )
             for name, (label, _, default, start, end, step) in INPUTS.items()
         }
-        self.kind = pn.widgets.RadioButtonGroup(name="gait", options=["walk", "run"], value="walk")
+        self.kind = pn.widgets.RadioButtonGroup(label="gait", options=["walk", "run"], value="walk")
         self.message = pn.pane.HTML("", visible=False)
         self.status = pn.pane.HTML("", sizing_mode="stretch_width")
         self.numbers = pn.pane.HTML("", sizing_mode="stretch_width")
@@ -86,9 +86,7 @@ class Explorer:
         self._sources()
         self._figures()
         self.downloads = pn.Row(
-            pn.widgets.FileDownload(
-                callback=self._csv, filename="gait.csv", label="gait CSV", button_type="primary"
-            ),
+            pn.widgets.FileDownload(callback=self._csv, filename="gait.csv", label="gait CSV"),
             pn.widgets.FileDownload(callback=self._json, filename="gait.json", label="gait JSON"),
             pn.widgets.FileDownload(callback=self._png, filename="gait.png", label="figure PNG"),
         )
@@ -215,6 +213,7 @@ class Explorer:
             height=300,
             sizing_mode="stretch_width",
             tools="tap",
+            css_classes=["map-figure"],
         )
         self.map_figure.rect(
             "K",
