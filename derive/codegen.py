@@ -184,6 +184,7 @@ def render_all() -> dict[str, str]:
         )
         module_docs[module] = (doc, [k.name for k in kernels])
     files["dop853_tableau.py"] = _render_tableau(env)
+    files["dop853_step.py"] = _render_step(env)
     files["__init__.py"] = env.get_template("package_init.py.jinja").render(
         header=_header("package_init.py.jinja", _digest(module_docs)), modules=module_docs
     )
@@ -252,6 +253,40 @@ def _render_tableau(env) -> str:
         n_stages_extended=coef.N_STAGES_EXTENDED,
         interpolator_power=coef.INTERPOLATOR_POWER,
         arrays=arrays,
+    )
+
+
+def _terms(coefficients, operand) -> list[str]:
+    """``c0 * K[0, i]``, ``c3 * K[3, i]``, ... over the nonzero coefficients, in order (the
+    product written as the runtime's loops wrote it: ``operand(j, c)``)."""
+    return [operand(j, repr(float(c))) for j, c in enumerate(coefficients) if c != 0.0]
+
+
+def _render_step(env) -> str:
+    """The step's linear combinations with literal coefficients (templates/dop853_step)."""
+    from scipy.integrate._ivp import dop853_coefficients as coef
+
+    def coef_times_k(j, c):
+        return f"{c} * K[{j}, i]"
+
+    def k_times_coef(j, c):
+        return f"K[{j}, i] * {c}"
+
+    stage_rows = [s for s in range(1, coef.N_STAGES_EXTENDED) if s != coef.N_STAGES]
+    stages = [(s, _terms(coef.A[s, :s], coef_times_k)) for s in stage_rows]
+    dense = [(k, _terms(row, coef_times_k)) for k, row in enumerate(coef.D)]
+    return env.get_template("dop853_step.py.jinja").render(
+        header=_header(
+            "dop853_step.py.jinja",
+            _digest(*(repr(np.asarray(getattr(coef, n)).tolist()) for n in "A B D E3 E5".split())),
+        ),
+        n_stages=coef.N_STAGES,
+        n_stages_extended=coef.N_STAGES_EXTENDED,
+        stages=stages,
+        solution=_terms(coef.B, coef_times_k),
+        e5=_terms(coef.E5, k_times_coef),
+        e3=_terms(coef.E3, k_times_coef),
+        dense=dense,
     )
 
 

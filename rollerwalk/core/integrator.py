@@ -1,10 +1,11 @@
 """Compiled adaptive DOP853 (Dormand-Prince 8(5,3)) with dense output and event location.
 
 A port of SciPy's ``DOP853`` (same Hairer coefficients, error norm and step-size control) to
-numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``),
-integrating one phase of :mod:`rollerwalk.phases` until an armed guard crosses zero in
-its direction.  The crossing is located on the 7th-order dense output by the Illinois method
-to better than ``EVENT_TIME_TOL`` seconds.
+numba (the coefficients are rendered into generated/dop853_tableau.py by ``make derive``, and
+the step's linear combinations, literal coefficients and no zero terms, into
+generated/dop853_step.py), integrating one phase of :mod:`rollerwalk.phases` until an armed
+guard crosses zero in its direction.  The crossing is located on the 7th-order dense output
+by the Illinois method to better than ``EVENT_TIME_TOL`` seconds.
 
 The helpers of the step loop only read and write arrays they are given, and are compiled
 without numba's reference counting (``REFCOUNT_FREE``): numba increments and decrements an
@@ -19,16 +20,11 @@ import numpy as np
 from numba import njit
 
 from ..generated import dop853_tableau as _coef
+from ..generated.dop853_step import dense_row, error_estimates, solution, stage_state
 from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events, phase_rhs
 
 N_STAGES = _coef.N_STAGES  # 12 stages of the 8th-order step
 N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  # + 3 stages for the dense output
-A = np.ascontiguousarray(_coef.A)
-B = np.ascontiguousarray(_coef.B)
-C = np.ascontiguousarray(_coef.C)
-E3 = np.ascontiguousarray(_coef.E3)
-E5 = np.ascontiguousarray(_coef.E5)
-D = np.ascontiguousarray(_coef.D)
 INTERPOLATOR_POWER = _coef.INTERPOLATOR_POWER
 
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
@@ -77,28 +73,14 @@ def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
 
 
 @njit(**REFCOUNT_FREE)
-def _stage_state(s, y, h, K, work, m):
-    """work[:m] = (y + h sum_j A[s, j] K[j])[:m]: the state at which stage s is evaluated."""
-    for i in range(m):
-        acc = 0.0
-        for j in range(s):
-            acc += A[s, j] * K[j, i]
-        work[i] = y[i] + h * acc
-
-
-@njit(**REFCOUNT_FREE)
 def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
     n = y.size
     for i in range(n):
         K[0, i] = f[i]
     for s in range(1, N_STAGES):
-        _stage_state(s, y, h, K, work, n)
+        stage_state(s, y, h, K, work, n)
         phase_rhs(phase, work, p, ncol, K[s], jac)
-    for i in range(n):
-        acc = 0.0
-        for j in range(N_STAGES):
-            acc += B[j] * K[j, i]
-        y_new[i] = y[i] + h * acc
+    solution(y, h, K, y_new, n)
     phase_rhs(phase, y_new, p, ncol, f_new, jac)
     for i in range(n):
         K[N_STAGES, i] = f_new[i]
@@ -111,11 +93,7 @@ def _error_norm(K, h, y, y_new, rtol, atol):
     err3 = 0.0
     for i in range(n):
         scale = atol + max(abs(y[i]), abs(y_new[i])) * rtol
-        e5 = 0.0
-        e3 = 0.0
-        for j in range(N_STAGES + 1):
-            e5 += K[j, i] * E5[j]
-            e3 += K[j, i] * E3[j]
+        e5, e3 = error_estimates(K, i)
         err5 += (e5 / scale) ** 2
         err3 += (e3 / scale) ** 2
     if err5 == 0.0 and err3 == 0.0:
@@ -130,7 +108,7 @@ def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, wor
     does not depend on them) needs only the plain RHS for the three extra stages."""
     ncol_stages = ncol if m == y_old.size else 0
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
-        _stage_state(s, y_old, h, K, work, m)
+        stage_state(s, y_old, h, K, work, m)
         phase_rhs(phase, work, p, ncol_stages, K[s], jac)
     for i in range(m):
         delta = y_new[i] - y_old[i]
@@ -138,10 +116,7 @@ def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, wor
         F[1, i] = h * f_old[i] - delta
         F[2, i] = 2.0 * delta - h * (f_new[i] + f_old[i])
         for k in range(INTERPOLATOR_POWER - 3):
-            acc = 0.0
-            for j in range(N_STAGES_EXTENDED):
-                acc += D[k, j] * K[j, i]
-            F[3 + k, i] = h * acc
+            F[3 + k, i] = h * dense_row(k, K, i)
 
 
 @njit(**REFCOUNT_FREE)

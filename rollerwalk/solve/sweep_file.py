@@ -8,8 +8,9 @@ touched.  While a sweep runs it holds an OS lock (``flock``) on ``OUT.lock``: a 
 refused, and the lock of a killed process is released by the kernel, so it never blocks a
 resume.
 
-Why CSV and not SQLite: one append per finished line, fsync'd, loses at most the torn last line
-on a kill (removed on resume), is read by pandas and any tool without a driver, and the
+Why CSV and not SQLite: one append per finished line, flushed to the kernel at once (so a kill,
+even ``kill -9``, loses at most the torn last line, removed on resume) and fsync'd at most every
+FSYNC_INTERVAL_S seconds and at the end (what only a power loss or an OS crash could take), is read by pandas and any tool without a driver, and the
 sidecar makes the file self-describing; SQLite would add transactions the append-only pattern
 does not need.
 """
@@ -21,11 +22,16 @@ import fcntl
 import json
 import os
 import stat
+import time
 from pathlib import Path
 
 from ..model.parameters import ParameterError
 
 FORMAT_VERSION = 2
+#: Longest time (s) between fsyncs of the table while a sweep runs: each line is flushed to the
+#: kernel as it finishes, which is all a killed process needs; an fsync per line cost 5-8 % of
+#: a one-worker map (issue 13), one per interval bounds what a power loss could take.
+FSYNC_INTERVAL_S = 2.0
 
 
 class SweepFileError(ParameterError):
@@ -138,6 +144,7 @@ class SweepFile:
             temporary.write_text(json.dumps(self.record, indent=1) + "\n")
             os.replace(temporary, meta)
         self._handle = open(out, "a", newline="")
+        self._synced = time.monotonic()
         if not existing:
             self.write(",".join(self.columns) + "\n")
 
@@ -157,11 +164,13 @@ class SweepFile:
         return {int(line.split(",", 1)[0]) for line in lines[1:] if line}
 
     def write(self, text: str) -> None:
-        """Append rows and make them durable (a kill after this loses none of them)."""
+        """Append rows and hand them to the kernel (a kill after this loses none of them);
+        fsync when FSYNC_INTERVAL_S has passed since the last one."""
         try:
             self._handle.write(text)
             self._handle.flush()
-            os.fsync(self._handle.fileno())
+            if time.monotonic() - self._synced >= FSYNC_INTERVAL_S:
+                self._sync()
         except OSError as error:
             reason = "the disk is full" if error.errno == errno.ENOSPC else error.strerror
             raise SweepFileError(
@@ -169,9 +178,14 @@ class SweepFile:
                 "space and run the same command to resume"
             ) from None
 
+    def _sync(self) -> None:
+        os.fsync(self._handle.fileno())
+        self._synced = time.monotonic()
+
     def _release(self) -> None:
         if self._handle is not None:
             try:
+                self._sync()
                 self._handle.close()
             except OSError:
                 pass
