@@ -114,6 +114,7 @@ def markdown(results) -> str:
         "(profile below).",
         "",
         *_retraction_lines(results.get("retraction")),
+        *_peer_lines(results.get("peers")),
         "## Start-up of `python -m rollerwalk.shoot --json`",
         "",
         f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
@@ -182,6 +183,44 @@ def _retraction_lines(r) -> list[str]:
         f"map per point **{_met(r['map_time_per_point_ratio'])}**. The "
         "retracting gait is a different gait (other step length and RHS count), so the half "
         "cycle is compared per RHS evaluation as well as in total.",
+        "",
+    ]
+    return lines
+
+
+def _peer_lines(r) -> list[str]:
+    """The single-support phase beside the ODE libraries and the C floor (benchmarks/peers.py)."""
+    if r is None:
+        return []
+    lines = [
+        "## Single-support phase beside the peers",
+        "",
+        f"Single support of the preferred gait to a fixed end time ({r['t_end'] * 1e3:.1f} ms, "
+        f"no event fires), DOP853 at rtol {r['rtol']:g}, atol {r['atol']:g}, every solver given "
+        "the generated right-hand side; each side runs its batch in its own compiled loop, "
+        "batches interleaved (benchmarks/peers.py). rollerwalk also evaluates the phase's five "
+        "guards after every step; the others do not.",
+        "",
+        "| | min | median | RHS evaluations | ns per RHS evaluation (min) | time / rollerwalk's "
+        "| end state vs rollerwalk |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name, p in r["peers"].items():
+        nfev = "" if p["rhs_evaluations"] is None else p["rhs_evaluations"]
+        ns = "" if p["ns_per_rhs"] is None else f"{p['ns_per_rhs']:.0f}"
+        lines.append(
+            f"| {name} | {p['min_s'] * 1e6:.2f} us | {p['median_s'] * 1e6:.2f} us | {nfev} | "
+            f"{ns} | {p['ratio_to_rollerwalk']:.2f} | {p['end_state_difference']:.1e} |"
+        )
+    lines += [f"* {name}: skipped, {why}" for name, why in r["skipped"].items()]
+    lines += [
+        "",
+        "The C floor is the same phase rendered from the same SymPy expressions (`sympy.ccode`) "
+        "with the same rendered step and step-size control, compiled by gcc -O3 -march=native "
+        "at benchmark time: it takes the same steps and ends on the same state to the last bit, "
+        "so the ratio is the cost of the compiled core against plain C. Issue 13's target "
+        "(the phase >= 1.3x faster than CyRK and numbalsoda) is not met: at the same number "
+        "of steps all compiled sides are within a few per cent of the floor.",
         "",
     ]
     return lines

@@ -16,12 +16,14 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-#: Result key -> the study in benchmarks/measure.py that computes it, in run order.
+#: Result key -> the study that computes it (a function of benchmarks/measure.py, or
+#: "module.function" of another benchmarks module), in run order.
 STUDIES = {
     "half_cycle": "bench_half_cycle",
     "limit_cycle": "bench_limit_cycles",
     "map": "bench_map",
     "retraction": "bench_retraction",
+    "peers": "peers.bench_peers",
     "startup": "bench_startup",
     "profile": "bench_profile",
 }
@@ -29,6 +31,8 @@ STUDIES = {
 
 def measure_all(names=STUDIES) -> dict:
     """Run the named studies; the results with the host's state beside each."""
+    import importlib
+
     from . import measure
 
     results = dict(
@@ -39,7 +43,11 @@ def measure_all(names=STUDIES) -> dict:
     )
     for name in names:
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
-        results[name], results["host"][name] = measure.host_state(getattr(measure, STUDIES[name]))
+        module, _, function = STUDIES[name].rpartition(".")
+        study = getattr(
+            importlib.import_module(f"benchmarks.{module}") if module else measure, function
+        )
+        results[name], results["host"][name] = measure.host_state(study)
     return results
 
 

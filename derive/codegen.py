@@ -62,14 +62,31 @@ def _atom_name(atom: sp.Function) -> str:
     return f"{type(atom).__name__}_{re.sub(r'[^0-9A-Za-z_]', '', argument)}"
 
 
-def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
+@dataclass(frozen=True)
+class KernelTerms:
+    """A kernel's expression as straight-line code, independent of the target language: the
+    inputs it reads ((name, array, index)), whether it needs L0 = H - R and Theta_td, the
+    named sin/cos atoms, the CSE intermediates and the reduced outputs (row-major)."""
+
+    inputs: tuple[tuple[str, str, int], ...]
+    uses_L0: bool
+    uses_swing_angle: bool
+    atoms: tuple[tuple[str, sp.Expr], ...]
+    intermediates: tuple[tuple[str, sp.Expr], ...]
+    outputs: tuple[sp.Expr, ...]
+    argument_docs: tuple[str, ...]
+    ops: int
+
+
+def kernel_terms(kernel: Kernel) -> KernelTerms:
+    """Expand, name trigonometric atoms and CSE a kernel (deterministic: canonical order)."""
     output = kernel.output
     # products of sin/cos of the state angles instead of sin(2 theta), sin(theta1 - theta2): fewer
     # transcendental calls per evaluation
     flat = [sp.expand_trig(e) for e in ([output] if kernel.returns_scalar else list(output))]
     used = set().union(*(sp.sympify(e).free_symbols for e in flat))
 
-    input_lines = []
+    inputs = []
     argument_docs = []
     for argument in kernel.arguments:
         if argument.scalar:
@@ -85,24 +102,40 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
                 or (symbol in (Theta, omega) and Theta_td in used)
             )
             if needed:
-                input_lines.append(f"{symbol.name} = {argument.name}[{index}]")
+                inputs.append((symbol.name, argument.name, index))
         argument_docs.append(f"{argument.name}: " + ", ".join(rows))
-    if L0 in used:
-        input_lines.append("L0 = H - R  # spring slack length (m)")
-    if Theta_td in used:
-        input_lines.append("Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)")
 
     atoms = sorted(
         set().union(*(sp.sympify(e).atoms(sp.sin, sp.cos) for e in flat)), key=sp.default_sort_key
     )
     atom_symbols = {atom: sp.Symbol(_atom_name(atom)) for atom in atoms}
-    intermediate_lines = [f"{atom_symbols[a].name} = {printer.doprint(a)}" for a in atoms]
     flat = [sp.sympify(e).xreplace(atom_symbols) for e in flat]
-
     replacements, reduced = sp.cse(flat, symbols=sp.numbered_symbols("w"), order="canonical")
-    intermediate_lines += [f"{s.name} = {printer.doprint(e)}" for s, e in replacements]
     ops = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
-    ops += len(atoms)
+    return KernelTerms(
+        tuple(inputs),
+        L0 in used,
+        Theta_td in used,
+        tuple((atom_symbols[a].name, a) for a in atoms),
+        tuple((sym.name, e) for sym, e in replacements),
+        tuple(reduced),
+        tuple(argument_docs),
+        int(ops + len(atoms)),
+    )
+
+
+def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
+    terms = kernel_terms(kernel)
+    input_lines = [f"{name} = {array}[{index}]" for name, array, index in terms.inputs]
+    if terms.uses_L0:
+        input_lines.append("L0 = H - R  # spring slack length (m)")
+    if terms.uses_swing_angle:
+        input_lines.append("Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)")
+    intermediate_lines = [f"{name} = {printer.doprint(a)}" for name, a in terms.atoms]
+    intermediate_lines += [f"{name} = {printer.doprint(e)}" for name, e in terms.intermediates]
+    reduced = terms.outputs
+    argument_docs = terms.argument_docs
+    ops = terms.ops
 
     if kernel.returns_scalar:
         output_lines = (f"return {printer.doprint(reduced[0])}",)
