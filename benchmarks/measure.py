@@ -159,7 +159,7 @@ def bench_limit_cycles():
         params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
         p = params.to_array()
         starts, _, _ = default_guesses(
-            p, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL
+            p, lay.GAIT_WALK, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL
         )
         start = tuple(starts[0])
         ours = solve(params, speed, guess=start, dt_out=0)

@@ -213,14 +213,28 @@ def _peer_lines(r) -> list[str]:
             f"{ns} | {p['ratio_to_rollerwalk']:.2f} | {p['end_state_difference']:.1e} |"
         )
     lines += [f"* {name}: skipped, {why}" for name, why in r["skipped"].items()]
+    peers = r["peers"]
+    floor = peers.get("C floor (gcc -O3)")
+    libraries = [p["ratio_to_rollerwalk"] for n, p in peers.items() if n.split()[0] in LIBRARIES]
+    verdict = (
+        "not measured (a library is missing)"
+        if len(libraries) < len(LIBRARIES)
+        else ("met" if min(libraries) >= PEER_TARGET else "not met")
+    )
     lines += [
         "",
         "The C floor is the same phase rendered from the same SymPy expressions (`sympy.ccode`) "
         "with the same rendered step and step-size control, compiled by gcc -O3 -march=native "
-        "at benchmark time: it takes the same steps and ends on the same state to the last bit, "
-        "so the ratio is the cost of the compiled core against plain C. Issue 13's target "
-        "(the phase >= 1.3x faster than CyRK and numbalsoda) is not met: at the same number "
-        "of steps all compiled sides are within a few per cent of the floor.",
+        "at benchmark time: it takes the same steps and ends on the same state to the last "
+        "bit, so the ratio is the cost of the compiled core against plain C"
+        + (f" (rollerwalk takes {1 / floor['ratio_to_rollerwalk']:.2f}x its time)" if floor else "")
+        + f". Target: the phase >= {PEER_TARGET}x faster than CyRK and numbalsoda: "
+        f"**{verdict}** (their times are {', '.join(f'{x:.2f}' for x in libraries)}x ours).",
         "",
     ]
     return lines
+
+
+#: Peer libraries of the target, and how much faster than them the phase should be (issue 13).
+LIBRARIES = ("CyRK", "numbalsoda")
+PEER_TARGET = 1.3
