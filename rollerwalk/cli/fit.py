@@ -43,6 +43,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     add("file", help="C3D with force plates, a force table, or a rollerwalk gait CSV")
     add("--mass", type=float, default=None, help="body mass (kg) if the file lacks it")
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
+    add(
+        "--forward",
+        default=None,
+        metavar="±AXIS",
+        help="walking direction in a C3D or OpenSim file's lab frame (+x, -y, ...; default: "
+        "read from the forces)",
+    )
     add("--radius", type=float, default=0.3, help="roller radius R (m), fixed unless --fit-radius")
     add("--fit-radius", action="store_true", help="fit R in 0-0.4 m too")
     add(
@@ -67,7 +74,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         writable_output(plot, FIGURE_FORMATS, "--plot")
         if args.export_csv:
             writable_output(Path(args.export_csv), (".csv",), "--export-csv")
-        data = load(args.file, args.mass, args.speed)
+        data = load(args.file, args.mass, args.speed, args.forward)
         if args.export_csv:
             data.to_csv(args.export_csv)
         result = fit(
@@ -92,6 +99,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         )
     print(strict_json(result.to_dict()) if args.json else format_report(result))
     if not args.json:
+        for note in data.notes:
+            print(f"  input: {note}")
         print(f"  figure: {plot}")
     return 0
 

@@ -16,7 +16,9 @@ COP excursions are measured in the belt frame (treadmill): lab COP + speed x tim
 
 from __future__ import annotations
 
+import io
 import math
+import re
 import stat
 import struct
 from dataclasses import dataclass, field
@@ -25,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ..generated.layout import PARAM_DEFAULTS, PARAM_NAMES
+from .frames import FrameError, detect_frame
 
 #: Vertical force above which a foot counts as on the plate, as a fraction of body weight.
 CONTACT_THRESHOLD_BW = 0.05
@@ -63,6 +66,8 @@ class GaitData:
     n_stances: int = 0
     source: str = ""
     percent: np.ndarray = field(default_factory=lambda: PERCENT.copy())
+    #: what the loader assumed: frame, units, plates used, stances kept and why others were not
+    notes: tuple[str, ...] = ()
 
     def to_csv(self, path) -> None:
         """Write the documented averaged format (see :func:`load_averaged_csv`)."""
@@ -256,6 +261,7 @@ class _Trial:
     vertical: list[np.ndarray]
     cop_forward: list[np.ndarray | None]  # m, per plate (lab frame)
     events: list[tuple[float, str, str]]  # (time s, side, "strike" | "off")
+    notes: tuple[str, ...] = ()  # what the loader assumed (frame, units)
 
 
 def _contacts(vertical: np.ndarray, threshold: float, rate: float) -> list[tuple[int, int]]:
@@ -347,6 +353,17 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         )
     cadence = 1.0 / step_times
     sd = lambda x: float(np.std(x, ddof=1)) if len(x) > 1 else math.nan  # noqa: E731
+    used = sorted({k + 1 for k, _, _ in stances})
+    notes = (
+        *trial.notes,
+        f"plates used: {', '.join(map(str, used))} of {len(trial.vertical)}",
+        f"{len(stances)} stances kept"
+        + (
+            f", {rejected} rejected (crossed onto another plate or did not match the foot events)"
+            if rejected
+            else ""
+        ),
+    )
     return GaitData(
         fx.mean(0),
         fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(101),
@@ -364,6 +381,7 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         sd(cop) if cop else math.nan,
         len(stances),
         source,
+        notes=notes,
     )
 
 
@@ -376,8 +394,12 @@ def _step_times(trial: _Trial, stances) -> np.ndarray:
     return np.diff(starts) / 2.0
 
 
-def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:
-    """C3D with force plates (forward = the direction of travel, see ``forward_axis``)."""
+def load_c3d(
+    path, body_mass: float | None = None, speed: float | None = None, forward: str | None = None
+) -> GaitData:
+    """C3D with force plates (types 2/3/4, through ezc3d's platform API): up and forward are
+    read from the forces (rollerwalk.data.frames) unless ``forward`` (``+x``, ``-y``, ...) is
+    given; forces in N or kN, positions in mm or m as the file declares."""
     try:
         import ezc3d
     except ImportError:
@@ -397,15 +419,96 @@ def load_c3d(path, body_mass: float | None = None, speed: float | None = None) -
     if not speed:
         raise DataError(f"{path}: walking speed is not in the file: give --speed (m/s)")
     rate = float(c3d["header"]["analogs"]["frame_rate"])
-    scale = {"N": 1.0, "kN": 1000.0}.get(plates[0].get("unit_force", "N"), 1.0)
-    position_scale = {"mm": 1e-3, "m": 1.0}.get(plates[0].get("unit_position", "mm"), 1e-3)
-    forward = [-np.asarray(p["force"][1]) * scale for p in plates]  # forward is -y
-    vertical = [np.asarray(p["force"][2]) * scale for p in plates]
-    cop = [-np.asarray(p["center_of_pressure"][1]) * position_scale for p in plates]
+    force_unit = plates[0].get("unit_force", "N")
+    position_unit = plates[0].get("unit_position", "mm")
+    scale = {"N": 1.0, "kN": 1000.0}.get(force_unit, 1.0)
+    position_scale = {"mm": 1e-3, "m": 1.0}.get(position_unit, 1e-3)
+    forces = [np.asarray(p["force"], dtype=float) * scale for p in plates]
+    cops = [np.asarray(p["center_of_pressure"], dtype=float) * position_scale for p in plates]
     # event times count from the start of the recording, samples from the first stored frame
     start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
     events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d)]
-    return ensemble(_Trial(rate, forward, vertical, cop, events), body_mass, speed, str(path))
+    units = f"units: force {force_unit}, position {position_unit}"
+    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units)
+
+
+def _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units) -> GaitData:
+    """The ensemble of per-plate (3, n) lab-frame forces (N) and COPs (m, or None) in the
+    frame the data show (or ``forward`` says)."""
+    try:
+        frame = detect_frame(forces, forward)
+    except FrameError as error:
+        raise DataError(f"{path}: {error}") from None
+    trial = _Trial(
+        rate,
+        [frame.forward.of(f) for f in forces],
+        [frame.up.of(f) for f in forces],
+        [None if c is None else frame.forward.of(c) for c in cops],
+        events,
+        (frame.describe(), units),
+    )
+    return ensemble(trial, body_mass, speed, str(path))
+
+
+#: OpenSim ground-reaction columns: <prefix>ground_force_v[xyz] and _p[xyz] per plate.
+MOT_FORCE = re.compile(r"^(?P<plate>.*?)ground_force_v(?P<axis>[xyz])$")
+
+
+def load_mot(
+    path, body_mass: float | None = None, speed: float | None = None, forward: str | None = None
+) -> GaitData:
+    """An OpenSim ground-reaction file (.mot / .sto, as OpenSim's tools read and write it: a
+    header ending in ``endheader``, then ``time`` and per plate ``<prefix>ground_force_vx/vy/vz``
+    in N and ``..._px/py/pz`` in m; y is up by OpenSim's convention, and both axes are checked
+    against the forces).  Needs ``body_mass`` and ``speed``."""
+    path = regular_file(Path(path))
+    if not body_mass or not speed:
+        raise DataError(f"{path}: an OpenSim file needs --mass (kg) and --speed (m/s)")
+    text = _read_text(path)
+    lines = text.splitlines()
+    try:
+        end = next(i for i, line in enumerate(lines) if line.strip().lower() == "endheader")
+    except StopIteration:
+        raise DataError(f"{path}: not an OpenSim .mot/.sto file (no 'endheader' line)") from None
+    if end + 1 >= len(lines):
+        raise DataError(f"{path}: no column names after 'endheader'")
+    names = lines[end + 1].split()
+    plates: dict[str, dict[str, int]] = {}
+    for index, name in enumerate(names):
+        match = MOT_FORCE.match(name)
+        if match:
+            plates.setdefault(match["plate"], {})[match["axis"]] = index
+    plates = {k: v for k, v in plates.items() if set(v) == set("xyz")}
+    if "time" not in names or not plates:
+        raise DataError(
+            f"{path}: need a 'time' column and ground_force_vx/vy/vz columns of at least one "
+            f"plate (columns: {', '.join(names[:8])} ...)"
+        )
+    try:
+        table = np.loadtxt(io.StringIO("\n".join(lines[end + 2 :])), ndmin=2)
+    except ValueError as error:
+        raise DataError(f"{path}: a data row is not numeric or is short ({error})") from None
+    if table.shape[0] < 10 or table.shape[1] != len(names):
+        raise DataError(
+            f"{path}: need at least 10 rows of {len(names)} numbers, got {table.shape[0]} "
+            f"rows of {table.shape[1]}"
+        )
+    if not np.all(np.isfinite(table)):
+        raise DataError(f"{path}: a value is not a finite number")
+    t = table[:, names.index("time")]
+    if np.any(np.diff(t) <= 0):
+        raise DataError(f"{path}: the time column must increase from row to row")
+    rate = 1.0 / float(np.median(np.diff(t)))
+    forces, cops = [], []
+    for prefix, columns in plates.items():
+        forces.append(np.array([table[:, columns[a]] for a in "xyz"]))
+        position = [f"{prefix}ground_force_p{a}" for a in "xyz"]
+        cops.append(
+            np.array([table[:, names.index(n)] for n in position])
+            if all(n in names for n in position)
+            else None
+        )
+    return _oriented(path, rate, forces, cops, [], body_mass, speed, forward, "units: N, m")
 
 
 def _check_complete(path: Path, c3d) -> None:
@@ -511,12 +614,19 @@ def load_force_table(
     return ensemble(_Trial(rate, [data[forward]], [fy], [cop], []), body_mass, speed, str(path))
 
 
-def load(path, body_mass: float | None = None, speed: float | None = None) -> GaitData:
-    """Pick the loader from the file: C3D by extension, averaged CSV by its first line, else a
-    force table (which needs ``body_mass`` and ``speed``)."""
+def load(
+    path, body_mass: float | None = None, speed: float | None = None, forward: str | None = None
+) -> GaitData:
+    """Pick the loader from the file: C3D and OpenSim .mot/.sto by extension, averaged CSV by its
+    first line, else a force table (which needs ``body_mass`` and ``speed``).  ``forward``
+    (``+x``, ``-y``, ...) overrides the walking direction a C3D or OpenSim file shows."""
     path = regular_file(Path(path))
-    if path.suffix.lower() == ".c3d":
-        data = load_c3d(path, body_mass, speed)
+    suffix = path.suffix.lower()
+    if forward is not None and suffix not in (".c3d", ".mot", ".sto"):
+        raise DataError(f"{path}: --forward applies to C3D and OpenSim files only")
+    if suffix in (".c3d", ".mot", ".sto"):
+        loader = load_c3d if suffix == ".c3d" else load_mot
+        data = loader(path, body_mass, speed, forward)
         _check_fx_sign(path, data.percent, data.fx_mean)
         return data
     head = _read_text(path).split("\n", 1)[0].strip()

@@ -10,9 +10,9 @@ resume.
 
 Why CSV and not SQLite: one append per finished line, flushed to the kernel at once (so a kill,
 even ``kill -9``, loses at most the torn last line, removed on resume) and fsync'd at most every
-FSYNC_INTERVAL_S seconds and at the end (what only a power loss or an OS crash could take), is read by pandas and any tool without a driver, and the
-sidecar makes the file self-describing; SQLite would add transactions the append-only pattern
-does not need.
+FSYNC_INTERVAL_S seconds and at the end (what only a power loss or an OS crash could take), is
+read by pandas and any tool without a driver, and the sidecar makes the file self-describing;
+SQLite would add transactions the append-only pattern does not need.
 """
 
 from __future__ import annotations
