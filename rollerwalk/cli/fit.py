@@ -89,6 +89,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         parser.error(str(error))
     except FitError as error:
         print(f"{parser.prog}: no fit: {error}", file=sys.stderr)
+        for note in data.notes:
+            print(f"  input: {note}", file=sys.stderr)
         return 1
     try:
         fit_figure(result).savefig(plot, dpi=110)
@@ -97,7 +99,11 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             f"{parser.prog}: error: cannot write {plot}: {error.strerror}; the fit:",
             file=sys.stderr,
         )
-    print(strict_json(result.to_dict()) if args.json else format_report(result))
+    print(
+        strict_json({**result.to_dict(), "input_notes": list(data.notes)})
+        if args.json
+        else format_report(result)
+    )
     if not args.json:
         for note in data.notes:
             print(f"  input: {note}")
