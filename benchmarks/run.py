@@ -29,10 +29,16 @@ STUDIES = {
 }
 
 
-def measure_all(names=STUDIES) -> dict:
-    """Run the named studies; the results with the host's state beside each."""
+def study(name: str):
+    """The function that computes result ``name`` (STUDIES)."""
     import importlib
 
+    module, _, function = STUDIES[name].rpartition(".")
+    return getattr(importlib.import_module(f"benchmarks.{module or 'measure'}"), function)
+
+
+def measure_all(names=STUDIES) -> dict:
+    """Run the named studies; the results with the host's state beside each."""
     from . import measure
 
     results = dict(
@@ -43,11 +49,7 @@ def measure_all(names=STUDIES) -> dict:
     )
     for name in names:
         print(f"benchmark: {name} ...", file=sys.stderr, flush=True)
-        module, _, function = STUDIES[name].rpartition(".")
-        study = getattr(
-            importlib.import_module(f"benchmarks.{module}") if module else measure, function
-        )
-        results[name], results["host"][name] = measure.host_state(study)
+        results[name], results["host"][name] = measure.host_state(study(name))
     return results
 
 

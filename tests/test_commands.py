@@ -127,6 +127,6 @@ def test_derive_summary_prints_the_equations_of_motion(tmp_path):
 
 
 def test_every_benchmark_study_exists():
-    from benchmarks import measure, run
+    from benchmarks import run
 
-    assert all(callable(getattr(measure, study)) for study in run.STUDIES.values())
+    assert all(callable(run.study(name)) for name in run.STUDIES)

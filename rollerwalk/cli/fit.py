@@ -1,8 +1,10 @@
 """Fit the model to measured walking from the command line.
 
     python -m rollerwalk.fit data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3 --speed 1.08
+    python -m rollerwalk.fit trials/ --out results.csv      # every trial of a folder (or GLOB)
 
-Exit status: 0 fitted, 1 no fit, 2 bad input.
+Exit status: 0 fitted (a batch: finished, each trial's status in its row), 1 no fit, 2 bad
+input, 130 a batch stopped by Ctrl-C (run the same command to resume).
 """
 
 from __future__ import annotations
@@ -40,7 +42,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     add = parser.add_argument
-    add("file", help="C3D with force plates, a force table, or a rollerwalk gait CSV")
+    add(
+        "file",
+        help="C3D with force plates, an OpenSim .mot/.sto, a force table, or a rollerwalk gait "
+        "CSV; with --out, a folder or a glob of them",
+    )
+    add("--out", default=None, help="batch: fit every trial into this CSV table (resumable)")
+    add("--no-progress", action="store_true", help="batch: no progress bar")
     add("--mass", type=float, default=None, help="body mass (kg) if the file lacks it")
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
     add(
@@ -63,6 +71,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
     add("--json", action="store_true", help="print the fit as JSON")
     args = parser.parse_args(argv)
+    if args.out is not None:
+        return _batch(args, parser)
     try:
         if args.mass is not None and not args.mass > 0:
             raise ParameterError(f"--mass must be > 0 kg, got {args.mass}")
@@ -108,6 +118,48 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         for note in data.notes:
             print(f"  input: {note}")
         print(f"  figure: {plot}")
+    return 0
+
+
+def _batch(args, parser) -> int:
+    """Every trial of a folder or glob into one table, with a summary figure."""
+    from ..data.batch import BatchError, run_batch, summary_figure
+
+    out = Path(args.out)
+    figure = Path(args.plot) if args.plot else out.with_name(out.stem + "_summary.png")
+    try:
+        writable_output(out, (".csv",), "--out")
+        writable_output(figure, FIGURE_FORMATS, "--plot")
+        written, skipped = run_batch(
+            args.file,
+            out,
+            mass=args.mass,
+            speed=args.speed,
+            forward=args.forward,
+            radius=args.radius,
+            fit_radius=args.fit_radius,
+            fit_retraction=args.fit_retraction,
+            height=args.height,
+            grid_points=args.grid,
+            progress=not args.no_progress,
+        )
+    except (BatchError, ParameterError, OSError) as error:
+        parser.error(str(error))
+    except KeyboardInterrupt:
+        print(
+            f"{parser.prog}: stopped; finished trials are in {out}: run the same command to resume",
+            file=sys.stderr,
+        )
+        return 130
+    summary_figure(out, figure)
+    import pandas as pd
+
+    counts = pd.read_csv(out)["status"].value_counts()
+    print(
+        f"{written} trials fitted now, {skipped} already in {out}; "
+        + ", ".join(f"{counts.get(s, 0)} {s}" for s in ("fitted", "no_fit", "bad_input"))
+        + f"; summary figure {figure}"
+    )
     return 0
 
 

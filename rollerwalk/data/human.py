@@ -390,8 +390,11 @@ def _step_times(trial: _Trial, stances) -> np.ndarray:
     strikes = sorted(t for t, _, kind in trial.events if kind == "strike")
     if len(strikes) >= 2:
         return np.diff(strikes)
-    starts = sorted(a / trial.rate for _, a, _ in stances)
-    return np.diff(starts) / 2.0
+    halves = []  # half of each stride time between stances on the same plate
+    for plate in sorted({k for k, _, _ in stances}):
+        starts = sorted(a / trial.rate for k, a, _ in stances if k == plate)
+        halves.extend(np.diff(starts) / 2.0)
+    return np.array(halves)
 
 
 def load_c3d(
