@@ -59,7 +59,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         "read from the forces)",
     )
     add("--radius", type=float, default=0.3, help="roller radius R (m), fixed unless --fit-radius")
-    add("--fit-radius", action="store_true", help="fit R in 0-0.4 m too")
+    add("--fit-radius", action="store_true", help="fit R in 0-0.4 H too")
     add(
         "--fit-retraction",
         action="store_true",

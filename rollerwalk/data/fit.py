@@ -28,10 +28,17 @@ from .human import PERCENT, GaitData
 SD_FLOOR_BW = 0.02
 #: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
 FALLBACK_RELATIVE_SD = 0.05
-STIFFNESS_RANGE = (8000.0, 40000.0)  # N/m
+#: The search box in dimensionless form, so that it scales with the subject: stiffness
+#: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
+#: the paper's adult range), impact angle in degrees, retraction rate in rad/s.
+STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81))
+RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
 ANGLE_RANGE = (12.0, 34.0)  # deg
-RADIUS_RANGE = (0.0, 0.4)  # m, with fit_radius
 RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
+#: A fitted value this close to a bound (share of the range) is "on the edge" of the box; a
+#: gait this close to 1 SD (share of the SD) is on the edge of the cadence / step constraint.
+EDGE_SHARE = 0.01
+CONSTRAINT_EDGE = 0.95
 #: The early stance over which heel-strike braking is compared (% stance).
 EARLY_STANCE_PERCENT = 15.0
 GRID_POINTS = 25
@@ -57,6 +64,8 @@ class FitResult:
     cadence_sd: float
     step_length_sd: float
     notes: list[str]
+    box_edge: tuple[str, ...] = ()  # fitted parameters on a bound of the search box
+    constraint_edge: tuple[str, ...] = ()  # "cadence" / "step length" within 5 % of 1 SD
 
     @property
     def early_fx_error_percent_bw(self) -> float:
@@ -96,6 +105,8 @@ class FitResult:
             floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.gait.multipliers],
             region_points=self.region_points,
             grid_points=self.grid_points,
+            on_box_edge=list(self.box_edge),
+            on_constraint_edge=list(self.constraint_edge),
             notes=self.notes,
         )
 
@@ -115,6 +126,18 @@ def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
     sx = np.maximum(data.fx_sd, SD_FLOOR_BW)
     sy = np.maximum(data.fy_sd, SD_FLOOR_BW)
     return float(np.mean(((fx - data.fx_mean) / sx) ** 2 + ((fy - data.fy_mean) / sy) ** 2) / 2)
+
+
+def search_box(mass: float, height: float, gravity: float = 9.81) -> dict:
+    """Bounds of the fitted parameters for a subject: K (N/m) and R (m) scaled by M g / H and
+    H (STIFFNESS_RANGE_DIMENSIONLESS, RADIUS_RANGE_OF_HEIGHT), Theta (deg), omega (rad/s)."""
+    weight_per_height = mass * gravity / height
+    return dict(
+        stiffness=tuple(v * weight_per_height for v in STIFFNESS_RANGE_DIMENSIONLESS),
+        angle=ANGLE_RANGE,
+        radius=tuple(v * height for v in RADIUS_RANGE_OF_HEIGHT),
+        retraction=RETRACTION_RANGE,
+    )
 
 
 def _sd(value, sd, notes, name):
@@ -149,10 +172,11 @@ def fit(
     mass = data.body_mass if math.isfinite(data.body_mass) else ModelParameters().mass
     cadence_sd = _sd(data.cadence, data.cadence_sd, notes, "cadence")
     step_sd = _sd(data.step_length, data.step_length_sd, notes, "step length")
-    radii = tuple(np.linspace(*RADIUS_RANGE, 5)) if fit_radius else (radius,)
+    box = search_box(mass, height)
+    radii = tuple(np.linspace(*box["radius"], 5)) if fit_radius else (radius,)
     grid = Grid(
         radii,
-        tuple(np.linspace(*STIFFNESS_RANGE, grid_points)),
+        tuple(np.linspace(*box["stiffness"], grid_points)),
         tuple(np.linspace(*ANGLE_RANGE, grid_points)),
         (data.speed,),
         retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
@@ -189,11 +213,20 @@ def fit(
             radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass, height=height, retraction=omega
         )
 
+    names = ["stiffness", "angle"] + (["radius"] if fit_radius else [])
+    names += ["retraction"] if fit_retraction else []
+    # bounds in the optimiser's units (kN/m, deg, cm, rad/s)
+    units = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
+    lower = np.array([box[n][0] / units[n] for n in names])
+    upper = np.array([box[n][1] / units[n] for n in names])
     cache = {}
 
     def evaluate(x, guess=None):
         key = tuple(np.round(x, 9))
         if key not in cache:
+            if np.any(x < lower) or np.any(x > upper):  # the refinement stays in the box
+                cache[key] = (math.inf, None)
+                return cache[key]
             try:
                 params = params_of(x)
             except ParameterError:
@@ -224,10 +257,10 @@ def fit(
         raise FitError("the 1-SD region's gaits could not be re-solved")
     step = np.array(
         [
-            (STIFFNESS_RANGE[1] - STIFFNESS_RANGE[0]) / 1000 / (grid_points - 1),
-            (ANGLE_RANGE[1] - ANGLE_RANGE[0]) / (grid_points - 1),
+            (upper[0] - lower[0]) / (grid_points - 1),
+            (upper[1] - lower[1]) / (grid_points - 1),
         ]
-        + ([5.0] if fit_radius else [])
+        + ([(upper[2] - lower[2]) / 8] if fit_radius else [])
         + ([1.0] if fit_retraction else [])
     )
     simplex = np.vstack([best_x] + [best_x + np.diag(step / 2)[k] for k in range(len(best_x))])
@@ -240,6 +273,29 @@ def fit(
     x = result.x if result.fun <= best_cost else best_x
     value, gait = evaluate(x)
     fx, fy = model_curves(gait)
+    box_edge = [
+        n
+        for n, v, lo, hi in zip(names, x, lower, upper)
+        if hi > lo and min(v - lo, hi - v) <= EDGE_SHARE * (hi - lo)
+    ]
+    constraint_edge = [
+        name
+        for name, model, measured, sd in (
+            ("cadence", gait.cadence, data.cadence, cadence_sd),
+            ("step length", gait.step_length, data.step_length, step_sd),
+        )
+        if abs(model - measured) >= CONSTRAINT_EDGE * sd
+    ]
+    if box_edge:
+        notes.append(
+            f"on the edge of the search box in {', '.join(box_edge)}: the best fit may lie "
+            "outside it"
+        )
+    if constraint_edge:
+        notes.append(
+            f"on the 1-SD edge of the {' and '.join(constraint_edge)} constraint: that "
+            "constraint, not the forces, decides the parameters"
+        )
     return FitResult(
         data,
         params_of(x),
@@ -254,6 +310,8 @@ def fit(
         cadence_sd,
         step_sd,
         notes,
+        tuple(box_edge),
+        tuple(constraint_edge),
     )
 
 
