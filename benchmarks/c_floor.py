@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate._ivp import dop853_coefficients as coef
 
-from derive.codegen import _terms, kernel_terms
+from derive.codegen import dop853_combinations, kernel_terms
 from derive.kernels import all_kernels
 
 HERE = Path(__file__).resolve().parent
@@ -40,22 +40,13 @@ def render() -> str:
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(HERE), trim_blocks=True, lstrip_blocks=True
     )
-
-    def coef_times_k(j, c):
-        return f"{c} * K[{j}][i]"
-
-    def k_times_coef(j, c):
-        return f"K[{j}][i] * {c}"
-
-    stages = [(s, " + ".join(_terms(coef.A[s, :s], coef_times_k))) for s in range(1, coef.N_STAGES)]
+    step = dop853_combinations("K[{j}][i]")
     return env.get_template("dop853_phase.c.jinja").render(
         rhs_lines=_rhs_lines(),
         n=len(all_kernels()["ss_rhs"].output),
         n_stages=coef.N_STAGES,
-        stages=stages,
-        solution=" + ".join(_terms(coef.B, coef_times_k)),
-        e5=" + ".join(_terms(coef.E5, k_times_coef)),
-        e3=" + ".join(_terms(coef.E3, k_times_coef)),
+        stages=[(s, " + ".join(terms)) for s, terms in step["stages"] if s < coef.N_STAGES],
+        **{name: " + ".join(step[name]) for name in ("solution", "e5", "e3")},
     )
 
 

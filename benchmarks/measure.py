@@ -86,29 +86,7 @@ def bench_half_cycle():
     gait = solve(params, 1.35)
     L, rate = gait.initial_L, gait.initial_theta_dot
     p = params.to_array()
-    x0 = np.zeros(lay.N_SS)
-    x0[lay.SS_L], x0[lay.SS_THETA_DOT] = L, rate
-    buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
-    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-
-    def core():
-        half_cycle(
-            x0,
-            p,
-            lay.GAIT_WALK,
-            RTOL,
-            RTOL * 1e-2,
-            T_MAX,
-            0,
-            0.0,
-            *buffers,
-            summary,
-            x_final,
-            np.empty((lay.N_SS, 0)),
-            np.empty(0),
-            np.empty(0),
-        )
-
+    core, nfev_ours = _half_cycle_call(params, 1.35)
     ours = simulate(params, L, rate, rtol=RTOL, dt_out=0)
     baseline = lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2)
     agree = (
@@ -118,8 +96,6 @@ def bench_half_cycle():
     t_core = median_time(core, 200)
     t_api = median_time(lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0), 200)
     t_base = median_time(lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2), 15)
-    core()
-    nfev_ours = int(summary[lay.SUM_RHS_EVALUATIONS])
     return dict(
         rollerwalk_core_s=t_core,
         rollerwalk_api_s=t_api,

@@ -295,19 +295,33 @@ def _terms(coefficients, operand) -> list[str]:
     return [operand(j, repr(float(c))) for j, c in enumerate(coefficients) if c != 0.0]
 
 
+def dop853_combinations(stage_value: str) -> dict:
+    """The DOP853 step's linear combinations as lists of terms with literal coefficients, zero
+    terms left out, in tableau order: ``stages`` [(s, terms)] of the step and the dense output,
+    ``solution``, the error estimates ``e5`` and ``e3``, ``dense`` [(k, terms)].
+    ``stage_value`` spells stage j's component i in the target language, e.g. ``K[{j}, i]``."""
+    from scipy.integrate._ivp import dop853_coefficients as coef
+
+    def coef_times_k(j, c):
+        return f"{c} * {stage_value.format(j=j)}"
+
+    def k_times_coef(j, c):
+        return f"{stage_value.format(j=j)} * {c}"
+
+    rows = [s for s in range(1, coef.N_STAGES_EXTENDED) if s != coef.N_STAGES]
+    return dict(
+        stages=[(s, _terms(coef.A[s, :s], coef_times_k)) for s in rows],
+        solution=_terms(coef.B, coef_times_k),
+        e5=_terms(coef.E5, k_times_coef),
+        e3=_terms(coef.E3, k_times_coef),
+        dense=[(k, _terms(row, coef_times_k)) for k, row in enumerate(coef.D)],
+    )
+
+
 def _render_step(env) -> str:
     """The step's linear combinations with literal coefficients (templates/dop853_step)."""
     from scipy.integrate._ivp import dop853_coefficients as coef
 
-    def coef_times_k(j, c):
-        return f"{c} * K[{j}, i]"
-
-    def k_times_coef(j, c):
-        return f"K[{j}, i] * {c}"
-
-    stage_rows = [s for s in range(1, coef.N_STAGES_EXTENDED) if s != coef.N_STAGES]
-    stages = [(s, _terms(coef.A[s, :s], coef_times_k)) for s in stage_rows]
-    dense = [(k, _terms(row, coef_times_k)) for k, row in enumerate(coef.D)]
     return env.get_template("dop853_step.py.jinja").render(
         header=_header(
             "dop853_step.py.jinja",
@@ -315,11 +329,7 @@ def _render_step(env) -> str:
         ),
         n_stages=coef.N_STAGES,
         n_stages_extended=coef.N_STAGES_EXTENDED,
-        stages=stages,
-        solution=_terms(coef.B, coef_times_k),
-        e5=_terms(coef.E5, k_times_coef),
-        e3=_terms(coef.E3, k_times_coef),
-        dense=dense,
+        **dop853_combinations("K[{j}, i]"),
     )
 
 

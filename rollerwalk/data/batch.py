@@ -14,6 +14,7 @@ import glob
 import math
 from pathlib import Path
 
+from ..solve.sweep_file import complete_lines
 from .fit import FitError, fit
 from .human import DataError, load
 
@@ -63,11 +64,7 @@ def _finished(out: Path) -> set[str]:
     """Trials already in ``out``; a torn last line (a kill mid-write) is dropped."""
     if not out.exists() or out.stat().st_size == 0:
         return set()
-    data = out.read_bytes()
-    if not data.endswith(b"\n"):
-        data = data[: data.rfind(b"\n") + 1]
-        out.write_bytes(data)
-    lines = data.decode(errors="replace").splitlines()
+    lines = complete_lines(out)
     if not lines or lines[0].split(",") != list(COLUMNS):
         raise BatchError(f"{out} exists and is not a rollerwalk batch table; it was left untouched")
     return {row["file"] for row in csv.DictReader(lines)}

@@ -176,6 +176,3 @@ def describe_stability(multipliers) -> str:
     largest = float(np.abs(multipliers[1:]).max())
     verdict = "stable" if is_stable(multipliers) else "unstable"
     return f"{verdict}: largest non-trivial |multiplier| = {largest:.3f}"
-
-
-__all__ = ["INPUTS", "NUMBERS", "GaitView", "ParameterError", "gait_view", "stability_map"]

@@ -122,9 +122,8 @@ def radius_study(out: Path) -> dict:
 def map_study(out: Path, workers=None) -> dict:
     """Fig. 5 and the stability map: a sweep of the (K, Theta) plane at R = 0.3 m, 1.35 m/s,
     stored in grid order as fig5_map.csv."""
-    import pandas as pd
 
-    from ..solve.sweep import Grid, run
+    from ..solve.sweep import Grid
 
     grid = Grid(
         (PREFERRED["radius"],),
@@ -132,14 +131,9 @@ def map_study(out: Path, workers=None) -> dict:
         tuple(np.linspace(*MAP_ANGLES)),
         (SPEED,),
     )
-    path = out / "fig5_map.csv"
-    if path.exists():
-        path.unlink()
     start = time.perf_counter()
-    run(grid, path, workers=workers, progress=True)
+    table = sweep_table(out / "fig5_map.csv", grid, workers, progress=True)
     elapsed = time.perf_counter() - start
-    table = pd.read_csv(path).sort_values("index")
-    table.to_csv(path, index=False)  # streamed in completion order; stored in grid order
     stable = table["converged"].astype(bool) & (table["stable"].astype(str) == "True")
     return dict(
         grid=grid,
@@ -300,9 +294,8 @@ def retraction_family_study(out: Path) -> dict:
 def retraction_map_study(out: Path, workers=None) -> dict:
     """For each Table 1 row: a sweep of (Theta, omega) at the row's R, K and speed
     (fig_retraction_map_<speed>.csv): where limit cycles exist and where they are stable."""
-    import pandas as pd
 
-    from ..solve.sweep import Grid, run
+    from ..solve.sweep import Grid
 
     maps = []
     for row in TABLE1:
@@ -313,12 +306,7 @@ def retraction_map_study(out: Path, workers=None) -> dict:
             (row.speed,),
             retraction=tuple(np.linspace(*RETRACTION_MAP_RATES)),
         )
-        path = out / f"fig_retraction_map_{row.speed}.csv"
-        if path.exists():
-            path.unlink()
-        run(grid, path, workers=workers, progress=False)
-        table = pd.read_csv(path).sort_values("index")
-        table.to_csv(path, index=False)
+        table = sweep_table(out / f"fig_retraction_map_{row.speed}.csv", grid, workers)
         stable = table["converged"].astype(bool) & (table["stable"].astype(str) == "True")
         maps.append(
             dict(
@@ -369,14 +357,16 @@ HUMAN_DUTY_FACTOR = 0.75
 RUN_EXAMPLE = dict(radius=0.0, stiffness=20000.0, angle=22.0, speed=5.0)
 
 
-def _kind_table(path: Path, grid, workers) -> pd.DataFrame:  # noqa: F821
+def sweep_table(path: Path, grid, workers, progress=False):
+    """A fresh sweep of ``grid`` into ``path``, stored in grid order (a sweep streams rows in
+    completion order), as a DataFrame."""
     import pandas as pd
 
     from ..solve.sweep import run
 
     if path.exists():
         path.unlink()
-    run(grid, path, workers=workers, progress=False)
+    run(grid, path, workers=workers, progress=progress)
     table = pd.read_csv(path).sort_values("index")
     table.to_csv(path, index=False)
     return table
@@ -399,7 +389,7 @@ def gait_map_study(out: Path, workers=None) -> dict:
             for kind in ("walk", "run"):
                 grid = Grid((radius,), stiffness, angle, speeds, gait=kind)
                 name = f"fig_gait_map_{panel}_R{radius:g}_{kind}.csv"
-                tables[kind] = _kind_table(out / name, grid, workers)
+                tables[kind] = sweep_table(out / name, grid, workers)
             panels.append(_gait_panel(radius, panel, grid, tables))
     froude_speed = math.sqrt(HUMAN_TRANSITION_FROUDE * ModelParameters().gravity * 1.0)
     return dict(

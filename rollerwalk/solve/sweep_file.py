@@ -61,6 +61,17 @@ def describe(grid, columns) -> dict:
     )
 
 
+def complete_lines(path: Path) -> list[str]:
+    """The lines of an append-only table, after cutting a torn last line (a process killed
+    mid-write) off the file itself."""
+    data = Path(path).read_bytes()
+    if data and not data.endswith(b"\n"):
+        data = data[: data.rfind(b"\n") + 1]
+        with open(path, "r+b") as handle:
+            handle.truncate(len(data))
+    return data.decode(errors="replace").splitlines()
+
+
 def _shown(value):
     return f"{len(value)} values" if isinstance(value, list) and len(value) > 3 else value
 
@@ -150,12 +161,7 @@ class SweepFile:
 
     def _finished(self) -> set[int]:
         """Indices already in the file; a torn last line (from a kill) is removed."""
-        data = self.out.read_bytes()
-        if data and not data.endswith(b"\n"):
-            data = data[: data.rfind(b"\n") + 1]
-            with open(self.out, "r+b") as handle:
-                handle.truncate(len(data))
-        lines = data.decode(errors="replace").splitlines()
+        lines = complete_lines(self.out)
         if not lines or lines[0].split(",") != self.columns:
             raise SweepFileError(
                 f"{self.out} exists but its header is not a rollerwalk sweep "
