@@ -9,13 +9,9 @@ import pytest
 from test_fit import ANGLE_TOL, K_TOL, synthetic
 
 from rollerwalk import ModelParameters
-from rollerwalk.data.fit import (
-    ANGLE_RANGE,
-    STIFFNESS_RANGE_DIMENSIONLESS,
-    fit,
-    search_box,
-)
+from rollerwalk.data.fit import fit
 from rollerwalk.data.human import GaitData
+from rollerwalk.data.objective import ANGLE_RANGE, STIFFNESS_RANGE_DIMENSIONLESS, search_box
 
 
 def test_the_box_is_the_papers_for_an_80_kg_1_m_subject_and_scales():

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
 from ..data.human import DataError, load
+from ..data.uncertainty import BOOTSTRAP_REPLICATES
 from ..model.parameters import ParameterError
 from .common import Parser, exit_cli, strict_json
 
@@ -49,7 +50,19 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     )
     add("--out", default=None, help="batch: fit every trial into this CSV table (resumable)")
     add("--no-progress", action="store_true", help="batch: no progress bar")
-    add("--mass", type=float, default=None, help="body mass (kg) if the file lacks it")
+    add(
+        "--trials",
+        default=None,
+        metavar="CSV",
+        help="batch: manifest of per-trial mass, speed, forward and subject fields (default: "
+        "trials.csv in the folder)",
+    )
+    add(
+        "--mass",
+        type=float,
+        default=None,
+        help="body mass (kg): needed when the file lacks it; overrides a C3D's own",
+    )
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
     add(
         "--forward",
@@ -67,6 +80,15 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     )
     add("--height", type=float, default=1.0, help="model height H (m)")
     add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
+    add(
+        "--bootstrap",
+        type=int,
+        default=BOOTSTRAP_REPLICATES,
+        metavar="N",
+        help="bootstrap replicates for the 95 %% intervals where the data have >= 3 stances "
+        "(else the profile of the objective)",
+    )
+    add("--no-intervals", action="store_true", help="skip the 95 %% intervals (faster)")
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
     add("--json", action="store_true", help="print the fit as JSON")
@@ -80,6 +102,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
         if args.grid < 3:
             raise ParameterError("--grid must be >= 3")
+        if args.bootstrap < 20:
+            raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
         plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
         writable_output(plot, FIGURE_FORMATS, "--plot")
         if args.export_csv:
@@ -94,6 +118,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             fit_retraction=args.fit_retraction,
             height=args.height,
             grid_points=args.grid,
+            intervals=not args.no_intervals,
+            bootstrap=args.bootstrap,
         )
     except (DataError, ParameterError, OSError) as error:
         parser.error(str(error))
@@ -133,6 +159,7 @@ def _batch(args, parser) -> int:
         written, skipped = run_batch(
             args.file,
             out,
+            manifest=args.trials,
             mass=args.mass,
             speed=args.speed,
             forward=args.forward,
@@ -141,6 +168,8 @@ def _batch(args, parser) -> int:
             fit_retraction=args.fit_retraction,
             height=args.height,
             grid_points=args.grid,
+            intervals=not args.no_intervals,
+            bootstrap=args.bootstrap,
             progress=not args.no_progress,
         )
     except (BatchError, ParameterError, OSError) as error:

@@ -1,10 +1,15 @@
 """Fit many trials at once: ``python -m rollerwalk.fit DIR-or-GLOB --out results.csv``.
 
-One tidy row per trial (COLUMNS), appended and flushed as each trial finishes, so a run that is
-stopped (Ctrl-C, ``kill -9``) resumes where it stopped when started again with the same
-``--out``: trials already in the table are skipped.  A trial that cannot be fitted gets a row
+One tidy row per trial (COLUMNS, then the manifest's subject fields), appended and flushed as
+each trial finishes, so a run that is stopped (Ctrl-C, ``kill -9``) resumes where it stopped
+when started again with the same ``--out``: trials already in the table are skipped.  A trial that cannot be fitted gets a row
 with its status and the reason, and the batch goes on.  Each fit's (K, Theta) grid runs on
 the worker processes of :func:`rollerwalk.data.fit.fit`.
+
+Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
+``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
+(m/s) and ``forward`` (+x, -y, ...) overriding the command line's for that trial, and any other
+columns (subject, session, condition ...), copied into the trial's row.
 """
 
 from __future__ import annotations
@@ -18,6 +23,8 @@ from ..solve.sweep_file import complete_lines
 from .fit import FitError, fit
 from .human import DataError, load
 
+#: Parameters a fit may vary, each with its 95 % interval's columns <name>_low, <name>_high.
+FITTED = ("stiffness", "angle", "radius", "retraction")
 #: Files a batch picks up in a folder (an averaged CSV or a force table may end .csv / .txt).
 SUFFIXES = (".c3d", ".mot", ".sto", ".csv", ".txt")
 COLUMNS = (
@@ -30,6 +37,9 @@ COLUMNS = (
     "radius",
     "stiffness",
     "angle",
+    "retraction",
+    *(f"{n}_{end}" for n in FITTED for end in ("low", "high")),
+    "interval_method",
     "stiffness_dimensionless",
     "rms_fx_percent_bw",
     "rms_fy_percent_bw",
@@ -40,6 +50,9 @@ COLUMNS = (
     "stable",
     "input_notes",
 )
+#: The manifest a folder's batch reads when present, and the columns with a meaning.
+MANIFEST = "trials.csv"
+MANIFEST_FIELDS = ("file", "mass", "speed", "forward")
 #: Trial statuses: fitted, no model gait within 1 SD (``no_fit``), unusable input.
 STATUSES = ("fitted", "no_fit", "bad_input")
 
@@ -52,7 +65,11 @@ def trial_paths(target: str) -> list[Path]:
     """The trials of a folder (files with SUFFIXES, sorted) or of a glob pattern."""
     path = Path(target)
     if path.is_dir():
-        found = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in SUFFIXES)
+        found = sorted(
+            p
+            for p in path.iterdir()
+            if p.is_file() and p.suffix.lower() in SUFFIXES and p.name != MANIFEST
+        )
     else:
         found = sorted(Path(p) for p in glob.glob(target) if Path(p).is_file())
     if not found:
@@ -60,13 +77,46 @@ def trial_paths(target: str) -> list[Path]:
     return found
 
 
-def _finished(out: Path) -> set[str]:
+def read_manifest(path: Path) -> tuple[dict[str, dict], tuple[str, ...]]:
+    """({trial path: its manifest row}, the subject columns) of a manifest CSV."""
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+    except (OSError, UnicodeDecodeError, csv.Error) as error:
+        raise BatchError(f"{path}: cannot read the manifest ({error})") from None
+    if not rows or "file" not in rows[0]:
+        raise BatchError(f"{path}: a manifest needs a 'file' column and one row per trial")
+    trials = {}
+    for number, row in enumerate(rows, start=2):
+        for name in ("mass", "speed"):
+            text = (row.get(name) or "").strip()
+            try:
+                value = float(text) if text else None
+            except ValueError:
+                value = math.nan
+            if value is not None and not (math.isfinite(value) and value > 0):
+                raise BatchError(
+                    f"{path}, line {number}: {name} must be a number > 0, got {text!r}"
+                )
+            row[name] = value
+        row["forward"] = (row.get("forward") or "").strip() or None
+        trials[str(path.parent / row["file"].strip())] = row
+    return trials, tuple(n for n in rows[0] if n not in MANIFEST_FIELDS)
+
+
+def _finished(out: Path, extra: tuple[str, ...]) -> set[str]:
     """Trials already in ``out``; a torn last line (a kill mid-write) is dropped."""
     if not out.exists() or out.stat().st_size == 0:
         return set()
     lines = complete_lines(out)
-    if not lines or lines[0].split(",") != list(COLUMNS):
+    header = lines[0].split(",") if lines else []
+    if header[: len(COLUMNS)] != list(COLUMNS):
         raise BatchError(f"{out} exists and is not a rollerwalk batch table; it was left untouched")
+    if tuple(header[len(COLUMNS) :]) != extra:
+        raise BatchError(
+            f"{out} was written with other manifest columns ({', '.join(header[len(COLUMNS) :])}"
+            "): give another --out"
+        )
     return {row["file"] for row in csv.DictReader(lines)}
 
 
@@ -97,6 +147,13 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
         "radius": params.radius,
         "stiffness": params.stiffness,
         "angle": params.angle,
+        "retraction": params.retraction,
+        **{
+            f"{n}_{end}": bound
+            for n, ends in result.intervals.items()
+            for end, bound in zip(("low", "high"), ends)
+        },
+        "interval_method": result.interval_method,
         "stiffness_dimensionless": params.stiffness * params.height / params.body_weight,
         "rms_fx_percent_bw": result.rms_fx_percent_bw,
         "rms_fy_percent_bw": result.rms_fy_percent_bw,
@@ -106,12 +163,18 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     }
 
 
-def run_batch(target, out, *, mass=None, speed=None, forward=None, progress=True, **options):
+def run_batch(
+    target, out, *, manifest=None, mass=None, speed=None, forward=None, progress=True, **options
+):
     """Fit every trial of ``target`` into the table ``out``; returns (rows written now, trials
-    skipped because ``out`` already had them)."""
+    skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed, forward
+    and subject fields (default: ``trials.csv`` in a ``target`` folder, when there)."""
     out = Path(out)
     paths = trial_paths(str(target))
-    done = _finished(out)
+    if manifest is None and Path(target).is_dir() and (Path(target) / MANIFEST).is_file():
+        manifest = Path(target) / MANIFEST
+    listed, extra = read_manifest(Path(manifest)) if manifest is not None else ({}, ())
+    done = _finished(out, extra)
     todo = [p for p in paths if str(p) not in done]
     new = not out.exists() or out.stat().st_size == 0
     bar = None
@@ -121,12 +184,20 @@ def run_batch(target, out, *, mass=None, speed=None, forward=None, progress=True
         bar = tqdm(total=len(paths), initial=len(paths) - len(todo), unit="trial")
     written = 0
     with open(out, "a", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS + extra)
         if new:
             writer.writeheader()
             handle.flush()
         for path in todo:
-            row = fit_trial(path, mass, speed, forward, options)
+            facts = listed.get(str(path), {})
+            row = fit_trial(
+                path,
+                facts.get("mass") or mass,
+                facts.get("speed") or speed,
+                facts.get("forward") or forward,
+                options,
+            )
+            row.update({name: facts.get(name, "") for name in extra})
             writer.writerow({k: _cell(v) for k, v in row.items()})
             handle.flush()  # a killed batch keeps every finished trial
             written += 1
@@ -142,8 +213,8 @@ def _cell(value):
 
 
 def summary_figure(out: Path, figure_path: Path) -> None:
-    """One page across the trials of a batch table: K and Theta against speed, the rms
-    errors, and how many trials were fitted / not fitted / unusable."""
+    """One page across the trials of a batch table: K and Theta against speed (bars: the 95 %
+    intervals), the rms errors, and how many trials were fitted / not fitted / unusable."""
     import pandas as pd
 
     from ..report.plotting import plt
@@ -155,7 +226,9 @@ def summary_figure(out: Path, figure_path: Path) -> None:
         (axes[0, 0], "stiffness", "K (N/m)"),
         (axes[0, 1], "angle", "Theta (deg)"),
     ):
-        ax.plot(fitted["speed"], fitted[column], "o")
+        low, high = fitted[f"{column}_low"], fitted[f"{column}_high"]
+        bars = [(fitted[column] - low).fillna(0), (high - fitted[column]).fillna(0)]
+        ax.errorbar(fitted["speed"], fitted[column], yerr=bars, fmt="o", capsize=3)
         ax.set(xlabel="speed (m/s)", ylabel=label)
     axes[1, 0].plot(fitted["speed"], fitted["rms_fx_percent_bw"], "o", label="Fx")
     axes[1, 0].plot(fitted["speed"], fitted["rms_fy_percent_bw"], "s", label="Fy")

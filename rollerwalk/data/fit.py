@@ -14,39 +14,30 @@
 
 from __future__ import annotations
 
-import math
-import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from ..model.parameters import ModelParameters, ParameterError
+from ..model.parameters import ModelParameters
 from .human import PERCENT, GaitData
+from .objective import (
+    GRID_POINTS,
+    FitError,
+    Objective,
+    constraint_sds,
+    grid_search,
+    model_curves,
+)
 
-#: SD floor (BW) so that near-zero spread at the ends of stance does not dominate the cost.
-SD_FLOOR_BW = 0.02
-#: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
-FALLBACK_RELATIVE_SD = 0.05
-#: The search box in dimensionless form, so that it scales with the subject: stiffness
-#: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
-#: the paper's adult range), impact angle in degrees, retraction rate in rad/s.
-STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81))
-RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
-ANGLE_RANGE = (12.0, 34.0)  # deg
-RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
 #: A fitted value this close to a bound (share of the range) is "on the edge" of the box; a
 #: gait this close to 1 SD (share of the SD) is on the edge of the cadence / step constraint.
 EDGE_SHARE = 0.01
 CONSTRAINT_EDGE = 0.95
 #: The early stance over which heel-strike braking is compared (% stance).
 EARLY_STANCE_PERCENT = 15.0
-GRID_POINTS = 25
-FIT_DT_OUT = 1e-3
 
-
-class FitError(ValueError):
-    """No model gait matches the data (the message says how close the nearest one came)."""
+__all__ = ["GRID_POINTS", "FitError", "FitResult", "fit", "model_curves"]
 
 
 @dataclass
@@ -66,6 +57,9 @@ class FitResult:
     notes: list[str]
     box_edge: tuple[str, ...] = ()  # fitted parameters on a bound of the search box
     constraint_edge: tuple[str, ...] = ()  # "cadence" / "step length" within 5 % of 1 SD
+    #: 95 % intervals per fitted parameter (N/m, deg, m, rad/s) and how they were found
+    intervals: dict = field(default_factory=dict)
+    interval_method: str = ""
 
     @property
     def early_fx_error_percent_bw(self) -> float:
@@ -82,6 +76,8 @@ class FitResult:
             stiffness=self.params.stiffness,
             angle=self.params.angle,
             retraction=self.params.retraction,
+            intervals={k: list(v) for k, v in self.intervals.items()},
+            interval_method=self.interval_method,
             touchdown_angle=self.gait.touchdown_angle,
             mass=self.params.mass,
             height=self.params.height,
@@ -111,44 +107,6 @@ class FitResult:
         )
 
 
-def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
-    """One limb's Fx, Fy (BW) over PERCENT stance."""
-    s = gait.stance()
-    bw = gait.params.body_weight
-    return (
-        np.interp(PERCENT, s["percent"], s["fx"] / bw),
-        np.interp(PERCENT, s["percent"], s["fy"] / bw),
-    )
-
-
-def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
-    """Mean of the SD-normalised squared differences over both components and % stance."""
-    sx = np.maximum(data.fx_sd, SD_FLOOR_BW)
-    sy = np.maximum(data.fy_sd, SD_FLOOR_BW)
-    return float(np.mean(((fx - data.fx_mean) / sx) ** 2 + ((fy - data.fy_mean) / sy) ** 2) / 2)
-
-
-def search_box(mass: float, height: float, gravity: float = 9.81) -> dict:
-    """Bounds of the fitted parameters for a subject: K (N/m) and R (m) scaled by M g / H and
-    H (STIFFNESS_RANGE_DIMENSIONLESS, RADIUS_RANGE_OF_HEIGHT), Theta (deg), omega (rad/s)."""
-    weight_per_height = mass * gravity / height
-    return dict(
-        stiffness=tuple(v * weight_per_height for v in STIFFNESS_RANGE_DIMENSIONLESS),
-        angle=ANGLE_RANGE,
-        radius=tuple(v * height for v in RADIUS_RANGE_OF_HEIGHT),
-        retraction=RETRACTION_RANGE,
-    )
-
-
-def _sd(value, sd, notes, name):
-    if sd and math.isfinite(sd) and sd > 0:
-        return sd
-    notes.append(
-        f"{name} SD not measurable from these data: using {100 * FALLBACK_RELATIVE_SD:g} %"
-    )
-    return FALLBACK_RELATIVE_SD * value
-
-
 def fit(
     data: GaitData,
     *,
@@ -159,120 +117,33 @@ def fit(
     grid_points: int = GRID_POINTS,
     workers: int | None = None,
     progress: bool = False,
+    intervals: bool = True,
+    bootstrap: int | None = None,
+    seed: int = 0,
 ) -> FitResult:
     """Best (K, Theta[, R][, omega]) for ``data`` within its 1-SD cadence / step-length region
-    (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s)."""
-    import pandas as pd
-    from scipy.optimize import minimize
-
-    from ..solve.gait import solve
-    from ..solve.sweep import Grid, run
+    (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s), with 95 % intervals
+    (:mod:`rollerwalk.data.uncertainty`: ``bootstrap`` replicates over the stances where there
+    are >= 3, else the profile of the objective; ``intervals=False`` skips them)."""
+    from . import uncertainty
 
     notes = []
-    mass = data.body_mass if math.isfinite(data.body_mass) else ModelParameters().mass
-    cadence_sd = _sd(data.cadence, data.cadence_sd, notes, "cadence")
-    step_sd = _sd(data.step_length, data.step_length_sd, notes, "step length")
-    box = search_box(mass, height)
-    radii = tuple(np.linspace(*box["radius"], 5)) if fit_radius else (radius,)
-    grid = Grid(
-        radii,
-        tuple(np.linspace(*box["stiffness"], grid_points)),
-        tuple(np.linspace(*ANGLE_RANGE, grid_points)),
-        (data.speed,),
-        retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
-        mass=mass,
+    cadence_sd, step_sd = constraint_sds(data, notes)
+    search = grid_search(
+        data,
+        radius=radius,
+        fit_radius=fit_radius,
+        fit_retraction=fit_retraction,
         height=height,
+        grid_points=grid_points,
+        workers=workers,
+        progress=progress,
     )
-    with tempfile.TemporaryDirectory() as tmp:
-        table = pd.read_csv(run(grid, Path(tmp) / "fit.csv", workers=workers, progress=progress))
-    ok = table[table["converged"].astype(bool)].copy()
-    if ok.empty:
-        raise FitError(f"no model gait at {data.speed} m/s anywhere on the search grid")
-    distance = np.hypot(
-        (ok["cadence"] - data.cadence) / cadence_sd,
-        (ok["step_length"] - data.step_length) / step_sd,
-    )
-    region = ok[
-        (abs(ok["cadence"] - data.cadence) <= cadence_sd)
-        & (abs(ok["step_length"] - data.step_length) <= step_sd)
-    ]
-    if region.empty:
-        nearest = ok.iloc[int(np.argmin(distance.to_numpy()))]
-        raise FitError(
-            f"no model gait within 1 SD of cadence {data.cadence:.3f} +- {cadence_sd:.3f} steps/s "
-            f"and step length {data.step_length:.3f} +- {step_sd:.3f} m; nearest: cadence "
-            f"{nearest['cadence']:.3f}, step {nearest['step_length']:.3f} at K = "
-            f"{nearest['stiffness']:.0f} N/m, Theta = {nearest['angle']:.2f} deg, R = "
-            f"{nearest['radius']:.2f} m"
-        )
-
-    def params_of(x):
-        r = x[2] / 100 if fit_radius else radius
-        omega = x[-1] if fit_retraction else 0.0
-        return ModelParameters(
-            radius=r, stiffness=x[0] * 1000, angle=x[1], mass=mass, height=height, retraction=omega
-        )
-
-    names = ["stiffness", "angle"] + (["radius"] if fit_radius else [])
-    names += ["retraction"] if fit_retraction else []
-    # bounds in the optimiser's units (kN/m, deg, cm, rad/s)
-    units = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
-    lower = np.array([box[n][0] / units[n] for n in names])
-    upper = np.array([box[n][1] / units[n] for n in names])
-    cache = {}
-
-    def evaluate(x, guess=None):
-        key = tuple(np.round(x, 9))
-        if key not in cache:
-            if np.any(x < lower) or np.any(x > upper):  # the refinement stays in the box
-                cache[key] = (math.inf, None)
-                return cache[key]
-            try:
-                params = params_of(x)
-            except ParameterError:
-                cache[key] = (math.inf, None)
-                return cache[key]
-            gait = solve(params, data.speed, guess=guess, dt_out=FIT_DT_OUT)
-            if guess is not None and not gait.converged:
-                gait = solve(params, data.speed, dt_out=FIT_DT_OUT, max_starts=4, coarse=True)
-            inside = (
-                gait.converged
-                and abs(gait.cadence - data.cadence) <= cadence_sd
-                and abs(gait.step_length - data.step_length) <= step_sd
-            )
-            cache[key] = (cost(data, *model_curves(gait)) if inside else math.inf, gait)
-        return cache[key]
-
-    best_x, best_cost = None, math.inf
-    for row in region.itertuples():
-        x = np.array(
-            [row.stiffness / 1000, row.angle]
-            + ([row.radius * 100] if fit_radius else [])
-            + ([row.retraction] if fit_retraction else [])
-        )
-        value, _ = evaluate(x, guess=(row.L_initial, row.theta_dot_initial))
-        if value < best_cost:
-            best_x, best_cost = x, value
-    if best_x is None:
-        raise FitError("the 1-SD region's gaits could not be re-solved")
-    step = np.array(
-        [
-            (upper[0] - lower[0]) / (grid_points - 1),
-            (upper[1] - lower[1]) / (grid_points - 1),
-        ]
-        + ([(upper[2] - lower[2]) / 8] if fit_radius else [])
-        + ([1.0] if fit_retraction else [])
-    )
-    simplex = np.vstack([best_x] + [best_x + np.diag(step / 2)[k] for k in range(len(best_x))])
-    result = minimize(
-        lambda x: evaluate(x)[0],
-        best_x,
-        method="Nelder-Mead",
-        options=dict(initial_simplex=simplex, xatol=1e-3, fatol=1e-6, maxiter=200),
-    )
-    x = result.x if result.fun <= best_cost else best_x
-    value, gait = evaluate(x)
+    objective = Objective(data, search, cadence_sd, step_sd)
+    x = objective.refine(objective.best_grid_point())
+    value, gait = objective(x)
     fx, fy = model_curves(gait)
+    names, lower, upper = search.names, search.lower, search.upper
     box_edge = [
         n
         for n, v, lo, hi in zip(names, x, lower, upper)
@@ -296,22 +167,30 @@ def fit(
             f"on the 1-SD edge of the {' and '.join(constraint_edge)} constraint: that "
             "constraint, not the forces, decides the parameters"
         )
+    found, method = {}, ""
+    if intervals:
+        found, method, interval_notes = uncertainty.intervals(
+            objective, x, bootstrap=bootstrap, seed=seed, progress=progress
+        )
+        notes += interval_notes
     return FitResult(
         data,
-        params_of(x),
+        search.params_of(x),
         gait,
         fx,
         fy,
         value,
         100 * float(np.sqrt(np.mean((fx - data.fx_mean) ** 2))),
         100 * float(np.sqrt(np.mean((fy - data.fy_mean) ** 2))),
-        int(len(region)),
-        int(grid.size),
+        int(len(objective.region())),
+        int(search.grid_size),
         cadence_sd,
         step_sd,
         notes,
         tuple(box_edge),
         tuple(constraint_edge),
+        found,
+        method,
     )
 
 
@@ -359,6 +238,7 @@ def format_report(result: FitResult) -> str:
             if d["retraction"]
             else ""
         ),
+        *_interval_lines(result),
         f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
         "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
         f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "
@@ -375,3 +255,22 @@ def format_report(result: FitResult) -> str:
     ]
     lines += [f"  note: {n}" for n in d["notes"]]
     return "\n".join(lines)
+
+
+#: How each fitted parameter is printed: symbol, unit, format.
+SHOWN = dict(
+    stiffness=("K", "N/m", ".0f"),
+    angle=("Theta", "deg", ".2f"),
+    radius=("R", "m", ".3f"),
+    retraction=("omega", "rad/s", ".2f"),
+)
+
+
+def _interval_lines(result: FitResult) -> list[str]:
+    if not result.intervals:
+        return []
+    shown = ", ".join(
+        f"{SHOWN[n][0]} {lo:{SHOWN[n][2]}}-{hi:{SHOWN[n][2]}} {SHOWN[n][1]}"
+        for n, (lo, hi) in result.intervals.items()
+    )
+    return [f"  95 % intervals: {shown} ({result.interval_method})"]

@@ -16,6 +16,7 @@ COP excursions are measured in the belt frame (treadmill): lab COP + speed x tim
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import math
 import re
@@ -37,6 +38,13 @@ STANCE_RANGE_S = (0.3, 1.6)
 PERCENT = np.linspace(0.0, 100.0, 101)
 #: How close (s) a plate's contact edges must be to the foot's strike / off events.
 EVENT_TOLERANCE_S = 0.03
+#: Without foot events: a whole stance lasts within this share of the median contact, and no
+#: other plate is loaded over this part of it (share of the contact: the other foot's swing).
+DURATION_SHARE = 0.15
+SINGLE_SUPPORT_MIDDLE = (0.3, 0.7)
+#: Without foot events, a stride (between consecutive contacts on one plate) this far from the
+#: median stride (share) is not one stride and gives no step time.
+STRIDE_SHARE = 0.25
 #: Gravity for body weight (N), the model's default (derive/layout.py).
 G = dict(zip(PARAM_NAMES, PARAM_DEFAULTS))["g"]
 
@@ -68,6 +76,28 @@ class GaitData:
     percent: np.ndarray = field(default_factory=lambda: PERCENT.copy())
     #: what the loader assumed: frame, units, plates used, stances kept and why others were not
     notes: tuple[str, ...] = ()
+    #: the kept stances' curves (n, 101; BW) and the step times (s) behind the means, when the
+    #: loader saw the stances (not for averaged curves): what the fit's bootstrap resamples
+    fx_stances: np.ndarray | None = field(default=None, repr=False)
+    fy_stances: np.ndarray | None = field(default=None, repr=False)
+    step_times: np.ndarray | None = field(default=None, repr=False)
+
+    def resampled(self, rng: np.random.Generator) -> GaitData:
+        """A bootstrap replicate: the stances and the step times drawn with replacement, the
+        means, SDs, cadence and step length rebuilt from them."""
+        if self.fx_stances is None or self.step_times is None:
+            raise ValueError(f"{self.source}: no per-stance curves to resample")
+        stances = rng.integers(len(self.fx_stances), size=len(self.fx_stances))
+        steps = rng.integers(len(self.step_times), size=len(self.step_times))
+        return dataclasses.replace(
+            self,
+            **_summary(
+                self.fx_stances[stances],
+                self.fy_stances[stances],
+                self.step_times[steps],
+                self.speed,
+            ),
+        )
 
     def to_csv(self, path) -> None:
         """Write the documented averaged format (see :func:`load_averaged_csv`)."""
@@ -278,16 +308,20 @@ def _contacts(vertical: np.ndarray, threshold: float, rate: float) -> list[tuple
     return [(a, b) for a, b in out if STANCE_RANGE_S[0] <= (b - a) / rate <= STANCE_RANGE_S[1]]
 
 
-def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int, int]], int]:
-    """(plate, start, end) of stances wholly on one plate, and how many were rejected."""
+def _clean_stances(
+    trial: _Trial, threshold: float
+) -> tuple[list[tuple[int, int, int]], dict[str, int], dict[int, list[tuple[int, int]]]]:
+    """(plate, start, end) of stances wholly on one plate, the count of rejected contacts per
+    reason, and every plate's contacts (for step times)."""
     rate = trial.rate
     plates = range(len(trial.vertical))
     contacts = {k: _contacts(trial.vertical[k], threshold, rate) for k in plates}
     if not trial.events:
-        return [(k, a, b) for k in plates for a, b in contacts[k]], 0
+        kept, rejected = _stances_without_events(trial, contacts, threshold)
+        return kept, rejected, contacts
     strikes = sorted((t, s) for t, s, kind in trial.events if kind == "strike")
     offs = sorted((t, s) for t, s, kind in trial.events if kind == "off")
-    kept, rejected = [], 0
+    kept, rejected = [], {}
     for t_strike, side in strikes:
         t_off = next((t for t, s in offs if s == side and t > t_strike), None)
         if t_off is None:
@@ -300,7 +334,7 @@ def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int
             and abs(b / rate - t_off) <= EVENT_TOLERANCE_S
         ]
         if len(match) != 1:
-            rejected += 1
+            _count(rejected, "did not match the foot events")
             continue
         k, a, b = match[0]
         other_off = next((t for t, s in offs if s != side and t_strike < t < t_off), None)
@@ -308,14 +342,46 @@ def _clean_stances(trial: _Trial, threshold: float) -> tuple[list[tuple[int, int
         if other_off is not None and other_strike is not None:
             margin = EVENT_TOLERANCE_S
             swing = slice(int((other_off + margin) * rate), int((other_strike - margin) * rate))
-            loaded = [
-                np.max(trial.vertical[j][swing], initial=0.0) > threshold for j in plates if j != k
-            ]
-            if any(loaded):
-                rejected += 1
+            if _other_plate_loaded(trial, k, swing, threshold):
+                _count(rejected, "crossed onto another plate")
                 continue
         kept.append((k, a, b))
+    return kept, rejected, contacts
+
+
+def _stances_without_events(trial: _Trial, contacts, threshold: float):
+    """Without foot events a contact is one foot's whole stance when it lasts within
+    DURATION_SHARE of the median contact (longer: two feet merged on one plate; shorter: a foot
+    that stepped across plates) and, with several plates, no other plate carries load over the
+    middle of it (SINGLE_SUPPORT_MIDDLE, where the other foot swings)."""
+    every = [(k, a, b) for k in contacts for a, b in contacts[k]]
+    if not every:
+        return [], {}
+    median = float(np.median([b - a for _, a, b in every]))
+    kept, rejected = [], {}
+    for k, a, b in every:
+        if abs((b - a) - median) > DURATION_SHARE * median:
+            _count(rejected, "lasted unlike a stance (feet merged on a plate or split across)")
+            continue
+        lo, hi = SINGLE_SUPPORT_MIDDLE
+        middle = slice(a + int(lo * (b - a)), a + int(hi * (b - a)))
+        if _other_plate_loaded(trial, k, middle, threshold):
+            _count(rejected, "crossed onto another plate")
+            continue
+        kept.append((k, a, b))
     return kept, rejected
+
+
+def _other_plate_loaded(trial: _Trial, plate: int, samples: slice, threshold: float) -> bool:
+    return any(
+        np.max(v[samples], initial=0.0) > threshold
+        for j, v in enumerate(trial.vertical)
+        if j != plate
+    )
+
+
+def _count(counts: dict[str, int], reason: str) -> None:
+    counts[reason] = counts.get(reason, 0) + 1
 
 
 def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> GaitData:
@@ -327,12 +393,10 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
             f"{source}: peak vertical force {peak:.4g} is not 0.5-4 body weights of "
             f"{weight:.4g} N: wrong units, wrong body mass, or an empty plate"
         )
-    stances, rejected = _clean_stances(trial, CONTACT_THRESHOLD_BW * weight)
+    stances, rejected, contacts = _clean_stances(trial, CONTACT_THRESHOLD_BW * weight)
+    why = "; ".join(f"{n} {reason}" for reason, n in rejected.items())
     if not stances:
-        raise DataError(
-            f"{source}: no usable stance found ({rejected} crossed onto another plate "
-            "or did not match the foot events)"
-        )
+        raise DataError(f"{source}: no usable stance found ({why or 'no plate contact'})")
     fx, fy, durations, cop = [], [], [], []
     for k, a, b in stances:
         t = np.arange(a, b) / trial.rate
@@ -345,56 +409,66 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
             belt = trial.cop_forward[k][a:b][loaded] + speed * t[loaded]
             cop.append(float(belt[-1] - belt[0]))
     fx, fy = np.array(fx), np.array(fy)
-    step_times = _step_times(trial, stances)
+    step_times = _step_times(trial, contacts)
     if len(step_times) < 1:
         raise DataError(
             f"{source}: cannot estimate cadence (need two consecutive foot strikes "
             "or two stances on one plate)"
         )
-    cadence = 1.0 / step_times
-    sd = lambda x: float(np.std(x, ddof=1)) if len(x) > 1 else math.nan  # noqa: E731
     used = sorted({k + 1 for k, _, _ in stances})
     notes = (
         *trial.notes,
         f"plates used: {', '.join(map(str, used))} of {len(trial.vertical)}",
-        f"{len(stances)} stances kept"
-        + (
-            f", {rejected} rejected (crossed onto another plate or did not match the foot events)"
-            if rejected
-            else ""
-        ),
+        f"{len(stances)} stances kept" + (f", rejected: {why}" if why else ""),
     )
     return GaitData(
-        fx.mean(0),
-        fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(101),
-        fy.mean(0),
-        fy.std(0, ddof=1) if len(fy) > 1 else np.zeros(101),
-        speed,
-        float(cadence.mean()),
-        sd(cadence),
-        float(speed * step_times.mean()),
-        sd(speed * step_times),
-        body_mass,
-        float(np.mean(durations)),
-        sd(durations),
-        float(np.mean(cop)) if cop else math.nan,
-        sd(cop) if cop else math.nan,
-        len(stances),
-        source,
+        **_summary(fx, fy, step_times, speed),
+        body_mass=body_mass,
+        stance_time=float(np.mean(durations)),
+        stance_time_sd=_sd(durations),
+        cop_excursion=float(np.mean(cop)) if cop else math.nan,
+        cop_excursion_sd=_sd(cop) if cop else math.nan,
+        n_stances=len(stances),
+        source=source,
         notes=notes,
+        fx_stances=fx,
+        fy_stances=fy,
+        step_times=step_times,
     )
 
 
-def _step_times(trial: _Trial, stances) -> np.ndarray:
-    """Step times (s): between alternating foot strikes, or half the same-plate stride time."""
+def _summary(fx: np.ndarray, fy: np.ndarray, step_times: np.ndarray, speed: float) -> dict:
+    """Mean +- SD of per-stance curves (n, 101) and cadence / step length from step times."""
+    return dict(
+        fx_mean=fx.mean(0),
+        fx_sd=fx.std(0, ddof=1) if len(fx) > 1 else np.zeros(fx.shape[1]),
+        fy_mean=fy.mean(0),
+        fy_sd=fy.std(0, ddof=1) if len(fy) > 1 else np.zeros(fy.shape[1]),
+        speed=speed,
+        cadence=float((1.0 / step_times).mean()),
+        cadence_sd=_sd(1.0 / step_times),
+        step_length=float(speed * step_times.mean()),
+        step_length_sd=_sd(speed * step_times),
+    )
+
+
+def _sd(values) -> float:
+    return float(np.std(values, ddof=1)) if len(values) > 1 else math.nan
+
+
+def _step_times(trial: _Trial, contacts) -> np.ndarray:
+    """Step times (s): between alternating foot strikes, or half the time between consecutive
+    contacts on one plate (one foot's stride), strides unlike the median one (a contact missed
+    or merged) left out."""
     strikes = sorted(t for t, _, kind in trial.events if kind == "strike")
     if len(strikes) >= 2:
         return np.diff(strikes)
-    halves = []  # half of each stride time between stances on the same plate
-    for plate in sorted({k for k, _, _ in stances}):
-        starts = sorted(a / trial.rate for k, a, _ in stances if k == plate)
-        halves.extend(np.diff(starts) / 2.0)
-    return np.array(halves)
+    halves = np.concatenate(
+        [np.diff([a for a, _ in contacts[k]]) / (2.0 * trial.rate) for k in contacts] + [[]]
+    )
+    if halves.size == 0:
+        return halves
+    return halves[np.abs(halves - np.median(halves)) <= STRIDE_SHARE * np.median(halves)]
 
 
 def load_c3d(

@@ -1,0 +1,306 @@
+"""What a fit minimises: the subject-scaled search box, the grid of model gaits over it, and the
+score of a candidate (K, Theta[, R][, omega]) against one set of measured curves.
+
+The score (:func:`cost`) is the mean of the SD-normalised squared differences between the
+model's and the measured per-limb Fx and Fy over % stance; a candidate whose gait does not lie
+within 1 SD of the measured cadence and step length, or that leaves the box, scores infinity.
+The fit (:mod:`rollerwalk.data.fit`) and its intervals (:mod:`rollerwalk.data.uncertainty`)
+are built on :class:`Objective`.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..model.parameters import ModelParameters, ParameterError
+from .human import PERCENT, GaitData
+
+#: SD floor (BW) so that near-zero spread at the ends of stance does not dominate the cost.
+SD_FLOOR_BW = 0.02
+#: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
+FALLBACK_RELATIVE_SD = 0.05
+#: The search box in dimensionless form, so that it scales with the subject: stiffness
+#: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
+#: the paper's adult range), impact angle in degrees, retraction rate in rad/s.
+STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81))
+RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
+ANGLE_RANGE = (12.0, 34.0)  # deg
+RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
+GRID_POINTS = 25
+FIT_DT_OUT = 1e-3
+#: The optimiser's unit of each parameter (kN/m, deg, cm, rad/s), in which the refinement's
+#: tolerances are set.
+UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
+#: Nelder-Mead tolerances in those units and on the cost.
+XATOL, FATOL, MAXITER = 1e-3, 1e-6, 200
+#: Grid tables kept in memory by :func:`grid_search` (fits at one speed share their grid).
+GRID_CACHE_SIZE = 8
+_grid_cache: dict = {}
+
+
+class FitError(ValueError):
+    """No model gait matches the data (the message says how close the nearest one came)."""
+
+
+def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
+    """One limb's Fx, Fy (BW) over PERCENT stance."""
+    s = gait.stance()
+    bw = gait.params.body_weight
+    return (
+        np.interp(PERCENT, s["percent"], s["fx"] / bw),
+        np.interp(PERCENT, s["percent"], s["fy"] / bw),
+    )
+
+
+def normalised_residuals(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> np.ndarray:
+    """(model - data) / SD for Fx then Fy over % stance (SD floored at SD_FLOOR_BW)."""
+    return np.concatenate(
+        [
+            (fx - data.fx_mean) / np.maximum(data.fx_sd, SD_FLOOR_BW),
+            (fy - data.fy_mean) / np.maximum(data.fy_sd, SD_FLOOR_BW),
+        ]
+    )
+
+
+def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
+    """Mean of the SD-normalised squared differences over both components and % stance."""
+    sx = np.maximum(data.fx_sd, SD_FLOOR_BW)
+    sy = np.maximum(data.fy_sd, SD_FLOOR_BW)
+    return float(np.mean(((fx - data.fx_mean) / sx) ** 2 + ((fy - data.fy_mean) / sy) ** 2) / 2)
+
+
+def search_box(mass: float, height: float, gravity: float = 9.81) -> dict:
+    """Bounds of the fitted parameters for a subject: K (N/m) and R (m) scaled by M g / H and
+    H (STIFFNESS_RANGE_DIMENSIONLESS, RADIUS_RANGE_OF_HEIGHT), Theta (deg), omega (rad/s)."""
+    weight_per_height = mass * gravity / height
+    return dict(
+        stiffness=tuple(v * weight_per_height for v in STIFFNESS_RANGE_DIMENSIONLESS),
+        angle=ANGLE_RANGE,
+        radius=tuple(v * height for v in RADIUS_RANGE_OF_HEIGHT),
+        retraction=RETRACTION_RANGE,
+    )
+
+
+def constraint_sds(data: GaitData, notes: list[str] | None = None) -> tuple[float, float]:
+    """The 1-SD widths of the cadence and step-length constraint (FALLBACK_RELATIVE_SD of the
+    value where the data give no SD, said in ``notes``)."""
+
+    def sd(value, spread, name):
+        if spread and math.isfinite(spread) and spread > 0:
+            return spread
+        if notes is not None:
+            notes.append(
+                f"{name} SD not measurable from these data: using {100 * FALLBACK_RELATIVE_SD:g} %"
+            )
+        return FALLBACK_RELATIVE_SD * value
+
+    return (
+        sd(data.cadence, data.cadence_sd, "cadence"),
+        sd(data.step_length, data.step_length_sd, "step length"),
+    )
+
+
+@dataclass
+class Search:
+    """The parameters a fit varies (``names``, bounds in UNITS), the fixed ones, and the grid's
+    converged gaits (``table``, one row per grid point, the sweep's columns)."""
+
+    names: tuple[str, ...]
+    lower: np.ndarray
+    upper: np.ndarray
+    step: np.ndarray  # grid spacing, UNITS
+    radius: float  # m, when not fitted
+    mass: float
+    height: float
+    table: object  # pandas.DataFrame of the converged grid gaits
+    grid_size: int
+
+    def params_of(self, x) -> ModelParameters:
+        value = dict(zip(self.names, x))
+        return ModelParameters(
+            radius=value["radius"] * UNITS["radius"] if "radius" in value else self.radius,
+            stiffness=value["stiffness"] * UNITS["stiffness"],
+            angle=value["angle"],
+            mass=self.mass,
+            height=self.height,
+            retraction=value.get("retraction", 0.0),
+        )
+
+    def x_of(self, row) -> np.ndarray:
+        """A grid row's parameters in UNITS."""
+        return np.array([getattr(row, n) / UNITS[n] for n in self.names])
+
+    def physical(self, name: str, value: float) -> float:
+        """A value in UNITS as N/m, deg, m or rad/s."""
+        return value * UNITS[name]
+
+
+def grid_search(
+    data: GaitData,
+    *,
+    radius: float,
+    fit_radius: bool,
+    fit_retraction: bool,
+    height: float,
+    grid_points: int,
+    workers: int | None,
+    progress: bool,
+) -> Search:
+    """Solve the grid over the subject's box at the data's speed (kept in memory for the next
+    fit at the same speed and subject)."""
+    import pandas as pd
+
+    from ..solve.sweep import Grid, run
+
+    mass = data.body_mass if math.isfinite(data.body_mass) else ModelParameters().mass
+    box = search_box(mass, height)
+    names = ("stiffness", "angle") + (("radius",) if fit_radius else ())
+    names += ("retraction",) if fit_retraction else ()
+    grid = Grid(
+        tuple(np.linspace(*box["radius"], 5)) if fit_radius else (radius,),
+        tuple(np.linspace(*box["stiffness"], grid_points)),
+        tuple(np.linspace(*ANGLE_RANGE, grid_points)),
+        (data.speed,),
+        retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
+        mass=mass,
+        height=height,
+    )
+    if grid not in _grid_cache:
+        with tempfile.TemporaryDirectory() as tmp:
+            table = pd.read_csv(
+                run(grid, Path(tmp) / "fit.csv", workers=workers, progress=progress)
+            )
+        if len(_grid_cache) >= GRID_CACHE_SIZE:
+            _grid_cache.pop(next(iter(_grid_cache)))
+        _grid_cache[grid] = table[table["converged"].astype(bool)].copy()
+    lower = np.array([box[n][0] / UNITS[n] for n in names])
+    upper = np.array([box[n][1] / UNITS[n] for n in names])
+    spacing = dict(
+        stiffness=(upper[0] - lower[0]) / (grid_points - 1),
+        angle=(upper[1] - lower[1]) / (grid_points - 1),
+        radius=(box["radius"][1] - box["radius"][0]) / UNITS["radius"] / 8,
+        retraction=1.0,
+    )
+    return Search(
+        names,
+        lower,
+        upper,
+        np.array([spacing[n] for n in names]),
+        radius,
+        mass,
+        height,
+        _grid_cache[grid],
+        grid.size,
+    )
+
+
+class Objective:
+    """The score of candidate parameters x (in UNITS) against ``data``: :func:`cost`, or
+    infinity outside the box or when the gait is not within 1 SD of the cadence and step
+    length.  Calls are cached; each returns (score, gait or None).  A call without a guess
+    starts the shooter from the last converged gait's initial state (the refinement moves in
+    small steps: 5x faster than the default guesses), falling back on the default guesses."""
+
+    def __init__(self, data: GaitData, search: Search, cadence_sd: float, step_sd: float):
+        self.data, self.search = data, search
+        self.cadence_sd, self.step_sd = cadence_sd, step_sd
+        self._cache: dict = {}
+        self._last = None  # initial (L, theta_dot) of the last converged gait
+
+    def inside(self, cadence: float, step_length: float) -> bool:
+        return (
+            abs(cadence - self.data.cadence) <= self.cadence_sd
+            and abs(step_length - self.data.step_length) <= self.step_sd
+        )
+
+    def __call__(self, x, guess=None):
+        from ..solve.gait import solve
+
+        key = tuple(np.round(x, 9))
+        if key in self._cache:
+            return self._cache[key]
+        search, speed = self.search, self.data.speed
+        result = (math.inf, None)
+        if np.all(x >= search.lower) and np.all(x <= search.upper):  # never leave the box
+            try:
+                params = search.params_of(x)
+            except ParameterError:
+                params = None
+            if params is not None:
+                guess = self._last if guess is None else guess
+                gait = solve(params, speed, guess=guess, dt_out=FIT_DT_OUT)
+                if guess is not None and not gait.converged:
+                    gait = solve(params, speed, dt_out=FIT_DT_OUT, max_starts=4, coarse=True)
+                if gait.converged:
+                    self._last = (gait.initial_L, gait.initial_theta_dot)
+                ok = gait.converged and self.inside(gait.cadence, gait.step_length)
+                result = (cost(self.data, *model_curves(gait)) if ok else math.inf, gait)
+        self._cache[key] = result
+        return result
+
+    def region(self):
+        """The grid gaits within 1 SD of the cadence and step length."""
+        table = self.search.table
+        return table[
+            (abs(table["cadence"] - self.data.cadence) <= self.cadence_sd)
+            & (abs(table["step_length"] - self.data.step_length) <= self.step_sd)
+        ]
+
+    def best_grid_point(self) -> np.ndarray:
+        """The region's grid gait of least score (FitError when there is none)."""
+        table, data = self.search.table, self.data
+        if table.empty:
+            raise FitError(f"no model gait at {data.speed} m/s anywhere on the search grid")
+        region = self.region()
+        if region.empty:
+            distance = np.hypot(
+                (table["cadence"] - data.cadence) / self.cadence_sd,
+                (table["step_length"] - data.step_length) / self.step_sd,
+            )
+            nearest = table.iloc[int(np.argmin(distance.to_numpy()))]
+            raise FitError(
+                f"no model gait within 1 SD of cadence {data.cadence:.3f} +- "
+                f"{self.cadence_sd:.3f} steps/s and step length {data.step_length:.3f} +- "
+                f"{self.step_sd:.3f} m; nearest: cadence {nearest['cadence']:.3f}, step "
+                f"{nearest['step_length']:.3f} at K = {nearest['stiffness']:.0f} N/m, Theta = "
+                f"{nearest['angle']:.2f} deg, R = {nearest['radius']:.2f} m"
+            )
+        best_x, best = None, math.inf
+        for row in region.itertuples():
+            x = self.search.x_of(row)
+            value, _ = self(x, guess=(row.L_initial, row.theta_dot_initial))
+            if value < best:
+                best_x, best = x, value
+        if best_x is None:
+            raise FitError("the 1-SD region's gaits could not be re-solved")
+        return best_x
+
+    def refine(self, x0: np.ndarray, free=None) -> np.ndarray:
+        """Nelder-Mead from ``x0`` over the parameters ``free`` (indices; default all), the
+        others held at x0's values, never outside the box; the better of x0 and the result."""
+        from scipy.optimize import minimize
+
+        free = np.arange(len(x0)) if free is None else np.asarray(free)
+        start = x0[free]
+        simplex = np.vstack(
+            [start] + [start + np.diag(self.search.step[free] / 2)[k] for k in range(len(free))]
+        )
+
+        def full(z):
+            x = x0.copy()
+            x[free] = z
+            return x
+
+        with np.errstate(invalid="ignore"):  # scores outside the region are inf
+            result = minimize(
+                lambda z: self(full(z))[0],
+                start,
+                method="Nelder-Mead",
+                options=dict(initial_simplex=simplex, xatol=XATOL, fatol=FATOL, maxiter=MAXITER),
+            )
+        return full(result.x) if result.fun <= self(x0)[0] else x0

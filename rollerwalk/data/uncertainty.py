@@ -1,0 +1,211 @@
+"""95 % intervals for the fitted parameters, and what the forces cannot tell apart.
+
+* **Bootstrap over stances** (data with >= MIN_BOOTSTRAP_STANCES stances whose curves the
+  loader kept): each replicate resamples the stances and the step times with replacement,
+  rebuilds mean +- SD, cadence and step length with their SDs (:meth:`GaitData.resampled`),
+  and is refitted (Nelder-Mead from the fit's optimum, or from the replicate's best grid gait
+  when its own 1-SD constraint excludes that optimum); the interval is the 2.5-97.5 percentile
+  range.  Replicates with no gait inside their constraint are left out and counted.
+* **Profile of the objective** otherwise (averaged curves): for each parameter, the range over
+  which the cost, minimised over the other parameters, stays within the likelihood-ratio
+  threshold of least squares with an unknown error scale,
+  ``cost / cost* - 1 <= kappa F(0.95; 1, n - p) / (N - p)``: N = 202 residuals (Fx and Fy on
+  101 points), p fitted parameters, and n = N / kappa independent ones, kappa = (1 + rho) /
+  (1 - rho) from the lag-1 autocorrelation rho of the residuals (smooth misfit: few
+  independent residuals, wide intervals; white noise: kappa = 1).  A bound that reaches the
+  1-SD constraint or the search box stops there and is said.
+* **Identifiability**: the Gauss-Newton curvature of the cost (central differences of the
+  residuals, parameters scaled to the box); when the 95 % region along the flattest direction
+  spans more than FLAT_SHARE of the box, a note names that combination of parameters.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .objective import FitError, Objective, constraint_sds, model_curves, normalised_residuals
+
+#: Stances needed for the bootstrap; fewer: the profile.
+MIN_BOOTSTRAP_STANCES = 3
+BOOTSTRAP_REPLICATES = 100
+LEVEL = 0.95
+#: Profile: first step outward (share of the grid spacing), outward steps, bisections.
+PROFILE_FIRST_STEP = 0.25
+PROFILE_MAX_STEPS = 8
+PROFILE_BISECTIONS = 5
+#: A direction along which the 95 % region spans more than this share of the box is "flat".
+FLAT_SHARE = 0.25
+#: Central-difference step for the curvature (share of the box).
+CURVATURE_STEP = 1e-3
+
+
+def intervals(
+    objective: Objective, x: np.ndarray, *, bootstrap=None, seed=0, progress=False
+) -> tuple[dict, str, list[str]]:
+    """({name: (low, high)} in N/m, deg, m, rad/s; the method; notes) for the optimum ``x``."""
+    data = objective.data
+    threshold, kappa = _profile_threshold(objective, x)
+    notes = _identifiability(objective, x, threshold)
+    if data.fx_stances is not None and data.n_stances >= MIN_BOOTSTRAP_STANCES:
+        found, method, more = _bootstrap(
+            objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress
+        )
+    else:
+        found, method, more = _profile(objective, x, threshold)
+        method += f" ({len(x)} parameters, {2 * data.percent.size / kappa:.0f} independent "
+        method += f"residuals of {2 * data.percent.size})"
+    return found, method, notes + more
+
+
+def _profile_threshold(objective: Objective, x) -> tuple[float, float]:
+    """(largest cost rise inside the 95 % profile interval, kappa)."""
+    from scipy.stats import f
+
+    value, gait = objective(x)
+    e = normalised_residuals(objective.data, *model_curves(gait))
+    n_points = e.size // 2
+    pairs = np.concatenate([e[: n_points - 1] * e[1:n_points], e[n_points:-1] * e[n_points + 1 :]])
+    rho = float(np.clip(pairs.sum() / max(float(e @ e), 1e-300), 0.0, 0.99))
+    kappa = (1 + rho) / (1 - rho)
+    p = len(x)
+    dof = max(e.size / kappa - p, 1.0)
+    return value * kappa * f.ppf(LEVEL, 1, dof) / (e.size - p), kappa
+
+
+def _profile(objective: Objective, x, threshold) -> tuple[dict, str, list[str]]:
+    search = objective.search
+    found, notes = {}, []
+    for j, name in enumerate(search.names):
+        bounds = []
+        for side in (-1, 1):
+            bound, edge = _profile_bound(objective, x, j, side, threshold)
+            bounds.append(float(search.physical(name, bound)))
+            if edge:
+                notes.append(
+                    f"the {name} interval's {'lower' if side < 0 else 'upper'} end is the "
+                    f"{edge}, not the forces"
+                )
+        found[name] = tuple(bounds)
+    return found, "profile of the objective", notes
+
+
+def _profile_bound(objective: Objective, x, j, side, threshold) -> tuple[float, str]:
+    """The end of parameter j's interval on one side, and what stopped it ('' for the
+    threshold, else '1-SD constraint' or 'search box edge')."""
+    search = objective.search
+    best = objective(x)[0]
+    free = [k for k in range(len(x)) if k != j]
+    limit = search.lower[j] if side < 0 else search.upper[j]
+
+    def profiled(value, start):
+        trial = start.copy()
+        trial[j] = value
+        refined = objective.refine(trial, free)
+        return objective(refined)[0] - best, refined
+
+    inside, inside_rise, warm = x[j], 0.0, x
+    distance = PROFILE_FIRST_STEP * search.step[j]
+    outside = outside_rise = None
+    for _ in range(PROFILE_MAX_STEPS):
+        value = x[j] + side * distance
+        if side * (value - limit) >= 0:
+            value = limit
+        rise, refined = profiled(value, warm)
+        if rise > threshold:
+            outside, outside_rise = value, rise
+            break
+        inside, inside_rise, warm = value, rise, refined
+        if value == limit:
+            return limit, "search box edge"
+        # the profile is about quadratic: aim past the predicted crossing, at most 4x further
+        predicted = distance * math.sqrt(threshold / rise) if rise > 0 else 4 * distance
+        distance = min(1.1 * predicted, 4 * distance)
+    if outside is None:
+        return inside, "search box edge" if inside == limit else ""
+    for _ in range(PROFILE_BISECTIONS):
+        middle = 0.5 * (inside + outside)
+        rise, refined = profiled(middle, warm)
+        if rise > threshold:
+            outside, outside_rise = middle, rise
+        else:
+            inside, inside_rise, warm = middle, rise, refined
+    if not math.isfinite(outside_rise):
+        return inside, "1-SD constraint"
+    root = (math.sqrt(threshold) - math.sqrt(inside_rise)) / (
+        math.sqrt(outside_rise) - math.sqrt(inside_rise)
+    )
+    return inside + root * (outside - inside), ""
+
+
+def _bootstrap(objective: Objective, x, replicates, seed, progress) -> tuple[dict, str, list]:
+    data, search = objective.data, objective.search
+    rng = np.random.default_rng(seed)
+    rows, failed = [], 0
+    counter = range(replicates)
+    if progress:
+        from tqdm import tqdm
+
+        counter = tqdm(counter, desc="bootstrap", unit="replicate")
+    for _ in counter:
+        sample = data.resampled(rng)
+        replicate = Objective(sample, search, *constraint_sds(sample))
+        try:
+            start = x if math.isfinite(replicate(x)[0]) else replicate.best_grid_point()
+        except FitError:
+            failed += 1
+            continue
+        rows.append(replicate.refine(start))
+    if len(rows) < 2:
+        raise FitError(f"{failed} of {replicates} bootstrap replicates found no gait")
+    rows = np.array(rows)
+    tail = 100 * (1 - LEVEL) / 2
+    found = {
+        name: tuple(
+            float(search.physical(name, v)) for v in np.percentile(rows[:, j], [tail, 100 - tail])
+        )
+        for j, name in enumerate(search.names)
+    }
+    notes = []
+    if failed:
+        notes.append(
+            f"{failed} of {replicates} bootstrap replicates found no gait within their 1-SD "
+            "constraint and were left out"
+        )
+    method = f"bootstrap over {data.n_stances} stances ({len(rows)} replicates)"
+    return found, method, notes
+
+
+def _identifiability(objective: Objective, x, threshold) -> list[str]:
+    """A note naming the flattest direction of the cost when the forces do not fix it."""
+    search = objective.search
+    span = search.upper - search.lower
+    columns = []
+    for j in range(len(x)):
+        h = np.zeros(len(x))
+        h[j] = CURVATURE_STEP * span[j]
+        ends = []
+        for shifted in (x + h, x - h):
+            gait = objective(shifted)[1]
+            if gait is None or not gait.converged:
+                return []
+            ends.append(normalised_residuals(objective.data, *model_curves(gait)))
+        columns.append((ends[0] - ends[1]) / (2 * CURVATURE_STEP))
+    jacobian = np.array(columns).T  # d residual / d (x / span)
+    curvature = jacobian.T @ jacobian / jacobian.shape[0]
+    eigenvalues, vectors = np.linalg.eigh(curvature)
+    flattest = vectors[:, 0]
+    reach = math.sqrt(threshold / max(eigenvalues[0], 1e-300))
+    if reach <= FLAT_SHARE:
+        return []
+    flattest = flattest * np.sign(flattest[np.argmax(np.abs(flattest))])
+    change = ", ".join(
+        f"{name} {search.physical(name, 0.1 * v * s):+.3g}"
+        for name, v, s in zip(search.names, flattest, span)
+    )
+    extent = "is wider than the search box" if reach >= 1 else f"spans {reach:.0%} of the box"
+    return [
+        f"weakly identified: the forces barely change along ({change}) per tenth of the box; "
+        f"the 95 % region that way {extent}"
+    ]
