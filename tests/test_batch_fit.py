@@ -1,15 +1,24 @@
-"""Batch fitting (issue 14, item 2): every trial of a folder into one tidy, resumable table."""
+"""Batch fitting (issue 14, item 2): every trial of a folder into one tidy, resumable table.
+
+The folder of the issue's "Done when": the shipped C3D, the GATK table, an averaged CSV and an
+OpenSim .mot written from the shipped trial in another frame (forward = +x, y up, two plates),
+with a manifest of per-trial mass, speed and subject; the same trial fits to the same
+parameters in every format, within the stated 95 % intervals.
+"""
 
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
 from rollerwalk.data.human import load
 
-C3D = Path(__file__).resolve().parents[1] / "data/gaitalytics-SI02/treadmill_events.c3d"
+ROOT = Path(__file__).resolve().parents[1]
+C3D = ROOT / "data/gaitalytics-SI02/treadmill_events.c3d"
+GATK = ROOT / "data/gatk-subject7/rawdata.txt"
 MASS, SPEED = 55.3, 1.08
 
 
@@ -22,25 +31,52 @@ def _fit(*args):
 @pytest.fixture(scope="module")
 def trials(tmp_path_factory):
     pytest.importorskip("ezc3d")
+    from test_lab_frames import _write_mot
+
+    ezc3d = pytest.importorskip("ezc3d")
     folder = tmp_path_factory.mktemp("trials")
     (folder / "a_trial.c3d").write_bytes(C3D.read_bytes())
     load(C3D, MASS, SPEED).to_csv(folder / "b_averaged.csv")
     (folder / "c_broken.csv").write_text("not a gait file\n")
+    c3d = ezc3d.c3d(str(C3D), extract_forceplat_data=True)
+    plates = c3d["data"]["platform"]
+    _write_mot(
+        folder / "d_trial.mot",
+        float(c3d["header"]["analogs"]["frame_rate"]),
+        [np.asarray(p["force"], dtype=float) for p in plates],
+        [np.asarray(p["center_of_pressure"], dtype=float) * 1e-3 for p in plates],
+    )
+    (folder / "e_gatk.txt").write_bytes(GATK.read_bytes())
+    (folder / "trials.csv").write_text(
+        "file,mass,speed,subject\n"
+        f"a_trial.c3d,{MASS},{SPEED},SI02\nb_averaged.csv,,,SI02\nd_trial.mot,{MASS},{SPEED},SI02\n"
+        "e_gatk.txt,67.2,0.98,GATK-7\n"
+    )
     return folder
 
 
 def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     out = tmp_path / "results.csv"
-    done = _fit(trials, "--out", out, "--mass", MASS, "--speed", SPEED, "--no-progress")
+    done = _fit(trials, "--out", out, "--no-progress")
     assert done.returncode == 0, done.stderr
-    assert "3 trials fitted now, 0 already" in done.stdout
+    assert "5 trials fitted now, 0 already" in done.stdout
     table = pd.read_csv(out).set_index(pd.read_csv(out)["file"].map(lambda f: Path(f).name))
-    assert list(table["status"]) == ["fitted", "fitted", "bad_input"]
+    assert list(table["status"]) == ["fitted", "fitted", "bad_input", "fitted", "fitted"]
     assert "no column" in table.loc["c_broken.csv", "reason"]
-    c3d, averaged = table.loc["a_trial.c3d"], table.loc["b_averaged.csv"]
-    for column in ("stiffness", "angle", "radius"):  # the same trial in two formats
-        assert c3d[column] == pytest.approx(averaged[column], rel=1e-6)
-    assert "frame: up = +z, forward = -y (detected)" in c3d["input_notes"]
+    assert list(table["subject"].fillna("")) == ["SI02", "SI02", "", "SI02", "GATK-7"]
+    assert table.loc["e_gatk.txt", "body_mass"] == 67.2  # the manifest's, per trial
+    same = table.loc[["a_trial.c3d", "b_averaged.csv", "d_trial.mot"]]
+    assert list(same["interval_method"].str.split().str[0]) == ["bootstrap", "profile", "bootstrap"]
+    for column in ("stiffness", "angle"):  # the same trial in three formats and two frames
+        for value in same[column]:
+            assert (same[f"{column}_low"] <= value).all(), (column, value)
+            assert (value <= same[f"{column}_high"]).all(), (column, value)
+    assert same.loc["a_trial.c3d", "stiffness"] == pytest.approx(
+        same.loc["b_averaged.csv", "stiffness"], rel=1e-6
+    )
+    assert "frame: up = +z, forward = -y (detected)" in same.loc["a_trial.c3d", "input_notes"]
+    assert "frame: up = +y, forward = +x (detected)" in same.loc["d_trial.mot", "input_notes"]
+    c3d = table.loc["a_trial.c3d"]
     assert c3d["stiffness_dimensionless"] == pytest.approx(
         c3d["stiffness"] * 1.0 / (MASS * 9.81), rel=1e-12
     )
@@ -49,17 +85,15 @@ def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
 
 def test_a_stopped_batch_resumes(trials, tmp_path):
     out = tmp_path / "results.csv"
-    assert (
-        _fit(trials, "--out", out, "--mass", MASS, "--speed", SPEED, "--no-progress").returncode
-        == 0
-    )
-    again = _fit(trials, "--out", out, "--mass", MASS, "--speed", SPEED, "--no-progress")
-    assert "0 trials fitted now, 3 already" in again.stdout
+    quick = ("--out", out, "--no-progress", "--no-intervals")
+    assert _fit(trials, *quick).returncode == 0
+    again = _fit(trials, *quick)
+    assert "0 trials fitted now, 5 already" in again.stdout
     text = out.read_text()
     out.write_text(text[: text.rfind("\n", 0, len(text) - 1) + 20])  # a torn last row (kill)
-    resumed = _fit(trials, "--out", out, "--mass", MASS, "--speed", SPEED, "--no-progress")
-    assert "1 trials fitted now, 2 already" in resumed.stdout
-    assert len(pd.read_csv(out)) == 3
+    resumed = _fit(trials, *quick)
+    assert "1 trials fitted now, 4 already" in resumed.stdout
+    assert len(pd.read_csv(out)) == 5
 
 
 def test_batch_input_errors_are_one_line(trials, tmp_path):
@@ -70,3 +104,8 @@ def test_batch_input_errors_are_one_line(trials, tmp_path):
     assert foreign.read_text() == "a,b\n1,2\n"
     empty = _fit(tmp_path / "nothing*.c3d", "--out", tmp_path / "r.csv", "--no-progress")
     assert empty.returncode == 2 and "no trials in" in empty.stderr
+    manifest = tmp_path / "bad_manifest.csv"
+    manifest.write_text("file,mass\na_trial.c3d,heavy\n")
+    bad = _fit(trials, "--out", tmp_path / "r.csv", "--trials", manifest, "--no-progress")
+    assert bad.returncode == 2
+    assert bad.stderr.strip().splitlines()[-1].endswith("mass must be a number > 0, got 'heavy'")

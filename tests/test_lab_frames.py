@@ -182,3 +182,19 @@ def test_cli_fit_says_what_it_assumed(tmp_path):
         text=True,
     )
     assert bad.returncode == 2 and "looks flipped" in bad.stderr.strip().splitlines()[-1]
+
+
+def test_without_events_the_force_rules_keep_the_events_stances(raw):
+    """Read without its foot events, the trial's contacts are judged by the forces alone
+    (duration like the median contact, no other plate loaded mid-stance): every stance the
+    events keep is kept, and the contacts where two feet merged on one plate or a foot
+    crossed plates are rejected with their reason."""
+    rate, forces, cops, events = raw
+    with_events = _oriented("c3d", rate, forces, cops, events, MASS, SPEED, None, "units")
+    without = _oriented("c3d", rate, forces, cops, [], MASS, SPEED, None, "units")
+    kept = lambda d: {tuple(c) for c in np.round(d.fy_stances, 12)}  # noqa: E731
+    assert kept(with_events) <= kept(without)
+    assert without.n_stances <= with_events.n_stances + 2
+    assert "lasted unlike a stance" in without.notes[-1]
+    assert "crossed onto another plate" in without.notes[-1]
+    assert without.cadence == pytest.approx(with_events.cadence, rel=0.01)

@@ -2,9 +2,9 @@
 
 One tidy row per trial (COLUMNS, then the manifest's subject fields), appended and flushed as
 each trial finishes, so a run that is stopped (Ctrl-C, ``kill -9``) resumes where it stopped
-when started again with the same ``--out``: trials already in the table are skipped.  A trial that cannot be fitted gets a row
-with its status and the reason, and the batch goes on.  Each fit's (K, Theta) grid runs on
-the worker processes of :func:`rollerwalk.data.fit.fit`.
+when started again with the same ``--out``: trials already in the table are skipped.  A trial
+that cannot be fitted gets a row with its status and the reason, and the batch goes on.  Each
+fit's (K, Theta) grid runs on the worker processes of :func:`rollerwalk.data.fit.fit`.
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``

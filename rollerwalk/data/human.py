@@ -635,8 +635,8 @@ def _c3d_events(c3d) -> list[tuple[float, str, str]]:
 
 def load_force_table(
     path,
-    body_mass: float,
-    speed: float,
+    body_mass: float | None,
+    speed: float | None,
     *,
     time="TimeStamp",
     forward="FP2.ForX",
@@ -644,7 +644,8 @@ def load_force_table(
     moment="FP2.MomZ",
 ) -> GaitData:
     """A table of one plate with one foot at a time (e.g. GaitAnalysisToolKit's rawdata.txt):
-    header row of names (a leading '%' is ignored), forces in N; COP = moment / vertical."""
+    header row of names (a leading '%' is ignored), forces in N; COP = moment / vertical.
+    Needs ``body_mass`` and ``speed`` (checked once the columns are found)."""
     path = regular_file(Path(path))
     try:
         with open(path, encoding="utf-8", errors="strict") as handle:
@@ -661,6 +662,8 @@ def load_force_table(
         raise DataError(
             f"{path}: no column {', '.join(missing)} (columns: {', '.join(names[:8])} ...)"
         )
+    if not body_mass or not speed:
+        raise DataError(f"{path}: a force table needs --mass (kg) and --speed (m/s)")
     wanted = [name for name in (time, forward, vertical, moment) if name in names]
     try:  # only the columns used: memory about that of the numbers, not of the text
         columns = np.loadtxt(
@@ -717,8 +720,6 @@ def load(
         if body_mass:
             data.body_mass = body_mass
         return data
-    if not body_mass or not speed:
-        raise DataError(f"{path}: a force table needs --mass (kg) and --speed (m/s)")
     data = load_force_table(path, body_mass, speed)
     _check_fx_sign(path, data.percent, data.fx_mean)
     return data
