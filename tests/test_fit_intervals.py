@@ -128,7 +128,7 @@ def c3d_fit():
 
 
 def test_a_trial_with_stances_is_bootstrapped_over_them(c3d_fit):
-    assert c3d_fit.interval_method == "bootstrap over 5 stances (100 replicates)"
+    assert c3d_fit.interval_method == "bootstrap over 5 stances, 100 replicates"
     for name, value in (("stiffness", c3d_fit.params.stiffness), ("angle", c3d_fit.params.angle)):
         low, high = c3d_fit.intervals[name]
         assert low < high
@@ -140,7 +140,7 @@ def test_the_constraint_decided_fit_is_also_weakly_identified(c3d_fit):
     """The shipped trial: K and Theta trade off along one direction (stiffer with a steeper
     angle); the note names it."""
     note = next(n for n in c3d_fit.notes if n.startswith("weakly identified"))
-    assert "stiffness +" in note and "angle -" in note
+    assert "(K +" in note and "with Theta -" in note
 
 
 def test_well_determined_forces_give_no_identifiability_note(truth_gait):

@@ -23,6 +23,7 @@ from ..model.parameters import ModelParameters
 from .human import PERCENT, GaitData
 from .objective import (
     GRID_POINTS,
+    SHOWN,
     FitError,
     Objective,
     constraint_sds,
@@ -257,15 +258,6 @@ def format_report(result: FitResult) -> str:
     return "\n".join(lines)
 
 
-#: How each fitted parameter is printed: symbol, unit, format.
-SHOWN = dict(
-    stiffness=("K", "N/m", ".0f"),
-    angle=("Theta", "deg", ".2f"),
-    radius=("R", "m", ".3f"),
-    retraction=("omega", "rad/s", ".2f"),
-)
-
-
 def _interval_lines(result: FitResult) -> list[str]:
     if not result.intervals:
         return []
@@ -273,4 +265,4 @@ def _interval_lines(result: FitResult) -> list[str]:
         f"{SHOWN[n][0]} {lo:{SHOWN[n][2]}}-{hi:{SHOWN[n][2]}} {SHOWN[n][1]}"
         for n, (lo, hi) in result.intervals.items()
     )
-    return [f"  95 % intervals: {shown} ({result.interval_method})"]
+    return [f"  95 % intervals ({result.interval_method}): {shown}"]

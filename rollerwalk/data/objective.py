@@ -36,6 +36,13 @@ FIT_DT_OUT = 1e-3
 #: The optimiser's unit of each parameter (kN/m, deg, cm, rad/s), in which the refinement's
 #: tolerances are set.
 UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
+#: How each parameter is shown: symbol, unit, number format.
+SHOWN = dict(
+    stiffness=("K", "N/m", ".0f"),
+    angle=("Theta", "deg", ".2f"),
+    radius=("R", "m", ".3f"),
+    retraction=("omega", "rad/s", ".2f"),
+)
 #: Nelder-Mead tolerances in those units and on the cost.
 XATOL, FATOL, MAXITER = 1e-3, 1e-6, 200
 #: Grid tables kept in memory by :func:`grid_search` (fits at one speed share their grid).

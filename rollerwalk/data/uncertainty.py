@@ -25,7 +25,14 @@ import math
 
 import numpy as np
 
-from .objective import FitError, Objective, constraint_sds, model_curves, normalised_residuals
+from .objective import (
+    SHOWN,
+    FitError,
+    Objective,
+    constraint_sds,
+    model_curves,
+    normalised_residuals,
+)
 
 #: Stances needed for the bootstrap; fewer: the profile.
 MIN_BOOTSTRAP_STANCES = 3
@@ -54,8 +61,8 @@ def intervals(
         )
     else:
         found, method, more = _profile(objective, x, threshold)
-        method += f" ({len(x)} parameters, {2 * data.percent.size / kappa:.0f} independent "
-        method += f"residuals of {2 * data.percent.size})"
+        method += f", {2 * data.percent.size / kappa:.0f} independent residuals of "
+        method += f"{2 * data.percent.size}"
     return found, method, notes + more
 
 
@@ -173,7 +180,7 @@ def _bootstrap(objective: Objective, x, replicates, seed, progress) -> tuple[dic
             f"{failed} of {replicates} bootstrap replicates found no gait within their 1-SD "
             "constraint and were left out"
         )
-    method = f"bootstrap over {data.n_stances} stances ({len(rows)} replicates)"
+    method = f"bootstrap over {data.n_stances} stances, {len(rows)} replicates"
     return found, method, notes
 
 
@@ -200,8 +207,8 @@ def _identifiability(objective: Objective, x, threshold) -> list[str]:
     if reach <= FLAT_SHARE:
         return []
     flattest = flattest * np.sign(flattest[np.argmax(np.abs(flattest))])
-    change = ", ".join(
-        f"{name} {search.physical(name, 0.1 * v * s):+.3g}"
+    change = " with ".join(
+        f"{SHOWN[name][0]} {search.physical(name, 0.1 * v * s):+.3g} {SHOWN[name][1]}"
         for name, v, s in zip(search.names, flattest, span)
     )
     extent = "is wider than the search box" if reach >= 1 else f"spans {reach:.0%} of the box"

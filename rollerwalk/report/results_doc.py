@@ -41,17 +41,19 @@ def _fit_lines(fits) -> list[str]:
     lines = [
         "## Fitting measured walking (python -m rollerwalk.fit, R = 0.3 m)",
         "",
-        "| trial | stances | speed | K (N/m) | Theta (deg) | rms Fx (% BW) | rms Fy (% BW) | "
-        "cadence model / data | step model / data (m) | stable |",
+        "| trial | stances | speed | K (N/m) [95 %] | Theta (deg) [95 %] | rms Fx (% BW) | "
+        "rms Fy (% BW) | cadence model / data | step model / data (m) | stable |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for f in fits:
         if "error" in f:
             lines.append(f"| {f['trial']} | no fit: {f['error']} | | | | | | | | |")
             continue
+        (k_low, k_high), (a_low, a_high) = f["intervals"]["stiffness"], f["intervals"]["angle"]
         lines.append(
-            f"| {f['trial']} | {f['n_stances']} | {f['speed']} | {f['stiffness']:.0f} | "
-            f"{f['angle']:.2f} | {f['rms_fx_percent_bw']:.1f} | {f['rms_fy_percent_bw']:.1f} | "
+            f"| {f['trial']} | {f['n_stances']} | {f['speed']} | {f['stiffness']:.0f} "
+            f"[{k_low:.0f}-{k_high:.0f}] | {f['angle']:.2f} [{a_low:.2f}-{a_high:.2f}] | "
+            f"{f['rms_fx_percent_bw']:.1f} | {f['rms_fy_percent_bw']:.1f} | "
             f"{f['cadence_model']:.3f} / {f['cadence_data']:.3f} | "
             f"{f['step_length_model']:.3f} / {f['step_length_data']:.3f} | "
             f"{'yes' if f['stable'] else 'no'} |"
@@ -61,7 +63,10 @@ def _fit_lines(fits) -> list[str]:
         "The paper's rms errors (Table 1, ensemble of 20 subjects): Fx 2.8 / 4.1 / 5.5 % BW "
         "and Fy 6.7 / 10.8 / 19.3 % BW at slow / preferred / fast speed. Our trials are single "
         "subjects with few clean stances (a narrow SD band), H = 1 m and M = the subject's "
-        "mass; figures `figures/fit_*.png`.",
+        "mass; figures `figures/fit_*.png`. The 95 % intervals: "
+        + "; ".join(f"{f['trial']}: {f['interval_method']}" for f in fits if "error" not in f)
+        + " (docs/fitting.md). Notes of the fits: "
+        + " ".join(f"{f['trial']}: {'; '.join(f['notes'])}." for f in fits if "error" not in f),
         "",
     ]
     return lines
