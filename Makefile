@@ -16,6 +16,7 @@ $(STAMP): pyproject.toml
 
 ## solve and print the paper's preferred-speed gait (Table 1: R 0.3 m, K 22 kN/m, 25.25 deg, 1.35 m/s)
 run: $(STAMP)
+	$(PY) -m rollerwalk compile
 	$(PY) -m rollerwalk.shoot
 
 ## the whole test suite (what CI runs)

@@ -112,3 +112,15 @@ def test_json_of_a_failed_start_is_strict_json():
     result = json.loads(out.stdout, parse_constant=reject)
     assert result["converged"] is False and result["residual_norm"] is None
     assert result["not_finite"]["residual_norm"] == "inf"
+
+
+def test_compile_says_what_it_compiles():
+    """`rollerwalk compile` (the first run's compile as an explicit step, in `make run`): one
+    line per stage with its time, then where the kernels are cached."""
+    done = subprocess.run(
+        [sys.executable, "-m", "rollerwalk", "compile"], capture_output=True, text=True, timeout=600
+    )
+    assert done.returncode == 0, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert sum("rollerwalk compile: [" in line and line.endswith(" s") for line in lines) == 4
+    assert "every kernel is compiled" in lines[-1] and "cached in" in lines[-1]

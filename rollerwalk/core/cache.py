@@ -197,6 +197,7 @@ def _announce_first_compile(directory: Path) -> None:
         return
     print(
         f"rollerwalk: compiling the numerical kernels for these sources, once "
-        f"({FIRST_COMPILE}); later runs load them from {directory}",
+        f"({FIRST_COMPILE}; `rollerwalk compile` does it up front); later runs load them from "
+        f"{directory}",
         file=sys.stderr,
     )

@@ -208,7 +208,7 @@ def _identifiability(objective: Objective, x, threshold) -> list[str]:
         return []
     flattest = flattest * np.sign(flattest[np.argmax(np.abs(flattest))])
     change = " with ".join(
-        f"{SHOWN[name][0]} {search.physical(name, 0.1 * v * s):+.3g} {SHOWN[name][1]}"
+        f"{SHOWN[name][0]} {search.physical(name, 0.1 * v * s):+{SHOWN[name][2]}} {SHOWN[name][1]}"
         for name, v, s in zip(search.names, flattest, span)
     )
     extent = "is wider than the search box" if reach >= 1 else f"spans {reach:.0%} of the box"
