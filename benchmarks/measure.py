@@ -42,8 +42,14 @@ MAP = dict(
     angle=tuple(np.linspace(20, 30, 50)),
     speed=(1.35,),
 )
+#: Speed-ups over the baselines; limit cycles/s on the 50 x 50 map; start-up (s), warm and
+#: cold cache (issue 13: 5000 cycles/s, 0.4 s warm, 15 s of compilation on an empty cache).
 TARGETS = dict(
-    half_cycle_speedup=100.0, limit_cycle_speedup=100.0, map_cycles_per_s=1000.0, warm_start_s=1.0
+    half_cycle_speedup=100.0,
+    limit_cycle_speedup=100.0,
+    map_cycles_per_s=5000.0,
+    warm_start_s=0.4,
+    cold_start_s=15.0,
 )
 
 
@@ -300,6 +306,10 @@ def bench_retraction(repeats=3):
     )
 
 
+#: Cold starts measured (the median is reported).
+COLD_RUNS = 3
+
+
 def bench_startup():
     command = [sys.executable, "-m", "rollerwalk.shoot", "--json"]
     env = dict(os.environ)
@@ -309,13 +319,19 @@ def bench_startup():
         t0 = time.perf_counter()
         subprocess.run(command, check=True, capture_output=True, env=env)
         warm.append(time.perf_counter() - t0)
-    with tempfile.TemporaryDirectory() as cache:
-        t0 = time.perf_counter()
-        subprocess.run(
-            command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache)
-        )
-        cold = time.perf_counter() - t0
-    return dict(warm_cache_s=statistics.median(warm), cold_cache_s=cold)
+    cold = []
+    for _ in range(COLD_RUNS):  # each with an empty cache: numba compiles everything
+        with tempfile.TemporaryDirectory() as cache:
+            t0 = time.perf_counter()
+            subprocess.run(
+                command, check=True, capture_output=True, env=dict(env, NUMBA_CACHE_DIR=cache)
+            )
+            cold.append(time.perf_counter() - t0)
+    return dict(
+        warm_cache_s=statistics.median(warm),
+        cold_cache_s=statistics.median(cold),
+        cold_cache_runs_s=cold,
+    )
 
 
 def _median_probe(code, repeats=3):

@@ -120,7 +120,11 @@ def markdown(results) -> str:
         f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
         f"**{start_verdict}**; "
         "median of 5 runs); "
-        f"cold cache (numba compiles everything; one run): {s['cold_cache_s']:.1f} s.",
+        f"cold cache (numba compiles everything): **{s['cold_cache_s']:.1f} s** (median of "
+        + ", ".join(f"{t:.1f}" for t in s.get("cold_cache_runs_s", [s["cold_cache_s"]]))
+        + f" s; target <= {TARGETS['cold_start_s']:.0f} s: "
+        + ("met" if s["cold_cache_s"] <= TARGETS["cold_start_s"] else "not met")
+        + "; `rollerwalk compile` does it up front, with a line per stage).",
         "",
     ]
     prof = results["profile"]

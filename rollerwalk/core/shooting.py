@@ -23,6 +23,10 @@ model make them consistent, so a limit cycle is a zero of r.  The one strategy
 
 The first start that converges wins, else the closest attempt is reported.  Every search
 returns a :data:`Search` record; the solve a :data:`Solution`.
+
+Calls pass ``np.int64(0)`` sensitivity columns and ``np.bool_(True)``, never the literals 0
+and True: numba compiles a callee once more for every literal argument it meets, which
+compiled the whole half cycle twice on a first run (issue 13).
 """
 
 from __future__ import annotations
@@ -280,7 +284,7 @@ def default_guesses(p, gait, speed, t_max, compression, rates, interval):
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
             outcome, r, _, _, _, _ = residual(
-                u, p, gait, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, 0
+                u, p, gait, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, np.int64(0)
             )
             guesses[k] = u
             outcomes[k] = outcome
@@ -356,7 +360,7 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
     previous = np.inf
     for steps in range(CHORD_ITERATIONS + 1):
         if steps > 0:
-            outcome, r, _, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, 0)
+            outcome, r, _, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, np.int64(0))
             if outcome != lay.OUT_OK:
                 return False, u, np.inf, steps
         r_norm = _norm(r)
@@ -405,7 +409,7 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
     are refined that way from the outset.  Returns (Search, final outcome, final phase,
     optimistic for the next start)."""
-    outcome, r0, _, _, _, _ = residual(coarse.u, p, gait, speed, rtol, atol, t_max, 0)
+    outcome, r0, _, _, _, _ = residual(coarse.u, p, gait, speed, rtol, atol, t_max, np.int64(0))
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
         final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out)
@@ -484,7 +488,7 @@ def solve_periodic(
         lay.OUT_OK,
         np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan),
     )
-    optimistic = True
+    optimistic = np.bool_(True)  # not the literal True (module docstring)
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
             starts[k], optimistic, p, gait, speed, rtol, atol, t_max, tol, out
