@@ -6,8 +6,10 @@ with a manifest of per-trial mass, speed and subject; the same trial fits to the
 parameters in every format, within the stated 95 % intervals.
 """
 
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -60,7 +62,8 @@ def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     done = _fit(trials, "--out", out, "--no-progress")
     assert done.returncode == 0, done.stderr
     assert "5 trials fitted now, 0 already" in done.stdout
-    table = pd.read_csv(out).set_index(pd.read_csv(out)["file"].map(lambda f: Path(f).name))
+    table = pd.read_csv(out)
+    table = table.set_index(table["file"].map(lambda f: Path(f).name)).sort_index()
     assert list(table["status"]) == ["fitted", "fitted", "bad_input", "fitted", "fitted"]
     assert "no column" in table.loc["c_broken.csv", "reason"]
     assert list(table["subject"].fillna("")) == ["SI02", "SI02", "", "SI02", "GATK-7"]
@@ -109,3 +112,45 @@ def test_batch_input_errors_are_one_line(trials, tmp_path):
     bad = _fit(trials, "--out", tmp_path / "r.csv", "--trials", manifest, "--no-progress")
     assert bad.returncode == 2
     assert bad.stderr.strip().splitlines()[-1].endswith("mass must be a number > 0, got 'heavy'")
+
+
+def _wait_for_rows(out: Path, rows: int, process, timeout=300.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and process.poll() is None:
+        if out.exists() and out.read_text().count("\n") >= rows + 1:
+            return
+        time.sleep(0.1)
+    raise AssertionError(f"the batch wrote fewer than {rows} rows")
+
+
+def test_sigterm_keeps_finished_trials_and_a_second_writer_is_refused(trials, tmp_path):
+    """Trials run in parallel (two processes here); SIGTERM stops the batch at once with
+    every finished row kept (exit 143, one line), a second batch on the same table meanwhile
+    is refused untouched, and the same command then completes the table."""
+    out = tmp_path / "results.csv"
+    command = [sys.executable, "-m", "rollerwalk.fit", str(trials), "--out", str(out)]
+    command += ["--no-progress", "--workers", "2"]
+    first = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        _wait_for_rows(out, 1, first)
+        second = _fit(trials, "--out", out, "--no-progress", "--no-intervals")
+        assert second.returncode == 2 and "another batch is writing" in second.stderr
+        first.send_signal(signal.SIGTERM)
+        _, stderr = first.communicate(timeout=30)
+    finally:
+        first.kill()
+    assert first.returncode == 143, stderr
+    assert "stopped by SIGTERM" in stderr.strip().splitlines()[-1]
+    kept = len(pd.read_csv(out))
+    assert 1 <= kept < 5
+    resumed = _fit(trials, "--out", out, "--no-progress")
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"{5 - kept} trials fitted now, {kept} already" in resumed.stdout
+    table = pd.read_csv(out)
+    assert sorted(table["file"].map(lambda f: Path(f).name)) == [
+        "a_trial.c3d",
+        "b_averaged.csv",
+        "c_broken.csv",
+        "d_trial.mot",
+        "e_gatk.txt",
+    ]

@@ -4,7 +4,7 @@
     python -m rollerwalk.fit trials/ --out results.csv      # every trial of a folder (or GLOB)
 
 Exit status: 0 fitted (a batch: finished, each trial's status in its row), 1 no fit, 2 bad
-input, 130 a batch stopped by Ctrl-C (run the same command to resume).
+input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to resume).
 """
 
 from __future__ import annotations
@@ -88,6 +88,12 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         help="bootstrap replicates for the 95 %% intervals where the data have >= 3 stances "
         "(else the profile of the objective)",
     )
+    add(
+        "--workers",
+        type=int,
+        default=None,
+        help="processes (default: all cores): the grid's, or in a batch one trial each",
+    )
     add("--no-intervals", action="store_true", help="skip the 95 %% intervals (faster)")
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
@@ -102,6 +108,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
         if args.grid < 3:
             raise ParameterError("--grid must be >= 3")
+        if args.workers is not None and args.workers < 1:
+            raise ParameterError(f"--workers must be >= 1, got {args.workers}")
         if args.bootstrap < 20:
             raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
         plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
@@ -120,6 +128,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             grid_points=args.grid,
             intervals=not args.no_intervals,
             bootstrap=args.bootstrap,
+            workers=args.workers,
         )
     except (DataError, ParameterError, OSError) as error:
         parser.error(str(error))
@@ -149,11 +158,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
 
 def _batch(args, parser) -> int:
     """Every trial of a folder or glob into one table, with a summary figure."""
-    from ..data.batch import BatchError, run_batch, summary_figure
+    from ..data.batch import BatchError, BatchInterrupted, run_batch, summary_figure
 
     out = Path(args.out)
     figure = Path(args.plot) if args.plot else out.with_name(out.stem + "_summary.png")
     try:
+        if args.workers is not None and args.workers < 1:
+            raise ParameterError(f"--workers must be >= 1, got {args.workers}")
         writable_output(out, (".csv",), "--out")
         writable_output(figure, FIGURE_FORMATS, "--plot")
         written, skipped = run_batch(
@@ -171,15 +182,13 @@ def _batch(args, parser) -> int:
             intervals=not args.no_intervals,
             bootstrap=args.bootstrap,
             progress=not args.no_progress,
+            workers=args.workers,
         )
     except (BatchError, ParameterError, OSError) as error:
         parser.error(str(error))
-    except KeyboardInterrupt:
-        print(
-            f"{parser.prog}: stopped; finished trials are in {out}: run the same command to resume",
-            file=sys.stderr,
-        )
-        return 130
+    except BatchInterrupted as stop:
+        print(f"{parser.prog}: {stop}", file=sys.stderr)
+        return stop.exit_status
     summary_figure(out, figure)
     import pandas as pd
 

@@ -3,8 +3,8 @@
 One tidy row per trial (COLUMNS, then the manifest's subject fields), appended and flushed as
 each trial finishes, so a run that is stopped (Ctrl-C, ``kill -9``) resumes where it stopped
 when started again with the same ``--out``: trials already in the table are skipped.  A trial
-that cannot be fitted gets a row with its status and the reason, and the batch goes on.  Each
-fit's (K, Theta) grid runs on the worker processes of :func:`rollerwalk.data.fit.fit`.
+that cannot be fitted gets a row with its status and the reason, and the batch goes on.
+Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.processes`).
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
@@ -15,10 +15,14 @@ columns (subject, session, condition ...), copied into the trial's row.
 from __future__ import annotations
 
 import csv
+import fcntl
 import glob
 import math
+import os
+import signal
 from pathlib import Path
 
+from ..solve.processes import forked_map, interrupts
 from ..solve.sweep_file import complete_lines
 from .fit import FitError, fit
 from .human import DataError, load
@@ -163,12 +167,36 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     }
 
 
+class BatchInterrupted(Exception):
+    """SIGINT or SIGTERM stopped a batch; every trial finished before it is in the table."""
+
+    def __init__(self, signum: int, out: Path):
+        self.exit_status = 128 + signum
+        super().__init__(
+            f"stopped by {signal.Signals(signum).name}; finished trials are in {out}: run the "
+            "same command to resume"
+        )
+
+
 def run_batch(
-    target, out, *, manifest=None, mass=None, speed=None, forward=None, progress=True, **options
+    target,
+    out,
+    *,
+    manifest=None,
+    mass=None,
+    speed=None,
+    forward=None,
+    progress=True,
+    workers=None,
+    **options,
 ):
-    """Fit every trial of ``target`` into the table ``out``; returns (rows written now, trials
-    skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed, forward
-    and subject fields (default: ``trials.csv`` in a ``target`` folder, when there)."""
+    """Fit every trial of ``target`` into the table ``out``, ``workers`` trials at a time
+    (default: one per core, each fit's grid then on one core); returns (rows written now,
+    trials skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed,
+    forward and subject fields (default: ``trials.csv`` in a ``target`` folder, when there).
+    Rows are written as trials finish (in that order); SIGINT / SIGTERM stop the batch with
+    every finished row kept (:class:`BatchInterrupted`); a second batch writing the same
+    table is refused."""
     out = Path(out)
     paths = trial_paths(str(target))
     if manifest is None and Path(target).is_dir() and (Path(target) / MANIFEST).is_file():
@@ -176,6 +204,21 @@ def run_batch(
     listed, extra = read_manifest(Path(manifest)) if manifest is not None else ({}, ())
     done = _finished(out, extra)
     todo = [p for p in paths if str(p) not in done]
+    workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
+    if workers > 1:
+        options = {**options, "workers": 1}  # the trials share the cores, not each grid
+
+    def one(path):
+        facts = listed.get(str(path), {})
+        row = fit_trial(
+            path,
+            facts.get("mass") or mass,
+            facts.get("speed") or speed,
+            facts.get("forward") or forward,
+            options,
+        )
+        return {**row, **{name: facts.get(name, "") for name in extra}}
+
     new = not out.exists() or out.stat().st_size == 0
     bar = None
     if progress:
@@ -183,28 +226,27 @@ def run_batch(
 
         bar = tqdm(total=len(paths), initial=len(paths) - len(todo), unit="trial")
     written = 0
-    with open(out, "a", newline="") as handle:
+    with open(out, "a", newline="") as handle, interrupts() as caught:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            raise BatchError(f"another batch is writing {out}; it was left untouched") from None
         writer = csv.DictWriter(handle, fieldnames=COLUMNS + extra)
         if new:
             writer.writeheader()
             handle.flush()
-        for path in todo:
-            facts = listed.get(str(path), {})
-            row = fit_trial(
-                path,
-                facts.get("mass") or mass,
-                facts.get("speed") or speed,
-                facts.get("forward") or forward,
-                options,
-            )
-            row.update({name: facts.get(name, "") for name in extra})
+        for row in forked_map(one, todo, workers, caught, "batch"):
             writer.writerow({k: _cell(v) for k, v in row.items()})
             handle.flush()  # a killed batch keeps every finished trial
             written += 1
             if bar is not None:
                 bar.update()
+            if caught:
+                break
     if bar is not None:
         bar.close()
+    if caught:
+        raise BatchInterrupted(caught[0], out)
     return written, len(paths) - len(todo)
 
 

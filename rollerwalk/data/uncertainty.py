@@ -56,13 +56,16 @@ def intervals(
     threshold, kappa = _profile_threshold(objective, x)
     notes = _identifiability(objective, x, threshold)
     if data.fx_stances is not None and data.n_stances >= MIN_BOOTSTRAP_STANCES:
-        found, method, more = _bootstrap(
-            objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress
-        )
-    else:
-        found, method, more = _profile(objective, x, threshold)
-        method += f", {2 * data.percent.size / kappa:.0f} independent residuals of "
-        method += f"{2 * data.percent.size}"
+        try:
+            found, method, more = _bootstrap(
+                objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress
+            )
+            return found, method, notes + more
+        except FitError as error:
+            notes.append(f"no bootstrap ({error}): the profile instead")
+    found, method, more = _profile(objective, x, threshold)
+    residuals = 2 * data.percent.size
+    method += f", {residuals / kappa:.0f} independent residuals of {residuals}"
     return found, method, notes + more
 
 

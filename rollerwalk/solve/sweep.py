@@ -10,26 +10,23 @@ stopped and never repeats or loses a point.  A point without a gait is a row wit
 
 from __future__ import annotations
 
-import contextlib
 import csv
+import functools
 import io
 import itertools
 import math
-import os
-import queue
 import re
 import signal
 import sys
-import threading
 import time
 from dataclasses import dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
 
 from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_speed
+from .processes import POLL_S, forked_map, interrupts
 from .sweep_file import SweepFile
 
 #: Grid axes, in index order (the last one varies fastest).
@@ -257,7 +254,7 @@ def run(
         written = len(target.done)
         bar = _progress(grid.size, written, progress)
         try:
-            with _interrupts() as caught:
+            with interrupts() as caught:
                 for count, text in _execute(grid, todo, workers, scheduler, caught):
                     target.write(text)
                     written += count
@@ -269,26 +266,6 @@ def run(
         if caught:
             raise SweepInterrupted(caught[0], written, grid.size, Path(out))
     return Path(out)
-
-
-@contextlib.contextmanager
-def _interrupts():
-    """Record SIGINT / SIGTERM in the yielded list instead of raising (main thread only), so
-    the loop can stop the workers and keep what was written; the old handlers come back after."""
-    caught: list[int] = []
-    if threading.current_thread() is not threading.main_thread():
-        yield caught
-        return
-
-    def handler(signum, _frame):
-        caught.append(signum)
-
-    previous = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
-    try:
-        yield caught
-    finally:
-        for s, h in previous.items():
-            signal.signal(s, h)
 
 
 def _progress(total, initial, enabled):
@@ -310,85 +287,18 @@ MAX_POINTS = 1_000_000
 #: sweep stops with a message (s).
 SCHEDULER_TIMEOUT_S = 5.0
 WORKERLESS_TIMEOUT_S = 30.0
-#: How often the main loop wakes to notice a signal or a lost cluster (s).
-POLL_S = 0.25
-
-
-def _die_with_parent() -> None:
-    """In a sweep process: be killed when the sweep's main process dies (Linux
-    PR_SET_PDEATHSIG), and leave SIGINT / SIGTERM to the main process, which stops us."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    try:
-        import ctypes
-
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1 = PR_SET_PDEATHSIG
-    except (OSError, AttributeError):  # not Linux: the parent still terminates the pool
-        pass
-    if os.getppid() == 1:  # the parent died before prctl took effect
-        os._exit(1)
-
-
-def _worker(grid, tasks, results) -> None:
-    """A sweep process: solve lines from ``tasks`` until the None sentinel."""
-    _die_with_parent()
-    while (line := tasks.get()) is not None:
-        results.put(solve_line_csv(grid, line))
 
 
 def _execute(grid, lines, workers, scheduler, caught):
     """Yield each line's (row count, CSV text) as it completes: Dask if a scheduler is given,
-    else forked processes.  Stops at once when ``caught`` (signals) is non-empty: the
-    processes are killed, whatever they were computing is dropped (it was not written)."""
+    else forked processes (:func:`rollerwalk.solve.processes.forked_map`).  Stops at once when
+    ``caught`` (signals) is non-empty."""
     if not lines:
         return
     if scheduler:
         yield from _execute_dask(grid, lines, scheduler, caught)
         return
-    workers = min(workers or os.cpu_count() or 1, len(lines))
-    if workers == 1:
-        for line in lines:
-            if caught:
-                return
-            yield solve_line_csv(grid, line)
-        return
-    context = get_context("fork")
-    tasks, results = context.Queue(), context.Queue()
-    for line in lines:
-        tasks.put(line)
-    for _ in range(workers):
-        tasks.put(None)
-    processes = [
-        context.Process(target=_worker, args=(grid, tasks, results), daemon=True)
-        for _ in range(workers)
-    ]
-    for process in processes:
-        process.start()
-    try:
-        for _ in lines:
-            while True:
-                if caught:
-                    return
-                try:
-                    item = results.get(timeout=POLL_S)
-                    break
-                except queue.Empty:
-                    lost = [p for p in processes if p.exitcode not in (None, 0)]
-                    if lost and not caught:
-                        raise ParameterError(
-                            f"a sweep process died (exit code {lost[0].exitcode}); the rows "
-                            "finished so far are kept: run the same command to resume"
-                        ) from None
-            yield item
-    finally:
-        for process in processes:
-            if process.is_alive():
-                process.kill()
-        for process in processes:
-            process.join()
-        for q in (tasks, results):
-            q.cancel_join_thread()
-            q.close()
+    yield from forked_map(functools.partial(solve_line_csv, grid), lines, workers, caught, "sweep")
 
 
 def _execute_dask(grid, lines, scheduler, caught):
