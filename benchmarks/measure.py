@@ -87,6 +87,10 @@ def median_time(function, repeats, warmup=2):
     return statistics.median(samples)
 
 
+#: Interleaved repetitions of the half cycle (core, API) and its lambdify baseline (~4 ms).
+HALF_CYCLE_REPEATS = 60
+
+
 def bench_half_cycle():
     params = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
     gait = solve(params, 1.35)
@@ -99,10 +103,18 @@ def bench_half_cycle():
         abs(ours.step_length - baseline.step_length) / baseline.step_length,
         abs(ours.half_period - baseline.half_period) / baseline.half_period,
     )
-    t_core = median_time(core, 200)
-    t_api = median_time(lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0), 200)
-    t_base = median_time(lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2), 15)
+    times = _interleaved(  # core, API and baseline in turn, so all see the same host
+        dict(
+            core=core,
+            api=lambda: simulate(params, L, rate, rtol=RTOL, dt_out=0),
+            baseline=lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2),
+        ),
+        repeats=HALF_CYCLE_REPEATS,
+    )
+    t_core, t_api, t_base = (times[k]["median_s"] for k in ("core", "api", "baseline"))
     return dict(
+        rollerwalk_core_min_s=times["core"]["min_s"],
+        baseline_min_s=times["baseline"]["min_s"],
         rollerwalk_core_s=t_core,
         rollerwalk_api_s=t_api,
         baseline_s=t_base,
@@ -135,6 +147,10 @@ def _baseline_residual(p, speed):
     return residual
 
 
+#: Interleaved repetitions of each limit-cycle solve and of its baseline (0.1 s each).
+LIMIT_CYCLE_REPEATS = 7
+
+
 def bench_limit_cycles():
     rows = []
     for speed, stiffness, angle in TABLE1:
@@ -145,23 +161,35 @@ def bench_limit_cycles():
         )
         start = tuple(starts[0])
         ours = solve(params, speed, guess=start, dt_out=0)
-        # the lambdas are timed at once, inside this iteration (B023 does not apply)
-        t_ours = median_time(lambda: solve(params, speed, guess=start, dt_out=0), 30)  # noqa: B023
-        t_full = median_time(lambda: solve(params, speed, dt_out=0), 10)  # noqa: B023
         residual = _baseline_residual(p, speed)
-        t0 = time.perf_counter()
-        base = root(residual, np.array(start), method="lm", options=dict(xtol=1e-12, ftol=1e-12))
-        t_base = time.perf_counter() - t0
+
+        def baseline(residual=residual, start=start):
+            options = dict(xtol=1e-12, ftol=1e-12)
+            return root(residual, np.array(start), method="lm", options=options)
+
+        base = baseline()
+        # the lambdas are timed at once, inside this iteration (B023 does not apply)
+        times = _interleaved(
+            dict(
+                ours=lambda: solve(params, speed, guess=start, dt_out=0),  # noqa: B023
+                full=lambda: solve(params, speed, dt_out=0),  # noqa: B023
+                baseline=baseline,
+            ),
+            repeats=LIMIT_CYCLE_REPEATS,
+            warmup=1,
+        )
         rows.append(
             dict(
                 speed=speed,
                 stiffness=stiffness,
                 angle=angle,
                 start=list(start),
-                rollerwalk_s=t_ours,
-                rollerwalk_default_guess_s=t_full,
-                baseline_s=t_base,
-                speedup=t_base / t_ours,
+                rollerwalk_s=times["ours"]["median_s"],
+                rollerwalk_min_s=times["ours"]["min_s"],
+                rollerwalk_default_guess_s=times["full"]["median_s"],
+                baseline_s=times["baseline"]["median_s"],
+                baseline_min_s=times["baseline"]["min_s"],
+                speedup=times["baseline"]["median_s"] / times["ours"]["median_s"],
                 baseline_converged=bool(np.linalg.norm(base.fun) < 1e-8),
                 baseline_residual_evaluations=int(base.nfev),
                 initial_state_difference=float(

@@ -4,6 +4,7 @@ is recorded in CHANGELOG.md."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from .measure import TARGETS
@@ -52,6 +53,10 @@ def markdown(results) -> str:
         "",
         "## Half cycle (Table 1, 1.35 m/s, rtol 1e-10)",
         "",
+        "Medians of interleaved repetitions (core, API and baseline in turn); minima: core "
+        f"{h.get('rollerwalk_core_min_s', math.nan) * 1e6:.1f} us, baseline "
+        f"{h.get('baseline_min_s', math.nan) * 1e3:.2f} ms.",
+        "",
         "| | time per half cycle | RHS evaluations | ns per RHS evaluation |",
         "|---|---|---|---|",
         f"| rollerwalk compiled core | {h['rollerwalk_core_s'] * 1e6:.1f} us | "
@@ -71,15 +76,20 @@ def markdown(results) -> str:
         "",
         "## Limit cycle (from the same start)",
         "",
+        "Medians (and minima) of interleaved repetitions: rollerwalk from the start, from its "
+        "default guess, and the baseline, in turn.",
+        "",
         "| speed | rollerwalk (incl. Floquet) | rollerwalk from its default guess | "
         "scipy root(lm) over the baseline | speed-up | baseline converged | same gait |",
         "|---|---|---|---|---|---|---|",
     ]
     for r in results["limit_cycle"]:
         lines.append(
-            f"| {r['speed']} | {r['rollerwalk_s'] * 1e3:.2f} ms | "
-            f"{r['rollerwalk_default_guess_s'] * 1e3:.2f} ms | {r['baseline_s']:.2f} s "
-            f"({r['baseline_residual_evaluations']} evaluations) | **{r['speedup']:.0f}x** | "
+            f"| {r['speed']} | {r['rollerwalk_s'] * 1e3:.2f} ms "
+            f"(min {r.get('rollerwalk_min_s', math.nan) * 1e3:.2f}) | "
+            f"{r['rollerwalk_default_guess_s'] * 1e3:.2f} ms | {r['baseline_s']:.3f} s "
+            f"(min {r.get('baseline_min_s', math.nan):.3f}; "
+            f"{r['baseline_residual_evaluations']} evaluations) | **{r['speedup']:.0f}x** | "
             f"{'yes' if r['baseline_converged'] else 'no'} | "
             f"{r['initial_state_difference']:.1e} |"
         )

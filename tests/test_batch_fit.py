@@ -112,6 +112,14 @@ def test_batch_input_errors_are_one_line(trials, tmp_path):
     bad = _fit(trials, "--out", tmp_path / "r.csv", "--trials", manifest, "--no-progress")
     assert bad.returncode == 2
     assert bad.stderr.strip().splitlines()[-1].endswith("mass must be a number > 0, got 'heavy'")
+    typo = tmp_path / "typo_manifest.csv"
+    typo.write_text(f"file,mass\n{trials}/a_trail.c3d,60\n")
+    refused = _fit(trials, "--out", tmp_path / "r.csv", "--trials", typo, "--no-progress")
+    assert refused.returncode == 2 and "not among the trials" in refused.stderr
+    twice = tmp_path / "twice.csv"
+    twice.write_text("file\na.c3d\na.c3d\n")
+    refused = _fit(trials, "--out", tmp_path / "r.csv", "--trials", twice, "--no-progress")
+    assert refused.returncode == 2 and "listed twice" in refused.stderr
 
 
 def _wait_for_rows(out: Path, rows: int, process, timeout=300.0):

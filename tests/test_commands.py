@@ -18,6 +18,7 @@ HELP_FORMS = [
     [str(ROLLERWALK), "sweep", "--help"],
     [str(ROLLERWALK), "fit", "--help"],
     [str(ROLLERWALK), "figures", "--help"],
+    [str(ROLLERWALK), "compile", "--help"],
     [sys.executable, "-m", "rollerwalk", "--help"],
     [sys.executable, "-m", "rollerwalk.shoot", "--help"],
     [sys.executable, "-m", "rollerwalk.sweep", "--help"],

@@ -2,14 +2,15 @@
 
     rollerwalk compile
 
-numba compiles the kernels on first use, once per version of the compiled sources: a minute or
-two on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
+numba compiles the kernels on first use, once per version of the compiled sources: about a minute
+on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
 command does that work up front, saying what it is doing, instead of inside the first solve;
 ``make run`` runs it before the paper's gait.  Exit status 0.
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 
@@ -46,7 +47,9 @@ def _stages():
 
 
 def main(argv=None, prog: str = "rollerwalk compile") -> int:
-    Parser(prog=prog, description=__doc__).parse_args(argv)
+    Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    ).parse_args(argv)
     import os
 
     start = time.perf_counter()

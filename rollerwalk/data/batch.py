@@ -82,7 +82,7 @@ def trial_paths(target: str) -> list[Path]:
 
 
 def read_manifest(path: Path) -> tuple[dict[str, dict], tuple[str, ...]]:
-    """({trial path: its manifest row}, the subject columns) of a manifest CSV."""
+    """({resolved trial path: its manifest row}, the subject columns) of a manifest CSV."""
     try:
         with open(path, newline="", encoding="utf-8") as handle:
             rows = list(csv.DictReader(handle))
@@ -104,7 +104,10 @@ def read_manifest(path: Path) -> tuple[dict[str, dict], tuple[str, ...]]:
                 )
             row[name] = value
         row["forward"] = (row.get("forward") or "").strip() or None
-        trials[str(path.parent / row["file"].strip())] = row
+        name = str((path.parent / (row["file"] or "").strip()).resolve())
+        if name in trials:
+            raise BatchError(f"{path}, line {number}: {row['file']} is listed twice")
+        trials[name] = row
     return trials, tuple(n for n in rows[0] if n not in MANIFEST_FIELDS)
 
 
@@ -202,6 +205,12 @@ def run_batch(
     if manifest is None and Path(target).is_dir() and (Path(target) / MANIFEST).is_file():
         manifest = Path(target) / MANIFEST
     listed, extra = read_manifest(Path(manifest)) if manifest is not None else ({}, ())
+    unknown = sorted(set(listed) - {str(p.resolve()) for p in paths})
+    if unknown:  # a typo would silently fit that trial with the command line's mass and speed
+        raise BatchError(
+            f"{manifest} lists {len(unknown)} file(s) that are not among the trials, e.g. "
+            f"{unknown[0]}"
+        )
     done = _finished(out, extra)
     todo = [p for p in paths if str(p) not in done]
     workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
@@ -209,7 +218,7 @@ def run_batch(
         options = {**options, "workers": 1}  # the trials share the cores, not each grid
 
     def one(path):
-        facts = listed.get(str(path), {})
+        facts = listed.get(str(path.resolve()), {})
         row = fit_trial(
             path,
             facts.get("mass") or mass,
