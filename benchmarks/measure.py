@@ -87,8 +87,9 @@ def median_time(function, repeats, warmup=2):
     return statistics.median(samples)
 
 
-#: Interleaved repetitions of the half cycle (core, API) and its lambdify baseline (~4 ms).
-HALF_CYCLE_REPEATS = 60
+#: Interleaved repetitions of the half cycle (core, API: 100 calls a sample) and its lambdify
+#: baseline (one ~4 ms call a sample).
+HALF_CYCLE_REPEATS = 30
 
 
 def bench_half_cycle():
@@ -110,6 +111,7 @@ def bench_half_cycle():
             baseline=lambda: lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2),
         ),
         repeats=HALF_CYCLE_REPEATS,
+        calls=dict(core=100, api=100),
     )
     t_core, t_api, t_base = (times[k]["median_s"] for k in ("core", "api", "baseline"))
     return dict(
@@ -177,6 +179,7 @@ def bench_limit_cycles():
             ),
             repeats=LIMIT_CYCLE_REPEATS,
             warmup=1,
+            calls=dict(ours=20, full=5),
         )
         rows.append(
             dict(
@@ -234,8 +237,11 @@ def bench_map(repeats=3):
 RETRACTION = 1.5
 
 
-def _interleaved(functions: dict, repeats: int, warmup: int = 2) -> dict:
-    """Median and minimum wall time of each function, timed in alternation (A B A B ...)."""
+def _interleaved(functions: dict, repeats: int, warmup: int = 2, calls: dict | None = None) -> dict:
+    """Median and minimum wall time per call of each function, timed in alternation (A B A B
+    ...); ``calls[name]`` back-to-back calls make one sample of a fast function, so that each
+    sample runs as it does in a loop, not on caches a slow neighbour has just emptied."""
+    calls = {name: (calls or {}).get(name, 1) for name in functions}
     for _ in range(warmup):
         for function in functions.values():
             function()
@@ -243,8 +249,9 @@ def _interleaved(functions: dict, repeats: int, warmup: int = 2) -> dict:
     for _ in range(repeats):
         for name, function in functions.items():
             start = time.perf_counter()
-            function()
-            samples[name].append(time.perf_counter() - start)
+            for _ in range(calls[name]):
+                function()
+            samples[name].append((time.perf_counter() - start) / calls[name])
     return {name: dict(median_s=statistics.median(s), min_s=min(s)) for name, s in samples.items()}
 
 

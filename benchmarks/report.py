@@ -53,7 +53,8 @@ def markdown(results) -> str:
         "",
         "## Half cycle (Table 1, 1.35 m/s, rtol 1e-10)",
         "",
-        "Medians of interleaved repetitions (core, API and baseline in turn); minima: core "
+        "Medians of interleaved repetitions (100 core calls, 100 API calls, one baseline call, "
+        "in turn; per call); minima: core "
         f"{h.get('rollerwalk_core_min_s', math.nan) * 1e6:.1f} us, baseline "
         f"{h.get('baseline_min_s', math.nan) * 1e3:.2f} ms.",
         "",
@@ -76,8 +77,8 @@ def markdown(results) -> str:
         "",
         "## Limit cycle (from the same start)",
         "",
-        "Medians (and minima) of interleaved repetitions: rollerwalk from the start, from its "
-        "default guess, and the baseline, in turn.",
+        "Medians (and minima) of interleaved repetitions, per call: rollerwalk from the start "
+        "(20 calls a sample), from its default guess (5), and the baseline (1), in turn.",
         "",
         "| speed | rollerwalk (incl. Floquet) | rollerwalk from its default guess | "
         "scipy root(lm) over the baseline | speed-up | baseline converged | same gait |",

@@ -198,3 +198,25 @@ def test_without_events_the_force_rules_keep_the_events_stances(raw):
     assert "lasted unlike a stance" in without.notes[-1]
     assert "crossed onto another plate" in without.notes[-1]
     assert without.cadence == pytest.approx(with_events.cadence, rel=0.01)
+
+
+def test_a_rotated_lab_frame_gets_the_same_fit(raw):
+    """The issue's check end to end: the shipped trial with its lab frame turned (forward = +x,
+    y up) is fitted to the same parameters and rms errors as the file itself."""
+    from rollerwalk.data.fit import fit
+
+    rate, forces, cops, events = raw
+    turned = _oriented(
+        "turned",
+        rate,
+        [_to_opensim(f) for f in forces],
+        [_to_opensim(c) for c in cops],
+        events,
+        MASS,
+        SPEED,
+        None,
+        "units: N, m",
+    )
+    want, got = fit(load(C3D, MASS, SPEED), intervals=False), fit(turned, intervals=False)
+    assert (got.params.stiffness, got.params.angle) == (want.params.stiffness, want.params.angle)
+    assert got.rms_fy_percent_bw == want.rms_fy_percent_bw
