@@ -38,6 +38,22 @@ def _to_opensim(vectors):
     return np.array([-y, z, x])
 
 
+def _rotated(raw, rotation):
+    """The shipped trial's ensemble with every lab vector rotated by ``rotation``."""
+    rate, forces, cops, events = raw
+    return _oriented(
+        "rotated",
+        rate,
+        [rotation(f) for f in forces],
+        [rotation(c) for c in cops],
+        events,
+        MASS,
+        SPEED,
+        None,
+        "units: N, m",
+    )
+
+
 def test_the_shipped_frame_is_found():
     data = load(C3D, MASS, SPEED)
     assert data.notes[0] == "frame: up = +z, forward = -y (detected)"
@@ -54,19 +70,8 @@ def test_the_shipped_frame_is_found():
     ],
 )
 def test_a_rotated_lab_frame_gives_the_same_ensemble(raw, rotation):
-    rate, forces, cops, events = raw
     want = load(C3D, MASS, SPEED)
-    got = _oriented(
-        "rotated",
-        rate,
-        [rotation(f) for f in forces],
-        [rotation(c) for c in cops],
-        events,
-        MASS,
-        SPEED,
-        None,
-        "units: N, m",
-    )
+    got = _rotated(raw, rotation)
     for name in ("fx_mean", "fx_sd", "fy_mean", "fy_sd"):
         assert np.array_equal(getattr(got, name), getattr(want, name)), name
     assert (got.cadence, got.step_length, got.cop_excursion) == (
@@ -205,18 +210,7 @@ def test_a_rotated_lab_frame_gets_the_same_fit(raw):
     y up) is fitted to the same parameters and rms errors as the file itself."""
     from rollerwalk.data.fit import fit
 
-    rate, forces, cops, events = raw
-    turned = _oriented(
-        "turned",
-        rate,
-        [_to_opensim(f) for f in forces],
-        [_to_opensim(c) for c in cops],
-        events,
-        MASS,
-        SPEED,
-        None,
-        "units: N, m",
-    )
-    want, got = fit(load(C3D, MASS, SPEED), intervals=False), fit(turned, intervals=False)
+    want = fit(load(C3D, MASS, SPEED), intervals=False)
+    got = fit(_rotated(raw, _to_opensim), intervals=False)
     assert (got.params.stiffness, got.params.angle) == (want.params.stiffness, want.params.angle)
     assert got.rms_fy_percent_bw == want.rms_fy_percent_bw
