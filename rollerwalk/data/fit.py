@@ -4,8 +4,10 @@
    whose cadence and step length lie within 1 SD of the measured values.
 2. Over that region, minimise the SD-normalised sum of squared differences between the
    model's and the measured per-limb Fx and Fy over % stance; refine the best grid point by
-   Nelder-Mead inside the region.
-3. Report the parameters, rms errors (% body weight), cadence and step length against the
+   Nelder-Mead inside the region (the box, grid and score: :mod:`rollerwalk.data.objective`).
+3. Give every fitted parameter a 95 % interval and say what the forces cannot tell apart
+   (:mod:`rollerwalk.data.uncertainty`).
+4. Report the parameters, rms errors (% body weight), cadence and step length against the
    data, the Floquet verdict, and a comparison figure.
 
     python -m rollerwalk.fit data/gaitalytics-SI02/treadmill_events.c3d --mass 55.3
@@ -20,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ModelParameters
+from . import uncertainty
 from .human import PERCENT, GaitData
 from .objective import (
     GRID_POINTS,
@@ -126,8 +129,6 @@ def fit(
     (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s), with 95 % intervals
     (:mod:`rollerwalk.data.uncertainty`: ``bootstrap`` replicates over the stances where there
     are >= 3, else the profile of the objective; ``intervals=False`` skips them)."""
-    from . import uncertainty
-
     notes = []
     cadence_sd, step_sd = constraint_sds(data, notes)
     search = grid_search(
