@@ -56,7 +56,7 @@ SD_FX = np.linspace(0.02, 0.04, PERCENT.size)
 SD_FY = np.linspace(0.03, 0.06, PERCENT.size)
 
 
-def test_intervals_cover_the_truth_in_95_percent_of_noisy_replicates(truth_gait):
+def test_intervals_cover_the_truth_in_95_percent_of_noisy_replicates(truth_gait, capsys):
     """40 replicates of the truth with skewed, heteroscedastic noise: the 95 % profile
     intervals hold the true K and Theta in ~38 of 40 (at least 35 asserted: a calibrated
     interval misses that often with probability 1.4 %), and say something (median K
@@ -71,7 +71,11 @@ def test_intervals_cover_the_truth_in_95_percent_of_noisy_replicates(truth_gait)
         low_angle, high_angle = result.intervals["angle"]
         hits["angle"] += low_angle <= TRUTH.angle <= high_angle
         widths.append((high - low) / 2)
-    print(f"coverage of {REPLICATES}: {hits}; median K half-width {np.median(widths):.0f} N/m")
+    with capsys.disabled():  # the coverage is reported in the test log, pass or fail
+        print(
+            f"\n95 % interval coverage over {REPLICATES} noisy replicates: K {hits['stiffness']}, "
+            f"Theta {hits['angle']}; median K half-width {np.median(widths):.0f} N/m"
+        )
     assert hits["stiffness"] >= 35 and hits["angle"] >= 35, hits
     assert np.median(widths) < 0.10 * TRUTH.stiffness
 
