@@ -49,7 +49,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         "CSV; with --out, a folder or a glob of them",
     )
     add("--out", default=None, help="batch: fit every trial into this CSV table (resumable)")
-    add("--no-progress", action="store_true", help="batch: no progress bar")
+    add("--no-progress", action="store_true", help="no progress bars (a terminal shows them)")
     add(
         "--trials",
         default=None,
@@ -129,6 +129,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             intervals=not args.no_intervals,
             bootstrap=args.bootstrap,
             workers=args.workers,
+            progress=not args.no_progress and sys.stderr.isatty(),  # bars only in a terminal
         )
     except (DataError, ParameterError, OSError) as error:
         parser.error(str(error))
