@@ -70,6 +70,7 @@ def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     assert table.loc["e_gatk.txt", "body_mass"] == 67.2  # the manifest's, per trial
     same = table.loc[["a_trial.c3d", "b_averaged.csv", "d_trial.mot"]]
     assert list(same["interval_method"].str.split().str[0]) == ["bootstrap", "profile", "bootstrap"]
+    assert same["weakly_identified"].all()  # K and Theta trade off (tests/test_fit_intervals.py)
     for column in ("stiffness", "angle"):  # the same trial in three formats and two frames
         for value in same[column]:
             assert (same[f"{column}_low"] <= value).all(), (column, value)

@@ -145,11 +145,14 @@ def test_the_constraint_decided_fit_is_also_weakly_identified(c3d_fit):
     angle); the note names it."""
     note = next(n for n in c3d_fit.notes if n.startswith("weakly identified"))
     assert "(K +" in note and "with Theta -" in note
+    weak = c3d_fit.to_dict()["weak_direction"]  # the same, for a program
+    assert weak["stiffness"] > 0 > weak["angle"] and c3d_fit.weak_extent > 0.25
 
 
 def test_well_determined_forces_give_no_identifiability_note(truth_gait):
     result = fit(noisy(truth_gait, 3, SD_FX / 4 + 0.015, SD_FY / 4 + 0.015), workers=1)
     assert not any(n.startswith("weakly identified") for n in result.notes)
+    assert result.weak_direction is None
 
 
 def test_a_replicate_resamples_stances_and_steps(c3d_fit):

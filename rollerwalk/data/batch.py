@@ -44,6 +44,7 @@ COLUMNS = (
     "retraction",
     *(f"{n}_{end}" for n in FITTED for end in ("low", "high")),
     "interval_method",
+    "weakly_identified",
     "stiffness_dimensionless",
     "rms_fx_percent_bw",
     "rms_fy_percent_bw",
@@ -161,6 +162,7 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
             for end, bound in zip(("low", "high"), ends)
         },
         "interval_method": result.interval_method,
+        "weakly_identified": result.weak_direction is not None if result.interval_method else "",
         "stiffness_dimensionless": params.stiffness * params.height / params.body_weight,
         "rms_fx_percent_bw": result.rms_fx_percent_bw,
         "rms_fy_percent_bw": result.rms_fy_percent_bw,

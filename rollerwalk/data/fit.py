@@ -64,6 +64,10 @@ class FitResult:
     #: 95 % intervals per fitted parameter (N/m, deg, m, rad/s) and how they were found
     intervals: dict = field(default_factory=dict)
     interval_method: str = ""
+    #: the combination the forces cannot see ({name: change per tenth of the box}) and the 95 %
+    #: region's half-length along it (share of the box); None when the forces fix every one
+    weak_direction: dict | None = None
+    weak_extent: float | None = None
 
     @property
     def early_fx_error_percent_bw(self) -> float:
@@ -82,6 +86,8 @@ class FitResult:
             retraction=self.params.retraction,
             intervals={k: list(v) for k, v in self.intervals.items()},
             interval_method=self.interval_method,
+            weak_direction=self.weak_direction,
+            weak_extent_of_box=self.weak_extent,
             touchdown_angle=self.gait.touchdown_angle,
             mass=self.params.mass,
             height=self.params.height,
@@ -169,12 +175,12 @@ def fit(
             f"on the 1-SD edge of the {' and '.join(constraint_edge)} constraint: that "
             "constraint, not the forces, decides the parameters"
         )
-    found, method = {}, ""
+    found = uncertainty.Uncertainty({}, "", [])
     if intervals:
-        found, method, interval_notes = uncertainty.intervals(
+        found = uncertainty.intervals(
             objective, x, bootstrap=bootstrap, seed=seed, progress=progress
         )
-        notes += interval_notes
+        notes += found.notes
     return FitResult(
         data,
         search.params_of(x),
@@ -191,8 +197,10 @@ def fit(
         notes,
         tuple(box_edge),
         tuple(constraint_edge),
-        found,
-        method,
+        found.intervals,
+        found.method,
+        found.weak_direction,
+        found.weak_extent,
     )
 
 

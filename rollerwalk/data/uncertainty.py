@@ -22,6 +22,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -48,25 +49,40 @@ FLAT_SHARE = 0.25
 CURVATURE_STEP = 1e-3
 
 
+@dataclass
+class Uncertainty:
+    """What :func:`intervals` found: 95 % intervals {name: (low, high)} in N/m, deg, m, rad/s,
+    how (``method``), notes, and the weakly identified direction when there is one
+    (``weak_direction``: {name: change per tenth of the box}; ``weak_extent``: the 95 % region's
+    half-length along it, as a share of the box)."""
+
+    intervals: dict
+    method: str
+    notes: list[str]
+    weak_direction: dict | None = None
+    weak_extent: float | None = None
+
+
 def intervals(
     objective: Objective, x: np.ndarray, *, bootstrap=None, seed=0, progress=False
-) -> tuple[dict, str, list[str]]:
-    """({name: (low, high)} in N/m, deg, m, rad/s; the method; notes) for the optimum ``x``."""
+) -> Uncertainty:
+    """The 95 % intervals and identifiability of the optimum ``x`` (module docstring)."""
     data = objective.data
     threshold, kappa = _profile_threshold(objective, x)
-    notes = _identifiability(objective, x, threshold)
+    weak = _identifiability(objective, x, threshold)
+    notes = [] if weak is None else [_weak_note(*weak)]
     if data.fx_stances is not None and data.n_stances >= MIN_BOOTSTRAP_STANCES:
         try:
             found, method, more = _bootstrap(
                 objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress
             )
-            return found, method, notes + more
+            return Uncertainty(found, method, notes + more, *(weak or (None, None)))
         except FitError as error:
             notes.append(f"no bootstrap ({error}): the profile instead")
     found, method, more = _profile(objective, x, threshold)
     residuals = 2 * data.percent.size
     method += f", {residuals / kappa:.0f} independent residuals of {residuals}"
-    return found, method, notes + more
+    return Uncertainty(found, method, notes + more, *(weak or (None, None)))
 
 
 def _profile_threshold(objective: Objective, x) -> tuple[float, float]:
@@ -187,8 +203,9 @@ def _bootstrap(objective: Objective, x, replicates, seed, progress) -> tuple[dic
     return found, method, notes
 
 
-def _identifiability(objective: Objective, x, threshold) -> list[str]:
-    """A note naming the flattest direction of the cost when the forces do not fix it."""
+def _identifiability(objective: Objective, x, threshold) -> tuple[dict, float] | None:
+    """({name: change per tenth of the box}, the 95 % region's half-length along it as a share
+    of the box) of the flattest direction of the cost, when the forces do not fix it."""
     search = objective.search
     span = search.upper - search.lower
     columns = []
@@ -199,7 +216,7 @@ def _identifiability(objective: Objective, x, threshold) -> list[str]:
         for shifted in (x + h, x - h):
             gait = objective(shifted)[1]
             if gait is None or not gait.converged:
-                return []
+                return None
             ends.append(normalised_residuals(objective.data, *model_curves(gait)))
         columns.append((ends[0] - ends[1]) / (2 * CURVATURE_STEP))
     jacobian = np.array(columns).T  # d residual / d (x / span)
@@ -208,14 +225,22 @@ def _identifiability(objective: Objective, x, threshold) -> list[str]:
     flattest = vectors[:, 0]
     reach = math.sqrt(threshold / max(eigenvalues[0], 1e-300))
     if reach <= FLAT_SHARE:
-        return []
+        return None
     flattest = flattest * np.sign(flattest[np.argmax(np.abs(flattest))])
-    change = " with ".join(
-        f"{SHOWN[name][0]} {search.physical(name, 0.1 * v * s):+{SHOWN[name][2]}} {SHOWN[name][1]}"
+    direction = {
+        name: float(search.physical(name, 0.1 * v * s))
         for name, v, s in zip(search.names, flattest, span)
+    }
+    return direction, reach
+
+
+def _weak_note(direction: dict, reach: float) -> str:
+    change = " with ".join(
+        f"{SHOWN[name][0]} {value:+{SHOWN[name][2]}} {SHOWN[name][1]}"
+        for name, value in direction.items()
     )
     extent = "is wider than the search box" if reach >= 1 else f"spans {reach:.0%} of the box"
-    return [
+    return (
         f"weakly identified: the forces barely change along ({change}) per tenth of the box; "
         f"the 95 % region that way {extent}"
-    ]
+    )
