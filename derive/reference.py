@@ -147,6 +147,16 @@ def _point_feet_acceleration():
     return sp.lambdify(args, list(single), "math"), sp.lambdify(args, list(double), "math")
 
 
+def _to_event(rhs, y0, t0, event, rtol, atol, what):
+    """SciPy's DOP853 from (t0, y0) to the first zero of ``event`` (within 10 s): (time,
+    state there, RHS evaluations)."""
+    event.terminal = True
+    sol = solve_ivp(rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol, events=[event])
+    if not len(sol.t_events[0]):
+        raise RuntimeError(f"{what}: phase did not end")
+    return float(sol.t_events[0][0]), sol.y_events[0][0], sol.nfev
+
+
 def point_feet_half_cycle(
     mass, gravity, height, stiffness, angle, L, theta_dot, *, rtol=1e-12, atol=1e-14
 ) -> ReferenceResult:
@@ -160,13 +170,7 @@ def point_feet_half_cycle(
             ax, ay = acceleration(s[0], s[1], feet[0], feet[1], mass, gravity, height, stiffness)
             return [s[2], s[3], ax, ay]
 
-        event.terminal = True
-        sol = solve_ivp(
-            rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol, events=[event]
-        )
-        if not len(sol.t_events[0]):
-            raise RuntimeError("point-foot reference: phase did not end")
-        return float(sol.t_events[0][0]), sol.y_events[0][0], sol.nfev
+        return _to_event(rhs, y0, t0, event, rtol, atol, "point-foot reference")
 
     start = [0.0, L, L * theta_dot, 0.0]  # upright: forward speed L theta_dot, L_dot = 0
 
@@ -209,13 +213,7 @@ def point_feet_running_half_cycle(
             ax, ay = acceleration(s[0], s[1], foot, 0.0, mass, gravity, height, stiffness)
             return [s[2], s[3], ax, ay]
 
-        event.terminal = True
-        sol = solve_ivp(
-            rhs, (t0, t0 + 10.0), y0, method="DOP853", rtol=rtol, atol=atol, events=[event]
-        )
-        if not len(sol.t_events[0]):
-            raise RuntimeError("point-foot running reference: phase did not end")
-        return float(sol.t_events[0][0]), sol.y_events[0][0], sol.nfev
+        return _to_event(rhs, y0, t0, event, rtol, atol, "point-foot running reference")
 
     def takeoff(_t, s):
         return math.hypot(s[0], s[1]) - slack

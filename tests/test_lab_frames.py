@@ -150,42 +150,15 @@ def test_cli_fit_says_what_it_assumed(tmp_path):
     import subprocess
     import sys
 
-    out = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "rollerwalk.fit",
-            str(C3D),
-            "--mass",
-            str(MASS),
-            "--speed",
-            str(SPEED),
-            "--grid",
-            "3",
-            "--plot",
-            str(tmp_path / "f.png"),
-        ],
-        capture_output=True,
-        text=True,
-    )
+    def fit_c3d(*more):
+        command = [sys.executable, "-m", "rollerwalk.fit", str(C3D), "--mass", str(MASS)]
+        command += ["--speed", str(SPEED), *more]
+        return subprocess.run(command, capture_output=True, text=True)
+
+    out = fit_c3d("--grid", "3", "--plot", str(tmp_path / "f.png"))
     assert out.returncode == 1  # a 3 x 3 grid finds no gait: what was read is still said
     assert "input: frame: up = +z, forward = -y (detected)" in out.stderr
-    bad = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "rollerwalk.fit",
-            str(C3D),
-            "--mass",
-            str(MASS),
-            "--speed",
-            str(SPEED),
-            "--forward",
-            "+y",
-        ],
-        capture_output=True,
-        text=True,
-    )
+    bad = fit_c3d("--forward", "+y")
     assert bad.returncode == 2 and "looks flipped" in bad.stderr.strip().splitlines()[-1]
 
 

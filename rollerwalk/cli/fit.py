@@ -121,14 +121,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             data.to_csv(args.export_csv)
         result = fit(
             data,
-            radius=args.radius,
-            fit_radius=args.fit_radius,
-            fit_retraction=args.fit_retraction,
-            height=args.height,
-            grid_points=args.grid,
-            intervals=not args.no_intervals,
-            bootstrap=args.bootstrap,
-            workers=args.workers,
+            **_fit_options(args),
             progress=not args.no_progress and sys.stderr.isatty(),  # bars only in a terminal
         )
     except (DataError, ParameterError, OSError) as error:
@@ -157,6 +150,21 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     return 0
 
 
+def _fit_options(args) -> dict:
+    """The options of :func:`rollerwalk.data.fit.fit` the command line sets (in a batch,
+    ``workers`` counts trials at a time)."""
+    return dict(
+        radius=args.radius,
+        fit_radius=args.fit_radius,
+        fit_retraction=args.fit_retraction,
+        height=args.height,
+        grid_points=args.grid,
+        intervals=not args.no_intervals,
+        bootstrap=args.bootstrap,
+        workers=args.workers,
+    )
+
+
 def _batch(args, parser) -> int:
     """Every trial of a folder or glob into one table, with a summary figure."""
     from ..data.batch import BatchError, BatchInterrupted, run_batch, summary_figure
@@ -175,15 +183,8 @@ def _batch(args, parser) -> int:
             mass=args.mass,
             speed=args.speed,
             forward=args.forward,
-            radius=args.radius,
-            fit_radius=args.fit_radius,
-            fit_retraction=args.fit_retraction,
-            height=args.height,
-            grid_points=args.grid,
-            intervals=not args.no_intervals,
-            bootstrap=args.bootstrap,
             progress=not args.no_progress,
-            workers=args.workers,
+            **_fit_options(args),
         )
     except (BatchError, ParameterError, OSError) as error:
         parser.error(str(error))
