@@ -90,6 +90,39 @@ def _event_gradients(values: sp.Matrix, state: Argument) -> sp.Matrix:
     return values.jacobian(sp.Matrix(state.symbols))
 
 
+#: The symbols of layout.SENSITIVITY_PARAMETERS, in column order.
+SENSITIVITY_SYMBOLS = tuple(
+    s for s in PARAMS if s.name in {q.name for q in layout.SENSITIVITY_PARAMETERS}
+)
+assert tuple(s.name for s in SENSITIVITY_SYMBOLS) == tuple(
+    q.name for q in layout.SENSITIVITY_PARAMETERS
+)
+
+
+def parameter_jacobian(expr) -> sp.Matrix:
+    """d expr / d(R, K, Theta, omega) (rows: entries of expr; columns: SENSITIVITY_PARAMETERS)
+    with L0 = H - R and Theta_td = Theta - omega t substituted first, so that d/dR moves L0 and
+    d/dTheta, d/domega move the swing angle."""
+    matrix = expr if isinstance(expr, sp.MatrixBase) else sp.Matrix([expr])
+    return variants.in_parameters(matrix).subs(L0, H - R).jacobian(sp.Matrix(SENSITIVITY_SYMBOLS))
+
+
+def _parameter_kernel(name, of, arguments, expr, rows, derived_by) -> Kernel:
+    """The kernel of d(``of``)/d(R, K, Theta, omega) (the inhomogeneous columns of the
+    parameter sensitivities, hybrid.py)."""
+    jac = parameter_jacobian(expr)
+    shape = f"({rows},)" if jac.shape[0] == 1 else f"({rows}, {len(SENSITIVITY_SYMBOLS)})"
+    return Kernel(
+        name,
+        f"Jacobian of {of} with respect to the parameters R, K, Theta, omega.",
+        "parameter sensitivities (the fit's exact gradient)",
+        arguments,
+        jac.T if jac.shape[0] == 1 else jac,
+        f"out: shape {shape}, column = layout SENS_*",
+        derived_by + ", differentiated in (R, K, Theta, omega)",
+    )
+
+
 @cache
 def single_support_rhs() -> sp.Matrix:
     acc = single_support_accelerations()
@@ -230,6 +263,7 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
     to_reset = flight.takeoff_state()
     land_reset = flight.touchdown_state()
     land_step = flight.touchdown_step_length()
+    limb = limb_outputs()
     parts = "out: shape (3,): " + _quantities_doc(layout.ENERGY_PARTS)
     return {
         "single_support": (
@@ -252,6 +286,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     ss_rhs.jacobian(sp.Matrix(SS_STATE.symbols)),
                     "out: shape (4, 4), row = rate",
                     _LAGRANGE.format("single") + ", differentiated",
+                ),
+                _parameter_kernel(
+                    "ss_parameter_jacobian",
+                    "ss_rhs",
+                    _SS,
+                    ss_rhs,
+                    4,
+                    _LAGRANGE.format("single"),
                 ),
                 Kernel(
                     "ss_energy",
@@ -289,6 +331,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     _event_gradients(ss_events, SS_STATE),
                     f"out: shape ({len(layout.SINGLE_SUPPORT_EVENTS)}, 4)",
                     _EVENTS.format("single") + ", differentiated",
+                ),
+                _parameter_kernel(
+                    "ss_event_parameter_gradients",
+                    "ss_events",
+                    _SS_T,
+                    ss_events,
+                    len(layout.SINGLE_SUPPORT_EVENTS),
+                    _EVENTS.format("single"),
                 ),
                 Kernel(
                     "ss_event_time_derivatives",
@@ -333,6 +383,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     _LAGRANGE.format("double")
                     + ", derive.constraint.leading_rates, differentiated",
                 ),
+                _parameter_kernel(
+                    "ds_parameter_jacobian",
+                    "ds_rhs",
+                    _DS,
+                    ds_rhs,
+                    6,
+                    _LAGRANGE.format("double") + ", derive.constraint.leading_rates",
+                ),
                 Kernel(
                     "ds_energy",
                     "Total energy TE in J (kinetic + both springs + gravity).",
@@ -370,6 +428,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     f"out: shape ({len(layout.DOUBLE_SUPPORT_EVENTS)}, 6)",
                     _EVENTS.format("double") + ", differentiated",
                 ),
+                _parameter_kernel(
+                    "ds_event_parameter_gradients",
+                    "ds_events",
+                    _DS,
+                    ds_events,
+                    len(layout.DOUBLE_SUPPORT_EVENTS),
+                    _EVENTS.format("double"),
+                ),
             ),
         ),
         "flight": (
@@ -392,6 +458,9 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     fl_rhs.jacobian(sp.Matrix(FL_STATE.symbols)),
                     "out: shape (4, 4), row = rate",
                     "derive.flight.flight_rhs, differentiated",
+                ),
+                _parameter_kernel(
+                    "fl_parameter_jacobian", "fl_rhs", _FL, fl_rhs, 4, "derive.flight.flight_rhs"
                 ),
                 Kernel(
                     "fl_energy",
@@ -430,6 +499,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     f"out: shape ({len(layout.FLIGHT_EVENTS)}, 4)",
                     "derive.kernels.flight_events, differentiated",
                 ),
+                _parameter_kernel(
+                    "fl_event_parameter_gradients",
+                    "fl_events",
+                    _FL_T,
+                    fl_events,
+                    len(layout.FLIGHT_EVENTS),
+                    "derive.kernels.flight_events",
+                ),
                 Kernel(
                     "fl_event_time_derivatives",
                     "Explicit time derivatives dg/dt of the flight guards.",
@@ -462,6 +539,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     "out: shape (6, 4)",
                     "derive.kernels.touchdown_reset, differentiated",
                 ),
+                _parameter_kernel(
+                    "touchdown_reset_parameter_jacobian",
+                    "touchdown_reset",
+                    _SS_T,
+                    td_reset,
+                    6,
+                    "derive.kernels.touchdown_reset",
+                ),
                 Kernel(
                     "touchdown_reset_time_derivative",
                     "Explicit time derivative of touchdown_reset.",
@@ -488,6 +573,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     sp.Matrix([step]).jacobian(sp.Matrix(SS_STATE.symbols)).T,
                     "out: shape (4,)",
                     "derive.kernels.touchdown_step_length, differentiated",
+                ),
+                _parameter_kernel(
+                    "touchdown_step_length_parameter_gradient",
+                    "touchdown_step_length",
+                    _SS_T,
+                    step,
+                    len(SENSITIVITY_SYMBOLS),
+                    "derive.kernels.touchdown_step_length",
                 ),
                 Kernel(
                     "touchdown_step_length_time_derivative",
@@ -516,6 +609,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     "out: shape (4, 6)",
                     "derive.kernels.liftoff_reset, differentiated",
                 ),
+                _parameter_kernel(
+                    "liftoff_reset_parameter_jacobian",
+                    "liftoff_reset",
+                    _DS,
+                    lo_reset,
+                    4,
+                    "derive.kernels.liftoff_reset",
+                ),
                 Kernel(
                     "takeoff_reset",
                     "Single-support state at take-off -> flight state (origin: the stance "
@@ -535,6 +636,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     "out: shape (4, 4)",
                     "derive.flight.takeoff_state, differentiated",
                 ),
+                _parameter_kernel(
+                    "takeoff_reset_parameter_jacobian",
+                    "takeoff_reset",
+                    _SS,
+                    to_reset,
+                    4,
+                    "derive.flight.takeoff_state",
+                ),
                 Kernel(
                     "landing_reset",
                     "Flight state at touchdown (time t) -> single-support state of the limb "
@@ -553,6 +662,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     land_reset.jacobian(sp.Matrix(FL_STATE.symbols)),
                     "out: shape (4, 4)",
                     "derive.flight.touchdown_state, differentiated",
+                ),
+                _parameter_kernel(
+                    "landing_reset_parameter_jacobian",
+                    "landing_reset",
+                    _FL_T,
+                    land_reset,
+                    4,
+                    "derive.flight.touchdown_state",
                 ),
                 Kernel(
                     "landing_reset_time_derivative",
@@ -580,6 +697,14 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     sp.Matrix([land_step]).jacobian(sp.Matrix(FL_STATE.symbols)).T,
                     "out: shape (4,)",
                     "derive.flight.touchdown_step_length, differentiated",
+                ),
+                _parameter_kernel(
+                    "landing_step_length_parameter_gradient",
+                    "landing_step_length",
+                    _FL_T,
+                    land_step,
+                    len(SENSITIVITY_SYMBOLS),
+                    "derive.flight.touchdown_step_length",
                 ),
                 Kernel(
                     "landing_step_length_time_derivative",
@@ -609,8 +734,25 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     "Mass kinematics, ground reaction and COP through one limb in contact.",
                     "A.2, B.1-B.5 (reaction along COP -> mass, axial part K (L0 - L))",
                     _SS,
-                    limb_outputs(),
+                    limb,
                     "out: shape (7,): " + _quantities_doc(layout.LIMB_OUTPUTS),
+                    "derive.kernels.limb_outputs",
+                ),
+                Kernel(
+                    "limb_outputs_jacobian",
+                    "Jacobian of limb_outputs with respect to the limb state.",
+                    "A.2, B.1-B.5, differentiated",
+                    _SS,
+                    limb.jacobian(sp.Matrix(SS_STATE.symbols)),
+                    "out: shape (7, 4)",
+                    "derive.kernels.limb_outputs, differentiated",
+                ),
+                _parameter_kernel(
+                    "limb_outputs_parameter_jacobian",
+                    "limb_outputs",
+                    _SS,
+                    limb,
+                    7,
                     "derive.kernels.limb_outputs",
                 ),
                 Kernel(

@@ -35,6 +35,12 @@ PARAMETERS: tuple[Quantity, ...] = (
     ),
 )
 
+#: The parameters whose sensitivities a half cycle can carry (the ones a fit varies), in the
+#: column order of the generated ``*_parameter_*`` kernels (d/dR at fixed H: L0 = H - R moves).
+SENSITIVITY_PARAMETERS: tuple[Quantity, ...] = tuple(
+    q for q in PARAMETERS if q.name in ("R", "K", "Theta", "omega")
+)
+
 #: Single support: the stance limb's state (limb 1 before touchdown, limb 2 after lift-off).
 SINGLE_SUPPORT_STATE: tuple[Quantity, ...] = (
     Quantity("theta", "rad", math.nan, "stance limb angle from vertical, + when mass ahead"),

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 0a40832f99fce594
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 d98d5c10f6366d1b
 """Double support: trailing limb states plus the leading limb's configuration, closed loop by Eq. 2.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -240,6 +240,121 @@ def ds_jacobian(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def ds_parameter_jacobian(x, p, out):
+    """Jacobian of ds_rhs with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.lagrange.double_support_accelerations, derive.constraint.leading_rates, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (6, 4), column = layout SENS_*
+    Total ops: 255
+    """
+    # inputs
+    theta1 = x[0]
+    L1 = x[1]
+    theta1_dot = x[2]
+    L1_dot = x[3]
+    theta2 = x[4]
+    L2 = x[5]
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    # intermediate terms
+    sin_theta1 = sin(theta1)
+    sin_theta2 = sin(theta2)
+    cos_theta1 = cos(theta1)
+    cos_theta2 = cos(theta2)
+    w0 = K*L1
+    w1 = M*g
+    w2 = theta1_dot**2
+    w3 = H - R
+    w4 = R*cos_theta1
+    w5 = R*cos_theta2
+    w6 = L2 + w5
+    w7 = 1/w6
+    w8 = K*w7
+    w9 = w4*w8
+    w10 = cos_theta1*cos_theta2 + sin_theta1*sin_theta2
+    w11 = L2**2
+    w12 = w11*w7
+    w13 = w10*w12
+    w14 = K*L2*w10*w3*w7 + K*R*cos_theta1*w3*w7 - K*w13 + K*w3 + L1*M*w2 - L2*w9 - cos_theta1*w1 - w0
+    w15 = M*sin_theta1
+    w16 = w14*w15
+    w17 = L1*sin_theta1
+    w18 = L1_dot*theta1_dot
+    w19 = 2*M
+    w20 = L1*w19
+    w21 = M*w2
+    w22 = R*w17
+    w23 = L2*w7
+    w24 = R*sin_theta1
+    w25 = w0*w24
+    w26 = sin_theta2*w12
+    w27 = K*w26
+    w28 = L2*sin_theta2
+    w29 = R*w28
+    w30 = K*w3
+    w31 = w30*w7
+    w32 = -cos_theta1*sin_theta2 + cos_theta2*sin_theta1
+    w33 = w0*w32
+    w34 = L1*w32
+    w35 = L2*w34
+    w36 = M*(-R*w27 + w1*w17 + w12*w33 - w18*w19*w4 - w18*w20 + w21*w22 - w22*w31 + w23*w25 + w29*w31 - w31*w35)
+    w37 = M**(-2)
+    w38 = L1 + w4
+    w39 = 2*cos_theta1*w37/w38**3
+    w40 = cos_theta1*w7
+    w41 = w6**(-2)
+    w42 = L2*w10
+    w43 = cos_theta2*w41
+    w44 = w30*w43
+    w45 = K*L2*R*cos_theta1*cos_theta2*w41 - K*L2*w40 + K*cos_theta1*w3*w7 + K*cos_theta2*w10*w11*w41 - K - w30*w4*w43 - w42*w44 - w42*w8 - w9
+    w46 = R*w15
+    w47 = cos_theta1*w19
+    w48 = w0*w23
+    w49 = w41*w5
+    w50 = w30*w49
+    w51 = M*(K*sin_theta2*w11*w49 - L2*sin_theta1*w0*w49 + sin_theta1*w48 - w11*w33*w43 + w17*w21 - w17*w31 + w17*w50 - w18*w47 + w25*w7 - w27 + w28*w31 - w28*w50 - w29*w8 + w32*w48 + w35*w44)
+    w52 = w37/w38**2
+    w53 = H - L1 + L2*w10*w3*w7 + R*cos_theta1*w3*w7 - R - w13 - w23*w4
+    w54 = w3*w7
+    w55 = M*(-R*w26 + w12*w34 + w22*w23 - w22*w54 + w29*w54 - w35*w54)
+    w56 = -L1**2*M - M*R**2 - w20*w4
+    w57 = sin_theta1*w36
+    w58 = L1_dot*w43
+    w59 = theta1_dot*w43
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = w39*(R*w16 - w36) - w52*(w16 + w45*w46 - w51)
+    out[2, 1] = -w52*(w46*w53 - w55)
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = w39*(R*w57 + w14*w56) - w52*(w14*(-L1*w47 - R*w19) + w24*w51 + w45*w56 + w57)
+    out[3, 1] = -w52*(w24*w55 + w53*w56)
+    out[3, 2] = 0
+    out[3, 3] = 0
+    out[4, 0] = cos_theta2*theta1_dot*w7 - w32*w58 - w59*(L1*w10 + w5)
+    out[4, 1] = 0
+    out[4, 2] = 0
+    out[4, 3] = 0
+    out[5, 0] = L1_dot*w40 - theta1_dot*w7*(w17 - w28) - w58*(w4 + w42) + w59*(w22 - w29 + w35)
+    out[5, 1] = 0
+    out[5, 2] = 0
+    out[5, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def ds_energy(x, p):
     """Total energy TE in J (kinetic + both springs + gravity).
 
@@ -383,3 +498,34 @@ def ds_event_gradients(x, p, out):
     out[3, 3] = 0
     out[3, 4] = 0
     out[3, 5] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ds_event_parameter_gradients(x, p, out):
+    """Jacobian of ds_events with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.double_support_events, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 0
+    """
+    # inputs
+    # outputs
+    out[0, 0] = 1
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 1
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 3944daa7c69e3792
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 3fcacfc088b61f5e
 """Flight: the mass flies ballistically, both limbs off the ground (running).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -57,6 +57,37 @@ def fl_jacobian(x, p, out):
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 1
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def fl_parameter_jacobian(x, p, out):
+    """Jacobian of fl_rhs with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.flight.flight_rhs, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 0
+    """
+    # inputs
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
     out[2, 0] = 0
     out[2, 1] = 0
     out[2, 2] = 0
@@ -159,6 +190,40 @@ def fl_event_gradients(x, p, t, out):
     out[0, 3] = 0
     out[1, 0] = 0
     out[1, 1] = 1
+    out[1, 2] = 0
+    out[1, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def fl_event_parameter_gradients(x, p, t, out):
+    """Jacobian of fl_events with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.flight_events, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (2, 4), column = layout SENS_*
+    Total ops: 16
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_omegat = sin(omega*t)
+    cos_Theta = cos(Theta)
+    cos_omegat = cos(omega*t)
+    w0 = (H - R)*(-cos_Theta*sin_omegat + cos_omegat*sin_Theta)
+    # outputs
+    out[0, 0] = cos_Theta*cos_omegat + sin_Theta*sin_omegat - 1
+    out[0, 1] = 0
+    out[0, 2] = w0
+    out[0, 3] = -t*w0
+    out[1, 0] = -1
+    out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
 

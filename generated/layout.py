@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 654f778f10f94f38
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 8544796e9037524f
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -16,6 +16,16 @@ N_PARAMS = 7
 PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", "omega", )
 PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", "rad/s", )
 PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, 0.0, )
+
+# parameter-sensitivity columns of the *_parameter_* kernels
+SENS_R = 0  # R (m): roller-foot radius
+SENS_K = 1  # K (N/m): limb stiffness
+SENS_THETA = 2  # Theta (rad): limb impact angle (from vertical)
+SENS_OMEGA = 3  # omega (rad/s): swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)
+N_SENS = 4
+
+#: p index of each sensitivity column
+SENS_PARAMETER_INDEX = (P_R, P_K, P_THETA, P_OMEGA, )
 
 # single-support state x[...] (the stance limb)
 SS_THETA = 0  # theta (rad): stance limb angle from vertical, + when mass ahead

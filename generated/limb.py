@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 6d188d65be9313c0
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 d03797a71c677e60
 """Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -50,6 +50,132 @@ def limb_outputs(x, p, out):
     out[4] = w0*w4
     out[5] = w3*w4
     out[6] = w1
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def limb_outputs_jacobian(x, p, out):
+    """Jacobian of limb_outputs with respect to the limb state.
+
+    Implements: A.2, B.1-B.5, differentiated.
+    Derived by: derive.kernels.limb_outputs, differentiated (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (7, 4)
+    Total ops: 53
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = L*cos_theta
+    w1 = R + w0
+    w2 = L*sin_theta
+    w3 = -w2
+    w4 = -L + L0
+    w5 = L + R*cos_theta
+    w6 = 1/w5
+    w7 = K*w6
+    w8 = w4*w7
+    w9 = w5**(-2)
+    w10 = K*w4*w9
+    # outputs
+    out[0, 0] = w1
+    out[0, 1] = sin_theta
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = w3
+    out[1, 1] = cos_theta
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = L_dot*cos_theta - theta_dot*w2
+    out[2, 1] = cos_theta*theta_dot
+    out[2, 2] = w1
+    out[2, 3] = sin_theta
+    out[3, 0] = -L_dot*sin_theta - theta_dot*w0
+    out[3, 1] = -sin_theta*theta_dot
+    out[3, 2] = w3
+    out[3, 3] = cos_theta
+    out[4, 0] = L*R*sin_theta**2*w10 + w0*w8
+    out[4, 1] = K*sin_theta*w4*w6 - w10*w2 - w2*w7
+    out[4, 2] = 0
+    out[4, 3] = 0
+    out[5, 0] = K*R*sin_theta*w1*w4*w9 - w2*w8
+    out[5, 1] = K*cos_theta*w4*w6 - w1*w10 - w1*w7
+    out[5, 2] = 0
+    out[5, 3] = 0
+    out[6, 0] = R
+    out[6, 1] = 0
+    out[6, 2] = 0
+    out[6, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def limb_outputs_parameter_jacobian(x, p, out):
+    """Jacobian of limb_outputs with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.limb_outputs, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (7, 4), column = layout SENS_*
+    Total ops: 29
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = L + R*cos_theta
+    w1 = 1/w0
+    w2 = K*w1
+    w3 = L*sin_theta
+    w4 = L*cos_theta
+    w5 = H - L - R
+    w6 = K*w5/w0**2
+    w7 = w1*w5
+    w8 = R + w4
+    # outputs
+    out[0, 0] = theta
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 1
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = theta_dot
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
+    out[4, 0] = -sin_theta*w4*w6 - w2*w3
+    out[4, 1] = w3*w7
+    out[4, 2] = 0
+    out[4, 3] = 0
+    out[5, 0] = K*w1*w5 - cos_theta*w6*w8 - w2*w8
+    out[5, 1] = w7*w8
+    out[5, 2] = 0
+    out[5, 3] = 0
+    out[6, 0] = theta
+    out[6, 1] = 0
+    out[6, 2] = 0
+    out[6, 3] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 8bdd5f7069c0dd32
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 6fcd1e7aa280899f
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -133,6 +133,72 @@ def ss_jacobian(x, p, out):
     out[3, 1] = w12*(w29*(-K + M*w26) + w30*(w15 + w17) + w32*(2*L_dot*theta_dot - w13 - w27)) - w31
     out[3, 2] = w12*(w24*w29 + w32*(w21 + w22 - w23*w5))
     out[3, 3] = w11*w5*(w23 + w25)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_parameter_jacobian(x, p, out):
+    """Jacobian of ss_rhs with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.lagrange.single_support_accelerations, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 100
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = 1/M
+    w1 = R*cos_theta
+    w2 = L + w1
+    w3 = w2**(-2)
+    w4 = K*L
+    w5 = R*sin_theta
+    w6 = M*g
+    w7 = cos_theta*w6
+    w8 = L_dot*theta_dot
+    w9 = 2*cos_theta
+    w10 = H - R
+    w11 = K*w10
+    w12 = L*sin_theta
+    w13 = 2*L
+    w14 = w13*w8
+    w15 = 2*w1*w8
+    w16 = w0*w9/w2**3
+    w17 = L*w5
+    w18 = w0*w3
+    w19 = theta_dot**2
+    w20 = M*(-g*w12 + w14 + w15 - w17*w19)
+    w21 = L**2 + R**2 + w1*w13
+    w22 = K*w10 + L*M*w19 - w4 - w7
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = w0*w3*(K*w5 - M*w8*w9 - sin_theta*w11 + sin_theta*w4 + sin_theta*w7) - w16*(-M*w14 - M*w15 + sin_theta*w1*w6 - w11*w5 + w12*w6 + w4*w5)
+    out[2, 1] = w18*(-w10*w5 + w17)
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = w0*w3*(-K*w21 + M*w5*(-L*sin_theta*w19 + 2*L_dot*cos_theta*theta_dot) + sin_theta*w20 + w22*(2*R + cos_theta*w13)) - w16*(w20*w5 + w21*w22)
+    out[3, 1] = w18*w21*(H - L - R)
+    out[3, 2] = 0
+    out[3, 3] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -277,6 +343,52 @@ def ss_event_gradients(x, p, t, out):
     out[3, 3] = 0
     out[4, 0] = w0
     out[4, 1] = cos_theta
+    out[4, 2] = 0
+    out[4, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_event_parameter_gradients(x, p, t, out):
+    """Jacobian of ss_events with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.single_support_events, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (5, 4), column = layout SENS_*
+    Total ops: 14
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_omegat = sin(omega*t)
+    cos_Theta = cos(Theta)
+    cos_omegat = cos(omega*t)
+    w0 = (H - R)*(-cos_Theta*sin_omegat + cos_omegat*sin_Theta)
+    # outputs
+    out[0, 0] = cos_Theta*cos_omegat + sin_Theta*sin_omegat
+    out[0, 1] = 0
+    out[0, 2] = w0
+    out[0, 3] = -t*w0
+    out[1, 0] = 1
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
+    out[4, 0] = 0
+    out[4, 1] = 0
     out[4, 2] = 0
     out[4, 3] = 0
 

@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 9f03d552471a4b91
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 163828a8c112a446
 """Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -87,6 +87,46 @@ def touchdown_reset_jacobian(x, p, t, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def touchdown_reset_parameter_jacobian(x, p, t, out):
+    """Jacobian of touchdown_reset with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.touchdown_reset, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (6, 4), column = layout SENS_*
+    Total ops: 2
+    """
+    # inputs
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = 0
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
+    out[4, 0] = 0
+    out[4, 1] = 0
+    out[4, 2] = -1
+    out[4, 3] = t
+    out[5, 0] = -1
+    out[5, 1] = 0
+    out[5, 2] = 0
+    out[5, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def touchdown_reset_time_derivative(x, p, t, out):
     """Explicit time derivative of touchdown_reset.
 
@@ -161,6 +201,37 @@ def touchdown_step_length_gradient(x, p, t, out):
     out[1] = sin_theta
     out[2] = 0
     out[3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def touchdown_step_length_parameter_gradient(x, p, t, out):
+    """Jacobian of touchdown_step_length with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.touchdown_step_length, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4,), column = layout SENS_*
+    Total ops: 21
+    """
+    # inputs
+    theta = x[0]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_omegat = sin(omega*t)
+    cos_Theta = cos(Theta)
+    cos_omegat = cos(omega*t)
+    w0 = (H - R)*(cos_Theta*cos_omegat + sin_Theta*sin_omegat)
+    # outputs
+    out[0] = Theta + cos_Theta*sin_omegat - cos_omegat*sin_Theta - omega*t + theta
+    out[1] = 0
+    out[2] = R + w0
+    out[3] = -R*t - t*w0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -305,6 +376,59 @@ def liftoff_reset_jacobian(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def liftoff_reset_parameter_jacobian(x, p, out):
+    """Jacobian of liftoff_reset with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.kernels.liftoff_reset, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 46
+    """
+    # inputs
+    theta1 = x[0]
+    L1 = x[1]
+    theta1_dot = x[2]
+    L1_dot = x[3]
+    theta2 = x[4]
+    L2 = x[5]
+    R = p[3]
+    # intermediate terms
+    sin_theta1 = sin(theta1)
+    sin_theta2 = sin(theta2)
+    cos_theta1 = cos(theta1)
+    cos_theta2 = cos(theta2)
+    w0 = R*cos_theta2
+    w1 = L2 + w0
+    w2 = 1/w1
+    w3 = -cos_theta1*sin_theta2 + cos_theta2*sin_theta1
+    w4 = cos_theta2/w1**2
+    w5 = L1_dot*w4
+    w6 = cos_theta1*cos_theta2 + sin_theta1*sin_theta2
+    w7 = theta1_dot*w4
+    w8 = L1*sin_theta1
+    w9 = L2*sin_theta2
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 0
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = cos_theta2*theta1_dot*w2 - w3*w5 - w7*(L1*w6 + w0)
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = L1_dot*cos_theta1*w2 - theta1_dot*w2*(w8 - w9) - w5*(L2*w6 + R*cos_theta1) + w7*(L1*L2*w3 + R*w8 - R*w9)
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def takeoff_reset(x, p, out):
     """Single-support state at take-off -> flight state (origin: the stance roller's c).
 
@@ -374,6 +498,39 @@ def takeoff_reset_jacobian(x, p, out):
     out[3, 1] = -sin_theta*theta_dot
     out[3, 2] = w3
     out[3, 3] = cos_theta
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def takeoff_reset_parameter_jacobian(x, p, out):
+    """Jacobian of takeoff_reset with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.flight.takeoff_state, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 0
+    """
+    # inputs
+    theta = x[0]
+    theta_dot = x[2]
+    # outputs
+    out[0, 0] = theta
+    out[0, 1] = 0
+    out[0, 2] = 0
+    out[0, 3] = 0
+    out[1, 0] = 1
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = theta_dot
+    out[2, 1] = 0
+    out[2, 2] = 0
+    out[2, 3] = 0
+    out[3, 0] = 0
+    out[3, 1] = 0
+    out[3, 2] = 0
+    out[3, 3] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -449,6 +606,67 @@ def landing_reset_jacobian(x, p, t, out):
     out[3, 1] = 0
     out[3, 2] = -L0*w1
     out[3, 3] = w0*(L0*cos_Theta_td + R)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_reset_parameter_jacobian(x, p, t, out):
+    """Jacobian of landing_reset with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.flight.touchdown_state, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4, 4), column = layout SENS_*
+    Total ops: 62
+    """
+    # inputs
+    x_dot = x[2]
+    y_dot = x[3]
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_omegat = sin(omega*t)
+    cos_Theta = cos(Theta)
+    cos_omegat = cos(omega*t)
+    w0 = cos_Theta*cos_omegat + sin_Theta*sin_omegat
+    w1 = w0*x_dot
+    w2 = -cos_Theta*sin_omegat + cos_omegat*sin_Theta
+    w3 = w2*y_dot
+    w4 = w1 + w3
+    w5 = 1 - w0
+    w6 = H - R
+    w7 = R*w0 + w6
+    w8 = w7**(-2)
+    w9 = w5*w8
+    w10 = 1/w7
+    w11 = w2*x_dot
+    w12 = R*w2*w8
+    w13 = w12*w4
+    w14 = -w11*w6 + y_dot*(R + w0*w6)
+    w15 = w1*w6
+    w16 = w3*w6
+    w17 = w12*w14
+    # outputs
+    out[0, 0] = 0
+    out[0, 1] = 0
+    out[0, 2] = -1
+    out[0, 3] = t
+    out[1, 0] = -1
+    out[1, 1] = 0
+    out[1, 2] = 0
+    out[1, 3] = 0
+    out[2, 0] = w4*w9
+    out[2, 1] = 0
+    out[2, 2] = w10*(w0*y_dot - w11) + w13
+    out[2, 3] = -t*w13 + w10*(-t*w0*y_dot + t*w11)
+    out[3, 0] = w10*(w11 + w5*y_dot) + w14*w9
+    out[3, 1] = 0
+    out[3, 2] = w10*(-w15 - w16) + w17
+    out[3, 3] = -t*w17 + w10*(t*w15 + t*w16)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -532,6 +750,36 @@ def landing_step_length_gradient(x, p, t, out):
     out[1] = 0
     out[2] = 0
     out[3] = 0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def landing_step_length_parameter_gradient(x, p, t, out):
+    """Jacobian of landing_step_length with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.flight.touchdown_step_length, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    t: time from the upright start of the half cycle (s)
+    out: shape (4,), column = layout SENS_*
+    Total ops: 20
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    # intermediate terms
+    sin_Theta = sin(Theta)
+    sin_omegat = sin(omega*t)
+    cos_Theta = cos(Theta)
+    cos_omegat = cos(omega*t)
+    w0 = (H - R)*(cos_Theta*cos_omegat + sin_Theta*sin_omegat)
+    # outputs
+    out[0] = Theta + cos_Theta*sin_omegat - cos_omegat*sin_Theta - omega*t
+    out[1] = 0
+    out[2] = R + w0
+    out[3] = -R*t - t*w0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

@@ -68,6 +68,7 @@ JACOBIAN_PAIRS = [
     ("takeoff_reset_jacobian", "takeoff_reset"),
     ("landing_reset_jacobian", "landing_reset"),
     ("landing_step_length_gradient", "landing_step_length"),
+    ("limb_outputs_jacobian", "limb_outputs"),
 ]
 
 
@@ -116,3 +117,45 @@ def test_time_derivative_matches_central_differences(derivative_name, function_n
             - _call(fun_kernel, fun_fn, [x, p, time - h])
         ) / (2 * h)
         np.testing.assert_allclose(exact, numeric, rtol=1e-6, atol=1e-8)
+
+
+PARAMETER_PAIRS = [
+    ("ss_parameter_jacobian", "ss_rhs"),
+    ("ds_parameter_jacobian", "ds_rhs"),
+    ("fl_parameter_jacobian", "fl_rhs"),
+    ("ss_event_parameter_gradients", "ss_events"),
+    ("ds_event_parameter_gradients", "ds_events"),
+    ("fl_event_parameter_gradients", "fl_events"),
+    ("touchdown_reset_parameter_jacobian", "touchdown_reset"),
+    ("liftoff_reset_parameter_jacobian", "liftoff_reset"),
+    ("takeoff_reset_parameter_jacobian", "takeoff_reset"),
+    ("landing_reset_parameter_jacobian", "landing_reset"),
+    ("touchdown_step_length_parameter_gradient", "touchdown_step_length"),
+    ("landing_step_length_parameter_gradient", "landing_step_length"),
+    ("limb_outputs_parameter_jacobian", "limb_outputs"),
+]
+
+
+@pytest.mark.parametrize("derivative_name, function_name", PARAMETER_PAIRS)
+def test_parameter_jacobian_matches_central_differences(derivative_name, function_name):
+    """d/d(R, K, Theta, omega) of the generated kernels, with L0 = H - R moving with R."""
+    from rollerwalk.generated import layout as lay
+
+    kernels = all_kernels()
+    der_kernel, fun_kernel = kernels[derivative_name], kernels[function_name]
+    der_fn, fun_fn = _compiled(derivative_name), _compiled(function_name)
+    for i in range(0, N_STATES, 10):
+        x, p, *rest = _inputs(fun_kernel, i)
+        exact = _call(der_kernel, der_fn, [x, p, *rest]).reshape(-1, lay.N_SENS)
+        numeric = np.empty_like(exact)
+        for column, index in enumerate(lay.SENS_PARAMETER_INDEX):
+            h = 1e-6 * (1.0 + abs(p[index]))
+            plus, minus = p.copy(), p.copy()
+            plus[index] += h
+            minus[index] -= h
+            numeric[:, column] = (
+                _call(fun_kernel, fun_fn, [x, plus, *rest])
+                - _call(fun_kernel, fun_fn, [x, minus, *rest])
+            ) / (2 * h)
+        scale = max(np.abs(exact).max(), 1e-12)
+        np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * scale)
