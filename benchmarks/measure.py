@@ -275,6 +275,7 @@ def _half_cycle_call(params, speed):
             RTOL * 1e-2,
             T_MAX,
             0,
+            np.empty(0, np.int64),
             0.0,
             *buffers,
             summary,

@@ -53,6 +53,7 @@ def _rollerwalk(x0, p, t_end):
 
     @numba.njit
     def loop(n, x0, p, t_end, rec_t, rec_y, rec_phase, rec_count):
+        no_parameters = np.empty(0, dtype=np.int64)
         for _ in range(n):
             status, _, t, y, _, nfev = integrate_phase(
                 SS1,
@@ -61,6 +62,7 @@ def _rollerwalk(x0, p, t_end):
                 x0,
                 p,
                 0,
+                no_parameters,
                 RTOL,
                 ATOL,
                 t_end,

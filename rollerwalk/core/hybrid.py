@@ -11,6 +11,12 @@ initial (L, theta_dot, L_dot) through every phase; at each transition the saltat
 (DR the reset Jacobian, f-/f+ the fields before/after, g the guard) moves them across, and the
 terminal upright section projects them onto theta2 = 0.  This gives the exact Jacobian of the
 half-cycle map used by the shooter and the Floquet analysis.
+
+Parameter columns (``pcols``: SENS_* columns of (R, K, Theta, omega), after the state's) are
+the same equations with the explicit parameter terms: d/dt Phi_p = J Phi_p + df/dp from zero,
+the event time's -(dg/dp) / (grad g . f), the reset's dR/dp and the step length's ds/dp (the
+fit's exact gradient, rollerwalk.data.gradient).  A sensitivity run whose sample buffer is wide
+enough (integrator.recorded_width) records each sample's total derivative with its time's.
 """
 
 from __future__ import annotations
@@ -19,10 +25,20 @@ import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from ..generated.double_support import ds_event_gradients, ds_rhs
-from ..generated.flight import fl_event_gradients, fl_event_time_derivatives, fl_rhs
+from ..generated.double_support import (
+    ds_event_gradients,
+    ds_event_parameter_gradients,
+    ds_rhs,
+)
+from ..generated.flight import (
+    fl_event_gradients,
+    fl_event_parameter_gradients,
+    fl_event_time_derivatives,
+    fl_rhs,
+)
 from ..generated.single_support import (
     ss_event_gradients,
+    ss_event_parameter_gradients,
     ss_event_time_derivatives,
     ss_rhs,
     ss_start_margins,
@@ -30,22 +46,34 @@ from ..generated.single_support import (
 from ..generated.transitions import (
     landing_reset,
     landing_reset_jacobian,
+    landing_reset_parameter_jacobian,
     landing_reset_time_derivative,
     landing_step_length,
     landing_step_length_gradient,
+    landing_step_length_parameter_gradient,
     landing_step_length_time_derivative,
     liftoff_reset,
     liftoff_reset_jacobian,
+    liftoff_reset_parameter_jacobian,
     takeoff_reset,
     takeoff_reset_jacobian,
+    takeoff_reset_parameter_jacobian,
     touchdown_reset,
     touchdown_reset_jacobian,
+    touchdown_reset_parameter_jacobian,
     touchdown_reset_time_derivative,
     touchdown_step_length,
     touchdown_step_length_gradient,
+    touchdown_step_length_parameter_gradient,
     touchdown_step_length_time_derivative,
 )
-from .integrator import HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT, integrate_phase
+from .integrator import (
+    HIT_TIME_LIMIT,
+    PHASE_SPECIALISED,
+    REACHED_EVENT,
+    integrate_phase,
+    recorded_width,
+)
 from .phases import (
     DS,
     END_OF_HALF_CYCLE,
@@ -88,7 +116,7 @@ def _unpack(y, n, ncol):
 @njit(cache=True, error_model="numpy")
 def _event_time_sensitivity(grad, g_t, f_minus, phi_minus):
     """dt_event/du = -(grad g . Phi) / (grad g . f + dg/dt) (``g_t``: the guard's explicit
-    time derivative, zero but for a retracting swing limb's touchdown)."""
+    time derivative, zero but for a retracting swing limb's touchdown), and the denominator."""
     gf = 0.0
     for k in range(f_minus.size):
         gf += grad[k] * f_minus[k]
@@ -100,7 +128,7 @@ def _event_time_sensitivity(grad, g_t, f_minus, phi_minus):
         for k in range(f_minus.size):
             acc += grad[k] * phi_minus[k, c]
         dt[c] = -acc / gf
-    return dt
+    return dt, gf
 
 
 @njit(cache=True, error_model="numpy")
@@ -123,14 +151,72 @@ def _saltation(phi_minus, f_minus, dt, reset_jac, reset_t, f_plus):
 
 
 @njit(cache=True, error_model="numpy")
-def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
+def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x, phi, f, dt):
+    """Record the state x at an event time t, and in a sensitivity run (a wide rec_y) its
+    total derivative Phi + f dt/dq and dt/dq."""
     i = rec_count[0]
     if i < rec_t.size:
         rec_t[i] = t
         rec_phase[i] = phase
-        for j in range(x.size):
+        n = x.size
+        for j in range(n):
             rec_y[i, j] = x[j]
+        ncol = phi.shape[1]
+        if ncol > 0 and rec_y.shape[1] >= recorded_width(n * (1 + ncol), n):
+            for k in range(n):
+                for c in range(ncol):
+                    rec_y[i, n + k * ncol + c] = phi[k, c] + f[k] * dt[c]
+            for c in range(ncol):
+                rec_y[i, n + n * ncol + c] = dt[c]
         rec_count[0] += 1
+
+
+@njit(cache=True, error_model="numpy")
+def _event_parameter_gradient(phase, event, x, p, t):
+    """dg/d(R, K, Theta, omega) of guard ``event`` of ``phase`` (N_SENS,)."""
+    if phase == DS:
+        all_ds = np.empty((lay.N_DS_EVENTS, lay.N_SENS))
+        ds_event_parameter_gradients(x, p, all_ds)
+        return all_ds[event].copy()
+    if phase == FL:
+        all_fl = np.empty((lay.N_FL_EVENTS, lay.N_SENS))
+        fl_event_parameter_gradients(x, p, t, all_fl)
+        return all_fl[event].copy()
+    all_ss = np.empty((lay.N_SS_EVENTS, lay.N_SENS))
+    ss_event_parameter_gradients(x, p, t, all_ss)
+    return all_ss[event].copy()
+
+
+@njit(cache=True, error_model="numpy")
+def _add_event_parameter_terms(dt, g_p, gf, pcols):
+    """The parameter columns' event times: dt/dp gains -(dg/dp) / (grad g . f + dg/dt)."""
+    first = dt.size - pcols.size
+    for j in range(pcols.size):
+        dt[first + j] -= g_p[pcols[j]] / gf
+
+
+@njit(cache=True, error_model="numpy")
+def _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi_plus, step_grad):
+    """The parameter columns after a reset gain its dR/dp, and at a touchdown the step
+    length's ds/dp."""
+    n_new = phi_plus.shape[0]
+    reset_p = np.empty((n_new, lay.N_SENS))
+    step_p = np.zeros(lay.N_SENS)  # zero but at a touchdown (the step length is fixed there)
+    if following == DS:
+        touchdown_reset_parameter_jacobian(x, p, t, reset_p)
+        touchdown_step_length_parameter_gradient(x, p, t, step_p)
+    elif phase == DS:
+        liftoff_reset_parameter_jacobian(x, p, reset_p)
+    elif following == FL:
+        takeoff_reset_parameter_jacobian(x, p, reset_p)
+    else:
+        landing_reset_parameter_jacobian(x, p, t, reset_p)
+        landing_step_length_parameter_gradient(x, p, t, step_p)
+    first = phi_plus.shape[1] - pcols.size
+    for j in range(pcols.size):
+        for i in range(n_new):
+            phi_plus[i, first + j] += reset_p[i, pcols[j]]
+        step_grad[first + j] += step_p[pcols[j]]
 
 
 @njit(cache=True, error_model="numpy")
@@ -154,6 +240,7 @@ def half_cycle(
     atol,
     t_max,
     ncol,
+    pcols,
     dt_out,
     rec_t,
     rec_y,
@@ -172,7 +259,8 @@ def half_cycle(
     and the final time in s, step length in m, RHS evaluations, theta1 when limb 1 leaves the
     ground in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
     sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
-    respect to the initial (L, theta_dot, L_dot).  Returns (Outcome code, phase reached).
+    respect to the initial (L, theta_dot, L_dot) (the first ncol - pcols.size of them) and
+    the parameters of the SENS_* columns ``pcols``.  Returns (Outcome code, phase reached).
     """
     summary[:] = np.nan
     if not start_is_valid(x0, p, gait):
@@ -180,11 +268,11 @@ def half_cycle(
     if x0[lay.SS_THETA_DOT] <= 0.0:
         return lay.OUT_FALLING_BACKWARD, SS1
     phi = np.zeros((lay.N_SS, ncol))
-    for c in range(ncol):
+    for c in range(ncol - pcols.size):
         phi[lay.SS_L + c, c] = 1.0
     y = _pack(x0, phi, ncol)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
+        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0, phi, x0, np.zeros(ncol))
     state = (0.0, y, -1.0, 0)
     phase = SS1
     while True:
@@ -200,6 +288,7 @@ def half_cycle(
                 atol,
                 t_max,
                 ncol,
+                pcols,
                 dt_out,
                 rec_t,
                 rec_y,
@@ -221,6 +310,7 @@ def half_cycle(
                 atol,
                 t_max,
                 ncol,
+                pcols,
                 dt_out,
                 rec_t,
                 rec_y,
@@ -258,6 +348,7 @@ def _run_phase(
     atol,
     t_max,
     ncol,
+    pcols,
     dt_out,
     rec_t,
     rec_y,
@@ -281,6 +372,7 @@ def _run_phase(
         y,
         p,
         ncol,
+        pcols,
         rtol,
         atol,
         t_max,
@@ -324,9 +416,11 @@ def _run_phase(
         ss_event_time_derivatives(x, p, t, g_t_ss)
         grad = grad_ss[event]
         g_t = g_t_ss[event]
-    dt = _event_time_sensitivity(grad, g_t, f_minus, phi)
+    dt, gf = _event_time_sensitivity(grad, g_t, f_minus, phi)
+    if pcols.size > 0:
+        _add_event_parameter_terms(dt, _event_parameter_gradient(phase, event, x, p, t), gf, pcols)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
+        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x, phi, f_minus, dt)
     if following == END_OF_HALF_CYCLE:
         summary[lay.SUM_T_FINAL] = t
         x_final[:] = x
@@ -386,6 +480,8 @@ def _run_phase(
         f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
     phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
+    if pcols.size > 0:
+        _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, step_grad)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
+        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new, phi, f_plus, dt)
     return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following

@@ -20,6 +20,7 @@ import numpy as np
 from numba import njit
 
 from ..generated import dop853_tableau as _coef
+from ..generated import layout as lay
 from ..generated.dop853_step import dense_row, error_estimates, solution, stage_state
 from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events, phase_rhs
 
@@ -56,14 +57,14 @@ def _scaled_rms(v, scale):
 
 
 @njit(cache=True, error_model="numpy")
-def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
+def initial_step(phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac):
     """Hairer's starting step estimate (as SciPy's ``select_initial_step``)."""
     scale = atol + np.abs(y) * rtol
     d0 = _scaled_rms(y, scale)
     d1 = _scaled_rms(f, scale)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     y1 = y + h0 * f
-    phase_rhs(phase, y1, p, ncol, work, jac)
+    phase_rhs(phase, y1, p, ncol, npar, work, jac, pcols, pjac)
     d2 = _scaled_rms(work - f, scale) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
@@ -73,15 +74,15 @@ def initial_step(phase, y, f, p, ncol, rtol, atol, work, jac):
 
 
 @njit(**REFCOUNT_FREE)
-def _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac):
+def _rk_step(phase, y, f, h, p, ncol, npar, K, y_new, f_new, work, jac, pcols, pjac):
     n = y.size
     for i in range(n):
         K[0, i] = f[i]
     for s in range(1, N_STAGES):
         stage_state(s, y, h, K, work, n)
-        phase_rhs(phase, work, p, ncol, K[s], jac)
+        phase_rhs(phase, work, p, ncol, npar, K[s], jac, pcols, pjac)
     solution(y, h, K, y_new, n)
-    phase_rhs(phase, y_new, p, ncol, f_new, jac)
+    phase_rhs(phase, y_new, p, ncol, npar, f_new, jac, pcols, pjac)
     for i in range(n):
         K[N_STAGES, i] = f_new[i]
 
@@ -102,14 +103,17 @@ def _error_norm(K, h, y, y_new, rtol, atol):
 
 
 @njit(**REFCOUNT_FREE)
-def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, ncol, K, F, work, jac, m):
+def _dense_coefficients(
+    phase, y_old, y_new, f_old, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m
+):
     """Fill F[:, :m] (7 x m): coefficients of the 7th-order interpolant of the first m state
     components on the last step.  m = nx (the state without sensitivities, whose derivative
     does not depend on them) needs only the plain RHS for the three extra stages."""
     ncol_stages = ncol if m == y_old.size else 0
+    npar_stages = npar if m == y_old.size else 0
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
         stage_state(s, y_old, h, K, work, m)
-        phase_rhs(phase, work, p, ncol_stages, K[s], jac)
+        phase_rhs(phase, work, p, ncol_stages, npar_stages, K[s], jac, pcols, pjac)
     for i in range(m):
         delta = y_new[i] - y_old[i]
         F[0, i] = delta
@@ -179,6 +183,7 @@ def integrate_phase(
     y0,
     p,
     ncol,
+    pcols,
     rtol,
     atol,
     t_max,
@@ -196,7 +201,11 @@ def integrate_phase(
     """
     n = y0.size
     nx = STATE_SIZE[phase]
+    # a sensitivity run (rec_y wide enough for a packed row) records the sensitivities too
+    m_rec = n if rec_y.shape[1] >= recorded_width(n, nx) else nx
+    npar = pcols.size
     jac = np.empty((nx, nx))
+    pjac = np.empty((nx, lay.N_SENS))
     K = np.empty((N_STAGES_EXTENDED, n))
     F = np.empty((INTERPOLATOR_POWER, n))
     work = np.empty(n)
@@ -207,12 +216,12 @@ def integrate_phase(
     g_old = np.empty(N_EVENTS_MAX)
     g_new = np.empty(N_EVENTS_MAX)
     g_work = np.empty(N_EVENTS_MAX)
-    phase_rhs(phase, y, p, ncol, f, jac)
+    phase_rhs(phase, y, p, ncol, npar, f, jac, pcols, pjac)
     nfev = 1
     phase_events(phase, y, p, t0, g_old)
     h = h_start
     if h <= 0.0:
-        h = initial_step(phase, y, f, p, ncol, rtol, atol, work, jac)
+        h = initial_step(phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac)
         nfev += 1
     t = t0
     rejected = False
@@ -223,7 +232,7 @@ def integrate_phase(
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < min_step:
             return STEP_FAILED, -1, t, y, h, nfev
-        _rk_step(phase, y, f, h, p, ncol, K, y_new, f_new, work, jac)
+        _rk_step(phase, y, f, h, p, ncol, npar, K, y_new, f_new, work, jac, pcols, pjac)
         nfev += N_STAGES
         err = _error_norm(K, h, y, y_new, rtol, atol)
         if not np.isfinite(err):
@@ -248,7 +257,9 @@ def integrate_phase(
                 EVENT_DIRECTION[phase, e], g_old[e], g_new[e]
             ):
                 if not dense_ready:
-                    _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, n)
+                    _dense_coefficients(
+                        phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, n
+                    )
                     nfev += 3
                     dense_ready = True
                 x = _locate(phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
@@ -256,10 +267,27 @@ def integrate_phase(
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0
         if dt_out > 0.0:
-            if not dense_ready:  # samples need the state only, not its sensitivities
-                _dense_coefficients(phase, y, y_new, f, f_new, h, p, ncol, K, F, work, jac, nx)
+            if not dense_ready:  # samples need the state, and its sensitivities if recorded
+                _dense_coefficients(
+                    phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m_rec
+                )
                 nfev += 3
-            _record(phase, t, h, x_end, dt_out, F, y, nx, rec_t, rec_y, rec_phase, rec_count, work)
+            _record(
+                phase,
+                t,
+                h,
+                x_end,
+                dt_out,
+                F,
+                y,
+                m_rec,
+                ncol,
+                rec_t,
+                rec_y,
+                rec_phase,
+                rec_count,
+                work,
+            )
         if first_event >= 0:
             y_event = np.empty(n)
             dense_eval(F, y, x_event, y_event, n)
@@ -274,19 +302,32 @@ def integrate_phase(
     return HIT_TIME_LIMIT, -1, t, y, h, nfev
 
 
+@njit(cache=True, error_model="numpy")
+def recorded_width(n, nx):
+    """Width of a recorded row that carries sensitivities: [x (nx), dx/dq (nx x ncol,
+    row-major), dt/dq (ncol)] for the augmented size n = nx (1 + ncol)."""
+    return n + (n - nx) // nx
+
+
 @njit(**REFCOUNT_FREE)
-def _record(phase, t, h, x_end, dt_out, F, y_old, nx, rec_t, rec_y, rec_phase, rec_count, work):
-    """Append dense samples at multiples of dt_out inside (t, t + x_end h]."""
+def _record(
+    phase, t, h, x_end, dt_out, F, y_old, m, ncol, rec_t, rec_y, rec_phase, rec_count, work
+):
+    """Append dense samples at multiples of dt_out inside (t, t + x_end h]: the first m
+    components of the augmented state, and (m > nx) dt/dq = 0 of a sample at a fixed time."""
     k = np.floor(t / dt_out) + 1.0
     while True:
         ts = k * dt_out
         if ts > t + x_end * h or rec_count[0] >= rec_t.size:
             break
-        dense_eval(F, y_old, (ts - t) / h, work, nx)
+        dense_eval(F, y_old, (ts - t) / h, work, m)
         i = rec_count[0]
         rec_t[i] = ts
         rec_phase[i] = phase
-        for j in range(nx):
+        for j in range(m):
             rec_y[i, j] = work[j]
+        if m == y_old.size:
+            for c in range(ncol):
+                rec_y[i, m + c] = 0.0
         rec_count[0] += 1
         k += 1.0

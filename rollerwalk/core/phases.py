@@ -11,7 +11,8 @@ their callers (``inline="always"``) so that, where the phase is known, the dispa
 Runge-Kutta step the phase is a run-time argument (a branch per stage).
 
 An augmented state is ``[x, Phi]``: the phase state x (4 or 6) followed, when ``ncol > 0``,
-by the row-major sensitivity matrix Phi = dx/du (n x ncol) of the variational equations.
+by the row-major sensitivity matrix Phi (n x ncol) of the variational equations: dx/du for
+the initial state's columns, then dx/dp for ``npar`` parameter columns (the fit's gradient).
 """
 
 from __future__ import annotations
@@ -20,9 +21,9 @@ import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from ..generated.double_support import ds_events, ds_jacobian, ds_rhs
-from ..generated.flight import fl_events, fl_jacobian, fl_rhs
-from ..generated.single_support import ss_events, ss_jacobian, ss_rhs
+from ..generated.double_support import ds_events, ds_jacobian, ds_parameter_jacobian, ds_rhs
+from ..generated.flight import fl_events, fl_jacobian, fl_parameter_jacobian, fl_rhs
+from ..generated.single_support import ss_events, ss_jacobian, ss_parameter_jacobian, ss_rhs
 
 SS1, DS, SS2, FL = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2, lay.PHASE_FL
 PHASE_NAMES = lay.PHASE_NAMES
@@ -71,29 +72,42 @@ EVENT_ARMED, EVENT_NEXT, EVENT_DIRECTION, EVENT_OUTCOME = _event_tables()
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def phase_rhs(phase, y, p, ncol, out, jac):
-    """d/dt of the augmented state ``y`` of ``phase``; ``jac`` is an (n, n) work array."""
+def phase_rhs(phase, y, p, ncol, npar, out, jac, pcols, pjac):
+    """d/dt of the augmented state ``y`` of ``phase``; ``jac`` (n, n) and ``pjac`` (n, N_SENS)
+    are work arrays.  The last ``npar`` of the ``ncol`` sensitivity columns are parameter
+    sensitivities dx/dp for the SENS_* columns ``pcols``: their rates have the inhomogeneous
+    term df/dp."""
     if phase == DS:
         n = lay.N_DS
         ds_rhs(y, p, out)
         if ncol > 0:
             ds_jacobian(y, p, jac)
+        if npar > 0:
+            ds_parameter_jacobian(y, p, pjac)
     elif phase == FL:
         n = lay.N_FL
         fl_rhs(y, p, out)
         if ncol > 0:
             fl_jacobian(y, p, jac)
+        if npar > 0:
+            fl_parameter_jacobian(y, p, pjac)
     else:
         n = lay.N_SS
         ss_rhs(y, p, out)
         if ncol > 0:
             ss_jacobian(y, p, jac)
+        if npar > 0:
+            ss_parameter_jacobian(y, p, pjac)
     for i in range(n):
         for c in range(ncol):
             acc = 0.0
             for k in range(n):
                 acc += jac[i, k] * y[n + k * ncol + c]
             out[n + i * ncol + c] = acc
+    first = ncol - npar
+    for i in range(n):
+        for j in range(npar):
+            out[n + i * ncol + first + j] += pjac[i, pcols[j]]
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -16,9 +16,18 @@ from numba import njit
 from ..generated import layout as lay
 from ..generated.double_support import ds_energy, ds_energy_parts
 from ..generated.flight import fl_energy, fl_energy_parts
-from ..generated.limb import limb_outputs, swing_limb_state
+from ..generated.limb import (
+    limb_outputs,
+    limb_outputs_jacobian,
+    limb_outputs_parameter_jacobian,
+    swing_limb_state,
+)
 from ..generated.single_support import ss_energy, ss_energy_parts
-from ..generated.transitions import liftoff_reset
+from ..generated.transitions import (
+    liftoff_reset,
+    liftoff_reset_jacobian,
+    liftoff_reset_parameter_jacobian,
+)
 from .phases import DS, FL, SS1
 
 #: Columns of :attr:`Trajectory.data` and their units (derive/layout.py TRAJECTORY_COLUMNS).
@@ -120,3 +129,77 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         out[i, lay.COL_KINETIC_ENERGY : lay.COL_KINETIC_ENERGY + lay.N_ENERGY_PARTS] = energy
         out[i, lay.COL_TOTAL_ENERGY] = total
     return out
+
+
+@njit(cache=True, error_model="numpy")
+def _limb_force(limb, d_limb, p, pcols, out, d_out, column):
+    """Fx, Fy of a limb in contact (state ``limb``, total derivative ``d_limb`` (4, npar))
+    into out[column : column + 2] and their derivatives into d_out[column : column + 2]."""
+    values = np.empty(lay.N_LIMB_OUTPUTS)
+    jac = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SS))
+    jac_p = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SENS))
+    limb_outputs(limb, p, values)
+    limb_outputs_jacobian(limb, p, jac)
+    limb_outputs_parameter_jacobian(limb, p, jac_p)
+    for k, output in enumerate((lay.LIMB_FX, lay.LIMB_FY)):
+        out[column + k] = values[output]
+        for j in range(pcols.size):
+            acc = jac_p[output, pcols[j]]
+            for m in range(lay.N_SS):
+                acc += jac[output, m] * d_limb[m, j]
+            d_out[column + k, j] = acc
+
+
+@njit(cache=True, error_model="numpy")
+def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
+    """Ground reactions of a sensitivity run's samples and their exact parameter derivatives.
+
+    Rows of ``rec_y`` are [x, dx/dq, dt/dq] (integrator.recorded_width) for the ncol columns
+    q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the
+    gait's d(unknowns)/dp, through which the unknowns' columns are chained.  Returns
+    forces (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their total
+    derivatives (count, 4, npar), and the sample times' (count, npar): zero on the dt_out
+    grid, the event time's derivative on an event's rows."""
+    npar = pcols.size
+    n_u = ncol - npar
+    forces = np.zeros((count, 4))
+    d_forces = np.zeros((count, 4, npar))
+    d_time = np.zeros((count, npar))
+    limb2 = np.empty(lay.N_SS)
+    reset_jac = np.empty((lay.N_SS, lay.N_DS))
+    reset_p = np.empty((lay.N_SS, lay.N_SENS))
+    for i in range(count):
+        phase = rec_phase[i]
+        n = lay.N_DS if phase == DS else lay.N_SS
+        x = rec_y[i, :n]
+        d_x = np.empty((n, npar))  # total dx/dp: the unknowns' columns chained through du
+        for k in range(n):
+            for j in range(npar):
+                acc = rec_y[i, n + k * ncol + n_u + j]
+                for a in range(n_u):
+                    acc += rec_y[i, n + k * ncol + a] * du[a, j]
+                d_x[k, j] = acc
+        for j in range(npar):
+            acc = rec_y[i, n + n * ncol + n_u + j]
+            for a in range(n_u):
+                acc += rec_y[i, n + n * ncol + a] * du[a, j]
+            d_time[i, j] = acc
+        if phase == FL:
+            continue
+        if phase == SS1 or phase == DS:
+            _limb_force(x[: lay.N_SS], d_x[: lay.N_SS], p, pcols, forces[i], d_forces[i], 0)
+        if phase == DS:
+            liftoff_reset(x, p, limb2)
+            liftoff_reset_jacobian(x, p, reset_jac)
+            liftoff_reset_parameter_jacobian(x, p, reset_p)
+            d_limb2 = np.empty((lay.N_SS, npar))
+            for k in range(lay.N_SS):
+                for j in range(npar):
+                    acc = reset_p[k, pcols[j]]
+                    for m in range(n):
+                        acc += reset_jac[k, m] * d_x[m, j]
+                    d_limb2[k, j] = acc
+            _limb_force(limb2, d_limb2, p, pcols, forces[i], d_forces[i], 2)
+        elif phase != SS1:
+            _limb_force(x, d_x, p, pcols, forces[i], d_forces[i], 2)
+    return forces, d_forces, d_time

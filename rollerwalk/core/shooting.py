@@ -122,6 +122,7 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
         atol,
         t_max,
         ncol,
+        np.empty(0, dtype=np.int64),
         0.0,
         rec_t,
         rec_y,
@@ -137,17 +138,25 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
     if outcome != lay.OUT_OK:
         return Residual(outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final)
     r = residual_of_run(u, speed, summary, x_final)
+    residual_jacobian(summary, phi_final, step_grad, t_final_grad, min(ncol, lay.N_UNKNOWNS), jac)
+    return Residual(outcome, r, jac, summary, x_final, phi_final)
+
+
+@njit(cache=True, error_model="numpy")
+def residual_jacobian(summary, phi_final, step_grad, t_final_grad, n_unknowns, jac):
+    """dr/d(sensitivity column) into ``jac`` (N_RESIDUALS, up to ncol columns): a column
+    c < ``n_unknowns`` is d/d(initial SS_L + c), the unknowns U_L and U_THETA_DOT (which r
+    subtracts); later columns (parameters) enter r only through the half cycle."""
     tf = summary[lay.SUM_T_FINAL]
     step = summary[lay.SUM_STEP_LENGTH]
-    # sensitivity column c is d/d(initial SS_L + c): columns U_L and U_THETA_DOT are the unknowns
-    for c in range(min(ncol, lay.N_UNKNOWNS)):
-        jac[lay.RES_L, c] = phi_final[lay.SS_L, c] - (1.0 if c == lay.U_L else 0.0)
+    for c in range(min(jac.shape[1], phi_final.shape[1])):
+        own = c < n_unknowns
+        jac[lay.RES_L, c] = phi_final[lay.SS_L, c] - (1.0 if own and c == lay.U_L else 0.0)
         jac[lay.RES_THETA_DOT, c] = phi_final[lay.SS_THETA_DOT, c] - (
-            1.0 if c == lay.U_THETA_DOT else 0.0
+            1.0 if own and c == lay.U_THETA_DOT else 0.0
         )
         jac[lay.RES_L_DOT, c] = phi_final[lay.SS_L_DOT, c]
         jac[lay.RES_SPEED, c] = (step_grad[c] * tf - step * t_final_grad[c]) / (tf * tf)
-    return Residual(outcome, r, jac, summary, x_final, phi_final)
 
 
 @njit(cache=True, error_model="numpy")
@@ -338,6 +347,7 @@ def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
         atol,
         t_max,
         ncol,
+        np.empty(0, dtype=np.int64),
         out.dt_out,
         out.rec_t,
         out.rec_y,

@@ -104,6 +104,7 @@ def simulate(
         rtol * ATOL_PER_RTOL,
         t_max,
         ncol,
+        np.empty(0, dtype=np.int64),
         dt_out,
         *out.arrays(),
         np.empty(ncol),

@@ -1,0 +1,137 @@
+"""Exact parameter sensitivities (the variational equations extended to R, K, Theta, omega)
+against central differences of independent runs: one half cycle from a fixed start, and a
+converged gait's start, half period, step length and stance forces (the fit's gradient)."""
+
+import numpy as np
+import pytest
+
+from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.data.human import PERCENT
+from rollerwalk.generated import layout as lay
+from rollerwalk.solve.sensitivity import FIELDS, gait_sensitivity
+
+RTOL = 1e-12
+#: Central-difference steps per field (m, N/m, deg, rad/s): truncation ~h^2, noise ~RTOL/h.
+STEP = dict(radius=1e-5, stiffness=0.5, angle=1e-4, retraction=1e-5)
+CASES = [
+    ("walk", dict(radius=0.3, stiffness=22000.0, angle=25.25), 1.35),
+    ("walk, retracting", dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=1.5), 1.35),
+    ("run", dict(radius=0.3, stiffness=15000.0, angle=22.0), 3.0),
+]
+
+
+def _shifted(fields, name, delta):
+    moved = dict(fields)
+    moved[name] = moved.get(name, 0.0) + delta
+    return ModelParameters(**moved)
+
+
+def _difference(run, fields, name, h):
+    """d run(params)/d field by central differences, or second-order forward ones where the
+    field cannot go below its value (retraction 0); ``run`` returns a float or an array."""
+    if fields.get(name, 0.0) - h >= 0.0:
+        return (run(_shifted(fields, name, h)) - run(_shifted(fields, name, -h))) / (2 * h)
+    values = [run(_shifted(fields, name, k * h)) for k in (0, 1, 2)]
+    return (-3 * values[0] + 4 * values[1] - values[2]) / (2 * h)
+
+
+def _half_cycle_sensitivities(params, u, kind):
+    """Final state, half period and step length derivatives of one half cycle from the
+    upright start u with respect to every SENS_* parameter (the start held fixed)."""
+    x0 = np.array([0.0, u[0], u[1], 0.0])
+    ncol = lay.N_UNKNOWNS + lay.N_SENS
+    buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
+    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
+    phi, step_grad, t_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol), np.empty(ncol)
+    outcome, _ = half_cycle(
+        x0,
+        params.to_array(),
+        lay.GAIT_NAMES.index(kind),
+        RTOL,
+        RTOL * 1e-2,
+        10.0,
+        ncol,
+        np.arange(lay.N_SENS, dtype=np.int64),
+        0.0,
+        *buffers,
+        summary,
+        x_final,
+        phi,
+        step_grad,
+        t_grad,
+    )
+    assert outcome == lay.OUT_OK
+    first = lay.N_UNKNOWNS
+    return phi[:, first:], t_grad[first:], step_grad[first:]
+
+
+@pytest.mark.parametrize("label, fields, speed", CASES, ids=[c[0] for c in CASES])
+def test_half_cycle_parameter_sensitivities_match_central_differences(label, fields, speed):
+    kind = "run" if label == "run" else "walk"
+    fields = dict(fields)
+    gait = solve(ModelParameters(**fields), speed, rtol=RTOL, gait=kind, dt_out=0.0)
+    assert gait.converged, gait.failure_message
+    u = (gait.initial_L, gait.initial_theta_dot)
+    phi, t_grad, step_grad = _half_cycle_sensitivities(gait.params, u, kind)
+    for column, name in enumerate(FIELDS):
+        scale = np.pi / 180 if name == "angle" else 1.0  # p's Theta is in rad
+
+        def final(params):
+            half = simulate(params, *u, rtol=RTOL, dt_out=0.0, gait=kind)
+            return np.concatenate([half.final_state, [half.half_period, half.step_length]])
+
+        numeric = _difference(final, fields, name, STEP[name]) / scale
+        exact = np.concatenate([phi[:, column], [t_grad[column], step_grad[column]]])
+        np.testing.assert_allclose(
+            exact, numeric, rtol=1e-5, atol=1e-7 * max(1.0, np.abs(numeric).max())
+        )
+
+
+@pytest.mark.parametrize(
+    "names", [("stiffness", "angle"), ("stiffness", "angle", "radius", "retraction")]
+)
+def test_gait_sensitivities_match_central_differences_of_solved_gaits(names):
+    """du*/dp through the shooter's residual, and the stance curves on % stance as the fit
+    reads them (np.interp of Gait.stance()), against re-solved neighbouring gaits."""
+    fields = dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=0.5)
+    gait = solve(ModelParameters(**fields), 1.35, rtol=RTOL)
+    sens = gait_sensitivity(gait, names, rtol=RTOL)
+    fx, fy, d_fx, d_fy = sens.curves(PERCENT)
+    stance = gait.stance()
+    # the run with sensitivities steps differently: its curves agree to the tolerance
+    np.testing.assert_allclose(fx, np.interp(PERCENT, stance["percent"], stance["fx"]), atol=1e-6)
+    np.testing.assert_allclose(fy, np.interp(PERCENT, stance["percent"], stance["fy"]), atol=1e-6)
+    for column, name in enumerate(names):
+
+        def measures(params):
+            g = solve(params, 1.35, rtol=RTOL)
+            assert g.converged
+            s = g.stance()
+            return np.concatenate(
+                [
+                    [g.initial_L, g.initial_theta_dot, g.half_period, g.step_length, g.cadence],
+                    np.interp(PERCENT, s["percent"], s["fx"]),
+                    np.interp(PERCENT, s["percent"], s["fy"]),
+                ]
+            )
+
+        numeric = _difference(measures, fields, name, STEP[name])
+        scalars = [
+            *sens.d_initial[:, column],
+            sens.d_half_period[column],
+            sens.d_step_length[column],
+            sens.d_cadence[column],
+        ]
+        np.testing.assert_allclose(scalars, numeric[:5], rtol=1e-5, atol=1e-9)
+        # the interpolant has a kink where a sample crosses a % point: differences whose
+        # steps move a sample across it average two slopes, so those points are left out
+        reach = 2 * STEP[name] * np.abs(sens.d_percent[:, column]).max()
+        clear = np.abs(PERCENT[:, None] - sens.percent[None, :]).min(axis=1) > reach
+        assert clear.sum() > 0.9 * PERCENT.size
+        m = PERCENT.size
+        for exact, numeric_curve in ((d_fx, numeric[5 : 5 + m]), (d_fy, numeric[5 + m :])):
+            scale = np.abs(numeric_curve).max()
+            np.testing.assert_allclose(
+                exact[clear, column], numeric_curve[clear], atol=1e-5 * scale
+            )
