@@ -264,7 +264,7 @@ def _half_cycle_call(params, speed):
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
     buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-    empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty(0))
+    empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty((3, 0)))
 
     def call():
         half_cycle(
@@ -277,6 +277,7 @@ def _half_cycle_call(params, speed):
             0,
             np.empty(0, np.int64),
             0.0,
+            np.empty(0),
             *buffers,
             summary,
             x_final,

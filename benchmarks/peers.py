@@ -54,6 +54,7 @@ def _rollerwalk(x0, p, t_end):
     @numba.njit
     def loop(n, x0, p, t_end, rec_t, rec_y, rec_phase, rec_count):
         no_parameters = np.empty(0, dtype=np.int64)
+        no_times = np.empty(0)
         for _ in range(n):
             status, _, t, y, _, nfev = integrate_phase(
                 SS1,
@@ -68,6 +69,7 @@ def _rollerwalk(x0, p, t_end):
                 t_end,
                 -1.0,
                 0.0,
+                no_times,
                 rec_t,
                 rec_y,
                 rec_phase,

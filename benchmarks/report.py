@@ -126,6 +126,7 @@ def markdown(results) -> str:
         "",
         *_retraction_lines(results.get("retraction")),
         *_peer_lines(results.get("peers")),
+        *_fit_lines(results.get("fit")),
         "## Start-up of `python -m rollerwalk.shoot --json`",
         "",
         f"Warm cache: **{s['warm_cache_s']:.2f} s** (target <= {TARGETS['warm_start_s']} s: "
@@ -198,6 +199,42 @@ def _retraction_lines(r) -> list[str]:
         f"map per point **{_met(r['map_time_per_point_ratio'])}**. The "
         "retracting gait is a different gait (other step length and RHS count), so the half "
         "cycle is compared per RHS evaluation as well as in total.",
+        "",
+    ]
+    return lines
+
+
+def _fit_lines(r) -> list[str]:
+    """The fit's time, default against the first version (target: >= 5x at equal or lower
+    objective)."""
+    if not r:
+        return []
+    from .fits import BASELINE, DEFAULT
+
+    lines = [
+        "## Fit time (no intervals), interleaved",
+        "",
+        "| trial | configuration | median / min | cost | K (N/m) | Theta (deg) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for trial, t in r.items():
+        for name, c in t["configurations"].items():
+            lines.append(
+                f"| {trial} | {name} | {c['median_s']:.3f} / {c['min_s']:.3f} s | "
+                f"{c['cost']:.9f} | {c['stiffness']:.1f} | {c['angle']:.4f} |"
+            )
+    met = all(t["speedup"] >= 5.0 and t["cost_change"] <= 0.0 for t in r.values())
+    lines += [
+        "",
+        f"Target: the default ({DEFAULT}) >= 5x faster than the {BASELINE} at equal or lower "
+        "cost: "
+        + ", ".join(
+            f"{trial} {t['speedup']:.1f}x, cost {t['cost_change']:+.1e}" for trial, t in r.items()
+        )
+        + f": **{'met' if met else 'missed'}**. Most of the gain is the coarse grid, which "
+        "the gradient refinement affords (it enters a band the grid steps over, and ends on "
+        "the band's edge rather than near it); Nelder-Mead on the same coarse grid is in the "
+        "last row.",
         "",
     ]
     return lines

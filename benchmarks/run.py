@@ -24,6 +24,7 @@ STUDIES = {
     "map": "bench_map",
     "retraction": "bench_retraction",
     "peers": "peers.bench_peers",
+    "fit": "fits.bench_fit",
     "startup": "bench_startup",
     "profile": "bench_profile",
 }
@@ -71,10 +72,23 @@ def main(argv=None) -> int:
         default=ROOT / "docs" / "benchmarks.md",
         help="where to write the report (default: docs/benchmarks.md)",
     )
+    parser.add_argument(
+        "--only",
+        nargs="+",
+        choices=list(STUDIES),
+        help="re-run only these studies, keeping the others' results from --json",
+    )
     args = parser.parse_args(argv)
     from .report import markdown
 
-    results = measure_all()
+    if args.only:
+        results = json.loads(args.json.read_text())
+        fresh = measure_all(args.only)
+        for name in args.only:
+            results[name] = fresh[name]
+            results["host"][name] = fresh["host"][name]
+    else:
+        results = measure_all()
     args.json.write_text(json.dumps(results, indent=2) + "\n")
     args.markdown.write_text(markdown(results))
     print(markdown(results))

@@ -92,6 +92,7 @@ def test_time_limit_is_not_overshot():
         0.01,
         0.05,
         0.0,
+        np.empty(0),
         *no_recording,
     )
     assert status == HIT_TIME_LIMIT and t == pytest.approx(0.01, abs=1e-15)

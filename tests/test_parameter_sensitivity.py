@@ -1,6 +1,7 @@
 """Exact parameter sensitivities (the variational equations extended to R, K, Theta, omega)
 against central differences of independent runs: one half cycle from a fixed start, and a
-converged gait's start, half period, step length and stance forces (the fit's gradient)."""
+converged gait's start, half period, step length and stance forces at the % points (the fit's
+curves and gradient), which are checked against a finely sampled trajectory."""
 
 import numpy as np
 import pytest
@@ -9,7 +10,7 @@ from rollerwalk import ModelParameters, simulate, solve
 from rollerwalk.core.hybrid import half_cycle
 from rollerwalk.data.human import PERCENT
 from rollerwalk.generated import layout as lay
-from rollerwalk.solve.sensitivity import FIELDS, gait_sensitivity
+from rollerwalk.solve.sensitivity import FIELDS, stance_curves
 
 RTOL = 1e-12
 #: Central-difference steps per field (m, N/m, deg, rad/s): truncation ~h^2, noise ~RTOL/h.
@@ -43,7 +44,7 @@ def _half_cycle_sensitivities(params, u, kind):
     ncol = lay.N_UNKNOWNS + lay.N_SENS
     buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-    phi, step_grad, t_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol), np.empty(ncol)
+    phi, step_grad, t_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol), np.empty((3, ncol))
     outcome, _ = half_cycle(
         x0,
         params.to_array(),
@@ -54,6 +55,7 @@ def _half_cycle_sensitivities(params, u, kind):
         ncol,
         np.arange(lay.N_SENS, dtype=np.int64),
         0.0,
+        np.empty(0),
         *buffers,
         summary,
         x_final,
@@ -63,7 +65,7 @@ def _half_cycle_sensitivities(params, u, kind):
     )
     assert outcome == lay.OUT_OK
     first = lay.N_UNKNOWNS
-    return phi[:, first:], t_grad[first:], step_grad[first:]
+    return phi[:, first:], t_grad[lay.SUM_T_FINAL, first:], step_grad[first:]
 
 
 @pytest.mark.parametrize("label, fields, speed", CASES, ids=[c[0] for c in CASES])
@@ -88,33 +90,38 @@ def test_half_cycle_parameter_sensitivities_match_central_differences(label, fie
         )
 
 
+def test_stance_curves_are_the_trajectory_at_the_percent_points():
+    """The curves sampled exactly at % stance against a finely sampled trajectory (0.1 ms)
+    interpolated there: linear interpolation errs by ~F'' dt^2 / 8, under 0.01 N here."""
+    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35, dt_out=1e-4)
+    curves = stance_curves(gait, PERCENT)
+    stance = gait.stance()
+    for exact, component in ((curves.fx, "fx"), (curves.fy, "fy")):
+        fine = np.interp(PERCENT, stance["percent"], stance[component])
+        np.testing.assert_allclose(exact, fine, atol=1e-2)
+
+
 @pytest.mark.parametrize(
     "names", [("stiffness", "angle"), ("stiffness", "angle", "radius", "retraction")]
 )
 def test_gait_sensitivities_match_central_differences_of_solved_gaits(names):
-    """du*/dp through the shooter's residual, and the stance curves on % stance as the fit
-    reads them (np.interp of Gait.stance()), against re-solved neighbouring gaits."""
+    """du*/dp through the shooter's residual, and the stance curves at the % points (their
+    times move with the gait), against re-solved neighbouring gaits."""
     fields = dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=0.5)
-    gait = solve(ModelParameters(**fields), 1.35, rtol=RTOL)
-    sens = gait_sensitivity(gait, names, rtol=RTOL)
-    fx, fy, d_fx, d_fy = sens.curves(PERCENT)
-    stance = gait.stance()
+    gait = solve(ModelParameters(**fields), 1.35, rtol=RTOL, dt_out=0.0)
+    sens = stance_curves(gait, PERCENT, names, rtol=RTOL)
+    plain = stance_curves(gait, PERCENT, rtol=RTOL)
     # the run with sensitivities steps differently: its curves agree to the tolerance
-    np.testing.assert_allclose(fx, np.interp(PERCENT, stance["percent"], stance["fx"]), atol=1e-6)
-    np.testing.assert_allclose(fy, np.interp(PERCENT, stance["percent"], stance["fy"]), atol=1e-6)
+    np.testing.assert_allclose(sens.fx, plain.fx, atol=1e-6)
+    np.testing.assert_allclose(sens.fy, plain.fy, atol=1e-6)
     for column, name in enumerate(names):
 
         def measures(params):
-            g = solve(params, 1.35, rtol=RTOL)
+            g = solve(params, 1.35, rtol=RTOL, dt_out=0.0)
             assert g.converged
-            s = g.stance()
-            return np.concatenate(
-                [
-                    [g.initial_L, g.initial_theta_dot, g.half_period, g.step_length, g.cadence],
-                    np.interp(PERCENT, s["percent"], s["fx"]),
-                    np.interp(PERCENT, s["percent"], s["fy"]),
-                ]
-            )
+            c = stance_curves(g, PERCENT, rtol=RTOL)
+            scalars = [g.initial_L, g.initial_theta_dot, g.half_period, g.step_length, g.cadence]
+            return np.concatenate([scalars, c.fx, c.fy])
 
         numeric = _difference(measures, fields, name, STEP[name])
         scalars = [
@@ -124,14 +131,10 @@ def test_gait_sensitivities_match_central_differences_of_solved_gaits(names):
             sens.d_cadence[column],
         ]
         np.testing.assert_allclose(scalars, numeric[:5], rtol=1e-5, atol=1e-9)
-        # the interpolant has a kink where a sample crosses a % point: differences whose
-        # steps move a sample across it average two slopes, so those points are left out
-        reach = 2 * STEP[name] * np.abs(sens.d_percent[:, column]).max()
-        clear = np.abs(PERCENT[:, None] - sens.percent[None, :]).min(axis=1) > reach
-        assert clear.sum() > 0.9 * PERCENT.size
         m = PERCENT.size
-        for exact, numeric_curve in ((d_fx, numeric[5 : 5 + m]), (d_fy, numeric[5 + m :])):
+        for exact, numeric_curve in (
+            (sens.d_fx, numeric[5 : 5 + m]),
+            (sens.d_fy, numeric[5 + m :]),
+        ):
             scale = np.abs(numeric_curve).max()
-            np.testing.assert_allclose(
-                exact[clear, column], numeric_curve[clear], atol=1e-5 * scale
-            )
+            np.testing.assert_allclose(exact[:, column], numeric_curve, atol=1e-5 * scale)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
 from ..data.human import DataError, load
+from ..data.objective import REFINEMENTS
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
 from ..model.parameters import ParameterError
 from .common import Parser, exit_cli, strict_json
@@ -80,6 +81,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     )
     add("--height", type=float, default=1.0, help="model height H (m)")
     add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
+    add(
+        "--refinement",
+        choices=REFINEMENTS,
+        default=REFINEMENTS[0],
+        help="how the best grid gait is refined: Gauss-Newton on the exact gradient (default) "
+        "or Nelder-Mead (the first version's, for comparison; use with --grid 25)",
+    )
     add(
         "--bootstrap",
         type=int,
@@ -159,6 +167,7 @@ def _fit_options(args) -> dict:
         fit_retraction=args.fit_retraction,
         height=args.height,
         grid_points=args.grid,
+        method=args.refinement,
         intervals=not args.no_intervals,
         bootstrap=args.bootstrap,
         workers=args.workers,

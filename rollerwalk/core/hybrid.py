@@ -89,6 +89,9 @@ from .phases import (
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
 NCOL_FULL = lay.N_SS - lay.SS_L
+#: Rows of ``time_grad``: the summary's event times, touchdown, lift-off and the final time.
+N_EVENT_TIMES = 3
+assert (lay.SUM_T_TOUCHDOWN, lay.SUM_T_LIFTOFF, lay.SUM_T_FINAL) == (0, 1, 2)
 
 
 @njit(cache=True, error_model="numpy")
@@ -242,6 +245,7 @@ def half_cycle(
     ncol,
     pcols,
     dt_out,
+    sample_times,
     rec_t,
     rec_y,
     rec_phase,
@@ -250,7 +254,7 @@ def half_cycle(
     x_final,
     phi_final,
     step_grad,
-    t_final_grad,
+    time_grad,
 ):
     """Run one half cycle of ``gait`` (GAIT_WALK or GAIT_RUN) from the upright state ``x0``
     of limb 1.
@@ -258,9 +262,11 @@ def half_cycle(
     Writes ``summary`` (layout ``SUM_*``: limb 2's touchdown, limb 1's lift-off or take-off
     and the final time in s, step length in m, RHS evaluations, theta1 when limb 1 leaves the
     ground in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
-    sensitivities ``phi_final`` (4, ncol), ``step_grad`` and ``t_final_grad`` (ncol,) with
-    respect to the initial (L, theta_dot, L_dot) (the first ncol - pcols.size of them) and
-    the parameters of the SENS_* columns ``pcols``.  Returns (Outcome code, phase reached).
+    sensitivities ``phi_final`` (4, ncol), ``step_grad`` (ncol,) and ``time_grad``
+    (N_EVENT_TIMES, ncol: touchdown, lift-off, final time) with respect to the initial (L,
+    theta_dot, L_dot) (the first ncol - pcols.size of them) and the parameters of the SENS_*
+    columns ``pcols``.  Samples: every ``dt_out`` s with the event rows, or (dt_out = 0) at
+    the sorted ``sample_times`` alone, one row each.  Returns (Outcome code, phase reached).
     """
     summary[:] = np.nan
     if not start_is_valid(x0, p, gait):
@@ -290,6 +296,7 @@ def half_cycle(
                 ncol,
                 pcols,
                 dt_out,
+                sample_times,
                 rec_t,
                 rec_y,
                 rec_phase,
@@ -298,7 +305,7 @@ def half_cycle(
                 x_final,
                 phi_final,
                 step_grad,
-                t_final_grad,
+                time_grad,
             )
         else:
             code, state, following = _run_phase(
@@ -312,6 +319,7 @@ def half_cycle(
                 ncol,
                 pcols,
                 dt_out,
+                sample_times,
                 rec_t,
                 rec_y,
                 rec_phase,
@@ -320,7 +328,7 @@ def half_cycle(
                 x_final,
                 phi_final,
                 step_grad,
-                t_final_grad,
+                time_grad,
             )
         if code != lay.OUT_OK or following == END_OF_HALF_CYCLE:
             return code, phase
@@ -350,6 +358,7 @@ def _run_phase(
     ncol,
     pcols,
     dt_out,
+    sample_times,
     rec_t,
     rec_y,
     rec_phase,
@@ -358,7 +367,7 @@ def _run_phase(
     x_final,
     phi_final,
     step_grad,
-    t_final_grad,
+    time_grad,
 ):
     """Integrate ``phase`` from ``state`` = (t, augmented y, next step size, RHS evaluations)
     to the first armed guard and carry state and sensitivities across the transition it
@@ -378,6 +387,7 @@ def _run_phase(
         t_max,
         h,
         dt_out,
+        sample_times,
         rec_t,
         rec_y,
         rec_phase,
@@ -425,10 +435,14 @@ def _run_phase(
         summary[lay.SUM_T_FINAL] = t
         x_final[:] = x
         for c in range(ncol):
-            t_final_grad[c] = dt[c]
+            time_grad[lay.SUM_T_FINAL, c] = dt[c]
             for k in range(lay.N_SS):
                 phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
         return lay.OUT_OK, (t, y, h, nfev), following
+    if following == DS or phase == FL:  # limb 2 touches down
+        time_grad[lay.SUM_T_TOUCHDOWN, :] = dt
+    else:  # limb 1 leaves the ground
+        time_grad[lay.SUM_T_LIFTOFF, :] = dt
     if following == DS:  # touchdown from single support
         summary[lay.SUM_T_TOUCHDOWN] = t
         summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)

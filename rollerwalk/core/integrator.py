@@ -189,6 +189,7 @@ def integrate_phase(
     t_max,
     h_start,
     dt_out,
+    sample_times,
     rec_t,
     rec_y,
     rec_phase,
@@ -197,7 +198,8 @@ def integrate_phase(
     """Integrate ``phase`` from (t0, y0) to the first event armed in it for ``gait``.
 
     Returns (status, event index, t_event, y_event, next step size, RHS evaluations).  When
-    ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays.
+    ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays,
+    else at the sorted ``sample_times`` (row i at sample_times[i]).
     """
     n = y0.size
     nx = STATE_SIZE[phase]
@@ -266,7 +268,9 @@ def integrate_phase(
                 if x < x_event:
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0
-        if dt_out > 0.0:
+        if dt_out > 0.0 or (
+            rec_count[0] < sample_times.size and sample_times[rec_count[0]] <= t + x_end * h
+        ):
             if not dense_ready:  # samples need the state, and its sensitivities if recorded
                 _dense_coefficients(
                     phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m_rec
@@ -278,6 +282,7 @@ def integrate_phase(
                 h,
                 x_end,
                 dt_out,
+                sample_times,
                 F,
                 y,
                 m_rec,
@@ -311,17 +316,25 @@ def recorded_width(n, nx):
 
 @njit(**REFCOUNT_FREE)
 def _record(
-    phase, t, h, x_end, dt_out, F, y_old, m, ncol, rec_t, rec_y, rec_phase, rec_count, work
+    phase, t, h, x_end, dt_out, times, F, y_old, m, ncol, rec_t, rec_y, rec_phase, rec_count, work
 ):
-    """Append dense samples at multiples of dt_out inside (t, t + x_end h]: the first m
-    components of the augmented state, and (m > nx) dt/dq = 0 of a sample at a fixed time."""
-    k = np.floor(t / dt_out) + 1.0
-    while True:
-        ts = k * dt_out
-        if ts > t + x_end * h or rec_count[0] >= rec_t.size:
+    """Append dense samples inside (t, t + x_end h]: at multiples of dt_out > 0, or else at
+    the next of the sorted ``times`` (row i holds times[i]; a time before t, e.g. 0 at the
+    start, is taken on the first step).  A row holds the first m components of the augmented
+    state, and (m > nx) dt/dq = 0 of a sample at a fixed time."""
+    on_grid = dt_out > 0.0
+    k = np.floor(t / dt_out) + 1.0 if on_grid else 0.0
+    while rec_count[0] < rec_t.size:
+        i = rec_count[0]
+        if on_grid:
+            ts = k * dt_out
+        elif i < times.size:
+            ts = times[i]
+        else:
+            break
+        if ts > t + x_end * h:
             break
         dense_eval(F, y_old, (ts - t) / h, work, m)
-        i = rec_count[0]
         rec_t[i] = ts
         rec_phase[i] = phase
         for j in range(m):

@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from ..generated.double_support import ds_energy, ds_energy_parts
+from ..generated.double_support import ds_energy, ds_energy_parts, ds_rhs
 from ..generated.flight import fl_energy, fl_energy_parts
 from ..generated.limb import (
     limb_outputs,
@@ -22,7 +22,7 @@ from ..generated.limb import (
     limb_outputs_parameter_jacobian,
     swing_limb_state,
 )
-from ..generated.single_support import ss_energy, ss_energy_parts
+from ..generated.single_support import ss_energy, ss_energy_parts, ss_rhs
 from ..generated.transitions import (
     liftoff_reset,
     liftoff_reset_jacobian,
@@ -132,9 +132,11 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
 
 
 @njit(cache=True, error_model="numpy")
-def _limb_force(limb, d_limb, p, pcols, out, d_out, column):
-    """Fx, Fy of a limb in contact (state ``limb``, total derivative ``d_limb`` (4, npar))
-    into out[column : column + 2] and their derivatives into d_out[column : column + 2]."""
+def _limb_force(limb, d_limb, limb_rate, p, pcols, row, column, forces, d_forces, rates):
+    """Fx, Fy of a limb in contact (state ``limb``, its total derivative ``d_limb`` (4, npar)
+    and time derivative ``limb_rate``) into forces[row, column : column + 2], their
+    parameter derivatives into d_forces[row, column : column + 2] and their rates (N/s)
+    into rates[row, column : column + 2]."""
     values = np.empty(lay.N_LIMB_OUTPUTS)
     jac = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SS))
     jac_p = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SENS))
@@ -142,30 +144,39 @@ def _limb_force(limb, d_limb, p, pcols, out, d_out, column):
     limb_outputs_jacobian(limb, p, jac)
     limb_outputs_parameter_jacobian(limb, p, jac_p)
     for k, output in enumerate((lay.LIMB_FX, lay.LIMB_FY)):
-        out[column + k] = values[output]
+        forces[row, column + k] = values[output]
+        rate = 0.0
+        for m in range(lay.N_SS):
+            rate += jac[output, m] * limb_rate[m]
+        rates[row, column + k] = rate
         for j in range(pcols.size):
             acc = jac_p[output, pcols[j]]
             for m in range(lay.N_SS):
                 acc += jac[output, m] * d_limb[m, j]
-            d_out[column + k, j] = acc
+            d_forces[row, column + k, j] = acc
 
 
 @njit(cache=True, error_model="numpy")
 def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
-    """Ground reactions of a sensitivity run's samples and their exact parameter derivatives.
+    """Ground reactions of a sensitivity run's samples, their rates and their exact
+    parameter derivatives.
 
     Rows of ``rec_y`` are [x, dx/dq, dt/dq] (integrator.recorded_width) for the ncol columns
-    q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the
-    gait's d(unknowns)/dp, through which the unknowns' columns are chained.  Returns
-    forces (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their total
-    derivatives (count, 4, npar), and the sample times' (count, npar): zero on the dt_out
-    grid, the event time's derivative on an event's rows."""
+    q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the gait's
+    d(unknowns)/dp, through which the unknowns' columns are chained.  Returns forces
+    (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their time derivatives along
+    the trajectory (count, 4; N/s), their total parameter derivatives at the sample's time
+    (count, 4, npar), and the sample times' (count, npar): zero at a requested time, the
+    event time's derivative on an event's rows."""
     npar = pcols.size
     n_u = ncol - npar
     forces = np.zeros((count, 4))
+    rates = np.zeros((count, 4))
     d_forces = np.zeros((count, 4, npar))
     d_time = np.zeros((count, npar))
     limb2 = np.empty(lay.N_SS)
+    limb2_rate = np.empty(lay.N_SS)
+    rate = np.empty(lay.N_DS)
     reset_jac = np.empty((lay.N_SS, lay.N_DS))
     reset_p = np.empty((lay.N_SS, lay.N_SENS))
     for i in range(count):
@@ -186,20 +197,30 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
             d_time[i, j] = acc
         if phase == FL:
             continue
+        if phase == DS:
+            ds_rhs(x, p, rate)
+        else:
+            ss_rhs(x, p, rate[: lay.N_SS])
         if phase == SS1 or phase == DS:
-            _limb_force(x[: lay.N_SS], d_x[: lay.N_SS], p, pcols, forces[i], d_forces[i], 0)
+            _limb_force(
+                x[: lay.N_SS], d_x[: lay.N_SS], rate, p, pcols, i, 0, forces, d_forces, rates
+            )
         if phase == DS:
             liftoff_reset(x, p, limb2)
             liftoff_reset_jacobian(x, p, reset_jac)
             liftoff_reset_parameter_jacobian(x, p, reset_p)
             d_limb2 = np.empty((lay.N_SS, npar))
             for k in range(lay.N_SS):
+                acc_rate = 0.0
+                for m in range(n):
+                    acc_rate += reset_jac[k, m] * rate[m]
+                limb2_rate[k] = acc_rate
                 for j in range(npar):
                     acc = reset_p[k, pcols[j]]
                     for m in range(n):
                         acc += reset_jac[k, m] * d_x[m, j]
                     d_limb2[k, j] = acc
-            _limb_force(limb2, d_limb2, p, pcols, forces[i], d_forces[i], 2)
+            _limb_force(limb2, d_limb2, limb2_rate, p, pcols, i, 2, forces, d_forces, rates)
         elif phase != SS1:
-            _limb_force(x, d_x, p, pcols, forces[i], d_forces[i], 2)
-    return forces, d_forces, d_time
+            _limb_force(x, d_x, rate, p, pcols, i, 2, forces, d_forces, rates)
+    return forces, rates, d_forces, d_time

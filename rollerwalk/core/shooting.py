@@ -39,7 +39,7 @@ from numba import njit
 from ..generated import layout as lay
 from ..generated.limb import slack_length
 from ..generated.transitions import upright_start
-from .hybrid import half_cycle
+from .hybrid import N_EVENT_TIMES, half_cycle
 
 #: One search from one start: converged, u (N_UNKNOWNS,), |r|, iterations, failure (OK or the
 #: outcome code of the last failed trial) and dr/du (N_RESIDUALS, N_UNKNOWNS) at u.
@@ -113,7 +113,7 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
     x_final = np.empty(lay.N_SS)
     phi_final = np.empty((lay.N_SS, ncol))
     step_grad = np.empty(ncol)
-    t_final_grad = np.empty(ncol)
+    time_grad = np.empty((N_EVENT_TIMES, ncol))
     outcome, _ = half_cycle(
         x0,
         p,
@@ -124,6 +124,7 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
         ncol,
         np.empty(0, dtype=np.int64),
         0.0,
+        np.empty(0),
         rec_t,
         rec_y,
         rec_phase,
@@ -132,13 +133,15 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
         x_final,
         phi_final,
         step_grad,
-        t_final_grad,
+        time_grad,
     )
     jac = np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan)
     if outcome != lay.OUT_OK:
         return Residual(outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final)
     r = residual_of_run(u, speed, summary, x_final)
-    residual_jacobian(summary, phi_final, step_grad, t_final_grad, min(ncol, lay.N_UNKNOWNS), jac)
+    residual_jacobian(
+        summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], min(ncol, lay.N_UNKNOWNS), jac
+    )
     return Residual(outcome, r, jac, summary, x_final, phi_final)
 
 
@@ -349,6 +352,7 @@ def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
         ncol,
         np.empty(0, dtype=np.int64),
         out.dt_out,
+        np.empty(0),
         out.rec_t,
         out.rec_y,
         out.rec_phase,
@@ -357,7 +361,7 @@ def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
         out.x_final,
         out.phi_final,
         np.empty(ncol),
-        np.empty(ncol),
+        np.empty((N_EVENT_TIMES, ncol)),
     )
 
 

@@ -3,8 +3,9 @@
 1. Sweep (K, Theta) (and R with ``--fit-radius``) at the measured speed and keep the region
    whose cadence and step length lie within 1 SD of the measured values.
 2. Over that region, minimise the SD-normalised sum of squared differences between the
-   model's and the measured per-limb Fx and Fy over % stance; refine the best grid point by
-   Nelder-Mead inside the region (the box, grid and score: :mod:`rollerwalk.data.objective`).
+   model's and the measured per-limb Fx and Fy over % stance; refine the best grid point
+   inside the region by constrained Gauss-Newton on the exact gradient
+   (:mod:`rollerwalk.data.gradient`; the box, grid and score: :mod:`rollerwalk.data.objective`).
 3. Give every fitted parameter a 95 % interval and say what the forces cannot tell apart
    (:mod:`rollerwalk.data.uncertainty`).
 4. Report the parameters, rms errors (% body weight), cadence and step length against the
@@ -130,6 +131,7 @@ def fit(
     intervals: bool = True,
     bootstrap: int | None = None,
     seed: int = 0,
+    method: str = "gauss-newton",
 ) -> FitResult:
     """Best (K, Theta[, R][, omega]) for ``data`` within its 1-SD cadence / step-length region
     (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s), with 95 % intervals
@@ -147,8 +149,8 @@ def fit(
         workers=workers,
         progress=progress,
     )
-    objective = Objective(data, search, cadence_sd, step_sd)
-    x = objective.refine(objective.best_grid_point())
+    objective = Objective(data, search, cadence_sd, step_sd, method)
+    x = objective.refine(objective.start())
     value, gait = objective(x)
     fx, fy = model_curves(gait)
     names, lower, upper = search.names, search.lower, search.upper

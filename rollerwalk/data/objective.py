@@ -31,8 +31,15 @@ STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81)
 RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
 ANGLE_RANGE = (12.0, 34.0)  # deg
 RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
-GRID_POINTS = 25
-FIT_DT_OUT = 1e-3
+#: Grid points per axis: coarse, since the Gauss-Newton refinement converges from any grid
+#: gait in or near the band (25 with Nelder-Mead, the first version's; make bench compares).
+GRID_POINTS = 9
+#: A grid this small is solved in this process: forking workers cost more than its 81 points
+#: take (make bench: 0.20 s against 0.14 s for a whole fit on 2 cores).
+SERIAL_GRID_SIZE = 200
+#: The fit's gaits are solved without trajectory samples: their curves are sampled exactly at
+#: the % stance points (model_curves).
+FIT_DT_OUT = 0.0
 #: The optimiser's unit of each parameter (kN/m, deg, cm, rad/s), in which the refinement's
 #: tolerances are set.
 UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
@@ -43,6 +50,9 @@ SHOWN = dict(
     radius=("R", "m", ".3f"),
     retraction=("omega", "rad/s", ".2f"),
 )
+#: How Objective.refine refines: exact-gradient Gauss-Newton, or Nelder-Mead (the first
+#: version's, kept for comparison: make bench).
+REFINEMENTS = ("gauss-newton", "nelder-mead")
 #: Nelder-Mead tolerances in those units and on the cost.
 XATOL, FATOL, MAXITER = 1e-3, 1e-6, 200
 #: Grid tables kept in memory by :func:`grid_search` (fits at one speed share their grid).
@@ -55,13 +65,12 @@ class FitError(ValueError):
 
 
 def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
-    """One limb's Fx, Fy (BW) over PERCENT stance."""
-    s = gait.stance()
+    """One limb's Fx, Fy (BW) exactly at PERCENT stance (solve/sensitivity.py)."""
+    from ..solve.sensitivity import stance_curves
+
+    curves = stance_curves(gait, PERCENT)
     bw = gait.params.body_weight
-    return (
-        np.interp(PERCENT, s["percent"], s["fx"] / bw),
-        np.interp(PERCENT, s["percent"], s["fy"] / bw),
-    )
+    return curves.fx / bw, curves.fy / bw
 
 
 def normalised_residuals(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> np.ndarray:
@@ -178,10 +187,10 @@ def grid_search(
         height=height,
     )
     if grid not in _grid_cache:
+        solvers = 1 if grid.size <= SERIAL_GRID_SIZE else workers
         with tempfile.TemporaryDirectory() as tmp:
-            table = pd.read_csv(
-                run(grid, Path(tmp) / "fit.csv", workers=workers, progress=progress)
-            )
+            csv = run(grid, Path(tmp) / "fit.csv", workers=solvers, progress=progress)
+            table = pd.read_csv(csv)
         if len(_grid_cache) >= GRID_CACHE_SIZE:
             _grid_cache.pop(next(iter(_grid_cache)))
         _grid_cache[grid] = table[table["converged"].astype(bool)].copy()
@@ -213,7 +222,17 @@ class Objective:
     starts the shooter from the last converged gait's initial state (the refinement moves in
     small steps: 5x faster than the default guesses), falling back on the default guesses."""
 
-    def __init__(self, data: GaitData, search: Search, cadence_sd: float, step_sd: float):
+    def __init__(
+        self,
+        data: GaitData,
+        search: Search,
+        cadence_sd: float,
+        step_sd: float,
+        method: str = "gauss-newton",
+    ):
+        if method not in REFINEMENTS:
+            raise ValueError(f"refinement must be one of {', '.join(REFINEMENTS)}, got {method!r}")
+        self.method = method
         self.data, self.search = data, search
         self.cadence_sd, self.step_sd = cadence_sd, step_sd
         self._cache: dict = {}
@@ -265,11 +284,7 @@ class Objective:
             raise FitError(f"no model gait at {data.speed} m/s anywhere on the search grid")
         region = self.region()
         if region.empty:
-            distance = np.hypot(
-                (table["cadence"] - data.cadence) / self.cadence_sd,
-                (table["step_length"] - data.step_length) / self.step_sd,
-            )
-            nearest = table.iloc[int(np.argmin(distance.to_numpy()))]
+            nearest = self._nearest_grid_gait()
             raise FitError(
                 f"no model gait within 1 SD of cadence {data.cadence:.3f} +- "
                 f"{self.cadence_sd:.3f} steps/s and step length {data.step_length:.3f} +- "
@@ -287,9 +302,46 @@ class Objective:
             raise FitError("the 1-SD region's gaits could not be re-solved")
         return best_x
 
+    def _nearest_grid_gait(self):
+        table, data = self.search.table, self.data
+        distance = np.hypot(
+            (table["cadence"] - data.cadence) / self.cadence_sd,
+            (table["step_length"] - data.step_length) / self.step_sd,
+        )
+        return table.iloc[int(np.argmin(distance.to_numpy()))]
+
+    def start(self) -> np.ndarray:
+        """Where the refinement starts: :meth:`best_grid_point`, or, when no grid gait lies
+        in the band (a coarse grid can step over a narrow one), the Gauss-Newton way into the
+        band from the nearest grid gait; FitError when there is none."""
+        try:
+            return self.best_grid_point()
+        except FitError:
+            if self.method != "gauss-newton" or self.search.table.empty:
+                raise
+            row = self._nearest_grid_gait()
+            x = self.search.x_of(row)
+            if self(x, guess=(row.L_initial, row.theta_dot_initial))[1] is None:
+                raise
+            from .gradient import refine
+
+            x = refine(self, x)
+            if not math.isfinite(self(x)[0]):
+                raise
+            return x
+
     def refine(self, x0: np.ndarray, free=None) -> np.ndarray:
-        """Nelder-Mead from ``x0`` over the parameters ``free`` (indices; default all), the
-        others held at x0's values, never outside the box; the better of x0 and the result."""
+        """The best parameters near ``x0`` over the parameters ``free`` (indices; default
+        all), the others held at x0's values, never outside the box or the 1-SD band: by
+        constrained Gauss-Newton on the exact gradient (rollerwalk.data.gradient) or by
+        Nelder-Mead (``method``); the better of x0 and the result."""
+        if self.method == "gauss-newton":
+            from .gradient import refine
+
+            return refine(self, x0, free)
+        return self._nelder_mead(x0, free)
+
+    def _nelder_mead(self, x0: np.ndarray, free=None) -> np.ndarray:
         from scipy.optimize import minimize
 
         free = np.arange(len(x0)) if free is None else np.asarray(free)

@@ -176,9 +176,9 @@ def _bootstrap(objective: Objective, x, replicates, seed, progress) -> tuple[dic
         counter = tqdm(counter, desc="bootstrap", unit="replicate")
     for _ in counter:
         sample = data.resampled(rng)
-        replicate = Objective(sample, search, *constraint_sds(sample))
+        replicate = Objective(sample, search, *constraint_sds(sample), objective.method)
         try:
-            start = x if math.isfinite(replicate(x)[0]) else replicate.best_grid_point()
+            start = x if math.isfinite(replicate(x)[0]) else replicate.start()
         except FitError:
             failed += 1
             continue

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..core.hybrid import NCOL_FULL, half_cycle
+from ..core.hybrid import N_EVENT_TIMES, NCOL_FULL, half_cycle
 from ..core.outcomes import Outcome
 from ..core.phases import PHASE_NAMES
 from ..core.samples import evaluate_samples
@@ -106,9 +106,10 @@ def simulate(
         ncol,
         np.empty(0, dtype=np.int64),
         dt_out,
+        np.empty(0),
         *out.arrays(),
         np.empty(ncol),
-        np.empty(ncol),
+        np.empty((N_EVENT_TIMES, ncol)),
     )
     return out.half_cycle(params, p, x0[lay.SS_L :], gait, outcome, phase, dt_out)
 
