@@ -36,6 +36,8 @@ INITIAL_MARGIN, MAX_MARGIN = 1e-6, 0.1
 #: this share; give up after MAX_ITERATIONS linearisations.
 STEP_TOL, COST_TOL = 1e-4, 1e-10
 MAX_ITERATIONS = 40
+#: Relative slack of the subproblem's constraints (rounding in its linear solves).
+FEASIBILITY_TOL = 1e-12
 
 
 class Linearisation:
@@ -105,33 +107,48 @@ def _back_onto_band(objective, x, gait, point, free, margin) -> np.ndarray:
 
 
 def _subproblem(r, jac, damping, lower, upper, band, band_jac, limit):
-    """The damped Gauss-Newton step d within lower <= d <= upper and |band + B d| <= limit
-    (SLSQP on the small quadratic problem)."""
+    """The damped Gauss-Newton step d within lower <= d <= upper and |band + B d| <= limit.
+
+    The quadratic problem is convex: its unconstrained minimiser, if feasible, is the step;
+    else, with one violated constraint made active (its multiplier is then >= 0), a feasible
+    equality-constrained minimiser is; only otherwise is SLSQP run (the usual cases, free or
+    on one edge of the band, take two small linear solves instead of an SLSQP run each)."""
     scale = np.maximum(np.sum(jac * jac, axis=0), 1e-12)
+    hessian = jac.T @ jac + damping * np.diag(scale)
+    gradient = jac.T @ r
+    # every constraint as a . d <= b: the box, then the band's two sides
+    rows = [np.eye(lower.size), -np.eye(lower.size)]
+    bounds = [upper, -lower]
+    if not np.isinf(limit):
+        rows += [band_jac, -band_jac]
+        bounds += [limit - band, limit + band]
+    a, b = np.vstack(rows), np.concatenate(bounds)
 
-    def f(d):
-        e = r + jac @ d
-        return 0.5 * (e @ e + damping * np.sum(scale * d * d))
+    def feasible(d):
+        return bool(np.all(a @ d <= b + FEASIBILITY_TOL * (1.0 + np.abs(b))))
 
-    def g(d):
-        return jac.T @ (r + jac @ d) + damping * scale * d
+    step = np.linalg.solve(hessian, -gradient)
+    if feasible(step):
+        return step
+    n = lower.size
+    for i in np.argsort(-(a @ step - b)):
+        if a[i] @ step <= b[i]:
+            break
+        kkt = np.block([[hessian, a[i][:, None]], [a[i][None, :], np.zeros((1, 1))]])
+        solution = np.linalg.solve(kkt, np.concatenate([-gradient, [b[i]]]))
+        if solution[n] >= 0.0 and feasible(solution[:n]):
+            return solution[:n]
+    return _slsqp(hessian, gradient, a, b, lower, upper)
 
-    constraints = (
-        []
-        if np.isinf(limit)
-        else [
-            dict(type="ineq", fun=lambda d: limit - (band + band_jac @ d), jac=lambda d: -band_jac),
-            dict(type="ineq", fun=lambda d: limit + (band + band_jac @ d), jac=lambda d: band_jac),
-        ]
-    )
-    start = np.clip(np.zeros_like(lower), lower, upper)
+
+def _slsqp(hessian, gradient, a, b, lower, upper):
+    """min 1/2 d.H.d + g.d subject to a d <= b (SLSQP: the general case)."""
     result = minimize(
-        f,
-        start,
-        jac=g,
+        lambda d: 0.5 * d @ hessian @ d + gradient @ d,
+        np.clip(np.zeros_like(lower), lower, upper),
+        jac=lambda d: hessian @ d + gradient,
         method="SLSQP",
-        bounds=list(zip(lower, upper)),
-        constraints=constraints,
+        constraints=[dict(type="ineq", fun=lambda d: b - a @ d, jac=lambda d: -a)],
         options=dict(ftol=1e-15, maxiter=200),
     )
     return result.x
