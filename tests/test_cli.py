@@ -122,5 +122,8 @@ def test_compile_says_what_it_compiles():
     )
     assert done.returncode == 0, done.stderr
     lines = done.stderr.strip().splitlines()
-    assert sum("rollerwalk compile: [" in line and line.endswith(" s") for line in lines) == 4
+    from rollerwalk.cli.compile import _stages
+
+    stages = sum("rollerwalk compile: [" in line and line.endswith(" s") for line in lines)
+    assert stages == len(_stages())
     assert "every kernel is compiled" in lines[-1] and "cached in" in lines[-1]

@@ -19,8 +19,11 @@ from .common import Parser, exit_cli
 
 def _stages():
     """(what, call) for each group of compiled entry points a user reaches."""
+    import numpy as np
+
     from ..model.parameters import ModelParameters
     from ..solve.gait import continuation, simulate, solve
+    from ..solve.sensitivity import stance_curves
 
     preferred = ModelParameters()
     gait = {}
@@ -36,6 +39,12 @@ def _stages():
         (
             "continuation (sweeps, fits)",
             lambda: continuation(preferred, ModelParameters(stiffness=23000.0), 1.35, steps=2),
+        ),
+        (
+            "fit curves and their exact parameter derivatives",
+            lambda: stance_curves(
+                gait["walk"], np.linspace(0.0, 100.0, 11), ("stiffness", "angle")
+            ),
         ),
         (
             "running gaits",

@@ -76,34 +76,44 @@ def phase_rhs(phase, y, p, ncol, npar, out, jac, pcols, pjac):
     """d/dt of the augmented state ``y`` of ``phase``; ``jac`` (n, n) and ``pjac`` (n, N_SENS)
     are work arrays.  The last ``npar`` of the ``ncol`` sensitivity columns are parameter
     sensitivities dx/dp for the SENS_* columns ``pcols``: their rates have the inhomogeneous
-    term df/dp."""
+    term df/dp (added by a separate call, so that the inlined stage loops stay small)."""
     if phase == DS:
         n = lay.N_DS
         ds_rhs(y, p, out)
         if ncol > 0:
             ds_jacobian(y, p, jac)
-        if npar > 0:
-            ds_parameter_jacobian(y, p, pjac)
     elif phase == FL:
         n = lay.N_FL
         fl_rhs(y, p, out)
         if ncol > 0:
             fl_jacobian(y, p, jac)
-        if npar > 0:
-            fl_parameter_jacobian(y, p, pjac)
     else:
         n = lay.N_SS
         ss_rhs(y, p, out)
         if ncol > 0:
             ss_jacobian(y, p, jac)
-        if npar > 0:
-            ss_parameter_jacobian(y, p, pjac)
     for i in range(n):
         for c in range(ncol):
             acc = 0.0
             for k in range(n):
                 acc += jac[i, k] * y[n + k * ncol + c]
             out[n + i * ncol + c] = acc
+    if npar > 0:
+        _add_parameter_rates(phase, y, p, ncol, npar, out, pcols, pjac)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _add_parameter_rates(phase, y, p, ncol, npar, out, pcols, pjac):
+    """The parameter columns' df/dp, for the SENS_* columns ``pcols``."""
+    if phase == DS:
+        n = lay.N_DS
+        ds_parameter_jacobian(y, p, pjac)
+    elif phase == FL:
+        n = lay.N_FL
+        fl_parameter_jacobian(y, p, pjac)
+    else:
+        n = lay.N_SS
+        ss_parameter_jacobian(y, p, pjac)
     first = ncol - npar
     for i in range(n):
         for j in range(npar):
