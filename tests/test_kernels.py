@@ -72,24 +72,34 @@ JACOBIAN_PAIRS = [
 ]
 
 
+def _check_against_central_differences(derivative_name, function_name, argument, indices):
+    """The generated derivative kernel against central differences of the generated function
+    in the entries ``indices`` of its argument number ``argument`` (the derivative's columns),
+    at every tenth sample input."""
+    kernels = all_kernels()
+    der_kernel, fun_kernel = kernels[derivative_name], kernels[function_name]
+    der_fn, fun_fn = _compiled(derivative_name), _compiled(function_name)
+    for i in range(0, N_STATES, 10):
+        args = _inputs(fun_kernel, i)
+        exact = _call(der_kernel, der_fn, args).reshape(-1, len(indices))
+        numeric = np.empty_like(exact)
+        for column, k in enumerate(indices):
+            h = 1e-6 * (1.0 + abs(args[argument][k]))
+            plus, minus = list(args), list(args)
+            plus[argument], minus[argument] = args[argument].copy(), args[argument].copy()
+            plus[argument][k] += h
+            minus[argument][k] -= h
+            numeric[:, column] = (
+                _call(fun_kernel, fun_fn, plus) - _call(fun_kernel, fun_fn, minus)
+            ) / (2 * h)
+        scale = max(np.abs(exact).max(), 1e-12)
+        np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * scale)
+
+
 @pytest.mark.parametrize("jacobian_name, function_name", JACOBIAN_PAIRS)
 def test_jacobian_matches_central_differences(jacobian_name, function_name):
-    kernels = all_kernels()
-    jac_kernel, fun_kernel = kernels[jacobian_name], kernels[function_name]
-    jac_fn, fun_fn = _compiled(jacobian_name), _compiled(function_name)
-    for i in range(0, N_STATES, 10):
-        x, *rest = _inputs(fun_kernel, i)
-        exact = _call(jac_kernel, jac_fn, [x, *rest]).reshape(-1, x.size)
-        numeric = np.empty_like(exact)
-        for k in range(x.size):
-            h = 1e-6 * (1.0 + abs(x[k]))
-            plus, minus = x.copy(), x.copy()
-            plus[k] += h
-            minus[k] -= h
-            numeric[:, k] = (
-                _call(fun_kernel, fun_fn, [plus, *rest]) - _call(fun_kernel, fun_fn, [minus, *rest])
-            ) / (2 * h)
-        np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * np.abs(exact).max())
+    size = len(all_kernels()[function_name].arguments[0].symbols)
+    _check_against_central_differences(jacobian_name, function_name, 0, range(size))
 
 
 TIME_DERIVATIVE_PAIRS = [
@@ -141,21 +151,4 @@ def test_parameter_jacobian_matches_central_differences(derivative_name, functio
     """d/d(R, K, Theta, omega) of the generated kernels, with L0 = H - R moving with R."""
     from rollerwalk.generated import layout as lay
 
-    kernels = all_kernels()
-    der_kernel, fun_kernel = kernels[derivative_name], kernels[function_name]
-    der_fn, fun_fn = _compiled(derivative_name), _compiled(function_name)
-    for i in range(0, N_STATES, 10):
-        x, p, *rest = _inputs(fun_kernel, i)
-        exact = _call(der_kernel, der_fn, [x, p, *rest]).reshape(-1, lay.N_SENS)
-        numeric = np.empty_like(exact)
-        for column, index in enumerate(lay.SENS_PARAMETER_INDEX):
-            h = 1e-6 * (1.0 + abs(p[index]))
-            plus, minus = p.copy(), p.copy()
-            plus[index] += h
-            minus[index] -= h
-            numeric[:, column] = (
-                _call(fun_kernel, fun_fn, [x, plus, *rest])
-                - _call(fun_kernel, fun_fn, [x, minus, *rest])
-            ) / (2 * h)
-        scale = max(np.abs(exact).max(), 1e-12)
-        np.testing.assert_allclose(exact, numeric, rtol=1e-5, atol=1e-6 * scale)
+    _check_against_central_differences(derivative_name, function_name, 1, lay.SENS_PARAMETER_INDEX)
