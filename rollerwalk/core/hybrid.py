@@ -439,10 +439,9 @@ def _run_phase(
             for k in range(lay.N_SS):
                 phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
         return lay.OUT_OK, (t, y, h, nfev), following
-    if following == DS or phase == FL:  # limb 2 touches down
-        time_grad[lay.SUM_T_TOUCHDOWN, :] = dt
-    else:  # limb 1 leaves the ground
-        time_grad[lay.SUM_T_LIFTOFF, :] = dt
+    event_time = lay.SUM_T_TOUCHDOWN if following == DS or phase == FL else lay.SUM_T_LIFTOFF
+    for c in range(ncol):  # limb 2 touches down, or limb 1 leaves the ground
+        time_grad[event_time, c] = dt[c]
     if following == DS:  # touchdown from single support
         summary[lay.SUM_T_TOUCHDOWN] = t
         summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)

@@ -207,7 +207,7 @@ def integrate_phase(
     m_rec = n if rec_y.shape[1] >= recorded_width(n, nx) else nx
     npar = pcols.size
     jac = np.empty((nx, nx))
-    pjac = np.empty((nx, lay.N_SENS))
+    pjac = np.empty((nx, lay.N_SENS)) if npar > 0 else jac  # no allocation without parameters
     K = np.empty((N_STAGES_EXTENDED, n))
     F = np.empty((INTERPOLATOR_POWER, n))
     work = np.empty(n)
