@@ -180,7 +180,7 @@ def fit(
     found = uncertainty.Uncertainty({}, "", [])
     if intervals:
         found = uncertainty.intervals(
-            objective, x, bootstrap=bootstrap, seed=seed, progress=progress
+            objective, x, bootstrap=bootstrap, seed=seed, progress=progress, workers=workers
         )
         notes += found.notes
     return FitResult(

@@ -64,9 +64,10 @@ class Uncertainty:
 
 
 def intervals(
-    objective: Objective, x: np.ndarray, *, bootstrap=None, seed=0, progress=False
+    objective: Objective, x: np.ndarray, *, bootstrap=None, seed=0, progress=False, workers=None
 ) -> Uncertainty:
-    """The 95 % intervals and identifiability of the optimum ``x`` (module docstring)."""
+    """The 95 % intervals and identifiability of the optimum ``x`` (module docstring); the
+    bootstrap's refits on ``workers`` processes (default: all cores)."""
     data = objective.data
     threshold, kappa = _profile_threshold(objective, x)
     weak = _identifiability(objective, x, threshold)
@@ -74,7 +75,7 @@ def intervals(
     if data.fx_stances is not None and data.n_stances >= MIN_BOOTSTRAP_STANCES:
         try:
             found, method, more = _bootstrap(
-                objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress
+                objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress, workers
             )
             return Uncertainty(found, method, notes + more, *(weak or (None, None)))
         except FitError as error:
@@ -165,24 +166,32 @@ def _profile_bound(objective: Objective, x, j, side, threshold) -> tuple[float, 
     return inside + root * (outside - inside), ""
 
 
-def _bootstrap(objective: Objective, x, replicates, seed, progress) -> tuple[dict, str, list]:
+def _bootstrap(
+    objective: Objective, x, replicates, seed, progress, workers
+) -> tuple[dict, str, list]:
+    from ..solve.processes import forked_map
+
     data, search = objective.data, objective.search
     rng = np.random.default_rng(seed)
-    rows, failed = [], 0
-    counter = range(replicates)
-    if progress:
-        from tqdm import tqdm
+    samples = [data.resampled(rng) for _ in range(replicates)]  # drawn in order: reproducible
 
-        counter = tqdm(counter, desc="bootstrap", unit="replicate")
-    for _ in counter:
-        sample = data.resampled(rng)
+    def refit(sample):
+        """The replicate's optimum (UNITS), or None when no gait is in its 1-SD band."""
         replicate = Objective(sample, search, *constraint_sds(sample), objective.method)
         try:
             start = x if math.isfinite(replicate(x)[0]) else replicate.start()
         except FitError:
-            failed += 1
-            continue
-        rows.append(replicate.refine(start))
+            return None
+        return replicate.refine(start)
+
+    found_rows = forked_map(refit, samples, workers, [], "bootstrap")
+    if progress:
+        from tqdm import tqdm
+
+        found_rows = tqdm(found_rows, total=replicates, desc="bootstrap", unit="replicate")
+    # percentiles do not depend on the order in which the processes finish
+    rows = [row for row in found_rows if row is not None]
+    failed = replicates - len(rows)
     if len(rows) < 2:
         raise FitError(f"{failed} of {replicates} bootstrap replicates found no gait")
     rows = np.array(rows)
