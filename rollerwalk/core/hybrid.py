@@ -15,8 +15,8 @@ half-cycle map used by the shooter and the Floquet analysis.
 Parameter columns (``pcols``: SENS_* columns of (R, K, Theta, omega), after the state's) are
 the same equations with the explicit parameter terms: d/dt Phi_p = J Phi_p + df/dp from zero,
 the event time's -(dg/dp) / (grad g . f), the reset's dR/dp and the step length's ds/dp (the
-fit's exact gradient, rollerwalk.data.gradient).  A sensitivity run whose sample buffer is wide
-enough (integrator.recorded_width) records each sample's total derivative with its time's.
+fit's exact gradient, rollerwalk.solve.sensitivity).  A run whose sample buffer is wide enough
+for the augmented state records the sensitivities with each sample.
 """
 
 from __future__ import annotations
@@ -72,7 +72,6 @@ from .integrator import (
     PHASE_SPECIALISED,
     REACHED_EVENT,
     integrate_phase,
-    recorded_width,
 )
 from .phases import (
     DS,
@@ -154,23 +153,13 @@ def _saltation(phi_minus, f_minus, dt, reset_jac, reset_t, f_plus):
 
 
 @njit(cache=True, error_model="numpy")
-def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x, phi, f, dt):
-    """Record the state x at an event time t, and in a sensitivity run (a wide rec_y) its
-    total derivative Phi + f dt/dq and dt/dq."""
+def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
     i = rec_count[0]
     if i < rec_t.size:
         rec_t[i] = t
         rec_phase[i] = phase
-        n = x.size
-        for j in range(n):
+        for j in range(x.size):
             rec_y[i, j] = x[j]
-        ncol = phi.shape[1]
-        if ncol > 0 and rec_y.shape[1] >= recorded_width(n * (1 + ncol), n):
-            for k in range(n):
-                for c in range(ncol):
-                    rec_y[i, n + k * ncol + c] = phi[k, c] + f[k] * dt[c]
-            for c in range(ncol):
-                rec_y[i, n + n * ncol + c] = dt[c]
         rec_count[0] += 1
 
 
@@ -278,7 +267,7 @@ def half_cycle(
         phi[lay.SS_L + c, c] = 1.0
     y = _pack(x0, phi, ncol)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0, phi, x0, np.zeros(ncol))
+        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
     state = (0.0, y, -1.0, 0)
     phase = SS1
     while True:
@@ -430,7 +419,7 @@ def _run_phase(
     if pcols.size > 0:
         _add_event_parameter_terms(dt, _event_parameter_gradient(phase, event, x, p, t), gf, pcols)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x, phi, f_minus, dt)
+        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
     if following == END_OF_HALF_CYCLE:
         summary[lay.SUM_T_FINAL] = t
         x_final[:] = x
@@ -496,5 +485,5 @@ def _run_phase(
     if pcols.size > 0:
         _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, step_grad)
     if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new, phi, f_plus, dt)
+        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
     return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following

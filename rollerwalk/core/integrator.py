@@ -203,8 +203,8 @@ def integrate_phase(
     """
     n = y0.size
     nx = STATE_SIZE[phase]
-    # a sensitivity run (rec_y wide enough for a packed row) records the sensitivities too
-    m_rec = n if rec_y.shape[1] >= recorded_width(n, nx) else nx
+    # a run whose rec_y is as wide as the augmented state records the sensitivities too
+    m_rec = n if rec_y.shape[1] >= n else nx
     npar = pcols.size
     jac = np.empty((nx, nx))
     pjac = np.empty((nx, lay.N_SENS)) if npar > 0 else jac  # no allocation without parameters
@@ -286,7 +286,6 @@ def integrate_phase(
                 F,
                 y,
                 m_rec,
-                ncol,
                 rec_t,
                 rec_y,
                 rec_phase,
@@ -307,21 +306,14 @@ def integrate_phase(
     return HIT_TIME_LIMIT, -1, t, y, h, nfev
 
 
-@njit(cache=True, error_model="numpy")
-def recorded_width(n, nx):
-    """Width of a recorded row that carries sensitivities: [x (nx), dx/dq (nx x ncol,
-    row-major), dt/dq (ncol)] for the augmented size n = nx (1 + ncol)."""
-    return n + (n - nx) // nx
-
-
 @njit(**REFCOUNT_FREE)
 def _record(
-    phase, t, h, x_end, dt_out, times, F, y_old, m, ncol, rec_t, rec_y, rec_phase, rec_count, work
+    phase, t, h, x_end, dt_out, times, F, y_old, m, rec_t, rec_y, rec_phase, rec_count, work
 ):
     """Append dense samples inside (t, t + x_end h]: at multiples of dt_out > 0, or else at
     the next of the sorted ``times`` (row i holds times[i]; a time before t, e.g. 0 at the
     start, is taken on the first step).  A row holds the first m components of the augmented
-    state, and (m > nx) dt/dq = 0 of a sample at a fixed time."""
+    state."""
     on_grid = dt_out > 0.0
     k = np.floor(t / dt_out) + 1.0 if on_grid else 0.0
     while rec_count[0] < rec_t.size:
@@ -339,8 +331,5 @@ def _record(
         rec_phase[i] = phase
         for j in range(m):
             rec_y[i, j] = work[j]
-        if m == y_old.size:
-            for c in range(ncol):
-                rec_y[i, m + c] = 0.0
         rec_count[0] += 1
         k += 1.0

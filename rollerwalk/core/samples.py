@@ -161,19 +161,17 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
     """Ground reactions of a sensitivity run's samples, their rates and their exact
     parameter derivatives.
 
-    Rows of ``rec_y`` are [x, dx/dq, dt/dq] (integrator.recorded_width) for the ncol columns
-    q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the gait's
-    d(unknowns)/dp, through which the unknowns' columns are chained.  Returns forces
-    (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their time derivatives along
-    the trajectory (count, 4; N/s), their total parameter derivatives at the sample's time
-    (count, 4, npar), and the sample times' (count, npar): zero at a requested time, the
-    event time's derivative on an event's rows."""
+    Rows of ``rec_y`` are the augmented state [x, dx/dq] at fixed sample times, for the ncol
+    columns q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the
+    gait's d(unknowns)/dp, through which the unknowns' columns are chained.  Returns forces
+    (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their time derivatives along the
+    trajectory (count, 4; N/s), and their total parameter derivatives at the sample's time
+    (count, 4, npar)."""
     npar = pcols.size
     n_u = ncol - npar
     forces = np.zeros((count, 4))
     rates = np.zeros((count, 4))
     d_forces = np.zeros((count, 4, npar))
-    d_time = np.zeros((count, npar))
     limb2 = np.empty(lay.N_SS)
     limb2_rate = np.empty(lay.N_SS)
     rate = np.empty(lay.N_DS)
@@ -190,11 +188,6 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
                 for a in range(n_u):
                     acc += rec_y[i, n + k * ncol + a] * du[a, j]
                 d_x[k, j] = acc
-        for j in range(npar):
-            acc = rec_y[i, n + n * ncol + n_u + j]
-            for a in range(n_u):
-                acc += rec_y[i, n + n * ncol + a] * du[a, j]
-            d_time[i, j] = acc
         if phase == FL:
             continue
         if phase == DS:
@@ -223,4 +216,4 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
             _limb_force(limb2, d_limb2, limb2_rate, p, pcols, i, 2, forces, d_forces, rates)
         elif phase != SS1:
             _limb_force(x, d_x, rate, p, pcols, i, 2, forces, d_forces, rates)
-    return forces, rates, d_forces, d_time
+    return forces, rates, d_forces

@@ -24,7 +24,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.hybrid import N_EVENT_TIMES, half_cycle
-from ..core.integrator import recorded_width
 from ..core.outcomes import Outcome
 from ..core.samples import force_sensitivities
 from ..core.shooting import ATOL_PER_RTOL, residual_jacobian
@@ -98,7 +97,7 @@ def stance_curves(
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
     times, order, on_limb2 = _query_times(gait, percent)
     count = times.size
-    width = recorded_width(lay.N_DS * (1 + ncol), lay.N_DS)
+    width = lay.N_DS * (1 + ncol)  # the widest augmented state: rows carry the sensitivities
     rec_t, rec_y = np.empty(count), np.empty((count, width))
     rec_phase, rec_count = np.empty(count, dtype=np.int64), np.zeros(1, dtype=np.int64)
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
@@ -132,7 +131,7 @@ def stance_curves(
         jac = np.full((lay.N_RESIDUALS, ncol), np.nan)
         residual_jacobian(summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], n_u, jac)
         du = -np.linalg.lstsq(jac[:, :n_u], jac[:, n_u:], rcond=None)[0]
-    forces, rates, d_forces, _ = force_sensitivities(
+    forces, rates, d_forces = force_sensitivities(
         rec_t, rec_y, rec_phase, count, p, ncol, pcols, du
     )
     back = np.empty_like(order)
