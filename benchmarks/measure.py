@@ -265,6 +265,7 @@ def _half_cycle_call(params, speed):
     buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
     empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty((3, 0)))
+    no_parameters, no_times = np.empty(0, np.int64), np.empty(0)  # made once: not timed
 
     def call():
         half_cycle(
@@ -275,9 +276,9 @@ def _half_cycle_call(params, speed):
             RTOL * 1e-2,
             T_MAX,
             0,
-            np.empty(0, np.int64),
+            no_parameters,
             0.0,
-            np.empty(0),
+            no_times,
             *buffers,
             summary,
             x_final,
