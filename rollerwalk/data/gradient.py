@@ -23,7 +23,7 @@ from scipy.optimize import minimize
 
 from ..solve.sensitivity import stance_curves
 from .human import PERCENT
-from .objective import SD_FLOOR_BW, UNITS
+from .objective import UNITS, normalised_residuals, residual_sds
 
 #: Marquardt damping: start, change on a rejected / accepted step, bounds.
 INITIAL_DAMPING = 1e-3
@@ -51,11 +51,8 @@ class Linearisation:
         sens = stance_curves(gait, PERCENT, names)
         unit = np.array([UNITS[n] for n in names])
         bw = gait.params.body_weight
-        fx, fy, d_fx, d_fy = sens.fx, sens.fy, sens.d_fx, sens.d_fy
-        sx = np.maximum(data.fx_sd, SD_FLOOR_BW)
-        sy = np.maximum(data.fy_sd, SD_FLOOR_BW)
-        self.r = np.concatenate([(fx / bw - data.fx_mean) / sx, (fy / bw - data.fy_mean) / sy])
-        self.jac = np.vstack([d_fx / bw / sx[:, None], d_fy / bw / sy[:, None]]) * unit
+        self.r = normalised_residuals(data, sens.fx / bw, sens.fy / bw)
+        self.jac = np.vstack([sens.d_fx, sens.d_fy]) / (bw * residual_sds(data)[:, None]) * unit
         widths = np.array([objective.cadence_sd, objective.step_sd])
         self.band = (
             np.array([sens.cadence - data.cadence, sens.step_length - data.step_length]) / widths

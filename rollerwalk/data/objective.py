@@ -73,14 +73,16 @@ def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
     return curves.fx / bw, curves.fy / bw
 
 
+def residual_sds(data: GaitData) -> np.ndarray:
+    """What each residual is divided by: the SD (BW) of Fx then Fy over % stance, floored at
+    SD_FLOOR_BW."""
+    return np.maximum(np.concatenate([data.fx_sd, data.fy_sd]), SD_FLOOR_BW)
+
+
 def normalised_residuals(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> np.ndarray:
     """(model - data) / SD for Fx then Fy over % stance (SD floored at SD_FLOOR_BW)."""
-    return np.concatenate(
-        [
-            (fx - data.fx_mean) / np.maximum(data.fx_sd, SD_FLOOR_BW),
-            (fy - data.fy_mean) / np.maximum(data.fy_sd, SD_FLOOR_BW),
-        ]
-    )
+    measured = np.concatenate([data.fx_mean, data.fy_mean])
+    return (np.concatenate([fx, fy]) - measured) / residual_sds(data)
 
 
 def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
