@@ -9,9 +9,10 @@ the current parameters from the gait's exact parameter sensitivities
     min |r + J d|^2 + lambda |D d|^2   (D^2 = diag J^T J, Marquardt's scaling)
     subject to the box and the linearised band, shrunk by a margin,
 
-then accepts the step only where the true score falls (a rejected step raises lambda and, when
-it left the band, the margin).  A start outside the band is first brought into it by the same
-steps on the band violation alone.  Parameters are in the optimiser's UNITS (objective.UNITS).
+then accepts the step only where the true score falls; a step that curves out of the band is
+first moved back onto it along the band's gradient (a second-order correction), and a rejected
+step raises lambda.  A start outside the band is first brought into it by the same steps on the
+band violation alone.  Parameters are in the optimiser's UNITS (objective.UNITS).
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ INITIAL_DAMPING = 1e-3
 DAMPING_UP, DAMPING_DOWN = 10.0, 3.0
 MAX_DAMPING = 1e8
 #: Share of the 1-SD band kept free by the linearised constraint (raised tenfold, up to
-#: MAX_MARGIN, each time a step leaves the band).
+#: MAX_MARGIN, when even the corrected step leaves the band; lowered on an accepted step).
 INITIAL_MARGIN, MAX_MARGIN = 1e-6, 0.1
 #: Stop when a step is below this (UNITS, as objective.XATOL) or the score gains less than
 #: this share; give up after MAX_ITERATIONS linearisations.
@@ -54,9 +55,7 @@ class Linearisation:
         self.r = normalised_residuals(data, sens.fx / bw, sens.fy / bw)
         self.jac = np.vstack([sens.d_fx, sens.d_fy]) / (bw * residual_sds(data)[:, None]) * unit
         widths = np.array([objective.cadence_sd, objective.step_sd])
-        self.band = (
-            np.array([sens.cadence - data.cadence, sens.step_length - data.step_length]) / widths
-        )
+        self.band = _offsets(objective, sens.cadence, sens.step_length)
         self.band_jac = np.vstack([sens.d_cadence, sens.d_step_length]) * unit / widths[:, None]
 
 
@@ -68,15 +67,19 @@ def _violation(objective, gait) -> float:
     return float(np.sum(np.maximum(np.abs(_band(objective, gait)) - 1.0, 0.0) ** 2))
 
 
-def _band(objective, gait) -> np.ndarray:
+def _offsets(objective, cadence, step_length) -> np.ndarray:
     """(cadence, step length) offsets from the data in units of the 1-SD band."""
     data = objective.data
     return np.array(
         [
-            (gait.cadence - data.cadence) / objective.cadence_sd,
-            (gait.step_length - data.step_length) / objective.step_sd,
+            (cadence - data.cadence) / objective.cadence_sd,
+            (step_length - data.step_length) / objective.step_sd,
         ]
     )
+
+
+def _band(objective, gait) -> np.ndarray:
+    return _offsets(objective, gait.cadence, gait.step_length)
 
 
 def _left_band(objective, x, gait) -> bool:

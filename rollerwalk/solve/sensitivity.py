@@ -88,6 +88,7 @@ def stance_curves(
     unknown = [n for n in names if n not in FIELDS]
     if unknown:
         raise ValueError(f"no sensitivity for {unknown}: choose from {', '.join(FIELDS)}")
+    percent = np.asarray(percent, dtype=float)
     p = gait.params.to_array()
     pcols = np.array([FIELDS.index(n) for n in names], dtype=np.int64)
     npar = pcols.size
@@ -137,31 +138,39 @@ def stance_curves(
     back = np.empty_like(order)
     back[order] = np.arange(count)
     limb2 = on_limb2[order]  # per recorded row
-    fx = np.where(limb2, forces[:, 2], forces[:, 0])[back]
-    fy = np.where(limb2, forces[:, 3], forces[:, 1])[back]
+
+    def stance_limb(columns, component):
+        """Per % point (in ``percent``'s order): ``component`` (0 Fx, 1 Fy) of the limb in
+        stance there, from the rows' fx1, fy1, fx2, fy2 ``columns``."""
+        mask = limb2.reshape((-1,) + (1,) * (columns.ndim - 2))
+        return np.where(mask, columns[:, 2 + component], columns[:, component])[back]
+
+    fx, fy = stance_limb(forces, 0), stance_limb(forces, 1)
     if not npar:
-        return StanceCurves(np.asarray(percent, dtype=float), fx, fy)
+        return StanceCurves(percent, fx, fy)
 
     def total(grad):
         return grad[n_u:] + grad[:n_u] @ du
 
     d_td, d_lo, d_end = (total(time_grad[k]) for k in range(N_EVENT_TIMES))
-    share = (np.asarray(percent, dtype=float) / 100.0)[:, None]
+    share = (percent / 100.0)[:, None]
     d_contact = d_end + d_lo - d_td
     # how each % point's time moves: t_td + tau on limb 2, tau - (T - t_td) on limb 1
     d_when = np.where(on_limb2[:, None], d_td + share * d_contact, share * d_contact - d_end + d_td)
-    d_fx = np.where(limb2[:, None], d_forces[:, 2], d_forces[:, 0])[back]
-    d_fy = np.where(limb2[:, None], d_forces[:, 3], d_forces[:, 1])[back]
-    fx_rate = np.where(limb2, rates[:, 2], rates[:, 0])[back]
-    fy_rate = np.where(limb2, rates[:, 3], rates[:, 1])[back]
     scale = np.array([FIELD_SCALE[n] for n in names])
+
+    def total_force(component):
+        """d(force at the moving % point)/dp: at its time, plus its rate times the time's move."""
+        rate = stance_limb(rates, component)[:, None]
+        return (stance_limb(d_forces, component) + rate * d_when) * scale
+
     return StanceCurves(
-        np.asarray(percent, dtype=float),
+        percent,
         fx,
         fy,
         tuple(names),
-        (d_fx + fx_rate[:, None] * d_when) * scale,
-        (d_fy + fy_rate[:, None] * d_when) * scale,
+        total_force(0),
+        total_force(1),
         du * scale,
         float(summary[lay.SUM_T_FINAL]),
         d_end * scale,
