@@ -127,3 +127,33 @@ def test_cli_corrupt_c3d(tmp_path):
     out = _cli(bad, "--mass", 60, "--speed", 1.0)
     assert out.returncode == 2 and "not a readable C3D file" in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_ctrl_c_mid_fit_is_one_line_and_leaves_no_process(tmp_path):
+    """SIGINT while the bootstrap's processes refit (2000 replicates: well past start-up):
+    exit 130 with one line, no traceback, no figure, and no worker left running."""
+    import signal
+    import time
+
+    plot = tmp_path / "f.png"
+    command = [sys.executable, "-m", "rollerwalk.fit", str(C3D), "--mass", "55.3"]
+    command += ["--speed", "1.08", "--bootstrap", "2000", "--plot", str(plot)]
+    process = subprocess.Popen(
+        command,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        # a terminal's Ctrl-C: SIGINT at its default (a background job inherits it ignored)
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
+    time.sleep(6.0)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    assert "Traceback" not in err
+    assert err.strip().splitlines()[-1].endswith("fit: interrupted by SIGINT: no fit")
+    assert not plot.exists()
+    time.sleep(0.5)
+    # the forked workers carry the main process's command line, and so its figure path
+    left = subprocess.run(["pgrep", "-f", str(plot)], capture_output=True, text=True)
+    assert left.stdout.strip() == ""

@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from pathlib import Path
 
-from ..data.fit import GRID_POINTS, FitError, fit, fit_figure, format_report
+from ..data.fit import GRID_POINTS, FitError, FitInterrupted, fit, fit_figure, format_report
 from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
@@ -139,6 +140,10 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         for note in data.notes:
             print(f"  input: {note}", file=sys.stderr)
         return 1
+    except (FitInterrupted, KeyboardInterrupt) as error:  # Ctrl-C in the grid, or after it
+        stop = error if isinstance(error, FitInterrupted) else FitInterrupted(signal.SIGINT)
+        print(f"{parser.prog}: {stop}", file=sys.stderr)
+        return stop.exit_status
     try:
         fit_figure(result).savefig(plot, dpi=110)
     except OSError as error:  # checked before the fit; the disk can still fill meanwhile

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from ..solve.processes import forked_map, interrupts
 from ..solve.sweep_file import complete_lines
-from .fit import FitError, fit
+from .fit import FitError, FitInterrupted, fit
 from .human import DataError, load
 
 #: Parameters a fit may vary, each with its 95 % interval's columns <name>_low, <name>_high.
@@ -246,14 +246,17 @@ def run_batch(
         if new:
             writer.writeheader()
             handle.flush()
-        for row in forked_map(one, todo, workers, caught, "batch"):
-            writer.writerow({k: _cell(v) for k, v in row.items()})
-            handle.flush()  # a killed batch keeps every finished trial
-            written += 1
-            if bar is not None:
-                bar.update()
-            if caught:
-                break
+        try:
+            for row in forked_map(one, todo, workers, caught, "batch"):
+                writer.writerow({k: _cell(v) for k, v in row.items()})
+                handle.flush()  # a killed batch keeps every finished trial
+                written += 1
+                if bar is not None:
+                    bar.update()
+                if caught:
+                    break
+        except (FitInterrupted, KeyboardInterrupt) as stop:  # a trial fitted in this process
+            caught.append(getattr(stop, "signum", signal.SIGINT))
     if bar is not None:
         bar.close()
     if caught:

@@ -29,6 +29,7 @@ from .objective import (
     GRID_POINTS,
     SHOWN,
     FitError,
+    FitInterrupted,
     Objective,
     constraint_sds,
     grid_search,
@@ -42,7 +43,7 @@ CONSTRAINT_EDGE = 0.95
 #: The early stance over which heel-strike braking is compared (% stance).
 EARLY_STANCE_PERCENT = 15.0
 
-__all__ = ["GRID_POINTS", "FitError", "FitResult", "fit", "model_curves"]
+__all__ = ["GRID_POINTS", "FitError", "FitInterrupted", "FitResult", "fit", "model_curves"]
 
 
 @dataclass

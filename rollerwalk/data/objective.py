@@ -11,6 +11,7 @@ are built on :class:`Objective`.
 from __future__ import annotations
 
 import math
+import signal
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -62,6 +63,14 @@ _grid_cache: dict = {}
 
 class FitError(ValueError):
     """No model gait matches the data (the message says how close the nearest one came)."""
+
+
+class FitInterrupted(Exception):
+    """SIGINT or SIGTERM stopped a fit: nothing of it is kept (its grid is a temporary file)."""
+
+    def __init__(self, signum: int):
+        self.signum, self.exit_status = signum, 128 + signum
+        super().__init__(f"interrupted by {signal.Signals(signum).name}: no fit")
 
 
 def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
@@ -173,7 +182,7 @@ def grid_search(
     fit at the same speed and subject)."""
     import pandas as pd
 
-    from ..solve.sweep import Grid, run
+    from ..solve.sweep import Grid, SweepInterrupted, run
 
     mass = data.body_mass if math.isfinite(data.body_mass) else ModelParameters().mass
     box = search_box(mass, height)
@@ -191,7 +200,10 @@ def grid_search(
     if grid not in _grid_cache:
         solvers = 1 if grid.size <= SERIAL_GRID_SIZE else workers
         with tempfile.TemporaryDirectory() as tmp:
-            csv = run(grid, Path(tmp) / "fit.csv", workers=solvers, progress=progress)
+            try:
+                csv = run(grid, Path(tmp) / "fit.csv", workers=solvers, progress=progress)
+            except SweepInterrupted as stop:  # its "run again to resume" is not for a fit
+                raise FitInterrupted(stop.signum) from None
             table = pd.read_csv(csv)
         if len(_grid_cache) >= GRID_CACHE_SIZE:
             _grid_cache.pop(next(iter(_grid_cache)))
