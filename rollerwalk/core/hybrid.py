@@ -269,7 +269,7 @@ def half_cycle(
     if dt_out > 0.0:
         _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
     state = (0.0, y, -1.0, 0)
-    phase = SS1
+    phase = np.int64(SS1)  # not the literal SS1, for which numba compiled the helpers a third time
     while True:
         # two call sites, so two compiled copies of the phase loop: one specialised to double
         # support, one shared by the 4-state phases (phase != DS is known in it)

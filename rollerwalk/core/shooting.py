@@ -24,9 +24,13 @@ model make them consistent, so a limit cycle is a zero of r.  The one strategy
 The first start that converges wins, else the closest attempt is reported.  Every search
 returns a :data:`Search` record; the solve a :data:`Solution`.
 
-Calls pass ``np.int64(0)`` sensitivity columns and ``np.bool_(True)``, never the literals 0
-and True: numba compiles a callee once more for every literal argument it meets, which
-compiled the whole half cycle twice on a first run (issue 13).
+Compile time (issue 13): calls pass ``np.int64(0)`` sensitivity columns and
+``np.bool_(True)``, never the literals 0 and True: numba compiles a callee once more for every
+literal argument it meets, which compiled the whole half cycle twice on a first run.  And the
+shooter's stages are inlined (numba IR, :data:`FOLDED`) into the one entry point
+:func:`solve_periodic`: numba links every compiled callee into its caller and optimises the
+result again, so as ten separate functions each re-optimised the whole half cycle (2-4 s each;
+first run 75 -> 50 s measured, the same machine code speed and results to the last bit).
 """
 
 from __future__ import annotations
@@ -61,6 +65,10 @@ Solution = namedtuple(
     "Solution",
     ["converged", "u", "r_norm", "iterations", "failure", "final_outcome", "final_phase"],
 )
+
+#: Options of the shooter's stages: inlined into their caller (module docstring), so only
+#: solve_periodic is compiled (and links the half cycle) as a function of its own.
+FOLDED = dict(cache=True, error_model="numpy", inline="always")
 
 #: Levenberg-Marquardt: iterations before a search gives up (a converging search needs < 10).
 MAX_ITERATIONS = 40
@@ -100,7 +108,7 @@ CHORD_ITERATIONS = 4
 CHORD_CONTRACTION = 0.1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
     """The Residual record for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian)."""
     x0 = np.empty(lay.N_SS)
@@ -213,7 +221,7 @@ def _stalled(history, iteration, r_norm, tol):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol):
     """Levenberg-Marquardt from u0 with the exact residual Jacobian; returns a Search."""
     u = u0.copy()
@@ -274,7 +282,7 @@ COARSE_INTERVAL = np.array([0.5, 0.9, 0.98])
 RANKING_RTOL = 1e-6
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def default_guesses(p, gait, speed, t_max, compression, rates, interval):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
@@ -318,7 +326,7 @@ def typical_failure(outcomes):
     return np.argmax(counts)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts):
     """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
     of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
@@ -334,7 +342,7 @@ def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_star
     return ranked[: min(n_finite, max_starts)].copy(), lay.OUT_OK
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
     """The gait's half cycle with sensitivities (``out.phi_final``'s columns) and samples
     (every ``out.dt_out`` s), written into ``out``; returns (outcome, phase)."""
@@ -365,7 +373,7 @@ def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
     )
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
     """Chord steps from u0 (whose residual is r0) with the fixed Jacobian ``jac``, each checked
     by a residual-only half cycle.  Returns (converged, u, |r|, steps taken)."""
@@ -389,7 +397,7 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
     return False, u, np.inf, CHORD_ITERATIONS
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
     """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
     residual is the one reported: a search converged on residual-only runs may miss ``tol``
@@ -415,7 +423,7 @@ def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
         steps += 1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
@@ -460,7 +468,7 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     return search, final, phase, False
 
 
-@njit(cache=True, error_model="numpy")
+@njit(**FOLDED)
 def _search(start, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
