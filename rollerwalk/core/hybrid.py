@@ -392,6 +392,64 @@ def _run_phase(
         return EVENT_OUTCOME[phase, event], (t, y, h, nfev), following
     n = STATE_SIZE[phase]
     x, phi = _unpack(y, n, ncol)
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
+    if following == END_OF_HALF_CYCLE:
+        summary[lay.SUM_T_FINAL] = t
+        x_final[:] = x
+        if ncol > 0:
+            _carry_sensitivities(
+                phase, event, following, x, x, p, t, phi, pcols, phi_final, step_grad, time_grad
+            )
+        return lay.OUT_OK, (t, y, h, nfev), following
+    x_new = _transition(phase, following, x, p, t, summary)
+    if ncol > 0:
+        phi = _carry_sensitivities(
+            phase, event, following, x, x_new, p, t, phi, pcols, phi_final, step_grad, time_grad
+        )
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
+    return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following
+
+
+@njit(cache=True, error_model="numpy")
+def _transition(phase, following, x, p, t, summary):
+    """The state after the reset at the end of ``phase`` into ``following`` (a transition
+    within the half cycle), with the event's summary entries written."""
+    if following == DS:  # touchdown from single support
+        summary[lay.SUM_T_TOUCHDOWN] = t
+        summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)
+        x_new = np.empty(lay.N_DS)
+        touchdown_reset(x, p, t, x_new)
+    elif phase == DS:  # lift-off of the trailing limb
+        summary[lay.SUM_T_LIFTOFF] = t
+        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.DS_THETA1]
+        x_new = np.empty(lay.N_SS)
+        liftoff_reset(x, p, x_new)
+    elif following == FL:  # take-off from single support
+        summary[lay.SUM_T_LIFTOFF] = t
+        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.SS_THETA]
+        x_new = np.empty(lay.N_FL)
+        takeoff_reset(x, p, x_new)
+    else:  # touchdown from flight
+        summary[lay.SUM_T_TOUCHDOWN] = t
+        summary[lay.SUM_STEP_LENGTH] = landing_step_length(x, p, t)
+        x_new = np.empty(lay.N_SS)
+        landing_reset(x, p, t, x_new)
+    return x_new
+
+
+@njit(cache=True, error_model="numpy")
+def _carry_sensitivities(
+    phase, event, following, x, x_new, p, t, phi, pcols, phi_final, step_grad, time_grad
+):
+    """Carry the sensitivities Phi (N_state x ncol) across guard ``event`` of ``phase``, which
+    starts ``following`` in state ``x_new``: the event time's sensitivity into ``time_grad``;
+    at the end of the half cycle Phi(tf) into ``phi_final``, else the step length's
+    sensitivity (at a touchdown) and Phi through the saltation of the reset.  Returns Phi after
+    the event.  Only runs with sensitivity columns: a plain half cycle does none of this."""
+    ncol = phi.shape[1]
+    n = x.size
     f_minus = np.empty(n)
     if phase == DS:
         grad_ds = np.empty((lay.N_DS_EVENTS, lay.N_DS))
@@ -418,72 +476,42 @@ def _run_phase(
     dt, gf = _event_time_sensitivity(grad, g_t, f_minus, phi)
     if pcols.size > 0:
         _add_event_parameter_terms(dt, _event_parameter_gradient(phase, event, x, p, t), gf, pcols)
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
     if following == END_OF_HALF_CYCLE:
-        summary[lay.SUM_T_FINAL] = t
-        x_final[:] = x
         for c in range(ncol):
             time_grad[lay.SUM_T_FINAL, c] = dt[c]
             for k in range(lay.N_SS):
                 phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
-        return lay.OUT_OK, (t, y, h, nfev), following
+        return phi
     event_time = lay.SUM_T_TOUCHDOWN if following == DS or phase == FL else lay.SUM_T_LIFTOFF
     for c in range(ncol):  # limb 2 touches down, or limb 1 leaves the ground
         time_grad[event_time, c] = dt[c]
+    n_new = x_new.size
+    reset_jac = np.empty((n_new, n))
+    reset_t = np.zeros(n_new)  # zero for the resets that do not depend on time
+    f_plus = np.empty(n_new)
     if following == DS:  # touchdown from single support
-        summary[lay.SUM_T_TOUCHDOWN] = t
-        summary[lay.SUM_STEP_LENGTH] = touchdown_step_length(x, p, t)
         step_gradient = np.empty(lay.N_SS)
         touchdown_step_length_gradient(x, p, t, step_gradient)
         step_t = touchdown_step_length_time_derivative(x, p, t)
         _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
-        x_new = np.empty(lay.N_DS)
-        touchdown_reset(x, p, t, x_new)
-        reset_jac = np.empty((lay.N_DS, lay.N_SS))
         touchdown_reset_jacobian(x, p, t, reset_jac)
-        reset_t = np.empty(lay.N_DS)
         touchdown_reset_time_derivative(x, p, t, reset_t)
-        f_plus = np.empty(lay.N_DS)
         ds_rhs(x_new, p, f_plus)
     elif phase == DS:  # lift-off of the trailing limb
-        summary[lay.SUM_T_LIFTOFF] = t
-        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.DS_THETA1]
-        x_new = np.empty(lay.N_SS)
-        liftoff_reset(x, p, x_new)
-        reset_jac = np.empty((lay.N_SS, lay.N_DS))
         liftoff_reset_jacobian(x, p, reset_jac)
-        reset_t = np.zeros(lay.N_SS)  # the lift-off reset does not depend on time
-        f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
     elif following == FL:  # take-off from single support
-        summary[lay.SUM_T_LIFTOFF] = t
-        summary[lay.SUM_THETA1_LIFTOFF] = x[lay.SS_THETA]
-        x_new = np.empty(lay.N_FL)
-        takeoff_reset(x, p, x_new)
-        reset_jac = np.empty((lay.N_FL, lay.N_SS))
         takeoff_reset_jacobian(x, p, reset_jac)
-        reset_t = np.zeros(lay.N_FL)  # the take-off reset does not depend on time
-        f_plus = np.empty(lay.N_FL)
         fl_rhs(x_new, p, f_plus)
     else:  # touchdown from flight
-        summary[lay.SUM_T_TOUCHDOWN] = t
-        summary[lay.SUM_STEP_LENGTH] = landing_step_length(x, p, t)
         step_gradient = np.empty(lay.N_FL)
         landing_step_length_gradient(x, p, t, step_gradient)
         step_t = landing_step_length_time_derivative(x, p, t)
         _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
-        x_new = np.empty(lay.N_SS)
-        landing_reset(x, p, t, x_new)
-        reset_jac = np.empty((lay.N_SS, lay.N_FL))
         landing_reset_jacobian(x, p, t, reset_jac)
-        reset_t = np.empty(lay.N_SS)
         landing_reset_time_derivative(x, p, t, reset_t)
-        f_plus = np.empty(lay.N_SS)
         ss_rhs(x_new, p, f_plus)
     phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
     if pcols.size > 0:
         _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, step_grad)
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
-    return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following
+    return phi
