@@ -182,7 +182,8 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
     guess = None
     kind = grid.gait
     for index in line:
-        radius, stiffness, angle, speed, retraction = grid.point(index)
+        point = grid.point(index)
+        radius, stiffness, angle, speed, retraction = point
         params = grid.params(radius, stiffness, angle, retraction)
         gait = None
         if guess is not None:
@@ -200,7 +201,7 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
         guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
         # on a map of either kind, the neighbour's kind is the best guess for the next point
         kind = gait.kind if gait.converged and grid.gait == "any" else grid.gait
-        rows.append(_row(index, grid.point(index), gait))
+        rows.append(_row(index, point, gait))
     return rows
 
 
@@ -209,7 +210,8 @@ def solve_line_csv(grid: Grid, line: list[int]) -> tuple[int, str]:
     writing the file does no per-row work while the workers compute."""
     text = io.StringIO()
     rows = solve_line(grid, line)
-    csv.DictWriter(text, fieldnames=COLUMNS).writerows(rows)
+    # every row has every column: a plain writer skips DictWriter's per-row key check
+    csv.writer(text).writerows([row[column] for column in COLUMNS] for row in rows)
     return len(rows), text.getvalue()
 
 
