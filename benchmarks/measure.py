@@ -14,6 +14,7 @@ run.  Each ``bench_*`` returns plain numbers (JSON-ready); :mod:`benchmarks.repo
 
 from __future__ import annotations
 
+import math
 import os
 import statistics
 import subprocess
@@ -433,8 +434,12 @@ def bench_profile():
 
         return timed
 
+    searched = []  # of a point without a gait: whether a search ran (some start simulated)
+
     def record_solve(gait, elapsed):
         spent[gait.converged].append(elapsed)
+        if not gait.converged:
+            searched.append(math.isfinite(gait.residual_norm))
         if gait.converged:
             python.append(elapsed - sum(compiled))
         compiled.clear()
@@ -454,6 +459,8 @@ def bench_profile():
         for (module, name, _), original in zip(patches, originals):
             setattr(module, name, original)
     total = sum(spent[True]) + sum(spent[False])
+    failed = list(zip(spent[False], searched))
+    by_search = {kind: [t for t, k in failed if k == kind] for kind in (True, False)}
 
     imports, first_solve = _median_probe(
         "import time; t0 = time.perf_counter(); import rollerwalk; t1 = time.perf_counter(); "
@@ -467,16 +474,25 @@ def bench_profile():
         "from numba.core.registry import cpu_target; cpu_target.target_context.refresh(); "
         "print(t1 - t0, time.perf_counter() - t1)"
     )
+    # of which importing scipy.linalg (numba's check for a BLAS) alone, numpy already loaded
+    (scipy_linalg_import,) = _median_probe(
+        "import time, numpy; t0 = time.perf_counter(); import scipy.linalg; "
+        "print(time.perf_counter() - t0)"
+    )
     return dict(
         ss_rhs_ns=t_ss * 1e9,
         ds_rhs_ns=t_ds * 1e9,
         map_converged_ms=1e3 * float(np.mean(spent[True])),
         map_failed_ms=1e3 * float(np.mean(spent[False])),
         map_failed_share=sum(spent[False]) / total,
+        map_failed_searched_ms=1e3 * float(np.mean(by_search[True])),
+        map_failed_unsimulated_ms=1e3 * float(np.mean(by_search[False])),
+        map_failed_searched_share=float(np.mean(searched)),
         map_converged_python_ms=1e3 * float(np.mean(python)),
         map_row_ms=1e3 * float(np.mean(rows)),
         import_s=imports,
         first_solve_s=first_solve,
         numba_import_s=numba_import,
         numba_target_init_s=numba_target_init,
+        scipy_linalg_import_s=scipy_linalg_import,
     )

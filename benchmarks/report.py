@@ -150,20 +150,43 @@ def markdown(results) -> str:
         "evaluation every step, dense output and event location.",
         f"* Map: a point with a gait costs {prof['map_converged_ms']:.2f} ms per solve, a "
         f"point without one {prof['map_failed_ms']:.2f} ms; points without a gait take "
-        f"{100 * prof['map_failed_share']:.0f} % of the map's time. Of a converged solve, "
+        f"{100 * prof['map_failed_share']:.0f} % of the map's time"
+        + (
+            f" ({100 * prof['map_failed_searched_share']:.0f} % of them are searches that do "
+            f"not converge, {prof['map_failed_searched_ms']:.2f} ms each, the rest have no "
+            f"default start that simulates, {prof['map_failed_unsimulated_ms']:.2f} ms each)"
+            if "map_failed_searched_ms" in prof
+            else ""
+        )
+        + ". Of a converged solve, "
         f"{prof['map_converged_python_ms']:.3f} ms is Python around the compiled call, and "
         f"its CSV row costs another {prof['map_row_ms']:.3f} ms.",
-        f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
-        f"{prof['first_solve_s']:.2f} s; numba's fixed cost before any of our code runs is "
-        f"{prof['numba_import_s']:.2f} s to import numba and "
-        f"{prof['numba_target_init_s']:.2f} s to initialise its CPU target on the first "
-        "cached load.",
+        _startup_line(prof),
         "",
         "How each of these numbers came about (what was measured, kept and rejected): "
         "CHANGELOG.md.",
         "",
     ]
     return "\n".join(lines)
+
+
+def _startup_line(prof) -> str:
+    fixed = prof["numba_import_s"] + prof["numba_target_init_s"]
+    line = (
+        f"* Start-up: `import rollerwalk` takes {prof['import_s']:.2f} s and the first solve "
+        f"{prof['first_solve_s']:.2f} s; numba's fixed cost before any of our code runs is "
+        f"{prof['numba_import_s']:.2f} s to import numba and "
+        f"{prof['numba_target_init_s']:.2f} s to initialise its CPU target on the first "
+        "cached load"
+    )
+    if "scipy_linalg_import_s" in prof:
+        relation = "more" if fixed > TARGETS["warm_start_s"] else "less"
+        line += (
+            f" (of which {prof['scipy_linalg_import_s']:.2f} s is importing scipy.linalg, "
+            f"numba's check for a BLAS): together {fixed:.2f} s, {relation} than the "
+            "warm-start target"
+        )
+    return line + "."
 
 
 def _met(ratio: float, limit: float = 1.2) -> str:

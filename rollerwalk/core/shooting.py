@@ -29,8 +29,10 @@ Compile time (issue 13): calls pass ``np.int64(0)`` sensitivity columns and
 literal argument it meets, which compiled the whole half cycle twice on a first run.  And the
 shooter's stages are inlined (numba IR, :data:`FOLDED`) into the one entry point
 :func:`solve_periodic`: numba links every compiled callee into its caller and optimises the
-result again, so as ten separate functions each re-optimised the whole half cycle (2-4 s each;
-first run 75 -> 50 s measured, the same machine code speed and results to the last bit).
+result again, so as ten separate functions each re-optimised the whole half cycle (2-4 s each).
+Only :func:`levenberg_marquardt`, which three stages call, stays a function of its own: one
+compiled copy costs less than three inlined ones.  First run 75 -> ~47 s measured, the same
+speed and results to the last bit.
 """
 
 from __future__ import annotations
@@ -67,7 +69,7 @@ Solution = namedtuple(
 )
 
 #: Options of the shooter's stages: inlined into their caller (module docstring), so only
-#: solve_periodic is compiled (and links the half cycle) as a function of its own.
+#: solve_periodic and levenberg_marquardt are compiled (and link the half cycle) on their own.
 FOLDED = dict(cache=True, error_model="numpy", inline="always")
 
 #: Levenberg-Marquardt: iterations before a search gives up (a converging search needs < 10).
@@ -221,7 +223,7 @@ def _stalled(history, iteration, r_norm, tol):
     )
 
 
-@njit(**FOLDED)
+@njit(cache=True, error_model="numpy")
 def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol):
     """Levenberg-Marquardt from u0 with the exact residual Jacobian; returns a Search."""
     u = u0.copy()
