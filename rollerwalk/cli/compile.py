@@ -2,7 +2,7 @@
 
     rollerwalk compile
 
-numba compiles the kernels on first use, once per version of the compiled sources: about a minute
+numba compiles the kernels on first use, once per version of the compiled sources: under a minute
 on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
 command does that work up front, saying what it is doing, instead of inside the first solve;
 ``make run`` runs it before the paper's gait.  Exit status 0.
