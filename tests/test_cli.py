@@ -127,3 +127,27 @@ def test_compile_says_what_it_compiles():
     stages = sum("rollerwalk compile: [" in line and line.endswith(" s") for line in lines)
     assert stages == len(_stages())
     assert "every kernel is compiled" in lines[-1] and "cached in" in lines[-1]
+    assert "\r" not in done.stderr  # no terminal: plain lines, no live rewriting
+
+
+def test_compile_names_what_numba_is_compiling_on_a_terminal():
+    """On a terminal, each function numba starts compiling rewrites the stage's line (the
+    listener on numba's own compile events, seen with a fresh function)."""
+    import io
+    import re
+
+    from numba import njit
+
+    from rollerwalk.cli.compile import _compiling_ticker
+
+    def add_one(x):
+        return x + 1
+
+    stream = io.StringIO()  # main() installs the ticker only when stderr is a terminal
+    with _compiling_ticker("rollerwalk compile: [1/5] stage ...", stream, width=400):
+        assert njit(add_one)(1) == 2
+    assert re.search(
+        r"\r.*\[1/5\] stage \.\.\. \d+ s: compiling .*add_one \(function 1\)", stream.getvalue()
+    )
+    njit(add_one)(2)  # the listener is gone after the stage
+    assert stream.getvalue().count("add_one") == 1

@@ -4,13 +4,15 @@
 
 numba compiles the kernels on first use, once per version of the compiled sources: under a minute
 on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
-command does that work up front, saying what it is doing, instead of inside the first solve;
-``make run`` runs it before the paper's gait.  Exit status 0.
+command does that work up front, saying what it is doing, instead of inside the first solve
+(on a terminal, a stage's line names the function numba is compiling as it goes); ``make run``
+runs it before the paper's gait.  Exit status 0.
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 
@@ -55,6 +57,39 @@ def _stages():
     )
 
 
+def _compiling_ticker(line: str, stream, width: int | None = None):
+    """Context manager: while it is open, every function numba starts compiling rewrites the
+    stage's ``line`` on the terminal ``stream`` with the time so far, that function's name and
+    how many have been compiled (the first stage compiles for most of a minute), cut to the
+    terminal's ``width``."""
+    from numba.core import event
+
+    began = time.perf_counter()
+    count = 0
+    width = width or shutil.get_terminal_size().columns
+
+    class Ticker(event.Listener):
+        def on_start(self, started):
+            nonlocal count
+            count += 1
+            function = getattr(started.data.get("dispatcher"), "py_func", None)
+            name = getattr(function, "__qualname__", "?")
+            module = getattr(function, "__module__", "") or ""
+            shown = (
+                f"{module.rsplit('.', 1)[-1]}.{name}" if module.startswith("rollerwalk") else name
+            )
+            text = (
+                f"{line} {time.perf_counter() - began:.0f} s: compiling {shown} (function {count})"
+            )
+            stream.write(f"\r{text[: width - 1]}\033[K")  # one terminal row, no wrapping
+            stream.flush()
+
+        def on_end(self, ended):
+            pass
+
+    return event.install_listener("numba:compile", Ticker())
+
+
 def main(argv=None, prog: str = "rollerwalk compile") -> int:
     Parser(
         prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -65,8 +100,14 @@ def main(argv=None, prog: str = "rollerwalk compile") -> int:
     stages = _stages()
     for number, (what, call) in enumerate(stages, start=1):
         began = time.perf_counter()
-        print(f"{prog}: [{number}/{len(stages)}] {what} ...", end="", file=sys.stderr, flush=True)
-        call()
+        line = f"{prog}: [{number}/{len(stages)}] {what} ..."
+        print(line, end="", file=sys.stderr, flush=True)
+        if sys.stderr.isatty():
+            with _compiling_ticker(line, sys.stderr):
+                call()
+            print(f"\r{line}\033[K", end="", file=sys.stderr)
+        else:
+            call()
         print(f" {time.perf_counter() - began:.1f} s", file=sys.stderr, flush=True)
     print(
         f"{prog}: every kernel is compiled ({time.perf_counter() - start:.0f} s); cached in "
