@@ -161,3 +161,47 @@ def test_reported_residual_is_the_stored_half_cycles():
         assert stored < 1e-9
         assert stored == pytest.approx(gait.residual_norm, rel=1e-12)
     assert converged > 400
+
+
+def _continue_until_lost(stiffness, angles):
+    """Continuation of the walk over ``angles`` (deg; R = 0.3 m, v = 1.35 m/s), each gait
+    warm-started from the last: the gaits found, up to the first angle without one."""
+    from rollerwalk import ModelParameters, solve
+
+    found, guess = [], None
+    for angle in angles:
+        gait = solve(
+            ModelParameters(radius=0.3, stiffness=stiffness, angle=angle), 1.35, guess=guess
+        )
+        if not gait.converged:
+            break
+        found.append(gait)
+        guess = (gait.initial_L, gait.initial_theta_dot)
+    return found
+
+
+def test_the_walk_ends_at_slack_length_and_at_a_fold():
+    """The thin band without gaits across the low-K corner of the benchmark map (docs/physics.md,
+    "Where the walk ends") is the model's: at K = 15 kN/m the walk continued up in Theta ends as
+    L1(0) reaches the slack length L0 = H - R (the stance spring unloaded at the upright, the
+    admissible starts' bound); continued down from the far side it ends at a fold, where a
+    second Floquet multiplier reaches 1; between them the full default search finds no walk."""
+    from rollerwalk import ModelParameters, solve
+
+    slack = 1.0 - 0.3
+    below = _continue_until_lost(15000.0, np.arange(21.8, 22.5, 0.01))
+    assert 21.95 < below[-1].params.angle < 22.15
+    angles = np.array([g.params.angle for g in below])
+    gaps = np.array([slack - g.initial_L for g in below])
+    assert gaps[-1] < 5e-3 and np.all(np.diff(gaps) < 0)  # closing on L0 all the way
+    # ... as a square root (gap^2 linear in Theta): extrapolated, L1(0) = L0 just past the
+    # last gait, before the first angle without one
+    slope, offset = np.polyfit(angles[-4:], gaps[-4:] ** 2, 1)
+    assert angles[-1] < -offset / slope < angles[-1] + 0.01
+    above = _continue_until_lost(15000.0, np.arange(22.86, 22.2, -0.01))
+    assert 22.55 < above[-1].params.angle < 22.75
+    # a second multiplier closes on 1 (a fold): within 0.02 of it, several times closer than at 22.86
+    distance = [np.min(np.abs(np.abs(g.multipliers[1:]) - 1.0)) for g in above]
+    assert distance[-1] < 0.02 and distance[0] > 4 * distance[-1]
+    middle = solve(ModelParameters(radius=0.3, stiffness=15000.0, angle=22.35), 1.35)
+    assert not middle.converged
