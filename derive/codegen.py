@@ -125,46 +125,66 @@ def kernel_terms(kernel: Kernel) -> KernelTerms:
 
 
 def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
+    """A kernel as straight-line Python; one with ``rates`` writes the rates kernel's terms
+    first (into ``rates``), its own intermediates renamed v*, the inputs and sin/cos shared."""
     terms = kernel_terms(kernel)
-    input_lines = [f"{name} = {array}[{index}]" for name, array, index in terms.inputs]
-    if terms.uses_L0:
+    parts = [(kernel, terms, "out", {})]
+    if kernel.rates is not None:
+        renamed = {sp.Symbol(name): sp.Symbol("v" + name[1:]) for name, _ in terms.intermediates}
+        parts = [
+            (kernel.rates, kernel_terms(kernel.rates), "rates", {}),
+            (kernel, terms, "out", renamed),
+        ]
+    inputs = dict.fromkeys(
+        f"{name} = {array}[{index}]" for _, t, _, _ in parts for name, array, index in t.inputs
+    )
+    input_lines = list(inputs)
+    if any(t.uses_L0 for _, t, _, _ in parts):
         input_lines.append("L0 = H - R  # spring slack length (m)")
-    if terms.uses_swing_angle:
+    if any(t.uses_swing_angle for _, t, _, _ in parts):
         input_lines.append("Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)")
-    intermediate_lines = [f"{name} = {printer.doprint(a)}" for name, a in terms.atoms]
-    intermediate_lines += [f"{name} = {printer.doprint(e)}" for name, e in terms.intermediates]
-    reduced = terms.outputs
-    argument_docs = terms.argument_docs
-    ops = terms.ops
-
+    atoms = {name: atom for _, t, _, _ in parts for name, atom in t.atoms}
+    intermediate_lines = [f"{name} = {printer.doprint(a)}" for name, a in atoms.items()]
+    output_lines = []
+    for part, part_terms, array, renamed in parts:
+        intermediate_lines += [
+            f"{renamed.get(sp.Symbol(name), name)} = {printer.doprint(e.xreplace(renamed))}"
+            for name, e in part_terms.intermediates
+        ]
+        output_lines += _output_lines(part, part_terms, array, renamed, printer)
     if kernel.returns_scalar:
-        output_lines = (f"return {printer.doprint(reduced[0])}",)
-        out_arg = ""
+        out_args = ""
     else:
-        rows, cols = kernel.output.shape
-        output_lines = tuple(
-            f"out[{i}] = {printer.doprint(reduced[i])}"
-            if cols == 1
-            else f"out[{i}, {j}] = {printer.doprint(reduced[i * cols + j])}"
-            for i in range(rows)
-            for j in range(cols)
-        )
-        out_arg = ", out"
-    signature = ", ".join(a.name for a in kernel.arguments) + out_arg
+        out_args = ", rates, out" if kernel.rates is not None else ", out"
+    signature = ", ".join(a.name for a in kernel.arguments) + out_args
     return RenderedKernel(
         kernel.name,
         signature,
         kernel.summary,
         kernel.equation,
-        tuple(argument_docs),
+        tuple(terms.argument_docs),
         kernel.output_doc,
         tuple(input_lines),
         tuple(intermediate_lines),
-        output_lines,
+        tuple(output_lines),
         kernel.returns_scalar,
-        int(ops),
+        int(sum(t.ops for _, t, _, _ in parts)),
         kernel.derived_by,
     )
+
+
+def _output_lines(kernel, terms, array, renamed, printer) -> list[str]:
+    reduced = [e.xreplace(renamed) for e in terms.outputs]
+    if kernel.returns_scalar:
+        return [f"return {printer.doprint(reduced[0])}"]
+    rows, cols = kernel.output.shape
+    return [
+        f"{array}[{i}] = {printer.doprint(reduced[i])}"
+        if cols == 1
+        else f"{array}[{i}, {j}] = {printer.doprint(reduced[i * cols + j])}"
+        for i in range(rows)
+        for j in range(cols)
+    ]
 
 
 def _environment() -> jinja2.Environment:

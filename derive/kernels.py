@@ -52,6 +52,10 @@ class Kernel:
     output: sp.Expr | sp.Matrix
     output_doc: str
     derived_by: str  # the derive function(s) the expression comes from
+    #: a kernel whose output this one writes first, into a ``rates`` argument before ``out``:
+    #: one pass for the variational equations' rates and Jacobian, each from its own CSE (so
+    #: the rates are those of the rates kernel to the last bit), inputs and sin/cos shared
+    rates: Kernel | None = None
 
     @property
     def returns_scalar(self) -> bool:
@@ -105,6 +109,23 @@ def parameter_jacobian(expr) -> sp.Matrix:
     d/dTheta, d/domega move the swing angle."""
     matrix = expr if isinstance(expr, sp.MatrixBase) else sp.Matrix([expr])
     return variants.in_parameters(matrix).subs(L0, H - R).jacobian(sp.Matrix(SENSITIVITY_SYMBOLS))
+
+
+def _rates_and_jacobian(rates: Kernel, state: Argument, support: str) -> Kernel:
+    """The variational equations' kernel of a phase: its rates (as ``rates``) and their state
+    Jacobian, written in one call."""
+    n = len(state.symbols)
+    return Kernel(
+        f"{rates.name}_jacobian",
+        f"Right-hand side dx/dt of {support} and its state Jacobian d(dx/dt)/dx, in one pass.",
+        f"{rates.equation}, and its derivative (variational equations)",
+        rates.arguments,
+        rates.output.jacobian(sp.Matrix(state.symbols)),
+        f"rates: dx/dt, shape ({n},), as {rates.name} to the last bit; "
+        f"out: shape ({n}, {n}), row = rate",
+        f"{rates.derived_by}, differentiated",
+        rates=rates,
+    )
 
 
 def _parameter_kernel(name, of, arguments, expr, rows, derived_by) -> Kernel:
@@ -264,29 +285,40 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
     land_reset = flight.touchdown_state()
     land_step = flight.touchdown_step_length()
     limb = limb_outputs()
+    ss_rates = Kernel(
+        "ss_rhs",
+        "Right-hand side dx/dt of single support.",
+        "Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'')",
+        _SS,
+        ss_rhs,
+        "out: dx/dt, shape (4,)",
+        _LAGRANGE.format("single"),
+    )
+    ds_rates = Kernel(
+        "ds_rhs",
+        "Right-hand side dx/dt of double support.",
+        "Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2",
+        _DS,
+        ds_rhs,
+        "out: dx/dt, shape (6,)",
+        _LAGRANGE.format("double") + ", derive.constraint.leading_rates",
+    )
+    fl_rates = Kernel(
+        "fl_rhs",
+        "Right-hand side dx/dt of flight.",
+        "ballistic flight (gravity alone)",
+        _FL,
+        fl_rhs,
+        "out: dx/dt, shape (4,)",
+        "derive.flight.flight_rhs",
+    )
     parts = "out: shape (3,): " + _quantities_doc(layout.ENERGY_PARTS)
     return {
         "single_support": (
             "Single support: one stance limb, the swing spring slack (L2 = L0).",
             (
-                Kernel(
-                    "ss_rhs",
-                    "Right-hand side dx/dt of single support.",
-                    "Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'')",
-                    _SS,
-                    ss_rhs,
-                    "out: dx/dt, shape (4,)",
-                    _LAGRANGE.format("single"),
-                ),
-                Kernel(
-                    "ss_jacobian",
-                    "State Jacobian d(dx/dt)/dx of single support.",
-                    "derivative of Eq. 1 (variational equations)",
-                    _SS,
-                    ss_rhs.jacobian(sp.Matrix(SS_STATE.symbols)),
-                    "out: shape (4, 4), row = rate",
-                    _LAGRANGE.format("single") + ", differentiated",
-                ),
+                ss_rates,
+                _rates_and_jacobian(ss_rates, SS_STATE, "single support"),
                 _parameter_kernel(
                     "ss_parameter_jacobian",
                     "ss_rhs",
@@ -364,25 +396,8 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
             "Double support: trailing limb states plus the leading limb's "
             "configuration, closed loop by Eq. 2.",
             (
-                Kernel(
-                    "ds_rhs",
-                    "Right-hand side dx/dt of double support.",
-                    "Eq. 1 (A.7-A.10) with the leading-limb rates of Eq. 2",
-                    _DS,
-                    ds_rhs,
-                    "out: dx/dt, shape (6,)",
-                    _LAGRANGE.format("double") + ", derive.constraint.leading_rates",
-                ),
-                Kernel(
-                    "ds_jacobian",
-                    "State Jacobian d(dx/dt)/dx of double support.",
-                    "derivative of Eq. 1 and Eq. 2",
-                    _DS,
-                    ds_rhs.jacobian(sp.Matrix(DS_STATE.symbols)),
-                    "out: shape (6, 6), row = rate",
-                    _LAGRANGE.format("double")
-                    + ", derive.constraint.leading_rates, differentiated",
-                ),
+                ds_rates,
+                _rates_and_jacobian(ds_rates, DS_STATE, "double support"),
                 _parameter_kernel(
                     "ds_parameter_jacobian",
                     "ds_rhs",
@@ -441,24 +456,8 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
         "flight": (
             "Flight: the mass flies ballistically, both limbs off the ground (running).",
             (
-                Kernel(
-                    "fl_rhs",
-                    "Right-hand side dx/dt of flight.",
-                    "ballistic flight (gravity alone)",
-                    _FL,
-                    fl_rhs,
-                    "out: dx/dt, shape (4,)",
-                    "derive.flight.flight_rhs",
-                ),
-                Kernel(
-                    "fl_jacobian",
-                    "State Jacobian d(dx/dt)/dx of flight.",
-                    "ballistic flight, differentiated",
-                    _FL,
-                    fl_rhs.jacobian(sp.Matrix(FL_STATE.symbols)),
-                    "out: shape (4, 4), row = rate",
-                    "derive.flight.flight_rhs, differentiated",
-                ),
+                fl_rates,
+                _rates_and_jacobian(fl_rates, FL_STATE, "flight"),
                 _parameter_kernel(
                     "fl_parameter_jacobian", "fl_rhs", _FL, fl_rhs, 4, "derive.flight.flight_rhs"
                 ),

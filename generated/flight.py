@@ -37,18 +37,25 @@ def fl_rhs(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def fl_jacobian(x, p, out):
-    """State Jacobian d(dx/dt)/dx of flight.
+def fl_rhs_jacobian(x, p, rates, out):
+    """Right-hand side dx/dt of flight and its state Jacobian d(dx/dt)/dx, in one pass.
 
-    Implements: ballistic flight, differentiated.
+    Implements: ballistic flight (gravity alone), and its derivative (variational equations).
     Derived by: derive.flight.flight_rhs, differentiated (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), row = rate
-    Total ops: 0
+    rates: dx/dt, shape (4,), as fl_rhs to the last bit; out: shape (4, 4), row = rate
+    Total ops: 1
     """
     # inputs
+    x_dot = x[2]
+    y_dot = x[3]
+    g = p[1]
     # outputs
+    rates[0] = x_dot
+    rates[1] = y_dot
+    rates[2] = 0
+    rates[3] = -g
     out[0, 0] = 0
     out[0, 1] = 0
     out[0, 2] = 1

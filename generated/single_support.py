@@ -59,15 +59,15 @@ def ss_rhs(x, p, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def ss_jacobian(x, p, out):
-    """State Jacobian d(dx/dt)/dx of single support.
+def ss_rhs_jacobian(x, p, rates, out):
+    """Right-hand side dx/dt of single support and its state Jacobian d(dx/dt)/dx, in one pass.
 
-    Implements: derivative of Eq. 1 (variational equations).
+    Implements: Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L''), and its derivative (variational equations).
     Derived by: derive.lagrange.single_support_accelerations, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
     p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), row = rate
-    Total ops: 139
+    rates: dx/dt, shape (4,), as ss_rhs to the last bit; out: shape (4, 4), row = rate
+    Total ops: 194
     """
     # inputs
     theta = x[0]
@@ -83,40 +83,56 @@ def ss_jacobian(x, p, out):
     # intermediate terms
     sin_theta = sin(theta)
     cos_theta = cos(theta)
-    w0 = R*cos_theta
-    w1 = K*L
-    w2 = cos_theta*g
-    w3 = L*w2
-    w4 = K*L0
-    w5 = R*sin_theta
-    w6 = L_dot*theta_dot
-    w7 = 2*w6
-    w8 = M*w7
-    w9 = 1/M
-    w10 = L + w0
-    w11 = w10**(-2)
-    w12 = w11*w9
-    w13 = g*sin_theta
-    w14 = M*w13
-    w15 = 2*L
-    w16 = w15*w6
-    w17 = 2*w0
-    w18 = w17*w6
-    w19 = 2*w9/w10**3
-    w20 = w19*(L*w14 - M*w16 - M*w18 + w0*w14 + w1*w5 - w4*w5)
-    w21 = L_dot*w15
-    w22 = L_dot*w17
-    w23 = theta_dot*w15
-    w24 = M*w23
-    w25 = theta_dot*w17
-    w26 = theta_dot**2
-    w27 = w26*w5
-    w28 = M*(-L*w13 - L*w27 + w16 + w18)
-    w29 = L**2 + R**2 + w0*w15
-    w30 = K*L0 + L*M*w26 - M*w2 - w1
-    w31 = w19*(w28*w5 + w29*w30)
-    w32 = M*w5
+    w0 = K*L
+    w1 = R*sin_theta
+    w2 = L*M
+    w3 = g*sin_theta
+    w4 = L_dot*theta_dot
+    w5 = 2*w4
+    w6 = R*cos_theta
+    w7 = M*g
+    w8 = w5*w6
+    w9 = 1/(M*(L + w6)**2)
+    w10 = 2*L
+    w11 = theta_dot**2
+    v0 = R*cos_theta
+    v1 = K*L
+    v2 = cos_theta*g
+    v3 = L*v2
+    v4 = K*L0
+    v5 = R*sin_theta
+    v6 = L_dot*theta_dot
+    v7 = 2*v6
+    v8 = M*v7
+    v9 = 1/M
+    v10 = L + v0
+    v11 = v10**(-2)
+    v12 = v11*v9
+    v13 = g*sin_theta
+    v14 = M*v13
+    v15 = 2*L
+    v16 = v15*v6
+    v17 = 2*v0
+    v18 = v17*v6
+    v19 = 2*v9/v10**3
+    v20 = v19*(L*v14 - M*v16 - M*v18 + v0*v14 + v1*v5 - v4*v5)
+    v21 = L_dot*v15
+    v22 = L_dot*v17
+    v23 = theta_dot*v15
+    v24 = M*v23
+    v25 = theta_dot*v17
+    v26 = theta_dot**2
+    v27 = v26*v5
+    v28 = M*(-L*v13 - L*v27 + v16 + v18)
+    v29 = L**2 + R**2 + v0*v15
+    v30 = K*L0 + L*M*v26 - M*v2 - v1
+    v31 = v19*(v28*v5 + v29*v30)
+    v32 = M*v5
     # outputs
+    rates[0] = theta_dot
+    rates[1] = L_dot
+    rates[2] = w9*(-K*L0*w1 - M*w8 + sin_theta*w6*w7 + w0*w1 + w2*w3 - w2*w5)
+    rates[3] = w9*(M*w1*(-L*w1*w11 - L*w3 + w10*w4 + w8) + (L**2 + R**2 + w10*w6)*(K*L0 + L*M*w11 - cos_theta*w7 - w0))
     out[0, 0] = 0
     out[0, 1] = 0
     out[0, 2] = 1
@@ -125,14 +141,14 @@ def ss_jacobian(x, p, out):
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 1
-    out[2, 0] = w12*(M*R*g*(2*cos_theta**2 - 1) + M*w3 + w0*w1 - w0*w4 + w5*w8) + w20*w5
-    out[2, 1] = w12*(K*w5 + w14 - w8) - w20
-    out[2, 2] = w12*(-M*w21 - M*w22)
-    out[2, 3] = w12*(-M*w25 - w24)
-    out[3, 0] = w12*(w0*w28 + w14*w29 - w15*w30*w5 + w32*(-L*w0*w26 - w3 - w5*w7)) + w31*w5
-    out[3, 1] = w12*(w29*(-K + M*w26) + w30*(w15 + w17) + w32*(2*L_dot*theta_dot - w13 - w27)) - w31
-    out[3, 2] = w12*(w24*w29 + w32*(w21 + w22 - w23*w5))
-    out[3, 3] = w11*w5*(w23 + w25)
+    out[2, 0] = v12*(M*R*g*(2*cos_theta**2 - 1) + M*v3 + v0*v1 - v0*v4 + v5*v8) + v20*v5
+    out[2, 1] = v12*(K*v5 + v14 - v8) - v20
+    out[2, 2] = v12*(-M*v21 - M*v22)
+    out[2, 3] = v12*(-M*v25 - v24)
+    out[3, 0] = v12*(v0*v28 + v14*v29 - v15*v30*v5 + v32*(-L*v0*v26 - v3 - v5*v7)) + v31*v5
+    out[3, 1] = v12*(v29*(-K + M*v26) + v30*(v15 + v17) + v32*(2*L_dot*theta_dot - v13 - v27)) - v31
+    out[3, 2] = v12*(v24*v29 + v32*(v21 + v22 - v23*v5))
+    out[3, 3] = v11*v5*(v23 + v25)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

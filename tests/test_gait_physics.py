@@ -200,7 +200,7 @@ def test_the_walk_ends_at_slack_length_and_at_a_fold():
     assert angles[-1] < -offset / slope < angles[-1] + 0.01
     above = _continue_until_lost(15000.0, np.arange(22.86, 22.2, -0.01))
     assert 22.55 < above[-1].params.angle < 22.75
-    # a second multiplier closes on 1 (a fold): within 0.02 of it, several times closer than at 22.86
+    # a second multiplier closes on 1 (a fold): within 0.02, several times closer than at 22.86
     distance = [np.min(np.abs(np.abs(g.multipliers[1:]) - 1.0)) for g in above]
     assert distance[-1] < 0.02 and distance[0] > 4 * distance[-1]
     middle = solve(ModelParameters(radius=0.3, stiffness=15000.0, angle=22.35), 1.35)

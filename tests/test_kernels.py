@@ -33,11 +33,30 @@ def _compiled(name):
 
 
 def _call(kernel, function, args):
+    """The kernel's output, flat (a kernel with ``rates`` writes those first, not returned)."""
     if kernel.returns_scalar:
         return np.array([function(*args)])
     out = np.empty(kernel.output.shape if kernel.output.shape[1] > 1 else kernel.output.shape[0])
-    function(*args, out)
+    if kernel.rates is not None:
+        function(*args, np.empty(kernel.rates.output.shape[0]), out)
+    else:
+        function(*args, out)
     return out.ravel()
+
+
+@pytest.mark.parametrize("name", sorted(n for n, k in all_kernels().items() if k.rates))
+def test_rates_written_with_a_jacobian_are_the_rates_kernels_to_the_last_bit(name):
+    """A variational-equations kernel writes its phase's rates beside the Jacobian (one pass,
+    each from its own CSE): equal, bit for bit, to the rates kernel's at every sample input."""
+    kernel = all_kernels()[name]
+    fused, plain = _compiled(name), _compiled(kernel.rates.name)
+    n = kernel.rates.output.shape[0]
+    for i in range(N_STATES):
+        args = _inputs(kernel, i)
+        together, alone, jac = np.empty(n), np.empty(n), np.empty((n, n))
+        fused(*args, together, jac)
+        plain(*args, alone)
+        assert np.array_equal(together, alone), i
 
 
 @pytest.mark.parametrize("name", sorted(all_kernels()))
@@ -56,14 +75,14 @@ def test_kernel_equals_lambdified_sympy(name):
 
 
 JACOBIAN_PAIRS = [
-    ("ss_jacobian", "ss_rhs"),
-    ("ds_jacobian", "ds_rhs"),
+    ("ss_rhs_jacobian", "ss_rhs"),
+    ("ds_rhs_jacobian", "ds_rhs"),
     ("ss_event_gradients", "ss_events"),
     ("ds_event_gradients", "ds_events"),
     ("touchdown_reset_jacobian", "touchdown_reset"),
     ("liftoff_reset_jacobian", "liftoff_reset"),
     ("touchdown_step_length_gradient", "touchdown_step_length"),
-    ("fl_jacobian", "fl_rhs"),
+    ("fl_rhs_jacobian", "fl_rhs"),
     ("fl_event_gradients", "fl_events"),
     ("takeoff_reset_jacobian", "takeoff_reset"),
     ("landing_reset_jacobian", "landing_reset"),

@@ -21,9 +21,9 @@ import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from ..generated.double_support import ds_events, ds_jacobian, ds_parameter_jacobian, ds_rhs
-from ..generated.flight import fl_events, fl_jacobian, fl_parameter_jacobian, fl_rhs
-from ..generated.single_support import ss_events, ss_jacobian, ss_parameter_jacobian, ss_rhs
+from ..generated.double_support import ds_events, ds_parameter_jacobian, ds_rhs, ds_rhs_jacobian
+from ..generated.flight import fl_events, fl_parameter_jacobian, fl_rhs, fl_rhs_jacobian
+from ..generated.single_support import ss_events, ss_parameter_jacobian, ss_rhs, ss_rhs_jacobian
 
 SS1, DS, SS2, FL = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2, lay.PHASE_FL
 PHASE_NAMES = lay.PHASE_NAMES
@@ -79,19 +79,22 @@ def phase_rhs(phase, y, p, ncol, npar, out, jac, pcols, pjac):
     term df/dp (added by a separate call, so that the inlined stage loops stay small)."""
     if phase == DS:
         n = lay.N_DS
-        ds_rhs(y, p, out)
         if ncol > 0:
-            ds_jacobian(y, p, jac)
+            ds_rhs_jacobian(y, p, out, jac)  # the rates as ds_rhs's, in one pass
+        else:
+            ds_rhs(y, p, out)
     elif phase == FL:
         n = lay.N_FL
-        fl_rhs(y, p, out)
         if ncol > 0:
-            fl_jacobian(y, p, jac)
+            fl_rhs_jacobian(y, p, out, jac)  # the rates as fl_rhs's, in one pass
+        else:
+            fl_rhs(y, p, out)
     else:
         n = lay.N_SS
-        ss_rhs(y, p, out)
         if ncol > 0:
-            ss_jacobian(y, p, jac)
+            ss_rhs_jacobian(y, p, out, jac)  # the rates as ss_rhs's, in one pass
+        else:
+            ss_rhs(y, p, out)
     for i in range(n):
         for c in range(ncol):
             acc = 0.0
