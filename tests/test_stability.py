@@ -134,3 +134,31 @@ def test_perturbation_of_a_stable_gait_decays_at_its_multiplier_modulus(stable_g
     assert abs(stable_gait.multipliers[1].imag) > 0.01 and modulus < 0.95
     np.testing.assert_allclose(radius[1:] / radius[:-1], modulus, rtol=1e-3)
     assert np.linalg.norm(deviations[-1]) < 2 * modulus**n * np.linalg.norm(deviations[0])
+
+
+def test_multipliers_are_numpys_eigenvalues_in_the_documented_order():
+    """floquet_multipliers calls LAPACK's dgeev directly: the same values as np.linalg.eigvals
+    (bit for bit), ordered trivial first, then by decreasing modulus, on random matrices with
+    repeated, complex and near-identity spectra; non-finite entries raise as eigvals does."""
+    from rollerwalk.generated import layout as lay
+    from rollerwalk.solve.stability import floquet_multipliers
+
+    rows = [lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT]
+    assert rows == [1, 2, 3]  # the map's rows, phi[1:] below
+    rng = np.random.default_rng(7)
+    for k in range(2000):
+        phi = rng.standard_normal((4, 3)) * 10.0 ** rng.integers(-2, 3)
+        if k % 4 == 0:
+            phi[1:] = np.eye(3) + 1e-3 * phi[1:]
+        if k % 7 == 0:
+            phi[1:, 2] = phi[1:, 1]
+        if k % 11 == 0:
+            phi[1:] = np.diag([1.0, -0.5, -0.5])
+        got = floquet_multipliers(phi)
+        values = np.linalg.eigvals(phi[1:, :3]).astype(complex)
+        trivial = values[np.argmin(np.abs(values - 1.0))]
+        assert got[0] == trivial
+        np.testing.assert_array_equal(np.sort_complex(got), np.sort_complex(values))
+        assert abs(got[1]) >= abs(got[2])
+    with pytest.raises(np.linalg.LinAlgError):
+        floquet_multipliers(np.full((4, 3), np.nan))

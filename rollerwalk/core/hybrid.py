@@ -266,10 +266,10 @@ def half_cycle(
     for c in range(ncol - pcols.size):
         phi[lay.SS_L + c, c] = 1.0
     y = _pack(x0, phi, ncol)
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, SS1, x0)
-    state = (0.0, y, -1.0, 0)
     phase = np.int64(SS1)  # not the literal SS1, for which numba compiled the helpers a third time
+    if dt_out > 0.0:
+        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, phase, x0)
+    state = (0.0, y, -1.0, 0)
     while True:
         # two call sites, so two compiled copies of the phase loop: one specialised to double
         # support, one shared by the 4-state phases (phase != DS is known in it)
@@ -384,6 +384,9 @@ def _run_phase(
     )
     nfev += n_calls
     summary[lay.SUM_RHS_EVALUATIONS] = nfev
+    # the helpers below run once per phase: one compiled copy serves every phase (the literal
+    # DS of the double-support call site, kept for the step loop, would compile a second one)
+    phase = np.int64(phase)
     if status != REACHED_EVENT:
         code = lay.OUT_TIME_LIMIT if status == HIT_TIME_LIMIT else lay.OUT_INTEGRATION_FAILURE
         return code, (t, y, h, nfev), NOT_A_TRANSITION

@@ -203,6 +203,9 @@ def integrate_phase(
     """
     n = y0.size
     nx = STATE_SIZE[phase]
+    # the phase as an int64 for the helpers called once per phase, event or sample: one
+    # compiled copy of each serves both call sites (the step itself keeps the literal DS)
+    any_phase = np.int64(phase)
     # a run whose rec_y is as wide as the augmented state records the sensitivities too
     m_rec = n if rec_y.shape[1] >= n else nx
     npar = pcols.size
@@ -223,17 +226,20 @@ def integrate_phase(
     phase_events(phase, y, p, t0, g_old)
     h = h_start
     if h <= 0.0:
-        h = initial_step(phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac)
+        h = initial_step(any_phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac)
         nfev += 1
     t = t0
     rejected = False
+    # an int64, not the literal -1: a literal event index returned here would compile the
+    # caller's transition helpers once more, for that literal
+    no_event = np.int64(-1)
     for _ in range(MAX_STEPS):
         if t >= t_max:
-            return HIT_TIME_LIMIT, -1, t, y, h, nfev
+            return HIT_TIME_LIMIT, no_event, t, y, h, nfev
         h = min(h, t_max - t)  # never step past the time limit
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < min_step:
-            return STEP_FAILED, -1, t, y, h, nfev
+            return STEP_FAILED, no_event, t, y, h, nfev
         _rk_step(phase, y, f, h, p, ncol, npar, K, y_new, f_new, work, jac, pcols, pjac)
         nfev += N_STAGES
         err = _error_norm(K, h, y, y_new, rtol, atol)
@@ -260,11 +266,26 @@ def integrate_phase(
             ):
                 if not dense_ready:
                     _dense_coefficients(
-                        phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, n
+                        any_phase,
+                        y,
+                        y_new,
+                        f,
+                        f_new,
+                        h,
+                        p,
+                        ncol,
+                        npar,
+                        K,
+                        F,
+                        work,
+                        jac,
+                        pcols,
+                        pjac,
+                        n,
                     )
                     nfev += 3
                     dense_ready = True
-                x = _locate(phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
+                x = _locate(any_phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
                 if x < x_event:
                     x_event, first_event = x, e
         x_end = x_event if first_event >= 0 else 1.0
@@ -273,11 +294,26 @@ def integrate_phase(
         ):
             if not dense_ready:  # samples need the state, and its sensitivities if recorded
                 _dense_coefficients(
-                    phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m_rec
+                    any_phase,
+                    y,
+                    y_new,
+                    f,
+                    f_new,
+                    h,
+                    p,
+                    ncol,
+                    npar,
+                    K,
+                    F,
+                    work,
+                    jac,
+                    pcols,
+                    pjac,
+                    m_rec,
                 )
                 nfev += 3
             _record(
-                phase,
+                any_phase,
                 t,
                 h,
                 x_end,
@@ -303,7 +339,7 @@ def integrate_phase(
         for e in range(N_EVENTS_MAX):
             g_old[e] = g_new[e]
         h *= factor
-    return HIT_TIME_LIMIT, -1, t, y, h, nfev
+    return HIT_TIME_LIMIT, no_event, t, y, h, nfev
 
 
 @njit(**REFCOUNT_FREE)

@@ -271,15 +271,16 @@ class Gait:
     def _stance_forces(self):
         """One full stance of a limb by periodicity, unsorted: the leading limb 2 from its
         touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
-        Returns the two sample masks and Fx, Fy (N) in that order."""
+        Returns the two sample slices and Fx, Fy (N) in that order."""
         if self.half.trajectory is None:
             raise ValueError(
                 "this gait was solved without samples (dt_out=0): solve with "
                 "dt_out > 0 for its stance and peak forces"
             )
         data = self.half.trajectory.data
-        early = data[:, lay.COL_T] >= self.half.touchdown_time
-        late = data[:, lay.COL_T] <= self.half.liftoff_time
+        time = data[:, lay.COL_T]  # in sampling order (non-decreasing: events recur)
+        early = slice(int(time.searchsorted(self.half.touchdown_time, "left")), None)  # t >= t_td
+        late = slice(0, int(time.searchsorted(self.half.liftoff_time, "right")))  # t <= t_lo
         fx = np.concatenate([data[early, lay.COL_FX2], data[late, lay.COL_FX1]])
         fy = np.concatenate([data[early, lay.COL_FY2], data[late, lay.COL_FY1]])
         return early, late, fx, fy

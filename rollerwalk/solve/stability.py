@@ -12,6 +12,7 @@ every non-trivial multiplier lies inside the unit circle.
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg import lapack
 
 from ..generated import layout as lay
 
@@ -23,9 +24,16 @@ _ROWS = [lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT]
 def floquet_multipliers(phi_final: np.ndarray) -> np.ndarray:
     """Eigenvalues of d(L, theta_dot, L_dot)(tf) / d(L, theta_dot, L_dot)(0): the trivial one
     (closest to 1) first, then the others by decreasing modulus (ties: increasing imaginary
-    part)."""
-    values = np.linalg.eigvals(phi_final[_ROWS, :3]).astype(complex)
-    trivial = int(np.argmin(np.abs(values - 1.0)))
+    part).  LAPACK's dgeev, as ``np.linalg.eigvals`` (the same values, without its checks:
+    a sweep computes these once per grid point)."""
+    matrix = phi_final[_ROWS, :3]
+    if not np.isfinite(matrix).all():  # (before LAPACK, which would complain on stderr)
+        raise np.linalg.LinAlgError("Array must not contain infs or NaNs")
+    real, imag, _, _, info = lapack.dgeev(matrix, compute_vl=0, compute_vr=0)
+    if info != 0:
+        raise np.linalg.LinAlgError("Eigenvalues did not converge")
+    values = [complex(re, im) for re, im in zip(real.tolist(), imag.tolist())]
+    trivial = min(range(3), key=lambda k: abs(values[k] - 1.0))
     rest = sorted(
         (values[(trivial + 1) % 3], values[(trivial + 2) % 3]), key=lambda z: (-abs(z), z.imag)
     )
