@@ -32,3 +32,21 @@ def test_default_guess_on_grid_around_table1_row(row):
                     speed,
                 )
                 assert not path.converged, f"default guess missed a gait at K={K}, Theta={angle}"
+
+
+def test_starts_are_ranked_as_a_stable_sort_ranks_them():
+    """The default starts are ranked by an insertion sort compiled into the shooter
+    (rollerwalk.core.shooting._stable_order): numpy's stable argsort gives the same order,
+    ties, infinite norms (failed starts) and NaN included."""
+    import numpy as np
+
+    from rollerwalk.core.shooting import _stable_order
+
+    rng = np.random.default_rng(3)
+    for k in range(3000):
+        n = int(rng.integers(0, 80))
+        if k % 2:
+            values = rng.choice([0.5, 1.0, 2.0, np.inf, np.nan, -1.0], n)
+        else:
+            values = rng.standard_normal(n)
+        np.testing.assert_array_equal(_stable_order(values), np.argsort(values, kind="mergesort"))

@@ -98,8 +98,8 @@ def _pack(x, phi, ncol):
     """Augmented state [x, Phi row-major]."""
     n = x.size
     y = np.empty(n * (1 + ncol))
-    y[:n] = x
-    for k in range(n):
+    for k in range(n):  # element by element: see _put in samples.py
+        y[k] = x[k]
         for c in range(ncol):
             y[n + k * ncol + c] = phi[k, c]
     return y
@@ -399,7 +399,8 @@ def _run_phase(
         _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
     if following == END_OF_HALF_CYCLE:
         summary[lay.SUM_T_FINAL] = t
-        x_final[:] = x
+        for k in range(x.size):
+            x_final[k] = x[k]
         if ncol > 0:
             _carry_sensitivities(
                 phase, event, following, x, x, p, t, phi, pcols, phi_final, step_grad, time_grad

@@ -57,6 +57,14 @@ _N_MASS = lay.LIMB_Y_DOT + 1
 
 
 @njit(cache=True, error_model="numpy")
+def _put(row, start, values, count):
+    """row[start : start + count] = values[:count], element by element: an array assigned to
+    a slice compiles numba's broadcasting check and its error message (~2 s of a first run)."""
+    for k in range(count):
+        row[start + k] = values[k]
+
+
+@njit(cache=True, error_model="numpy")
 def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
     """Table (count, N_COLUMNS) of every recorded sample."""
     out = np.full((count, lay.N_COLUMNS), np.nan)
@@ -80,26 +88,27 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         elif phase == FL:
             limb1 = waiting
             swing_limb_state(p, rec_t[i], swing)
-            limb2[:] = swing
+            _put(limb2, 0, swing, lay.N_SS)
             total = fl_energy(x, p)
             fl_energy_parts(x, p, energy)
         elif phase == SS1:
             limb1 = x[: lay.N_SS]
             swing_limb_state(p, rec_t[i], swing)
-            limb2[:] = swing
+            _put(limb2, 0, swing, lay.N_SS)
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)
         else:
             limb1 = waiting
-            limb2[:] = x[: lay.N_SS]
+            _put(limb2, 0, x, lay.N_SS)
             total = ss_energy(x, p)
             ss_energy_parts(x, p, energy)
-        out[i, lay.COL_THETA1 : lay.COL_THETA1 + lay.N_SS] = limb1
-        out[i, lay.COL_THETA2 : lay.COL_THETA2 + lay.N_SS] = limb2
+        row = out[i]
+        _put(row, lay.COL_THETA1, limb1, lay.N_SS)
+        _put(row, lay.COL_THETA2, limb2, lay.N_SS)
         limb_outputs(limb1, p, o1)
         limb_outputs(limb2, p, o2)
         if phase == SS1 or phase == DS:  # mass kinematics through limb 1 (origin 0)
-            out[i, lay.COL_X : lay.COL_X + _N_MASS] = o1[:_N_MASS]
+            _put(row, lay.COL_X, o1, _N_MASS)
             out[i, lay.COL_FX1] = o1[lay.LIMB_FX]
             out[i, lay.COL_FY1] = o1[lay.LIMB_FY]
             out[i, lay.COL_COP1] = o1[lay.LIMB_X_COP]
@@ -107,12 +116,12 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
             out[i, lay.COL_FX1] = 0.0
             out[i, lay.COL_FY1] = 0.0
         if phase == FL:  # the mass from limb 1's origin, no limb in contact
-            out[i, lay.COL_X : lay.COL_X + _N_MASS] = x[: lay.N_FL]
+            _put(row, lay.COL_X, x, _N_MASS)
             out[i, lay.COL_FX2] = 0.0
             out[i, lay.COL_FY2] = 0.0
         elif phase != SS1:  # limb 2 in contact, origin at the step length
             if phase != DS:
-                out[i, lay.COL_X : lay.COL_X + _N_MASS] = o2[:_N_MASS]
+                _put(row, lay.COL_X, o2, _N_MASS)
                 out[i, lay.COL_X] += step_length
             out[i, lay.COL_FX2] = o2[lay.LIMB_FX]
             out[i, lay.COL_FY2] = o2[lay.LIMB_FY]
@@ -126,9 +135,14 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         else:
             out[i, lay.COL_CONSTRAINT_X] = 0.0
             out[i, lay.COL_CONSTRAINT_Y] = 0.0
-        out[i, lay.COL_KINETIC_ENERGY : lay.COL_KINETIC_ENERGY + lay.N_ENERGY_PARTS] = energy
+        _put(row, lay.COL_KINETIC_ENERGY, energy, lay.N_ENERGY_PARTS)
         out[i, lay.COL_TOTAL_ENERGY] = total
     return out
+
+
+#: Limb 1's and limb 2's first column (Fx; Fy follows) in force_sensitivities' tables: int64
+#: values, not literals, so that _limb_force is compiled once for both.
+_LIMB1_FORCES, _LIMB2_FORCES = np.int64(0), np.int64(2)
 
 
 @njit(cache=True, error_model="numpy")
@@ -195,9 +209,8 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
         else:
             ss_rhs(x, p, rate[: lay.N_SS])
         if phase == SS1 or phase == DS:
-            _limb_force(
-                x[: lay.N_SS], d_x[: lay.N_SS], rate, p, pcols, i, 0, forces, d_forces, rates
-            )
+            limb1, d_limb1 = x[: lay.N_SS], d_x[: lay.N_SS]
+            _limb_force(limb1, d_limb1, rate, p, pcols, i, _LIMB1_FORCES, forces, d_forces, rates)
         if phase == DS:
             liftoff_reset(x, p, limb2)
             liftoff_reset_jacobian(x, p, reset_jac)
@@ -213,7 +226,9 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
                     for m in range(n):
                         acc += reset_jac[k, m] * d_x[m, j]
                     d_limb2[k, j] = acc
-            _limb_force(limb2, d_limb2, limb2_rate, p, pcols, i, 2, forces, d_forces, rates)
+            _limb_force(
+                limb2, d_limb2, limb2_rate, p, pcols, i, _LIMB2_FORCES, forces, d_forces, rates
+            )
         elif phase != SS1:
-            _limb_force(x, d_x, rate, p, pcols, i, 2, forces, d_forces, rates)
+            _limb_force(x, d_x, rate, p, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
     return forces, rates, d_forces

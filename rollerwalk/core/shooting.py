@@ -302,18 +302,38 @@ def default_guesses(p, gait, speed, t_max, compression, rates, interval):
     k = 0
     for L in lengths:
         for rate in rates:
-            u = np.empty(lay.N_UNKNOWNS)
+            u = guesses[k]
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
             outcome, r, _, _, _, _ = residual(
                 u, p, gait, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, np.int64(0)
             )
-            guesses[k] = u
             outcomes[k] = outcome
             norms[k] = _norm(r) if outcome == lay.OUT_OK else np.inf
             k += 1
-    order = np.argsort(norms, kind="mergesort")
+    order = _stable_order(norms)
     return guesses[order], norms[order], outcomes[order]
+
+
+@njit(**FOLDED)
+def _stable_order(values):
+    """Indices that sort ``values`` ascending, ties (and NaN, last) in their original order:
+    np.argsort(values, kind="mergesort") by insertion, which for the few dozen starts is as
+    quick and spares a first run compiling numba's generic merge sort (~1 s)."""
+    order = np.empty(values.size, dtype=np.int64)
+    for i in range(values.size):
+        j = i
+        while j > 0 and _after(values[order[j - 1]], values[i]):
+            order[j] = order[j - 1]
+            j -= 1
+        order[j] = i
+    return order
+
+
+@njit(**FOLDED)
+def _after(a, b):
+    """a sorts strictly after b (NaN after every number, as numpy sorts)."""
+    return a > b or (np.isnan(a) and not np.isnan(b))
 
 
 @njit(cache=True, error_model="numpy")
