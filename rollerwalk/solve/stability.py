@@ -12,7 +12,6 @@ every non-trivial multiplier lies inside the unit circle.
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import lapack
 
 from ..generated import layout as lay
 
@@ -26,6 +25,8 @@ def floquet_multipliers(phi_final: np.ndarray) -> np.ndarray:
     (closest to 1) first, then the others by decreasing modulus (ties: increasing imaginary
     part).  LAPACK's dgeev, as ``np.linalg.eigvals`` (the same values, without its checks:
     a sweep computes these once per grid point)."""
+    from scipy.linalg import lapack  # here: importing rollerwalk need not import scipy.linalg
+
     matrix = phi_final[_ROWS, :3]
     if not np.isfinite(matrix).all():  # (before LAPACK, which would complain on stderr)
         raise np.linalg.LinAlgError("Array must not contain infs or NaNs")
