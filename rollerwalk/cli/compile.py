@@ -60,7 +60,7 @@ def _stages():
 def _compiling_ticker(line: str, stream, width: int | None = None):
     """Context manager: while it is open, every function numba starts compiling rewrites the
     stage's ``line`` on the terminal ``stream`` with the time so far, that function's name and
-    how many have been compiled (the first stage compiles for most of a minute), cut to the
+    how many have been compiled (the first stage compiles for half a minute or so), cut to the
     terminal's ``width``."""
     from numba.core import event
 

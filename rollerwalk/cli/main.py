@@ -19,7 +19,7 @@ COMMANDS = {
     "fit": ("fit", "fit the model to measured walking (C3D, force table, averaged CSV)"),
     "figures": ("figures", "regenerate the paper's figures, our maps and docs/results.md"),
     "explore": ("explore", "explore the model in the browser: sliders, live gait and stability"),
-    "compile": ("compile", "compile every numerical kernel now (a first run's minute or two)"),
+    "compile": ("compile", "compile every numerical kernel now (a first run's half minute or so)"),
 }
 
 
