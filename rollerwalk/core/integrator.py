@@ -257,34 +257,30 @@ def integrate_phase(
         rejected = False
 
         phase_events(phase, y_new, p, t + h, g_new)
+        crossing = False
+        for e in range(N_EVENTS_MAX):
+            crossing |= EVENT_ARMED[gait, phase, e] and _crossed(
+                EVENT_DIRECTION[phase, e], g_old[e], g_new[e]
+            )
+        sampling = dt_out > 0.0 or (
+            rec_count[0] < sample_times.size and sample_times[rec_count[0]] <= t + h
+        )
+        if crossing or sampling:
+            # the interpolant: of the whole augmented state on an event step (the state at
+            # the event), else of what the samples record
+            m = n if crossing else m_rec
+            _dense_coefficients(
+                any_phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m
+            )
+            nfev += 3
         first_event = -1
         x_event = 2.0
-        dense_ready = False  # an event step interpolates the whole augmented state
         for e in range(N_EVENTS_MAX):
-            if EVENT_ARMED[gait, phase, e] and _crossed(
-                EVENT_DIRECTION[phase, e], g_old[e], g_new[e]
+            if (
+                crossing
+                and EVENT_ARMED[gait, phase, e]
+                and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e])
             ):
-                if not dense_ready:
-                    _dense_coefficients(
-                        any_phase,
-                        y,
-                        y_new,
-                        f,
-                        f_new,
-                        h,
-                        p,
-                        ncol,
-                        npar,
-                        K,
-                        F,
-                        work,
-                        jac,
-                        pcols,
-                        pjac,
-                        n,
-                    )
-                    nfev += 3
-                    dense_ready = True
                 x = _locate(any_phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
                 if x < x_event:
                     x_event, first_event = x, e
@@ -292,26 +288,6 @@ def integrate_phase(
         if dt_out > 0.0 or (
             rec_count[0] < sample_times.size and sample_times[rec_count[0]] <= t + x_end * h
         ):
-            if not dense_ready:  # samples need the state, and its sensitivities if recorded
-                _dense_coefficients(
-                    any_phase,
-                    y,
-                    y_new,
-                    f,
-                    f_new,
-                    h,
-                    p,
-                    ncol,
-                    npar,
-                    K,
-                    F,
-                    work,
-                    jac,
-                    pcols,
-                    pjac,
-                    m_rec,
-                )
-                nfev += 3
             _record(
                 any_phase,
                 t,
