@@ -56,10 +56,11 @@ assert (lay.FL_X, lay.FL_Y, lay.FL_X_DOT, lay.FL_Y_DOT) == (
 _N_MASS = lay.LIMB_Y_DOT + 1
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _put(row, start, values, count):
     """row[start : start + count] = values[:count], element by element: an array assigned to
-    a slice compiles numba's broadcasting check and its error message (~2 s of a first run)."""
+    a slice compiles numba's broadcasting check and its error message (~2 s of a first run).
+    Inlined: its callers pass literal layout offsets, each of which would compile a copy."""
     for k in range(count):
         row[start + k] = values[k]
 
