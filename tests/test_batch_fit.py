@@ -143,7 +143,7 @@ def test_sigterm_keeps_finished_trials_and_a_second_writer_is_refused(trials, tm
     try:
         _wait_for_rows(out, 1, first)
         second = _fit(trials, "--out", out, "--no-progress", "--no-intervals")
-        assert second.returncode == 2 and "another batch is writing" in second.stderr
+        assert second.returncode == 2 and "being written by another batch" in second.stderr
         first.send_signal(signal.SIGTERM)
         _, stderr = first.communicate(timeout=30)
     finally:

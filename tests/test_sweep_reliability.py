@@ -90,6 +90,85 @@ def test_resume_with_other_grid_or_parameters_is_refused(tmp_path, change, fragm
     assert out.read_bytes() == before
 
 
+SMALL = ["--stiffness", "20000,22000", "--angle", "25", "--workers", "1"]
+
+
+@pytest.fixture(scope="module")
+def small_sweep(tmp_path_factory):
+    """A finished two-point sweep: (its table's bytes, its record's bytes)."""
+    out = tmp_path_factory.mktemp("small") / "map.csv"
+    done = _sweep(*SMALL, "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    return out.read_bytes(), Path(f"{out}.meta.json").read_bytes()
+
+
+def _damaged(small_sweep, tmp_path, table=None, record=None):
+    out = tmp_path / "map.csv"
+    out.write_bytes(table(small_sweep[0]) if table else small_sweep[0])
+    Path(f"{out}.meta.json").write_bytes(record or small_sweep[1])
+    return out
+
+
+def _first_row(text: bytes) -> bytes:
+    return text.splitlines(keepends=True)[1]
+
+
+@pytest.mark.parametrize(
+    "table, fragment",
+    [
+        (lambda t: t + b"7" + _first_row(t)[1:], "index 7 is off the grid of 2 points"),
+        (lambda t: t + b"-1" + _first_row(t)[1:], "index -1 is off the grid"),
+        (lambda t: t + _first_row(t), "0 appears twice"),
+        (lambda t: t + t, "index 'index' is not an integer"),  # two tables concatenated
+        (lambda t: t + b"garbage here\n", "line 4 is not a row of this sweep (1 cells"),
+        (lambda t: t + b"2.5" + _first_row(t)[1:], "index '2.5' is not an integer"),
+        (lambda t: t + bytes(range(128, 256)) + b"\n", "not CSV text"),
+        (lambda t: b"a,b\n1,2\n3", "header is not a rollerwalk sweep table's"),  # case 1
+    ],
+    ids=[
+        "off-grid",
+        "negative",
+        "duplicated",
+        "concatenated",
+        "garbage",
+        "float",
+        "binary",
+        "foreign-torn",
+    ],
+)
+def test_a_resume_refuses_rows_that_are_not_this_sweeps(small_sweep, tmp_path, table, fragment):
+    """Cases 8 and 15 (and case 1 for a sweep): a resume used to keep rows off the grid and
+    negative or duplicated indices, and gave a traceback on rows that are not integers; a
+    foreign file under a sweep's record lost its torn last line.  Each is now one line,
+    exit 2, and the table is left byte for byte."""
+    out = _damaged(small_sweep, tmp_path, table)
+    before = out.read_bytes()
+    refused = _sweep(*SMALL, "--out", str(out))
+    assert refused.returncode == 2 and refused.stderr.count("\n") == 1, refused.stderr
+    assert fragment in refused.stderr and "left untouched" in refused.stderr
+    assert out.read_bytes() == before
+
+
+@pytest.mark.parametrize("record", [b"[1, 2]\n", b"3\n", b"null\n", b"\xff\xfe"])
+def test_a_record_that_is_not_a_json_object_is_refused(small_sweep, tmp_path, record):
+    """Case 15: a meta.json that is valid JSON but not an object gave a traceback."""
+    out = _damaged(small_sweep, tmp_path, record=record)
+    refused = _sweep(*SMALL, "--out", str(out))
+    assert refused.returncode == 2 and refused.stderr.count("\n") == 1, refused.stderr
+    assert "is not a JSON object" in refused.stderr
+    assert out.read_bytes() == small_sweep[0]
+
+
+def test_a_torn_last_row_of_a_sound_table_is_still_cut_and_resumed(small_sweep, tmp_path):
+    """The repair still happens, once the table is known to be this sweep's."""
+    out = _damaged(small_sweep, tmp_path, lambda t: t[: len(t) - 40])
+    resumed = _sweep(*SMALL, "--out", str(out))
+    assert resumed.returncode == 0, resumed.stderr
+    lines = out.read_bytes().splitlines(keepends=True)
+    assert lines[:2] == small_sweep[0].splitlines(keepends=True)[:2]
+    assert sorted(pd.read_csv(out)["index"]) == [0, 1]
+
+
 @pytest.mark.slow
 def test_second_writer_is_refused_and_every_point_is_written_once(tmp_path):
     out = tmp_path / "map.csv"

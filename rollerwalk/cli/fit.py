@@ -10,16 +10,18 @@ input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to re
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import signal
 import sys
 from pathlib import Path
 
 from ..data.fit import GRID_POINTS, FitError, FitInterrupted, fit, fit_figure, format_report
+from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
-from ..data.objective import REFINEMENTS
+from ..data.objective import REFINEMENTS, search_grid
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
-from ..model.parameters import ParameterError
+from ..model.parameters import ModelParameters, ParameterError
 from .common import Parser, exit_cli, strict_json
 
 #: Image formats the figure can be written in (matplotlib's, by extension).
@@ -38,6 +40,53 @@ def writable_output(path: Path, suffixes, option: str) -> None:
         raise ParameterError(f"{option} {path}: the folder {folder} does not exist")
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise ParameterError(f"{option} {path}: not writable")
+
+
+#: The speed (m/s) at which the fit's grid is checked when the files give theirs.
+NOMINAL_SPEED = 1.0
+#: Options that apply to one trial only, or to a batch only.
+SINGLE_ONLY = ("json", "export_csv")
+BATCH_ONLY = ("trials",)
+
+
+def check_options(args) -> None:
+    """Refuse, in one line, an option value a fit cannot use: the one check of single-trial
+    and batch mode, run before any file is read or written (a batch would otherwise fit every
+    trial with it, or write a failed row per trial)."""
+    for name, value in vars(args).items():
+        if isinstance(value, str) and not value.strip():
+            raise ParameterError(f"--{name.replace('_', '-')} is empty")
+    mode, wrong = ("a batch (--out)", SINGLE_ONLY) if args.out else ("one trial", BATCH_ONLY)
+    for name in wrong:
+        if getattr(args, name) not in (None, False):
+            raise ParameterError(f"--{name.replace('_', '-')} does not apply to {mode}")
+    for name, unit in (("mass", "kg"), ("speed", "m/s")):
+        value = getattr(args, name)
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise ParameterError(f"--{name} must be a finite number > 0 {unit}, got {value}")
+    if args.grid < 3:
+        raise ParameterError(f"--grid must be >= 3, got {args.grid}")
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError(f"--workers must be >= 1, got {args.workers}")
+    if args.bootstrap < 20:
+        raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
+    if args.forward is not None:
+        try:
+            parse_direction(args.forward)
+        except FrameError as error:
+            raise ParameterError(f"--forward: {error}") from None
+    try:  # the fit's own grid for the given (or a default) subject: sizes, R, H and the box
+        search_grid(
+            args.mass or ModelParameters().mass,
+            args.speed or NOMINAL_SPEED,
+            radius=args.radius,
+            fit_radius=args.fit_radius,
+            fit_retraction=args.fit_retraction,
+            height=args.height,
+            grid_points=args.grid,
+        )
+    except ParameterError as error:
+        raise ParameterError(f"--radius/--height/--grid: {error}") from None
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
@@ -108,19 +157,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
     add("--json", action="store_true", help="print the fit as JSON")
     args = parser.parse_args(argv)
+    try:
+        check_options(args)
+    except ParameterError as error:
+        parser.error(str(error))
     if args.out is not None:
         return _batch(args, parser)
     try:
-        if args.mass is not None and not args.mass > 0:
-            raise ParameterError(f"--mass must be > 0 kg, got {args.mass}")
-        if args.speed is not None and not args.speed > 0:
-            raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
-        if args.grid < 3:
-            raise ParameterError("--grid must be >= 3")
-        if args.workers is not None and args.workers < 1:
-            raise ParameterError(f"--workers must be >= 1, got {args.workers}")
-        if args.bootstrap < 20:
-            raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
         plot = Path(args.plot) if args.plot else Path(f"{Path(args.file).stem}_fit.png")
         writable_output(plot, FIGURE_FORMATS, "--plot")
         if args.export_csv:
@@ -181,13 +224,11 @@ def _fit_options(args) -> dict:
 
 def _batch(args, parser) -> int:
     """Every trial of a folder or glob into one table, with a summary figure."""
-    from ..data.batch import BatchError, BatchInterrupted, run_batch, summary_figure
+    from ..data.batch import STATUSES, BatchError, BatchInterrupted, run_batch, summary_figure
 
     out = Path(args.out)
     figure = Path(args.plot) if args.plot else out.with_name(out.stem + "_summary.png")
     try:
-        if args.workers is not None and args.workers < 1:
-            raise ParameterError(f"--workers must be >= 1, got {args.workers}")
         writable_output(out, (".csv",), "--out")
         writable_output(figure, FIGURE_FORMATS, "--plot")
         written, skipped = run_batch(
@@ -211,7 +252,7 @@ def _batch(args, parser) -> int:
     counts = pd.read_csv(out)["status"].value_counts()
     print(
         f"{written} trials fitted now, {skipped} already in {out}; "
-        + ", ".join(f"{counts.get(s, 0)} {s}" for s in ("fitted", "no_fit", "bad_input"))
+        + ", ".join(f"{counts.get(s, 0)} {s}" for s in STATUSES)
         + f"; summary figure {figure}"
     )
     return 0

@@ -2,29 +2,40 @@
 
 One tidy row per trial (COLUMNS, then the manifest's subject fields), appended and flushed as
 each trial finishes, so a run that is stopped (Ctrl-C, ``kill -9``) resumes where it stopped
-when started again with the same ``--out``: trials already in the table are skipped.  A trial
-that cannot be fitted gets a row with its status and the reason, and the batch goes on.
-Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.processes`).
+when started again with the same command: trials already in the table are skipped.  The table
+is the output contract sweeps share (:mod:`rollerwalk.solve.output_table`): its record
+``OUT.meta.json`` holds every option that changes a row (and the manifest's digest), and a
+resume with other options, a foreign file, or a second batch on the same table are refused
+untouched.  Rows are keyed by the trial's resolved path, so the same folder reached another way
+(absolute, relative, ``.``) is the same batch.  Every trial gets its row: one that cannot be
+fitted, for any reason (an unreadable entry such as a FIFO or a folder named ``x.csv``, a file
+the loader refuses, an unexpected error), gets its status and the reason, and the batch goes
+on.  Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.processes`).
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
-(m/s) and ``forward`` (+x, -y, ...) overriding the command line's for that trial, and any other
-columns (subject, session, condition ...), copied into the trial's row.
+(m/s), ``height`` (the model's H, m) and ``forward`` (+x, -y, ...) overriding the command
+line's for that trial (the values used are in the trial's row), and any other columns
+(subject, session, condition ...), copied into the trial's row.
 """
 
 from __future__ import annotations
 
 import csv
-import fcntl
 import glob
+import hashlib
+import io
 import math
 import os
 import signal
+from dataclasses import dataclass
 from pathlib import Path
 
+from ..model.parameters import ModelParameters, ParameterError
+from ..solve.output_table import OutputTable
 from ..solve.processes import forked_map, interrupts
-from ..solve.sweep_file import complete_lines
 from .fit import FitError, FitInterrupted, fit
+from .frames import FrameError, parse_direction
 from .human import DataError, load
 
 #: Parameters a fit may vary, each with its 95 % interval's columns <name>_low, <name>_high.
@@ -37,6 +48,7 @@ COLUMNS = (
     "reason",
     "speed",
     "body_mass",
+    "height",
     "n_stances",
     "radius",
     "stiffness",
@@ -55,45 +67,61 @@ COLUMNS = (
     "stable",
     "input_notes",
 )
-#: The manifest a folder's batch reads when present, and the columns with a meaning.
+#: The manifest a folder's batch reads when present, and the columns with a meaning: the
+#: numbers (each > 0) override the command line's for that trial.
 MANIFEST = "trials.csv"
-MANIFEST_FIELDS = ("file", "mass", "speed", "forward")
-#: Trial statuses: fitted, no model gait within 1 SD (``no_fit``), unusable input.
-STATUSES = ("fitted", "no_fit", "bad_input")
+NUMBERS = dict(mass="kg", speed="m/s", height="m")
+MANIFEST_FIELDS = ("file", *NUMBERS, "forward")
+#: Trial statuses: fitted, no model gait within 1 SD (``no_fit``), unusable input, and an
+#: unexpected error (a bug: the reason names it).
+STATUSES = ("fitted", "no_fit", "bad_input", "error")
+#: Options of the fit that do not change a row (not in the table's record).
+UNRECORDED = ("workers",)
+FORMAT_VERSION = 1
 
 
 class BatchError(ValueError):
-    """The batch cannot start (no trials, an output that is not a batch table ...)."""
+    """The batch cannot start (no trials, a manifest that cannot be used ...)."""
 
 
-def trial_paths(target: str) -> list[Path]:
-    """The trials of a folder (files with SUFFIXES, sorted) or of a glob pattern."""
+def trial_paths(target: str, skip=()) -> list[Path]:
+    """The trials of a folder (entries ending in SUFFIXES but the manifest) or of a glob
+    pattern, resolved and sorted, except the resolved paths in ``skip``.  An entry that cannot
+    be read (a FIFO, a folder) is a trial too: its row says why it was not fitted."""
     path = Path(target)
     if path.is_dir():
-        found = sorted(
-            p
-            for p in path.iterdir()
-            if p.is_file() and p.suffix.lower() in SUFFIXES and p.name != MANIFEST
-        )
+        found = [p for p in path.iterdir() if p.suffix.lower() in SUFFIXES and p.name != MANIFEST]
     else:
-        found = sorted(Path(p) for p in glob.glob(target) if Path(p).is_file())
+        found = [Path(p) for p in glob.glob(target)]
+    found = sorted({p.resolve() for p in found} - set(skip))
     if not found:
         raise BatchError(f"no trials in {target} (files ending {', '.join(SUFFIXES)})")
     return found
 
 
-def read_manifest(path: Path) -> tuple[dict[str, dict], tuple[str, ...]]:
-    """({resolved trial path: its manifest row}, the subject columns) of a manifest CSV."""
+@dataclass
+class Manifest:
+    """A manifest's rows ({resolved trial path: row}, numbers parsed), its subject columns and
+    the digest of its bytes (a resume with another manifest is refused)."""
+
+    path: Path
+    trials: dict[str, dict]
+    extra: tuple[str, ...]
+    sha256: str
+
+
+def read_manifest(path: Path) -> Manifest:
+    """The manifest at ``path``, every value checked (BatchError, one line naming the line)."""
     try:
-        with open(path, newline="", encoding="utf-8") as handle:
-            rows = list(csv.DictReader(handle))
+        data = Path(path).read_bytes()
+        rows = list(csv.DictReader(io.StringIO(data.decode("utf-8"), newline="")))
     except (OSError, UnicodeDecodeError, csv.Error) as error:
         raise BatchError(f"{path}: cannot read the manifest ({error})") from None
     if not rows or "file" not in rows[0]:
         raise BatchError(f"{path}: a manifest needs a 'file' column and one row per trial")
     trials = {}
     for number, row in enumerate(rows, start=2):
-        for name in ("mass", "speed"):
+        for name in NUMBERS:
             text = (row.get(name) or "").strip()
             try:
                 value = float(text) if text else None
@@ -105,49 +133,57 @@ def read_manifest(path: Path) -> tuple[dict[str, dict], tuple[str, ...]]:
                 )
             row[name] = value
         row["forward"] = (row.get("forward") or "").strip() or None
+        if row["forward"] is not None:
+            try:
+                parse_direction(row["forward"])
+            except FrameError as error:
+                raise BatchError(f"{path}, line {number}: forward: {error}") from None
         name = str((path.parent / (row["file"] or "").strip()).resolve())
         if name in trials:
             raise BatchError(f"{path}, line {number}: {row['file']} is listed twice")
         trials[name] = row
-    return trials, tuple(n for n in rows[0] if n not in MANIFEST_FIELDS)
+    extra = tuple(n for n in rows[0] if n not in MANIFEST_FIELDS)
+    return Manifest(Path(path).resolve(), trials, extra, hashlib.sha256(data).hexdigest())
 
 
-def _finished(out: Path, extra: tuple[str, ...]) -> set[str]:
-    """Trials already in ``out``; a torn last line (a kill mid-write) is dropped."""
-    if not out.exists() or out.stat().st_size == 0:
-        return set()
-    lines = complete_lines(out)
-    header = lines[0].split(",") if lines else []
-    if header[: len(COLUMNS)] != list(COLUMNS):
-        raise BatchError(f"{out} exists and is not a rollerwalk batch table; it was left untouched")
-    if tuple(header[len(COLUMNS) :]) != extra:
-        raise BatchError(
-            f"{out} was written with other manifest columns ({', '.join(header[len(COLUMNS) :])}"
-            "): give another --out"
-        )
-    return {row["file"] for row in csv.DictReader(lines)}
+class BatchTable(OutputTable):
+    """A batch's table: a row's key is its trial's resolved path."""
+
+    what = "batch"
+
+    def key(self, row: list[str]) -> str:
+        if not os.path.isabs(row[0]):
+            raise ValueError(f"file {row[0]!r} is not a resolved path")
+        if row[1] not in STATUSES:
+            raise ValueError(f"status {row[1]!r} is not one of {', '.join(STATUSES)}")
+        return row[0]
 
 
 def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
-    """The row of one trial (never raises for a trial that cannot be fitted)."""
+    """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`,
+    ``height`` included); never raises for a trial that cannot be fitted, whatever the reason
+    (only a signal stops it: FitInterrupted)."""
     row = dict.fromkeys(COLUMNS, "")
-    row["file"] = str(path)
+    row.update(file=str(path), height=options["height"])
     try:
         data = load(path, mass, speed, forward)
-    except (DataError, OSError) as error:
-        return {**row, "status": "bad_input", "reason": str(error)}
-    row.update(
-        speed=data.speed,
-        body_mass=data.body_mass,
-        n_stances=data.n_stances,
-        cadence_data=data.cadence,
-        step_length_data=data.step_length,
-        input_notes="; ".join(data.notes),
-    )
-    try:
+        row.update(
+            speed=data.speed,
+            body_mass=data.body_mass,
+            n_stances=data.n_stances,
+            cadence_data=data.cadence,
+            step_length_data=data.step_length,
+            input_notes="; ".join(data.notes),
+        )
         result = fit(data, **options)
     except FitError as error:
         return {**row, "status": "no_fit", "reason": str(error)}
+    except (DataError, ParameterError, OSError) as error:
+        return {**row, "status": "bad_input", "reason": str(error)}
+    except FitInterrupted:
+        raise
+    except Exception as error:  # one trial's bug must not stop the batch: its row names it
+        return {**row, "status": "error", "reason": _unexpected(error)}
     params = result.params
     return {
         **row,
@@ -170,6 +206,10 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
         "step_length_model": result.gait.step_length,
         "stable": result.gait.stable,
     }
+
+
+def _unexpected(error: Exception) -> str:
+    return f"unexpected {type(error).__name__}: {error} (a bug in rollerwalk: please report it)"
 
 
 class BatchInterrupted(Exception):
@@ -198,58 +238,63 @@ def run_batch(
     """Fit every trial of ``target`` into the table ``out``, ``workers`` trials at a time
     (default: one per core, each fit's grid then on one core); returns (rows written now,
     trials skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed,
-    forward and subject fields (default: ``trials.csv`` in a ``target`` folder, when there).
-    Rows are written as trials finish (in that order); SIGINT / SIGTERM stop the batch with
-    every finished row kept (:class:`BatchInterrupted`); a second batch writing the same
-    table is refused."""
+    height, forward and subject fields (default: ``trials.csv`` in a ``target`` folder, when
+    there).  Rows are written as trials finish (in that order); SIGINT / SIGTERM stop the batch
+    with every finished row kept (:class:`BatchInterrupted`).  The options (those of
+    :func:`rollerwalk.data.fit.fit`) are checked by the caller (``rollerwalk fit`` checks them
+    as for one trial)."""
     out = Path(out)
-    paths = trial_paths(str(target))
     if manifest is None and Path(target).is_dir() and (Path(target) / MANIFEST).is_file():
         manifest = Path(target) / MANIFEST
-    listed, extra = read_manifest(Path(manifest)) if manifest is not None else ({}, ())
-    unknown = sorted(set(listed) - {str(p.resolve()) for p in paths})
+    listed = read_manifest(Path(manifest)) if manifest is not None else None
+    facts = listed.trials if listed else {}
+    extra = listed.extra if listed else ()
+    skip = {out.resolve(), listed.path} if listed else {out.resolve()}
+    paths = trial_paths(str(target), skip)
+    unknown = sorted(set(facts) - {str(p) for p in paths})
     if unknown:  # a typo would silently fit that trial with the command line's mass and speed
         raise BatchError(
             f"{manifest} lists {len(unknown)} file(s) that are not among the trials, e.g. "
             f"{unknown[0]}"
         )
-    done = _finished(out, extra)
-    todo = [p for p in paths if str(p) not in done]
-    workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
-    if workers > 1:
-        options = {**options, "workers": 1}  # the trials share the cores, not each grid
+    record = dict(
+        format="rollerwalk batch fit",
+        version=FORMAT_VERSION,
+        options={
+            **{k: v for k, v in options.items() if k not in UNRECORDED},
+            "mass": mass,
+            "speed": speed,
+            "forward": forward,
+        },
+        manifest=dict(file=str(listed.path), sha256=listed.sha256) if listed else None,
+    )
+    with BatchTable(out, record, COLUMNS + extra) as table, interrupts() as caught:
+        todo = [p for p in paths if str(p) not in table.done]
+        workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
+        if workers > 1:
+            options = {**options, "workers": 1}  # the trials share the cores, not each grid
 
-    def one(path):
-        facts = listed.get(str(path.resolve()), {})
-        row = fit_trial(
-            path,
-            facts.get("mass") or mass,
-            facts.get("speed") or speed,
-            facts.get("forward") or forward,
-            options,
-        )
-        return {**row, **{name: facts.get(name, "") for name in extra}}
+        def one(path):
+            given = facts.get(str(path), {})
+            height = given.get("height") or options.get("height", ModelParameters().height)
+            row = fit_trial(
+                path,
+                given.get("mass") or mass,
+                given.get("speed") or speed,
+                given.get("forward") or forward,
+                {**options, "height": height},
+            )
+            return {**row, **{name: given.get(name, "") for name in extra}}
 
-    new = not out.exists() or out.stat().st_size == 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
+        bar = None
+        if progress:
+            from tqdm import tqdm
 
-        bar = tqdm(total=len(paths), initial=len(paths) - len(todo), unit="trial")
-    written = 0
-    with open(out, "a", newline="") as handle, interrupts() as caught:
-        try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            raise BatchError(f"another batch is writing {out}; it was left untouched") from None
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS + extra)
-        if new:
-            writer.writeheader()
-            handle.flush()
+            bar = tqdm(total=len(paths), initial=len(paths) - len(todo), unit="trial")
+        written = 0
         try:
             for row in forked_map(one, todo, workers, caught, "batch"):
-                writer.writerow({k: _cell(v) for k, v in row.items()})
-                handle.flush()  # a killed batch keeps every finished trial
+                table.write(_line(row, table.columns))  # a killed batch keeps every finished trial
                 written += 1
                 if bar is not None:
                     bar.update()
@@ -257,15 +302,26 @@ def run_batch(
                     break
         except (FitInterrupted, KeyboardInterrupt) as stop:  # a trial fitted in this process
             caught.append(getattr(stop, "signum", signal.SIGINT))
-    if bar is not None:
-        bar.close()
+        finally:
+            if bar is not None:
+                bar.close()
     if caught:
         raise BatchInterrupted(caught[0], out)
     return written, len(paths) - len(todo)
 
 
+def _line(row: dict, columns) -> str:
+    text = io.StringIO()
+    csv.writer(text).writerow(_cell(row[c]) for c in columns)
+    return text.getvalue()
+
+
 def _cell(value):
-    return "" if isinstance(value, float) and not math.isfinite(value) else value
+    """A table cell: a non-finite number is empty, and text is one line (a torn last line is
+    then always the last row's)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return ""
+    return " ".join(value.splitlines()) if isinstance(value, str) else value
 
 
 def summary_figure(out: Path, figure_path: Path) -> None:

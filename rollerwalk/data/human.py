@@ -210,6 +210,11 @@ def _check_averaged(path: Path, table: np.ndarray, meta: dict) -> None:
     for key in ("speed", "cadence", "step_length"):  # the SDs may be nan: not measurable
         if not math.isfinite(meta[key]):
             raise DataError(f"{path}: header value {key} = {meta[key]} is not a finite number")
+    mass = meta.get("body_mass", math.nan)
+    if not (math.isnan(mass) or 0 < mass < math.inf):  # the search box scales with it
+        raise DataError(
+            f"{path}: header body_mass must be > 0 kg (or nan: not known), got {mass:g}"
+        )
     percent = table[:, 0]
     if np.any(np.diff(percent) <= 0):
         raise DataError(

@@ -167,6 +167,34 @@ class Search:
         return value * UNITS[name]
 
 
+def search_grid(
+    mass: float,
+    speed: float,
+    *,
+    radius: float,
+    fit_radius: bool,
+    fit_retraction: bool,
+    height: float,
+    grid_points: int,
+):
+    """The sweep grid a fit solves first (:class:`rollerwalk.solve.sweep.Grid`) over the
+    subject's box at ``speed``: building it checks every value and the size (ParameterError),
+    which is how a command checks its options before any work."""
+    from ..solve.sweep import Grid
+
+    ModelParameters(radius=radius, mass=mass, height=height)  # before the box divides by H
+    box = search_box(mass, height)
+    return Grid(
+        tuple(np.linspace(*box["radius"], 5)) if fit_radius else (radius,),
+        tuple(np.linspace(*box["stiffness"], grid_points)),
+        tuple(np.linspace(*ANGLE_RANGE, grid_points)),
+        (speed,),
+        retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
+        mass=mass,
+        height=height,
+    )
+
+
 def grid_search(
     data: GaitData,
     *,
@@ -182,20 +210,20 @@ def grid_search(
     fit at the same speed and subject)."""
     import pandas as pd
 
-    from ..solve.sweep import Grid, SweepInterrupted, run
+    from ..solve.sweep import SweepInterrupted, run
 
     mass = data.body_mass if math.isfinite(data.body_mass) else ModelParameters().mass
     box = search_box(mass, height)
     names = ("stiffness", "angle") + (("radius",) if fit_radius else ())
     names += ("retraction",) if fit_retraction else ()
-    grid = Grid(
-        tuple(np.linspace(*box["radius"], 5)) if fit_radius else (radius,),
-        tuple(np.linspace(*box["stiffness"], grid_points)),
-        tuple(np.linspace(*ANGLE_RANGE, grid_points)),
-        (data.speed,),
-        retraction=tuple(np.linspace(*RETRACTION_RANGE, 5)) if fit_retraction else (0.0,),
-        mass=mass,
+    grid = search_grid(
+        mass,
+        data.speed,
+        radius=radius,
+        fit_radius=fit_radius,
+        fit_retraction=fit_retraction,
         height=height,
+        grid_points=grid_points,
     )
     if grid not in _grid_cache:
         solvers = 1 if grid.size <= SERIAL_GRID_SIZE else workers
