@@ -10,7 +10,6 @@ input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to re
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import signal
 import sys
@@ -21,7 +20,7 @@ from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS, search_grid
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
-from ..model.parameters import ModelParameters, ParameterError
+from ..model.parameters import ParameterError
 from .common import Parser, exit_cli, strict_json
 
 #: Image formats the figure can be written in (matplotlib's, by extension).
@@ -40,53 +39,6 @@ def writable_output(path: Path, suffixes, option: str) -> None:
         raise ParameterError(f"{option} {path}: the folder {folder} does not exist")
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise ParameterError(f"{option} {path}: not writable")
-
-
-#: The speed (m/s) at which the fit's grid is checked when the files give theirs.
-NOMINAL_SPEED = 1.0
-#: Options that apply to one trial only, or to a batch only.
-SINGLE_ONLY = ("json", "export_csv")
-BATCH_ONLY = ("trials",)
-
-
-def check_options(args) -> None:
-    """Refuse, in one line, an option value a fit cannot use: the one check of single-trial
-    and batch mode, run before any file is read or written (a batch would otherwise fit every
-    trial with it, or write a failed row per trial)."""
-    for name, value in vars(args).items():
-        if isinstance(value, str) and not value.strip():
-            raise ParameterError(f"--{name.replace('_', '-')} is empty")
-    mode, wrong = ("a batch (--out)", SINGLE_ONLY) if args.out else ("one trial", BATCH_ONLY)
-    for name in wrong:
-        if getattr(args, name) not in (None, False):
-            raise ParameterError(f"--{name.replace('_', '-')} does not apply to {mode}")
-    for name, unit in (("mass", "kg"), ("speed", "m/s")):
-        value = getattr(args, name)
-        if value is not None and not (math.isfinite(value) and value > 0):
-            raise ParameterError(f"--{name} must be a finite number > 0 {unit}, got {value}")
-    if args.grid < 3:
-        raise ParameterError(f"--grid must be >= 3, got {args.grid}")
-    if args.workers is not None and args.workers < 1:
-        raise ParameterError(f"--workers must be >= 1, got {args.workers}")
-    if args.bootstrap < 20:
-        raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
-    if args.forward is not None:
-        try:
-            parse_direction(args.forward)
-        except FrameError as error:
-            raise ParameterError(f"--forward: {error}") from None
-    try:  # the fit's own grid for the given (or a default) subject: sizes, R, H and the box
-        search_grid(
-            args.mass or ModelParameters().mass,
-            args.speed or NOMINAL_SPEED,
-            radius=args.radius,
-            fit_radius=args.fit_radius,
-            fit_retraction=args.fit_retraction,
-            height=args.height,
-            grid_points=args.grid,
-        )
-    except ParameterError as error:
-        raise ParameterError(f"--radius/--height/--grid: {error}") from None
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
@@ -204,6 +156,53 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             print(f"  input: {note}")
         print(f"  figure: {plot}")
     return 0
+
+
+#: The speed (m/s) at which the fit's grid is checked when the files give theirs.
+NOMINAL_SPEED = 1.0
+#: Options that apply to one trial only, or to a batch only.
+SINGLE_ONLY = ("json", "export_csv")
+BATCH_ONLY = ("trials",)
+
+
+def check_options(args) -> None:
+    """Refuse, in one line, an option value a fit cannot use: the one check of single-trial
+    and batch mode, run before any file is read or written (a batch would otherwise fit every
+    trial with it, or write a failed row per trial)."""
+    for name, value in vars(args).items():
+        if isinstance(value, str) and not value.strip():
+            raise ParameterError(f"--{name.replace('_', '-')} is empty")
+    mode, wrong = ("a batch (--out)", SINGLE_ONLY) if args.out else ("one trial", BATCH_ONLY)
+    for name in wrong:
+        if getattr(args, name) not in (None, False):
+            raise ParameterError(f"--{name.replace('_', '-')} does not apply to {mode}")
+    for name, unit in (("mass", "kg"), ("speed", "m/s")):
+        value = getattr(args, name)
+        if value is not None and not 0 < value < float("inf"):
+            raise ParameterError(f"--{name} must be a finite number > 0 {unit}, got {value}")
+    if args.grid < 3:
+        raise ParameterError(f"--grid must be >= 3, got {args.grid}")
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError(f"--workers must be >= 1, got {args.workers}")
+    if args.bootstrap < 20:
+        raise ParameterError(f"--bootstrap must be >= 20 replicates, got {args.bootstrap}")
+    if args.forward is not None:
+        try:
+            parse_direction(args.forward)
+        except FrameError as error:
+            raise ParameterError(f"--forward: {error}") from None
+    try:  # the fit's own grid for the given (or a default) subject: sizes, R, H and the box
+        search_grid(
+            args.mass,
+            args.speed or NOMINAL_SPEED,
+            radius=args.radius,
+            fit_radius=args.fit_radius,
+            fit_retraction=args.fit_retraction,
+            height=args.height,
+            grid_points=args.grid,
+        )
+    except ParameterError as error:
+        raise ParameterError(f"--radius/--height/--grid: {error}") from None
 
 
 def _fit_options(args) -> dict:

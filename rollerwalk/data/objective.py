@@ -168,7 +168,7 @@ class Search:
 
 
 def search_grid(
-    mass: float,
+    mass: float | None,
     speed: float,
     *,
     radius: float,
@@ -177,11 +177,13 @@ def search_grid(
     height: float,
     grid_points: int,
 ):
-    """The sweep grid a fit solves first (:class:`rollerwalk.solve.sweep.Grid`) over the
-    subject's box at ``speed``: building it checks every value and the size (ParameterError),
-    which is how a command checks its options before any work."""
+    """The sweep grid a fit solves first (:class:`rollerwalk.solve.sweep.Grid`) over the box
+    of a subject of ``mass`` kg (None: the model's default) at ``speed``: building it checks
+    every value and the size (ParameterError), which is how a command checks its options
+    before any work."""
     from ..solve.sweep import Grid
 
+    mass = ModelParameters().mass if mass is None else mass
     ModelParameters(radius=radius, mass=mass, height=height)  # before the box divides by H
     box = search_box(mass, height)
     return Grid(

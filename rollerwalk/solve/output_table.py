@@ -113,11 +113,12 @@ class OutputTable:
 
     def _open(self) -> None:
         self._synced = time.monotonic()
-        if os.fstat(self._handle.fileno()).st_size:
+        size = os.fstat(self._handle.fileno()).st_size
+        if size:
             self._check_record()
             self.done, complete = self._rows()
-            # the table is ours and every complete row is sound: only now cut a torn last line
-            self._handle.truncate(complete)
+            if complete < size:  # the table is ours and every row sound: cut the torn line
+                self._handle.truncate(complete)
             return
         meta = meta_path(self.out)
         temporary = meta.with_name(meta.name + ".tmp")
