@@ -171,7 +171,8 @@ def check_options(args) -> None:
     trial with it, or write a failed row per trial)."""
     for name, value in vars(args).items():
         if isinstance(value, str) and not value.strip():
-            raise ParameterError(f"--{name.replace('_', '-')} is empty")
+            shown = "the FILE argument" if name == "file" else f"--{name.replace('_', '-')}"
+            raise ParameterError(f"{shown} is empty")
     mode, wrong = ("a batch (--out)", SINGLE_ONLY) if args.out else ("one trial", BATCH_ONLY)
     for name in wrong:
         if getattr(args, name) not in (None, False):
