@@ -288,3 +288,12 @@ def test_a_negative_body_mass_in_a_file_is_named_as_such(trials, tmp_path):
     done = _fit(path, "--no-progress", "--no-intervals", cwd=tmp_path)
     _refused(done, "header body_mass must be > 0 kg")
     assert "stiffness" not in done.stderr
+
+
+def test_a_manifest_that_is_a_fifo_is_refused_not_waited_on(trials, tmp_path):
+    """Case 9 for the manifest: reading a FIFO would block the batch for ever."""
+    fifo = tmp_path / "manifest.csv"
+    os.mkfifo(fifo)
+    done = _fit(trials, "--out", tmp_path / "fits.csv", "--trials", fifo, *QUICK, timeout=60)
+    _refused(done, "not a regular file")
+    assert not (tmp_path / "fits.csv").exists()

@@ -36,7 +36,7 @@ from ..solve.output_table import OutputTable
 from ..solve.processes import forked_map, interrupts
 from .fit import FitError, FitInterrupted, fit
 from .frames import FrameError, parse_direction
-from .human import DataError, load
+from .human import DataError, load, regular_file
 
 #: Parameters a fit may vary, each with its 95 % interval's columns <name>_low, <name>_high.
 FITTED = ("stiffness", "angle", "radius", "retraction")
@@ -113,8 +113,10 @@ class Manifest:
 def read_manifest(path: Path) -> Manifest:
     """The manifest at ``path``, every value checked (BatchError, one line naming the line)."""
     try:
-        data = Path(path).read_bytes()
+        data = regular_file(Path(path)).read_bytes()  # a FIFO would block for ever
         rows = list(csv.DictReader(io.StringIO(data.decode("utf-8"), newline="")))
+    except DataError as error:
+        raise BatchError(f"manifest {error}") from None
     except (OSError, UnicodeDecodeError, csv.Error) as error:
         raise BatchError(f"{path}: cannot read the manifest ({error})") from None
     if not rows or "file" not in rows[0]:
