@@ -297,3 +297,32 @@ def test_a_manifest_that_is_a_fifo_is_refused_not_waited_on(trials, tmp_path):
     done = _fit(trials, "--out", tmp_path / "fits.csv", "--trials", fifo, *QUICK, timeout=60)
     _refused(done, "not a regular file")
     assert not (tmp_path / "fits.csv").exists()
+
+
+def test_a_manifest_speed_sd_is_the_trials_and_is_recorded(trials, tmp_path, monkeypatch):
+    """Issue 31 item 4: a manifest's ``speed_sd`` column goes to that trial's fit (as
+    ``fit(speed_sd=)``), the command line's (or none) to the others, and every row records the
+    SD it was fitted with; a negative one is refused before any fit."""
+    given = {}
+
+    def recording(data, **options):
+        given[Path(data.source).name] = options
+        raise batch.FitError("recorded")
+
+    monkeypatch.setattr(batch, "fit", recording)
+    folder = tmp_path / "trials"
+    folder.mkdir()
+    for name in ("a.csv", "b.csv"):
+        (folder / name).write_bytes((trials / name).read_bytes())
+    (folder / "trials.csv").write_text("file,speed_sd,height\na.csv,,\nb.csv,0.04,0.9\n")
+    out = tmp_path / "fits.csv"
+    batch.run_batch(folder, out, progress=False, workers=1, height=1.0, intervals=False)
+    assert "speed_sd" not in given["a.csv"] and given["a.csv"]["height"] == 1.0
+    assert given["b.csv"]["speed_sd"] == 0.04 and given["b.csv"]["height"] == 0.9
+    rows = pd.read_csv(out).set_index(pd.read_csv(out)["file"].map(lambda f: Path(f).name))
+    assert list(rows.loc[["a.csv", "b.csv"], "speed_sd"]) == [0.0, 0.04]
+    assert list(rows.loc[["a.csv", "b.csv"], "status"]) == ["no_fit", "no_fit"]
+    (folder / "trials.csv").write_text("file,speed_sd\na.csv,-0.1\n")
+    with pytest.raises(batch.BatchError, match="speed_sd must be a number >= 0 m/s"):
+        batch.run_batch(folder, tmp_path / "other.csv", progress=False, workers=1)
+    assert not (tmp_path / "other.csv").exists()

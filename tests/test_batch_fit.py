@@ -112,7 +112,7 @@ def test_batch_input_errors_are_one_line(trials, tmp_path):
     manifest.write_text("file,mass\na_trial.c3d,heavy\n")
     bad = _fit(trials, "--out", tmp_path / "r.csv", "--trials", manifest, "--no-progress")
     assert bad.returncode == 2
-    assert bad.stderr.strip().splitlines()[-1].endswith("mass must be a number > 0, got 'heavy'")
+    assert bad.stderr.strip().splitlines()[-1].endswith("mass must be a number > 0 kg, got 'heavy'")
     typo = tmp_path / "typo_manifest.csv"
     typo.write_text(f"file,mass\n{trials}/a_trail.c3d,60\n")
     refused = _fit(trials, "--out", tmp_path / "r.csv", "--trials", typo, "--no-progress")

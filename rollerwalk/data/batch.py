@@ -14,9 +14,10 @@ on.  Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.pr
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
-(m/s), ``height`` (the model's H, m) and ``forward`` (+x, -y, ...) overriding the command
-line's for that trial (the values used are in the trial's row), and any other columns
-(subject, session, condition ...), copied into the trial's row.
+(m/s), ``speed_sd`` (m/s, >= 0: the fit's speed SD), ``height`` (the model's H, m) and
+``forward`` (+x, -y, ...) overriding the command line's for that trial (the values used are in
+the trial's row), and any other columns (subject, session, condition ...), copied into the
+trial's row.
 """
 
 from __future__ import annotations
@@ -47,6 +48,7 @@ COLUMNS = (
     "status",
     "reason",
     "speed",
+    "speed_sd",
     "body_mass",
     "height",
     "n_stances",
@@ -68,9 +70,12 @@ COLUMNS = (
     "input_notes",
 )
 #: The manifest a folder's batch reads when present, and the columns with a meaning: the
-#: numbers (each > 0) override the command line's for that trial.
+#: numbers (unit, and whether 0 is allowed; else > 0) override the command line's for that
+#: trial, those in FIT_OPTIONS as options of the fit, the others as the loader's.
 MANIFEST = "trials.csv"
-NUMBERS = dict(mass="kg", speed="m/s", height="m")
+NUMBERS = dict(mass=("kg", False), speed=("m/s", False), height=("m", False))
+NUMBERS["speed_sd"] = ("m/s", True)
+FIT_OPTIONS = ("height", "speed_sd")
 MANIFEST_FIELDS = ("file", *NUMBERS, "forward")
 #: Trial statuses: fitted, no model gait within 1 SD (``no_fit``), unusable input, and an
 #: unexpected error (a bug: the reason names it).
@@ -123,15 +128,16 @@ def read_manifest(path: Path) -> Manifest:
         raise BatchError(f"{path}: a manifest needs a 'file' column and one row per trial")
     trials = {}
     for number, row in enumerate(rows, start=2):
-        for name in NUMBERS:
+        for name, (unit, zero) in NUMBERS.items():
             text = (row.get(name) or "").strip()
             try:
                 value = float(text) if text else None
             except ValueError:
                 value = math.nan
-            if value is not None and not (math.isfinite(value) and value > 0):
+            if value is not None and not ((value >= 0 if zero else value > 0) and value < math.inf):
                 raise BatchError(
-                    f"{path}, line {number}: {name} must be a number > 0, got {text!r}"
+                    f"{path}, line {number}: {name} must be a number {'>=' if zero else '>'} 0 "
+                    f"{unit}, got {text!r}"
                 )
             row[name] = value
         row["forward"] = (row.get("forward") or "").strip() or None
@@ -163,10 +169,10 @@ class BatchTable(OutputTable):
 
 def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`,
-    ``height`` included); never raises for a trial that cannot be fitted, whatever the reason
-    (only a signal stops it: FitInterrupted)."""
+    ``height`` included, ``speed_sd`` when given); never raises for a trial that cannot be
+    fitted, whatever the reason (only a signal stops it: FitInterrupted)."""
     row = dict.fromkeys(COLUMNS, "")
-    row.update(file=str(path), height=options["height"])
+    row.update(file=str(path), height=options["height"], speed_sd=options.get("speed_sd", 0.0))
     try:
         data = load(path, mass, speed, forward)
         row.update(
@@ -278,13 +284,14 @@ def run_batch(
 
         def one(path):
             given = facts.get(str(path), {})
-            height = given.get("height") or options.get("height", ModelParameters().height)
+            trial = {"height": ModelParameters().height, **options}
+            trial.update({n: given[n] for n in FIT_OPTIONS if given.get(n) is not None})
             row = fit_trial(
                 path,
                 given.get("mass") or mass,
                 given.get("speed") or speed,
                 given.get("forward") or forward,
-                {**options, "height": height},
+                trial,
             )
             return {**row, **{name: given.get(name, "") for name in extra}}
 
