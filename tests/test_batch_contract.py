@@ -180,8 +180,8 @@ def test_a_resume_with_other_options_is_refused_untouched(
 @pytest.mark.parametrize(
     "option, fragment",
     [
-        (["--mass", "nan"], "--mass must be a finite number > 0 kg, got nan"),
-        (["--speed", "-1"], "--speed must be a finite number > 0 m/s, got -1.0"),
+        (["--mass", "nan"], "--mass must be > 0 kg and finite, got nan"),
+        (["--speed", "-1"], "--speed must be > 0 m/s and finite, got -1.0"),
         (["--grid", "2"], "--grid must be >= 3, got 2"),
         (["--bootstrap", "0"], "--bootstrap must be >= 20 replicates, got 0"),
         (["--workers", "0"], "--workers must be >= 1, got 0"),

@@ -180,7 +180,7 @@ def check_options(args) -> None:
     for name, unit in (("mass", "kg"), ("speed", "m/s")):
         value = getattr(args, name)
         if value is not None and not 0 < value < float("inf"):
-            raise ParameterError(f"--{name} must be a finite number > 0 {unit}, got {value}")
+            raise ParameterError(f"--{name} must be > 0 {unit} and finite, got {value}")
     if args.grid < 3:
         raise ParameterError(f"--grid must be >= 3, got {args.grid}")
     if args.workers is not None and args.workers < 1:
