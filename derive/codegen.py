@@ -178,12 +178,14 @@ def _output_lines(kernel, terms, array, renamed, printer) -> list[str]:
     if kernel.returns_scalar:
         return [f"return {printer.doprint(reduced[0])}"]
     rows, cols = kernel.output.shape
+    assign = "+=" if kernel.accumulate else "="
     return [
-        f"{array}[{i}] = {printer.doprint(reduced[i])}"
+        f"{array}[{i}] {assign} {printer.doprint(reduced[i])}"
         if cols == 1
-        else f"{array}[{i}, {j}] = {printer.doprint(reduced[i * cols + j])}"
+        else f"{array}[{i}, {j}] {assign} {printer.doprint(reduced[i * cols + j])}"
         for i in range(rows)
         for j in range(cols)
+        if not (kernel.accumulate and reduced[i * cols + j] == 0)
     ]
 
 

@@ -15,7 +15,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import flight, layout, variants
+from . import actuation, flight, layout, variants
 from .constraint import leading_rates
 from .kinematics import (
     centre_of_pressure,
@@ -28,7 +28,7 @@ from .kinematics import (
 )
 from .lagrange import double_support_accelerations, single_support_accelerations
 from .reactions import ground_reaction
-from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta, t
+from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta, push_off, t
 from .variants import Theta_td, time_derivative
 
 
@@ -56,6 +56,9 @@ class Kernel:
     #: one pass for the variational equations' rates and Jacobian, each from its own CSE (so
     #: the rates are those of the rates kernel to the last bit), inputs and sin/cos shared
     rates: Kernel | None = None
+    #: add the output into ``out`` (and ``rates``) instead of writing it, skipping zero entries:
+    #: the terms a variant adds to the paper's kernels (derive/actuation.py)
+    accumulate: bool = False
 
     @property
     def returns_scalar(self) -> bool:
@@ -76,6 +79,16 @@ DS_STATE = Argument(
     layout.DOUBLE_SUPPORT_STATE,
 )
 FL_STATE = Argument("x", flight.FLIGHT, layout.FLIGHT_STATE)
+REST_OFFSET = Argument(
+    "rest_offset",
+    (actuation.rest_offset,),
+    (
+        layout.Quantity(
+            "rest_offset", "m", 0.0, "the limb's rest length less L0 (push-off in double support)"
+        ),
+    ),
+    scalar=True,
+)
 PARAMETERS = Argument("p", PARAMS, layout.PARAMETERS)
 UNKNOWNS = Argument("u", (STANCE.L, STANCE.theta_dot), layout.UNKNOWNS)
 TIME = Argument(
@@ -128,7 +141,7 @@ def _rates_and_jacobian(rates: Kernel, state: Argument, support: str) -> Kernel:
     )
 
 
-def _parameter_kernel(name, of, arguments, expr, rows, derived_by) -> Kernel:
+def _parameter_kernel(name, of, arguments, expr, rows, derived_by, accumulate=False) -> Kernel:
     """The kernel of d(``of``)/d(R, K, Theta, omega) (the inhomogeneous columns of the
     parameter sensitivities, hybrid.py)."""
     jac = parameter_jacobian(expr)
@@ -139,9 +152,59 @@ def _parameter_kernel(name, of, arguments, expr, rows, derived_by) -> Kernel:
         "parameter sensitivities (the fit's exact gradient)",
         arguments,
         jac.T if jac.shape[0] == 1 else jac,
-        f"out: shape {shape}, column = layout SENS_*",
-        derived_by + ", differentiated in (R, K, Theta, omega)",
+        f"out: shape {shape}, column = layout SENS_*" + (", added to" if accumulate else ""),
+        derived_by + ", differentiated in the parameters",
+        accumulate=accumulate,
     )
+
+
+def _actuation_kernels(prefix: str, support: str, state: Argument, addend, power) -> tuple:
+    """The damped, actuated leg's kernels of a phase (derive/actuation.py): what it adds to the
+    rates, to their state Jacobian and to their parameter Jacobian (each added into ``out``),
+    and the damper and actuator power."""
+    n = len(state.symbols)
+    arguments = (state, PARAMETERS)
+    derived_by = f"derive.actuation.{support.replace(' ', '_')}_accelerations"
+    rates = Kernel(
+        f"{prefix}_actuation_rhs",
+        f"What the damper, hip torque and push-off add to dx/dt of {support}.",
+        "Eq. 1 with generalized forces Q1 + J^T Q2 (derive/actuation.py)",
+        arguments,
+        addend,
+        f"out: dx/dt, shape ({n},), added to",
+        derived_by,
+        accumulate=True,
+    )
+    jacobian = Kernel(
+        f"{prefix}_actuation_rhs_jacobian",
+        f"{prefix}_actuation_rhs and its state Jacobian, in one pass (added to both).",
+        "the same, differentiated (variational equations)",
+        arguments,
+        addend.jacobian(sp.Matrix(state.symbols)),
+        f"rates: shape ({n},), added to; out: shape ({n}, {n}), row = rate, added to",
+        derived_by + ", differentiated",
+        rates=rates,
+        accumulate=True,
+    )
+    parameters = _parameter_kernel(
+        f"{prefix}_actuation_parameter_jacobian",
+        f"{prefix}_actuation_rhs",
+        arguments,
+        addend,
+        n,
+        derived_by,
+        accumulate=True,
+    )
+    power_kernel = Kernel(
+        f"{prefix}_power",
+        f"Power of the dampers and actuators in {support}, dE/dt in W.",
+        "dE/dt = sum of -b (L0_i - L_i) L_i'^2 + tau theta_i' (derive/actuation.py)",
+        arguments,
+        power,
+        "returns: dE/dt (W)",
+        f"derive.actuation.{support.replace(' ', '_')}_power",
+    )
+    return rates, jacobian, parameters, power_kernel
 
 
 @cache
@@ -155,6 +218,21 @@ def double_support_rhs() -> sp.Matrix:
     acc = double_support_accelerations()
     l2_dot, theta2_dot = leading_rates()
     return _column(TRAILING.theta_dot, TRAILING.L_dot, acc[0], acc[1], theta2_dot, l2_dot)
+
+
+@cache
+def single_support_actuation_rhs() -> sp.Matrix:
+    """What the damped, actuated leg adds to dx/dt of single support."""
+    acc = actuation.single_support_accelerations()
+    return _column(0, 0, acc[0], acc[1])
+
+
+@cache
+def double_support_actuation_rhs() -> sp.Matrix:
+    """What the damped, actuated leg adds to dx/dt of double support (the leading limb's
+    rates are kinematic, Eq. 2: nothing)."""
+    acc = actuation.double_support_accelerations()
+    return _column(0, 0, acc[0], acc[1], 0, 0)
 
 
 def single_support_events() -> sp.Matrix:
@@ -171,7 +249,7 @@ def single_support_events() -> sp.Matrix:
 
 def double_support_events() -> sp.Matrix:
     guards = {
-        "liftoff": TRAILING.L - L0,
+        "liftoff": TRAILING.L - L0 - push_off,
         "leading_unload": LEADING.L - L0,
         "falling_backward": TRAILING.theta_dot,
         "bottom_out": TRAILING.L * sp.cos(TRAILING.theta),
@@ -252,12 +330,52 @@ def limb_outputs() -> sp.Matrix:
 
 
 _SS = (SS_STATE, PARAMETERS)
+_SS_REST = (SS_STATE, PARAMETERS, REST_OFFSET)
 _SS_T = (SS_STATE, PARAMETERS, TIME)
 _DS = (DS_STATE, PARAMETERS)
 _FL = (FL_STATE, PARAMETERS)
 _FL_T = (FL_STATE, PARAMETERS, TIME)
 _LAGRANGE = "derive.lagrange.{}_support_accelerations"
 _EVENTS = "derive.kernels.{}_support_events"
+
+
+def _limb_actuation_kernels() -> tuple[Kernel, ...]:
+    """What the damper, hip torque and push-off add to limb_outputs (the ground reaction), its
+    state Jacobian and its parameter Jacobian, each added into ``out``."""
+    force = actuation.limb_force()
+    added = _column(0, 0, 0, 0, force[0], force[1], 0)
+    derived_by = "derive.actuation.limb_force"
+    return (
+        Kernel(
+            "limb_actuation_outputs",
+            "What the damped, actuated leg adds to limb_outputs (its ground reaction).",
+            "F . dr/dq = Q (virtual work of the limb, derive/actuation.py)",
+            _SS_REST,
+            added,
+            "out: shape (7,), added to (fx, fy)",
+            derived_by,
+            accumulate=True,
+        ),
+        Kernel(
+            "limb_actuation_outputs_jacobian",
+            "Jacobian of limb_actuation_outputs with respect to the limb state.",
+            "the same, differentiated",
+            _SS_REST,
+            added.jacobian(sp.Matrix(SS_STATE.symbols)),
+            "out: shape (7, 4), added to",
+            derived_by + ", differentiated",
+            accumulate=True,
+        ),
+        _parameter_kernel(
+            "limb_actuation_outputs_parameter_jacobian",
+            "limb_actuation_outputs",
+            _SS_REST,
+            added,
+            7,
+            derived_by,
+            accumulate=True,
+        ),
+    )
 
 
 def _quantities_doc(quantities) -> str:
@@ -390,6 +508,13 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     "out: shape (3,): " + _quantities_doc(layout.START_MARGINS),
                     "derive.kernels.start_margins",
                 ),
+                *_actuation_kernels(
+                    "ss",
+                    "single support",
+                    SS_STATE,
+                    single_support_actuation_rhs(),
+                    actuation.single_support_power(),
+                ),
             ),
         ),
         "double_support": (
@@ -450,6 +575,22 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     ds_events,
                     len(layout.DOUBLE_SUPPORT_EVENTS),
                     _EVENTS.format("double"),
+                ),
+                Kernel(
+                    "ds_push_off_energy",
+                    "What the push-off adds to the spring energy of double support, J.",
+                    "Eq. 4 with the trailing spring from its rest length L0 + dL",
+                    _DS,
+                    actuation.push_off_energy(),
+                    "returns: energy (J), added to ds_energy and the spring part",
+                    "derive.actuation.push_off_energy",
+                ),
+                *_actuation_kernels(
+                    "ds",
+                    "double support",
+                    DS_STATE,
+                    double_support_actuation_rhs(),
+                    actuation.double_support_power(),
                 ),
             ),
         ),
@@ -754,6 +895,7 @@ def modules() -> dict[str, tuple[str, tuple[Kernel, ...]]]:
                     7,
                     "derive.kernels.limb_outputs",
                 ),
+                *_limb_actuation_kernels(),
                 Kernel(
                     "swing_limb_state",
                     "State of the massless swing limb at time t, off the ground.",

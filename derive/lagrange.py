@@ -50,7 +50,7 @@ def matrix_form() -> tuple[sp.Matrix, sp.Matrix]:
     return mass_matrix, forcing
 
 
-def _solve_2x2(mass_matrix: sp.Matrix, forcing: sp.Matrix) -> sp.Matrix:
+def solve_2x2(mass_matrix: sp.Matrix, forcing: sp.Matrix) -> sp.Matrix:
     """Cramer's rule; det = -M^2 (L1 + R cos theta1)^2 is simplified explicitly."""
     det = sp.factor(sp.trigsimp(mass_matrix.det()))
     adjugate = mass_matrix.adjugate()
@@ -61,7 +61,7 @@ def _solve_2x2(mass_matrix: sp.Matrix, forcing: sp.Matrix) -> sp.Matrix:
 def double_support_accelerations() -> sp.Matrix:
     """(theta1'', L1'') in double support, as functions of the six DS states and rates."""
     mass_matrix, forcing = matrix_form()
-    return _solve_2x2(mass_matrix, forcing)
+    return solve_2x2(mass_matrix, forcing)
 
 
 @cache
@@ -69,5 +69,5 @@ def single_support_accelerations() -> sp.Matrix:
     """(theta'', L'') of the stance limb in single support (swing spring slack, L2 = L0)."""
     mass_matrix, forcing = matrix_form()
     forcing = forcing.subs(LEADING.L, L0)
-    acc = _solve_2x2(mass_matrix, forcing).applyfunc(lambda e: sp.simplify(e))
+    acc = solve_2x2(mass_matrix, forcing).applyfunc(lambda e: sp.simplify(e))
     return rename_limb(acc, TRAILING, STANCE)

@@ -33,12 +33,32 @@ PARAMETERS: tuple[Quantity, ...] = (
         0.0,
         "swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)",
     ),
+    Quantity(
+        "damping",
+        "N s/m^2",
+        0.0,
+        "leg damping b: axial damper force -b (L0 - L) dL/dt on each stance limb (variants.py)",
+    ),
+    Quantity(
+        "hip_torque",
+        "N m",
+        0.0,
+        "constant torque tau on each stance limb's angle theta, + forward (variants.py)",
+    ),
+    Quantity(
+        "push_off",
+        "m",
+        0.0,
+        "push-off dL: the trailing limb's rest length is L0 + dL in double support (variants.py)",
+    ),
 )
 
 #: The parameters whose sensitivities a half cycle can carry (the ones a fit varies), in the
 #: column order of the generated ``*_parameter_*`` kernels (d/dR at fixed H: L0 = H - R moves).
 SENSITIVITY_PARAMETERS: tuple[Quantity, ...] = tuple(
-    q for q in PARAMETERS if q.name in ("R", "K", "Theta", "omega")
+    q
+    for q in PARAMETERS
+    if q.name in ("R", "K", "Theta", "omega", "damping", "hip_torque", "push_off")
 )
 
 #: Single support: the stance limb's state (limb 1 before touchdown, limb 2 after lift-off).
@@ -87,7 +107,12 @@ SINGLE_SUPPORT_EVENTS: tuple[Event, ...] = (
 
 #: Guards of double support.
 DOUBLE_SUPPORT_EVENTS: tuple[Event, ...] = (
-    Event("liftoff", +1, "trailing spring reaches slack length: L1 - L0 rises to 0"),
+    Event(
+        "liftoff",
+        +1,
+        "trailing spring reaches its rest length (slack, plus any push-off): L1 - L0 - dL rises "
+        "to 0",
+    ),
     Event(
         "leading_unload",
         +1,

@@ -15,14 +15,19 @@ from .layout import PARAMETERS
 
 t = sp.Symbol("t", real=True)
 
-#: Parameters in layout order: M, g, H, R, K, Theta, omega.
+_NONNEGATIVE = ("R", "omega", "damping")
+_SIGNED = ("hip_torque", "push_off")
+
+#: Parameters in layout order: M, g, H, R, K, Theta, omega, damping, hip_torque, push_off.
 PARAMS: tuple[sp.Symbol, ...] = tuple(
     sp.Symbol(q.name, nonnegative=True)
-    if q.name in ("R", "omega")
+    if q.name in _NONNEGATIVE
+    else sp.Symbol(q.name, real=True)
+    if q.name in _SIGNED
     else sp.Symbol(q.name, positive=True)
     for q in PARAMETERS
 )
-M, g, H, R, K, Theta, omega = PARAMS
+M, g, H, R, K, Theta, omega, damping, hip_torque, push_off = PARAMS
 
 #: Spring slack length; L0 = H - R (docs/conventions.md).  Kept as its own symbol, as in the paper.
 L0 = sp.Symbol("L0", positive=True)

@@ -16,6 +16,10 @@ the touchdown reset (theta2 = -(Theta - omega t), L2 = L0) and the step length. 
 massless, so once a limb is on the ground its angle follows from the mass position: a periodic
 retracting gait has the orbit of the fixed-angle gait at its touchdown angle; retraction
 changes the return map around it, that is, stability.
+
+The damped, actuated leg (derive/actuation.py): a leg damper, a hip torque and a push-off, the
+toolkit's first non-conservative model.  Its terms enter as generalized forces and vanish
+exactly at b = tau = dL = 0, where the compiled core does not even evaluate them.
 """
 
 from __future__ import annotations
@@ -50,6 +54,21 @@ VARIANTS: tuple[Variant, ...] = (
         "Seyfarth, Geyer & Herr 2003; Karssen et al. 2014",
         "swing-leg retraction: the swing limb's angle is Theta - omega t from the upright "
         "start of each half cycle",
+    ),
+    Variant(
+        "damped_actuated",
+        ("damping", "hip_torque", "push_off"),
+        (
+            "equations of motion (generalized forces)",
+            "lift-off guard (push-off rest length)",
+            "ground reactions",
+            "energy (no longer conserved)",
+            "the limit-cycle problem (square: L_dot(0) and one actuator solved)",
+        ),
+        "Kim & Park 2011; Zelik & Kuo 2010; Donelan, Kram & Kuo 2002",
+        "the damped, actuated leg: a compression-weighted damper -b (L0 - L) L' and a hip torque "
+        "tau on each stance limb, and a push-off that lengthens the trailing limb's rest length "
+        "by dL in double support (derive/actuation.py)",
     ),
 )
 

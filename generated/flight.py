@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 3fcacfc088b61f5e
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 69a87d2e89a369e7
 """Flight: the mass flies ballistically, both limbs off the ground (running).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -21,7 +21,7 @@ def fl_rhs(x, p, out):
     Implements: ballistic flight (gravity alone).
     Derived by: derive.flight.flight_rhs (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: dx/dt, shape (4,)
     Total ops: 1
     """
@@ -43,7 +43,7 @@ def fl_rhs_jacobian(x, p, rates, out):
     Implements: ballistic flight (gravity alone), and its derivative (variational equations).
     Derived by: derive.flight.flight_rhs, differentiated (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     rates: dx/dt, shape (4,), as fl_rhs to the last bit; out: shape (4, 4), row = rate
     Total ops: 1
     """
@@ -79,10 +79,10 @@ def fl_parameter_jacobian(x, p, out):
     """Jacobian of fl_rhs with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.flight.flight_rhs, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.flight.flight_rhs, differentiated in the parameters (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), column = layout SENS_*
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: shape (4, 7), column = layout SENS_*
     Total ops: 0
     """
     # inputs
@@ -91,18 +91,30 @@ def fl_parameter_jacobian(x, p, out):
     out[0, 1] = 0
     out[0, 2] = 0
     out[0, 3] = 0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 0
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = 0
     out[2, 1] = 0
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = 0
     out[3, 1] = 0
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -112,7 +124,7 @@ def fl_energy(x, p):
     Implements: Eq. 4 in flight.
     Derived by: derive.flight.flight_energy_parts (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     returns: TE (J)
     Total ops: 8
     """
@@ -133,7 +145,7 @@ def fl_energy_parts(x, p, out):
     Implements: Eq. 4 in flight, term by term.
     Derived by: derive.flight.flight_energy_parts (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: shape (3,): kinetic (J), spring (J), gravitational (J)
     Total ops: 7
     """
@@ -156,7 +168,7 @@ def fl_events(x, p, t, out):
     Implements: docs/conventions.md events; touchdown at the swing angle (derive/variants.py).
     Derived by: derive.kernels.flight_events (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (2,): touchdown (-1), bottom_out (-1)
     Total ops: 6
@@ -184,7 +196,7 @@ def fl_event_gradients(x, p, t, out):
     Implements: docs/conventions.md events.
     Derived by: derive.kernels.flight_events, differentiated (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (2, 4)
     Total ops: 0
@@ -206,11 +218,11 @@ def fl_event_parameter_gradients(x, p, t, out):
     """Jacobian of fl_events with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.kernels.flight_events, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.kernels.flight_events, differentiated in the parameters (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (2, 4), column = layout SENS_*
+    out: shape (2, 7), column = layout SENS_*
     Total ops: 16
     """
     # inputs
@@ -229,10 +241,16 @@ def fl_event_parameter_gradients(x, p, t, out):
     out[0, 1] = 0
     out[0, 2] = w0
     out[0, 3] = -t*w0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = -1
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -242,7 +260,7 @@ def fl_event_time_derivatives(x, p, t, out):
     Implements: the saltation matrix's time term (retraction, derive/variants.py).
     Derived by: derive.kernels.flight_events, differentiated in t (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (2,)
     Total ops: 4

@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 8544796e9037524f
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 862d7d5494a3e3ea
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -11,21 +11,27 @@ P_R = 3  # R (m): roller-foot radius
 P_K = 4  # K (N/m): limb stiffness
 P_THETA = 5  # Theta (rad): limb impact angle (from vertical)
 P_OMEGA = 6  # omega (rad/s): swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)
-N_PARAMS = 7
+P_DAMPING = 7  # damping (N s/m^2): leg damping b: axial damper force -b (L0 - L) dL/dt on each stance limb (variants.py)
+P_HIP_TORQUE = 8  # hip_torque (N m): constant torque tau on each stance limb's angle theta, + forward (variants.py)
+P_PUSH_OFF = 9  # push_off (m): push-off dL: the trailing limb's rest length is L0 + dL in double support (variants.py)
+N_PARAMS = 10
 
-PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", "omega", )
-PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", "rad/s", )
-PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, 0.0, )
+PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", "omega", "damping", "hip_torque", "push_off", )
+PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", "rad/s", "N s/m^2", "N m", "m", )
+PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, 0.0, 0.0, 0.0, 0.0, )
 
 # parameter-sensitivity columns of the *_parameter_* kernels
 SENS_R = 0  # R (m): roller-foot radius
 SENS_K = 1  # K (N/m): limb stiffness
 SENS_THETA = 2  # Theta (rad): limb impact angle (from vertical)
 SENS_OMEGA = 3  # omega (rad/s): swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)
-N_SENS = 4
+SENS_DAMPING = 4  # damping (N s/m^2): leg damping b: axial damper force -b (L0 - L) dL/dt on each stance limb (variants.py)
+SENS_HIP_TORQUE = 5  # hip_torque (N m): constant torque tau on each stance limb's angle theta, + forward (variants.py)
+SENS_PUSH_OFF = 6  # push_off (m): push-off dL: the trailing limb's rest length is L0 + dL in double support (variants.py)
+N_SENS = 7
 
 #: p index of each sensitivity column
-SENS_PARAMETER_INDEX = (P_R, P_K, P_THETA, P_OMEGA, )
+SENS_PARAMETER_INDEX = (P_R, P_K, P_THETA, P_OMEGA, P_DAMPING, P_HIP_TORQUE, P_PUSH_OFF, )
 
 # single-support state x[...] (the stance limb)
 SS_THETA = 0  # theta (rad): stance limb angle from vertical, + when mass ahead
@@ -59,7 +65,7 @@ SS_EVENT_OUTCOMES = (0, 1, 0, 2, 3, )
 
 
 # double-support guards (index into ds_events), direction +1 rising / -1 falling
-DS_EV_LIFTOFF = 0  # trailing spring reaches slack length: L1 - L0 rises to 0
+DS_EV_LIFTOFF = 0  # trailing spring reaches its rest length (slack, plus any push-off): L1 - L0 - dL rises to 0
 DS_EV_LEADING_UNLOAD = 1  # leading spring reaches slack length first: L2 - L0 rises to 0
 DS_EV_FALLING_BACKWARD = 2  # trailing limb angular velocity falls to 0
 DS_EV_BOTTOM_OUT = 3  # mass reaches roller-centre height: L1 cos(theta1) falls to 0
@@ -89,8 +95,8 @@ FL_EVENT_OUTCOMES = (0, 3, )
 
 
 # model variants (derive/variants.py): each adds parameters; at their defaults it is the first
-VARIANT_NAMES = ("fixed_leg", "retraction", )
-VARIANT_PARAMETERS = ((), (P_OMEGA, ), )
+VARIANT_NAMES = ("fixed_leg", "retraction", "damped_actuated", )
+VARIANT_PARAMETERS = ((), (P_OMEGA, ), (P_DAMPING, P_HIP_TORQUE, P_PUSH_OFF, ), )
 
 # phases of a half cycle
 PHASE_SS1 = 0  # single support (limb 1) (single)

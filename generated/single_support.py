@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 6fcd1e7aa280899f
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 131404c5aa6a61c3
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -21,7 +21,7 @@ def ss_rhs(x, p, out):
     Implements: Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L'').
     Derived by: derive.lagrange.single_support_accelerations (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: dx/dt, shape (4,)
     Total ops: 55
     """
@@ -65,7 +65,7 @@ def ss_rhs_jacobian(x, p, rates, out):
     Implements: Eq. 1 with L2 = L0 (A.9, A.10), solved for (theta'', L''), and its derivative (variational equations).
     Derived by: derive.lagrange.single_support_accelerations, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     rates: dx/dt, shape (4,), as ss_rhs to the last bit; out: shape (4, 4), row = rate
     Total ops: 194
     """
@@ -156,10 +156,10 @@ def ss_parameter_jacobian(x, p, out):
     """Jacobian of ss_rhs with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.lagrange.single_support_accelerations, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.lagrange.single_support_accelerations, differentiated in the parameters (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), column = layout SENS_*
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: shape (4, 7), column = layout SENS_*
     Total ops: 100
     """
     # inputs
@@ -203,18 +203,30 @@ def ss_parameter_jacobian(x, p, out):
     out[0, 1] = 0
     out[0, 2] = 0
     out[0, 3] = 0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 0
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = w0*w3*(K*w5 - M*w8*w9 - sin_theta*w11 + sin_theta*w4 + sin_theta*w7) - w16*(-M*w14 - M*w15 + sin_theta*w1*w6 - w11*w5 + w12*w6 + w4*w5)
     out[2, 1] = w18*(-w10*w5 + w17)
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = w0*w3*(-K*w21 + M*w5*(-L*sin_theta*w19 + 2*L_dot*cos_theta*theta_dot) + sin_theta*w20 + w22*(2*R + cos_theta*w13)) - w16*(w20*w5 + w21*w22)
     out[3, 1] = w18*w21*(H - L - R)
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -224,7 +236,7 @@ def ss_energy(x, p):
     Implements: Eq. 4.
     Derived by: derive.kinematics.total_energy (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     returns: TE (J)
     Total ops: 31
     """
@@ -258,7 +270,7 @@ def ss_energy_parts(x, p, out):
     Implements: Eq. 4, term by term (A.1, A.3).
     Derived by: derive.kernels.single_support_energy_parts (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: shape (3,): kinetic (J), spring (J), gravitational (J)
     Total ops: 29
     """
@@ -294,7 +306,7 @@ def ss_events(x, p, t, out):
     Implements: docs/conventions.md events; touchdown at the swing angle (derive/variants.py).
     Derived by: derive.kernels.single_support_events (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (5,): touchdown (-1), takeoff (+1), upright (+1), falling_backward (-1), bottom_out (-1)
     Total ops: 6
@@ -328,7 +340,7 @@ def ss_event_gradients(x, p, t, out):
     Implements: docs/conventions.md events.
     Derived by: derive.kernels.single_support_events, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (5, 4)
     Total ops: 4
@@ -368,11 +380,11 @@ def ss_event_parameter_gradients(x, p, t, out):
     """Jacobian of ss_events with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.kernels.single_support_events, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.kernels.single_support_events, differentiated in the parameters (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (5, 4), column = layout SENS_*
+    out: shape (5, 7), column = layout SENS_*
     Total ops: 14
     """
     # inputs
@@ -391,22 +403,37 @@ def ss_event_parameter_gradients(x, p, t, out):
     out[0, 1] = 0
     out[0, 2] = w0
     out[0, 3] = -t*w0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 1
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = 0
     out[2, 1] = 0
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = 0
     out[3, 1] = 0
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
     out[4, 0] = 0
     out[4, 1] = 0
     out[4, 2] = 0
     out[4, 3] = 0
+    out[4, 4] = 0
+    out[4, 5] = 0
+    out[4, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -416,7 +443,7 @@ def ss_event_time_derivatives(x, p, t, out):
     Implements: the saltation matrix's time term (retraction, derive/variants.py).
     Derived by: derive.kernels.single_support_events, differentiated in t (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (5,)
     Total ops: 4
@@ -445,7 +472,7 @@ def ss_start_margins(x, p, out):
     Implements: docs/conventions.md, half cycle step 1.
     Derived by: derive.kernels.start_margins (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: shape (3,): compressed (m), below_slack (m), swing_clearance (m)
     Total ops: 6
     """
@@ -463,3 +490,160 @@ def ss_start_margins(x, p, out):
     out[0] = L
     out[1] = -L + L0
     out[2] = L*cos_theta - L0*cos_Theta
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_actuation_rhs(x, p, out):
+    """What the damper, hip torque and push-off add to dx/dt of single support.
+
+    Implements: Eq. 1 with generalized forces Q1 + J^T Q2 (derive/actuation.py).
+    Derived by: derive.actuation.single_support_accelerations (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: dx/dt, shape (4,), added to
+    Total ops: 25
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    L_dot = x[3]
+    M = p[0]
+    H = p[2]
+    R = p[3]
+    damping = p[7]
+    hip_torque = p[8]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = R*sin_theta
+    w1 = L_dot*damping*(-L + L0)
+    w2 = R*cos_theta
+    w3 = 1/(M*(L + w2)**2)
+    # outputs
+    out[2] += w3*(hip_torque + w0*w1)
+    out[3] += w3*(-hip_torque*w0 - w1*(L**2 + 2*L*w2 + R**2))
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_actuation_rhs_jacobian(x, p, rates, out):
+    """ss_actuation_rhs and its state Jacobian, in one pass (added to both).
+
+    Implements: the same, differentiated (variational equations).
+    Derived by: derive.actuation.single_support_accelerations, differentiated (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    rates: shape (4,), added to; out: shape (4, 4), row = rate, added to
+    Total ops: 81
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    L_dot = x[3]
+    M = p[0]
+    H = p[2]
+    R = p[3]
+    damping = p[7]
+    hip_torque = p[8]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = R*sin_theta
+    w1 = L_dot*damping*(-L + L0)
+    w2 = R*cos_theta
+    w3 = 1/(M*(L + w2)**2)
+    v0 = R*cos_theta
+    v1 = 1/M
+    v2 = L + v0
+    v3 = v1/v2**2
+    v4 = -L + L0
+    v5 = L_dot*damping
+    v6 = v4*v5
+    v7 = R*sin_theta
+    v8 = v6*v7
+    v9 = 2*v1/v2**3
+    v10 = v9*(hip_torque + v8)
+    v11 = damping*v3*v4
+    v12 = 2*L
+    v13 = L**2 + R**2 + v0*v12
+    v14 = v9*(-hip_torque*v7 - v13*v4*v5)
+    # outputs
+    rates[2] += w3*(hip_torque + w0*w1)
+    rates[3] += w3*(-hip_torque*w0 - w1*(L**2 + 2*L*w2 + R**2))
+    out[2, 0] += v0*v3*v6 + v10*v7
+    out[2, 1] += -v10 - v3*v5*v7
+    out[2, 3] += v11*v7
+    out[3, 0] += v14*v7 + v3*(-hip_torque*v0 + v12*v8)
+    out[3, 1] += -v14 + v3*(L_dot*damping*v13 - v6*(2*v0 + v12))
+    out[3, 3] += -v11*v13
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_actuation_parameter_jacobian(x, p, out):
+    """Jacobian of ss_actuation_rhs with respect to the parameters R, K, Theta, omega.
+
+    Implements: parameter sensitivities (the fit's exact gradient).
+    Derived by: derive.actuation.single_support_accelerations, differentiated in the parameters (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: shape (4, 7), column = layout SENS_*, added to
+    Total ops: 61
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    L_dot = x[3]
+    M = p[0]
+    H = p[2]
+    R = p[3]
+    damping = p[7]
+    hip_torque = p[8]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = H - L - R
+    w1 = L_dot*damping
+    w2 = sin_theta*w1
+    w3 = 1/M
+    w4 = R*cos_theta
+    w5 = L + w4
+    w6 = 2*cos_theta*w3/w5**3
+    w7 = w5**(-2)
+    w8 = w3*w7
+    w9 = R*sin_theta*w8
+    w10 = L_dot*w0
+    w11 = hip_torque*sin_theta
+    w12 = 2*L
+    w13 = L**2 + R**2 + w12*w4
+    # outputs
+    out[2, 0] += w3*w7*(L_dot*damping*sin_theta*w0 - R*w2) - w6*(R*w0*w2 + hip_torque)
+    out[2, 4] += w10*w9
+    out[2, 5] += w8
+    out[3, 0] += w3*w7*(L_dot*damping*w13 - w0*w1*(2*R + cos_theta*w12) - w11) - w6*(-R*w11 - w0*w1*w13)
+    out[3, 4] += -w10*w13*w8
+    out[3, 5] += -w9
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_power(x, p):
+    """Power of the dampers and actuators in single support, dE/dt in W.
+
+    Implements: dE/dt = sum of -b (L0_i - L_i) L_i'^2 + tau theta_i' (derive/actuation.py).
+    Derived by: derive.actuation.single_support_power (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    returns: dE/dt (W)
+    Total ops: 6
+    """
+    # inputs
+    L = x[1]
+    theta_dot = x[2]
+    L_dot = x[3]
+    H = p[2]
+    R = p[3]
+    damping = p[7]
+    hip_torque = p[8]
+    L0 = H - R  # spring slack length (m)
+    # outputs
+    return -L_dot**2*damping*(-L + L0) + hip_torque*theta_dot

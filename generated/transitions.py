@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 163828a8c112a446
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 d86938d880540efa
 """Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -21,7 +21,7 @@ def touchdown_reset(x, p, t, out):
     Implements: Fig. 2, touchdown (theta2 = -(Theta - omega t), L2 = L0).
     Derived by: derive.kernels.touchdown_reset (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: double-support state, shape (6,)
     Total ops: 1
@@ -53,7 +53,7 @@ def touchdown_reset_jacobian(x, p, t, out):
     Implements: Fig. 2.
     Derived by: derive.kernels.touchdown_reset, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (6, 4)
     Total ops: 0
@@ -91,11 +91,11 @@ def touchdown_reset_parameter_jacobian(x, p, t, out):
     """Jacobian of touchdown_reset with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.kernels.touchdown_reset, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.kernels.touchdown_reset, differentiated in the parameters (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (6, 4), column = layout SENS_*
+    out: shape (6, 7), column = layout SENS_*
     Total ops: 2
     """
     # inputs
@@ -104,26 +104,44 @@ def touchdown_reset_parameter_jacobian(x, p, t, out):
     out[0, 1] = 0
     out[0, 2] = 0
     out[0, 3] = 0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 0
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = 0
     out[2, 1] = 0
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = 0
     out[3, 1] = 0
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
     out[4, 0] = 0
     out[4, 1] = 0
     out[4, 2] = -1
     out[4, 3] = t
+    out[4, 4] = 0
+    out[4, 5] = 0
+    out[4, 6] = 0
     out[5, 0] = -1
     out[5, 1] = 0
     out[5, 2] = 0
     out[5, 3] = 0
+    out[5, 4] = 0
+    out[5, 5] = 0
+    out[5, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -133,7 +151,7 @@ def touchdown_reset_time_derivative(x, p, t, out):
     Implements: the saltation matrix's time term (retraction, derive/variants.py).
     Derived by: derive.kernels.touchdown_reset, differentiated in t (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (6,)
     Total ops: 0
@@ -156,7 +174,7 @@ def touchdown_step_length(x, p, t):
     Implements: A.2 at touchdown (docs/conventions.md geometry).
     Derived by: derive.kernels.touchdown_step_length (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     returns: c2 - c1 (m)
     Total ops: 9
@@ -184,7 +202,7 @@ def touchdown_step_length_gradient(x, p, t, out):
     Implements: A.2 at touchdown, differentiated.
     Derived by: derive.kernels.touchdown_step_length, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (4,)
     Total ops: 4
@@ -208,11 +226,11 @@ def touchdown_step_length_parameter_gradient(x, p, t, out):
     """Jacobian of touchdown_step_length with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.kernels.touchdown_step_length, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.kernels.touchdown_step_length, differentiated in the parameters (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (4,), column = layout SENS_*
+    out: shape (7,), column = layout SENS_*
     Total ops: 21
     """
     # inputs
@@ -232,6 +250,9 @@ def touchdown_step_length_parameter_gradient(x, p, t, out):
     out[1] = 0
     out[2] = R + w0
     out[3] = -R*t - t*w0
+    out[4] = 0
+    out[5] = 0
+    out[6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -241,7 +262,7 @@ def touchdown_step_length_time_derivative(x, p, t):
     Implements: A.2 at touchdown, differentiated in t (retraction).
     Derived by: derive.kernels.touchdown_step_length, differentiated in t (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     returns: d(c2 - c1)/dt (m/s)
     Total ops: 5
@@ -266,7 +287,7 @@ def liftoff_reset(x, p, out):
     Implements: Eq. 2 (leading-limb rates).
     Derived by: derive.kernels.liftoff_reset (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: single-support state, shape (4,)
     Total ops: 34
     """
@@ -303,7 +324,7 @@ def liftoff_reset_jacobian(x, p, out):
     Implements: derivative of Eq. 2.
     Derived by: derive.kernels.liftoff_reset, differentiated (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: shape (4, 6)
     Total ops: 83
     """
@@ -380,10 +401,10 @@ def liftoff_reset_parameter_jacobian(x, p, out):
     """Jacobian of liftoff_reset with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.kernels.liftoff_reset, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.kernels.liftoff_reset, differentiated in the parameters (docs/equations.md).
     x: 0: theta1 (rad), 1: L1 (m), 2: theta1_dot (rad/s), 3: L1_dot (m/s), 4: theta2 (rad), 5: L2 (m)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), column = layout SENS_*
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: shape (4, 7), column = layout SENS_*
     Total ops: 46
     """
     # inputs
@@ -414,18 +435,30 @@ def liftoff_reset_parameter_jacobian(x, p, out):
     out[0, 1] = 0
     out[0, 2] = 0
     out[0, 3] = 0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 0
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = cos_theta2*theta1_dot*w2 - w3*w5 - w7*(L1*w6 + w0)
     out[2, 1] = 0
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = L1_dot*cos_theta1*w2 - theta1_dot*w2*(w8 - w9) - w5*(L2*w6 + R*cos_theta1) + w7*(L1*L2*w3 + R*w8 - R*w9)
     out[3, 1] = 0
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -435,7 +468,7 @@ def takeoff_reset(x, p, out):
     Implements: A.2 at take-off (mass position and velocity through the stance limb).
     Derived by: derive.flight.takeoff_state (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: flight state, shape (4,)
     Total ops: 15
     """
@@ -464,7 +497,7 @@ def takeoff_reset_jacobian(x, p, out):
     Implements: A.2, differentiated.
     Derived by: derive.flight.takeoff_state, differentiated (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     out: shape (4, 4)
     Total ops: 16
     """
@@ -505,10 +538,10 @@ def takeoff_reset_parameter_jacobian(x, p, out):
     """Jacobian of takeoff_reset with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.flight.takeoff_state, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.flight.takeoff_state, differentiated in the parameters (docs/equations.md).
     x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
-    out: shape (4, 4), column = layout SENS_*
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    out: shape (4, 7), column = layout SENS_*
     Total ops: 0
     """
     # inputs
@@ -519,18 +552,30 @@ def takeoff_reset_parameter_jacobian(x, p, out):
     out[0, 1] = 0
     out[0, 2] = 0
     out[0, 3] = 0
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = 1
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = theta_dot
     out[2, 1] = 0
     out[2, 2] = 0
     out[2, 3] = 0
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = 0
     out[3, 1] = 0
     out[3, 2] = 0
     out[3, 3] = 0
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -540,7 +585,7 @@ def landing_reset(x, p, t, out):
     Implements: A.2 inverted at theta = -(Theta - omega t), L = L0.
     Derived by: derive.flight.touchdown_state (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: single-support state, shape (4,)
     Total ops: 17
@@ -572,7 +617,7 @@ def landing_reset_jacobian(x, p, t, out):
     Implements: A.2 inverted, differentiated.
     Derived by: derive.flight.touchdown_state, differentiated (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (4, 4)
     Total ops: 12
@@ -613,11 +658,11 @@ def landing_reset_parameter_jacobian(x, p, t, out):
     """Jacobian of landing_reset with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.flight.touchdown_state, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.flight.touchdown_state, differentiated in the parameters (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (4, 4), column = layout SENS_*
+    out: shape (4, 7), column = layout SENS_*
     Total ops: 62
     """
     # inputs
@@ -655,18 +700,30 @@ def landing_reset_parameter_jacobian(x, p, t, out):
     out[0, 1] = 0
     out[0, 2] = -1
     out[0, 3] = t
+    out[0, 4] = 0
+    out[0, 5] = 0
+    out[0, 6] = 0
     out[1, 0] = -1
     out[1, 1] = 0
     out[1, 2] = 0
     out[1, 3] = 0
+    out[1, 4] = 0
+    out[1, 5] = 0
+    out[1, 6] = 0
     out[2, 0] = w4*w9
     out[2, 1] = 0
     out[2, 2] = w10*(w0*y_dot - w11) + w13
     out[2, 3] = -t*w13 + w10*(-t*w0*y_dot + t*w11)
+    out[2, 4] = 0
+    out[2, 5] = 0
+    out[2, 6] = 0
     out[3, 0] = w10*(w11 + w5*y_dot) + w14*w9
     out[3, 1] = 0
     out[3, 2] = w10*(-w15 - w16) + w17
     out[3, 3] = -t*w17 + w10*(t*w15 + t*w16)
+    out[3, 4] = 0
+    out[3, 5] = 0
+    out[3, 6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -676,7 +733,7 @@ def landing_reset_time_derivative(x, p, t, out):
     Implements: the saltation matrix's time term (retraction, derive/variants.py).
     Derived by: derive.flight.touchdown_state, differentiated in t (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (4,)
     Total ops: 33
@@ -713,7 +770,7 @@ def landing_step_length(x, p, t):
     Implements: A.2 at touchdown (docs/conventions.md geometry).
     Derived by: derive.flight.touchdown_step_length (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     returns: c2 - c1 (m)
     Total ops: 5
@@ -739,7 +796,7 @@ def landing_step_length_gradient(x, p, t, out):
     Implements: A.2 at touchdown, differentiated.
     Derived by: derive.flight.touchdown_step_length, differentiated (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     out: shape (4,)
     Total ops: 0
@@ -757,11 +814,11 @@ def landing_step_length_parameter_gradient(x, p, t, out):
     """Jacobian of landing_step_length with respect to the parameters R, K, Theta, omega.
 
     Implements: parameter sensitivities (the fit's exact gradient).
-    Derived by: derive.flight.touchdown_step_length, differentiated in (R, K, Theta, omega) (docs/equations.md).
+    Derived by: derive.flight.touchdown_step_length, differentiated in the parameters (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
-    out: shape (4,), column = layout SENS_*
+    out: shape (7,), column = layout SENS_*
     Total ops: 20
     """
     # inputs
@@ -780,6 +837,9 @@ def landing_step_length_parameter_gradient(x, p, t, out):
     out[1] = 0
     out[2] = R + w0
     out[3] = -R*t - t*w0
+    out[4] = 0
+    out[5] = 0
+    out[6] = 0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -789,7 +849,7 @@ def landing_step_length_time_derivative(x, p, t):
     Implements: A.2 at touchdown, differentiated in t (retraction).
     Derived by: derive.flight.touchdown_step_length, differentiated in t (docs/equations.md).
     x: 0: x (m), 1: y (m), 2: x_dot (m/s), 3: y_dot (m/s)
-    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
     t: time from the upright start of the half cycle (s)
     returns: d(c2 - c1)/dt (m/s)
     Total ops: 5

@@ -24,6 +24,7 @@ from ..generated import layout as lay
 from ..generated.double_support import ds_events, ds_parameter_jacobian, ds_rhs, ds_rhs_jacobian
 from ..generated.flight import fl_events, fl_parameter_jacobian, fl_rhs, fl_rhs_jacobian
 from ..generated.single_support import ss_events, ss_parameter_jacobian, ss_rhs, ss_rhs_jacobian
+from .actuation import add_parameter_rates, add_rates, is_actuated
 
 SS1, DS, SS2, FL = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2, lay.PHASE_FL
 PHASE_NAMES = lay.PHASE_NAMES
@@ -95,6 +96,8 @@ def phase_rhs(phase, y, p, ncol, npar, out, jac, pcols, pjac):
             ss_rhs_jacobian(y, p, out, jac)  # the rates as ss_rhs's, in one pass
         else:
             ss_rhs(y, p, out)
+    if is_actuated(p):  # the damped, actuated leg's terms (core/actuation.py)
+        add_rates(phase, y, p, ncol, out, jac)
     for i in range(n):
         for c in range(ncol):
             acc = 0.0
@@ -117,6 +120,7 @@ def _add_parameter_rates(phase, y, p, ncol, npar, out, pcols, pjac):
     else:
         n = lay.N_SS
         ss_parameter_jacobian(y, p, pjac)
+    add_parameter_rates(phase, y, p, pjac)
     first = ncol - npar
     for i in range(n):
         for j in range(npar):

@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from ..generated import layout as lay
-from ..generated.double_support import ds_energy, ds_energy_parts, ds_rhs
+from ..generated.double_support import ds_energy, ds_energy_parts, ds_push_off_energy, ds_rhs
 from ..generated.flight import fl_energy, fl_energy_parts
 from ..generated.limb import (
     limb_outputs,
@@ -27,6 +27,13 @@ from ..generated.transitions import (
     liftoff_reset,
     liftoff_reset_jacobian,
     liftoff_reset_parameter_jacobian,
+)
+from .actuation import (
+    add_limb_output_derivatives,
+    add_limb_outputs,
+    add_rates,
+    is_actuated,
+    rest_offset,
 )
 from .phases import DS, FL, SS1
 
@@ -86,6 +93,10 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
             liftoff_reset(x, p, limb2)
             total = ds_energy(x, p)
             ds_energy_parts(x, p, energy)
+            if is_actuated(p):  # the trailing spring from its rest length L0 + dL
+                added = ds_push_off_energy(x, p)
+                total += added
+                energy[lay.ENERGY_SPRING] += added
         elif phase == FL:
             limb1 = waiting
             swing_limb_state(p, rec_t[i], swing)
@@ -108,6 +119,10 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
         _put(row, lay.COL_THETA2, limb2, lay.N_SS)
         limb_outputs(limb1, p, o1)
         limb_outputs(limb2, p, o2)
+        if phase == SS1 or phase == DS:
+            add_limb_outputs(limb1, p, rest_offset(p, phase == DS), o1)
+        if phase != SS1 and phase != FL:
+            add_limb_outputs(limb2, p, 0.0, o2)
         if phase == SS1 or phase == DS:  # mass kinematics through limb 1 (origin 0)
             _put(row, lay.COL_X, o1, _N_MASS)
             out[i, lay.COL_FX1] = o1[lay.LIMB_FX]
@@ -144,20 +159,23 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
 #: Limb 1's and limb 2's first column (Fx; Fy follows) in force_sensitivities' tables: int64
 #: values, not literals, so that _limb_force is compiled once for both.
 _LIMB1_FORCES, _LIMB2_FORCES = np.int64(0), np.int64(2)
+_NO_COLUMNS = np.int64(0)
 
 
 @njit(cache=True, error_model="numpy")
-def _limb_force(limb, d_limb, limb_rate, p, pcols, row, column, forces, d_forces, rates):
+def _limb_force(limb, d_limb, limb_rate, p, offset, pcols, row, column, forces, d_forces, rates):
     """Fx, Fy of a limb in contact (state ``limb``, its total derivative ``d_limb`` (4, npar)
-    and time derivative ``limb_rate``) into forces[row, column : column + 2], their
-    parameter derivatives into d_forces[row, column : column + 2] and their rates (N/s)
-    into rates[row, column : column + 2]."""
+    and time derivative ``limb_rate``; rest length L0 + ``offset``) into forces[row, column :
+    column + 2], their parameter derivatives into d_forces[row, column : column + 2] and their
+    rates (N/s) into rates[row, column : column + 2]."""
     values = np.empty(lay.N_LIMB_OUTPUTS)
     jac = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SS))
     jac_p = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SENS))
     limb_outputs(limb, p, values)
     limb_outputs_jacobian(limb, p, jac)
     limb_outputs_parameter_jacobian(limb, p, jac_p)
+    add_limb_outputs(limb, p, offset, values)
+    add_limb_output_derivatives(limb, p, offset, jac, jac_p)
     for k, output in enumerate((lay.LIMB_FX, lay.LIMB_FY)):
         forces[row, column + k] = values[output]
         rate = 0.0
@@ -209,9 +227,14 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
             ds_rhs(x, p, rate)
         else:
             ss_rhs(x, p, rate[: lay.N_SS])
+        if is_actuated(p):
+            add_rates(phase, x, p, _NO_COLUMNS, rate, reset_jac)  # ncol 0: reset_jac unread
         if phase == SS1 or phase == DS:
             limb1, d_limb1 = x[: lay.N_SS], d_x[: lay.N_SS]
-            _limb_force(limb1, d_limb1, rate, p, pcols, i, _LIMB1_FORCES, forces, d_forces, rates)
+            offset = rest_offset(p, phase == DS)
+            _limb_force(
+                limb1, d_limb1, rate, p, offset, pcols, i, _LIMB1_FORCES, forces, d_forces, rates
+            )
         if phase == DS:
             liftoff_reset(x, p, limb2)
             liftoff_reset_jacobian(x, p, reset_jac)
@@ -228,8 +251,8 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
                         acc += reset_jac[k, m] * d_x[m, j]
                     d_limb2[k, j] = acc
             _limb_force(
-                limb2, d_limb2, limb2_rate, p, pcols, i, _LIMB2_FORCES, forces, d_forces, rates
+                limb2, d_limb2, limb2_rate, p, 0.0, pcols, i, _LIMB2_FORCES, forces, d_forces, rates
             )
         elif phase != SS1:
-            _limb_force(x, d_x, rate, p, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
+            _limb_force(x, d_x, rate, p, 0.0, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
     return forces, rates, d_forces

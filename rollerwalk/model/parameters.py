@@ -30,7 +30,10 @@ class ModelParameters:
     height H (m, upright unstretched; the spring slack length L0 is the height less the
     radius), gravity g (m/s^2), retraction omega (rad/s, >= 0: the swing limb's angle from the
     vertical is Theta - omega t from the upright start of each half cycle; 0 is the paper's
-    fixed swing limb).
+    fixed swing limb); the damped, actuated leg (derive/actuation.py, all 0 in the paper's
+    model): damping b (N s/m^2, >= 0: an axial damper force -b (L0 - L) dL/dt on each stance
+    limb), hip_torque tau (N m, a constant torque on each stance limb's angle, + forward) and
+    push_off dL (m, the trailing limb's rest length is L0 + dL in double support).
     """
 
     radius: float = _DEFAULTS["R"]
@@ -40,6 +43,9 @@ class ModelParameters:
     height: float = _DEFAULTS["H"]
     gravity: float = _DEFAULTS["g"]
     retraction: float = _DEFAULTS["omega"]
+    damping: float = _DEFAULTS["damping"]
+    hip_torque: float = _DEFAULTS["hip_torque"]
+    push_off: float = _DEFAULTS["push_off"]
 
     def __post_init__(self):
         for name in (f.name for f in fields(self)):
@@ -65,6 +71,14 @@ class ModelParameters:
             raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
         if self.retraction < 0:
             raise ParameterError(f"retraction must be >= 0 rad/s, got {self.retraction!r}")
+        if self.damping < 0:
+            raise ParameterError(f"damping must be >= 0 N s/m^2, got {self.damping!r}")
+        slack = self.height - self.radius
+        if not -slack < self.push_off < slack:
+            raise ParameterError(
+                f"push_off must lie within +-{slack:g} m (the slack length, height less "
+                f"radius), got {self.push_off!r}"
+            )
 
     @property
     def variant(self) -> str:
@@ -96,6 +110,9 @@ class ModelParameters:
         p[lay.P_K] = self.stiffness
         p[lay.P_THETA] = math.radians(self.angle)
         p[lay.P_OMEGA] = self.retraction
+        p[lay.P_DAMPING] = self.damping
+        p[lay.P_HIP_TORQUE] = self.hip_torque
+        p[lay.P_PUSH_OFF] = self.push_off
         return p
 
 

@@ -1,0 +1,84 @@
+"""The damped, actuated leg in the compiled core: its generated terms, added where they act.
+
+The variant's damper, hip torque and push-off (derive/actuation.py) add generalized forces to
+the paper's equations of motion.  Their generated kernels *add* into the paper's outputs (the
+rates and their Jacobians, the parameter Jacobians, the ground reactions), and are evaluated
+only when one of b, tau, dL is set (:func:`is_actuated`): at their defaults every number is the
+paper model's to the last bit, because nothing is added at all.  The parameter columns of the
+variant's own parameters are the exception: d/db, d/dtau, d/ddL are nonzero at b = tau = dL = 0,
+so the parameter Jacobians always include these terms (they add exact zeros to the others).
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from ..generated import layout as lay
+from ..generated.double_support import (
+    ds_actuation_parameter_jacobian,
+    ds_actuation_rhs,
+    ds_actuation_rhs_jacobian,
+)
+from ..generated.limb import (
+    limb_actuation_outputs,
+    limb_actuation_outputs_jacobian,
+    limb_actuation_outputs_parameter_jacobian,
+)
+from ..generated.single_support import (
+    ss_actuation_parameter_jacobian,
+    ss_actuation_rhs,
+    ss_actuation_rhs_jacobian,
+)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def is_actuated(p):
+    """Whether any of damping, hip torque, push-off is off its default 0."""
+    return p[lay.P_DAMPING] != 0.0 or p[lay.P_HIP_TORQUE] != 0.0 or p[lay.P_PUSH_OFF] != 0.0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def add_rates(phase, y, p, ncol, out, jac):
+    """Add the variant's terms to the rates ``out`` of ``phase`` (DS, FL or a single-support
+    code) and, for ncol > 0, to their state Jacobian ``jac``.  Flight has none."""
+    if phase == lay.PHASE_DS:
+        if ncol > 0:
+            ds_actuation_rhs_jacobian(y, p, out, jac)
+        else:
+            ds_actuation_rhs(y, p, out)
+    elif phase != lay.PHASE_FL:
+        if ncol > 0:
+            ss_actuation_rhs_jacobian(y, p, out, jac)
+        else:
+            ss_actuation_rhs(y, p, out)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def add_parameter_rates(phase, y, p, pjac):
+    """Add the variant's terms to the rates' parameter Jacobian ``pjac`` (n, N_SENS)."""
+    if phase == lay.PHASE_DS:
+        ds_actuation_parameter_jacobian(y, p, pjac)
+    elif phase != lay.PHASE_FL:
+        ss_actuation_parameter_jacobian(y, p, pjac)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def rest_offset(p, trailing_in_double_support):
+    """A limb's rest length less L0 (m): the push-off for the trailing limb in double support."""
+    return p[lay.P_PUSH_OFF] if trailing_in_double_support else 0.0
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def add_limb_outputs(limb, p, offset, out):
+    """Add the variant's share of a limb's ground reaction to ``limb_outputs``' ``out``."""
+    if is_actuated(p):
+        limb_actuation_outputs(limb, p, offset, out)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def add_limb_output_derivatives(limb, p, offset, jac, jac_p):
+    """Add the variant's terms to limb_outputs' state Jacobian ``jac`` (only when actuated)
+    and parameter Jacobian ``jac_p`` (always: its own columns are nonzero at zero)."""
+    if is_actuated(p):
+        limb_actuation_outputs_jacobian(limb, p, offset, jac)
+    limb_actuation_outputs_parameter_jacobian(limb, p, offset, jac_p)

@@ -1,0 +1,186 @@
+"""Shooting a non-conservative gait: the square limit-cycle problem of the damped, actuated leg.
+
+With a damper or an actuator the energy is no longer conserved, and a gait need not be the
+time-reversal-symmetric one of the paper's shooter (which fixes L_dot(0) = 0 and finds the
+energy from the speed).  The half-cycle map is instead solved as a square problem, unknowns
+
+    z = (L, theta_dot, L_dot at the upright start of limb 1,  a)
+
+with ``a`` the actuator the user asks to be solved (hip_torque tau in N m, or push_off dL in m),
+residuals r = (L2(tf) - L, theta2_dot(tf) - theta_dot, L2_dot(tf) - L_dot, (c2 - c1)/tf - v):
+four equations, four unknowns.  The Jacobian is exact, from one half cycle with sensitivity
+columns (the three initial rates, then ``a`` as a parameter column; core/hybrid.py).  The
+solve follows a path from the paper's gait at the same (R, K, Theta, v), where z = (L,
+theta_dot, 0, 0) solves it at b = 0, to the requested damping and given actuator (Newton with
+step halving at each point of the path, the path step halved where Newton fails).  At b = 0 and
+tau solved, the paper's gait is the answer (tau = 0), the same to the shooter's tolerance.
+
+Floquet multipliers are those of the 3-D section map at the solved actuator: none is trivial
+(the energy is not conserved), so all three count for stability.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from ..core.hybrid import N_EVENT_TIMES, half_cycle
+from ..core.shooting import ATOL_PER_RTOL
+from ..generated import layout as lay
+from ..model.parameters import ModelParameters, ParameterError
+
+#: Actuators the square shooter can solve for: CLI/API name -> ModelParameters field.
+SOLVABLE = {"hip-torque": "hip_torque", "push-off": "push_off"}
+#: Newton iterations per path point, path points at most, and the residual tolerance (the
+#: paper's shooter's, mixed SI units).
+MAX_NEWTON = 12
+MAX_PATH_POINTS = 64
+RESIDUAL_TOL = 1e-9
+#: Largest Newton step in (L m, theta_dot rad/s, L_dot m/s, tau N m | dL m).
+MAX_STEP = {
+    "hip_torque": np.array([0.02, 0.3, 0.1, 20.0]),
+    "push_off": np.array([0.02, 0.3, 0.1, 0.01]),
+}
+
+
+def solvable_field(solve_for: str) -> str:
+    """The ModelParameters field of a ``solve_for`` name ("hip-torque" or "push-off")."""
+    if solve_for not in SOLVABLE:
+        raise ParameterError(f"solve_for must be one of {', '.join(SOLVABLE)}, got {solve_for!r}")
+    return SOLVABLE[solve_for]
+
+
+class _HalfCycleMap:
+    """r(z) and dr/dz of the square problem at fixed other parameters."""
+
+    def __init__(self, params: ModelParameters, field: str, speed: float, gait: int, rtol: float):
+        self.params, self.field, self.speed, self.gait = params, field, speed, gait
+        self.rtol = rtol
+        column = lay.SENS_HIP_TORQUE if field == "hip_torque" else lay.SENS_PUSH_OFF
+        self.pcols = np.array([column], dtype=np.int64)
+
+    def __call__(self, z):
+        """(outcome, r, jac) at z; r and jac NaN when the half cycle fails."""
+        p = replace(self.params, **{self.field: float(z[3])}).to_array()
+        x0 = np.zeros(lay.N_SS)
+        x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = z[0], z[1], z[2]
+        ncol = 4
+        summary = np.empty(lay.N_SUMMARY)
+        x_final = np.empty(lay.N_SS)
+        phi = np.empty((lay.N_SS, ncol))
+        step_grad = np.empty(ncol)
+        time_grad = np.empty((N_EVENT_TIMES, ncol))
+        outcome, _ = half_cycle(
+            x0,
+            p,
+            self.gait,
+            self.rtol,
+            self.rtol * ATOL_PER_RTOL,
+            10.0,
+            ncol,
+            self.pcols,
+            0.0,
+            np.empty(0),
+            np.empty(0),
+            np.empty((0, lay.N_DS)),
+            np.empty(0, dtype=np.int64),
+            np.zeros(1, dtype=np.int64),
+            summary,
+            x_final,
+            phi,
+            step_grad,
+            time_grad,
+        )
+        if outcome != lay.OUT_OK:
+            return outcome, None, None
+        tf, step = summary[lay.SUM_T_FINAL], summary[lay.SUM_STEP_LENGTH]
+        rows = (lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT)
+        r = np.array(
+            [
+                x_final[rows[0]] - z[0],
+                x_final[rows[1]] - z[1],
+                x_final[rows[2]] - z[2],
+                step / tf - self.speed,
+            ]
+        )
+        jac = np.empty((4, 4))
+        jac[:3] = phi[list(rows)] - np.eye(3, 4)
+        jac[3] = (step_grad * tf - step * time_grad[lay.SUM_T_FINAL]) / (tf * tf)
+        return outcome, r, jac
+
+
+def _newton(evaluate, z, limit):
+    """Damped Newton from z: (converged, z, |r|, iterations, last failed outcome)."""
+    outcome, r, jac = evaluate(z)
+    if r is None:
+        return False, z, np.inf, 0, outcome
+    failure = lay.OUT_OK
+    for iteration in range(1, MAX_NEWTON + 1):
+        norm = float(np.linalg.norm(r))
+        if norm <= RESIDUAL_TOL:
+            return True, z, norm, iteration - 1, failure
+        try:
+            step = np.linalg.solve(jac, -r)
+        except np.linalg.LinAlgError:
+            return False, z, norm, iteration, lay.OUT_NOT_CONVERGED
+        scale = min(1.0, float(np.min(limit / np.maximum(np.abs(step), 1e-300))))
+        for _ in range(8):  # halve the step until the residual falls
+            trial = z + scale * step
+            outcome, r_new, jac_new = evaluate(trial)
+            if r_new is not None and np.linalg.norm(r_new) < norm:
+                z, r, jac = trial, r_new, jac_new
+                break
+            if r_new is None:
+                failure = outcome
+            scale *= 0.5
+        else:
+            return (
+                False,
+                z,
+                norm,
+                iteration,
+                failure if failure != lay.OUT_OK else (lay.OUT_NOT_CONVERGED),
+            )
+    norm = float(np.linalg.norm(r))
+    return norm <= RESIDUAL_TOL, z, norm, MAX_NEWTON, lay.OUT_NOT_CONVERGED
+
+
+def solve_square(params: ModelParameters, speed: float, field: str, start, *, gait: int, rtol):
+    """Follow the square problem from the paper's gait ``start`` = (L, theta_dot) of the
+    passive model to ``params`` (its ``field`` the initial actuator guess, replaced by the
+    solution).  Returns (converged, params with the solved actuator, z, |r|, iterations,
+    failure outcome)."""
+    others = [name for name in ("damping", "hip_torque", "push_off") if name != field]
+    target = {name: getattr(params, name) for name in others}
+    passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
+    z = np.array([start[0], start[1], 0.0, 0.0])
+    limit = MAX_STEP[field]
+    s, ds, iterations = 0.0, 1.0, 0
+    failure = lay.OUT_OK
+    norm = np.inf
+    for _ in range(MAX_PATH_POINTS):
+        s_next = min(1.0, s + ds)
+        point = replace(passive, **{name: s_next * value for name, value in target.items()})
+        evaluate = _HalfCycleMap(point, field, speed, gait, rtol)
+        converged, z_next, norm, used, failure = _newton(evaluate, z, limit)
+        iterations += used
+        if converged:
+            s, z = s_next, z_next
+            if s >= 1.0:
+                solved = replace(point, **{field: float(z[3])})
+                return True, solved, z, norm, iterations, lay.OUT_OK
+            ds = min(2.0 * ds, 1.0 - s)
+        else:
+            ds *= 0.5
+            if ds < 1e-3:
+                break
+    solved = replace(params, **{field: float(z[3])})
+    return (
+        False,
+        solved,
+        z,
+        norm,
+        iterations,
+        failure if failure != lay.OUT_OK else (lay.OUT_NOT_CONVERGED),
+    )
