@@ -53,6 +53,31 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
         help="swing-leg retraction rate omega (rad/s, >= 0; 0: the paper's fixed swing leg)",
     )
     add(
+        "--damping",
+        type=number,
+        default=defaults.damping,
+        help="leg damping b (N s/m^2, >= 0): axial damper force -b (L0 - L) dL/dt on each stance "
+        "limb (the damped, actuated leg; 0: the paper's passive leg)",
+    )
+    add(
+        "--hip-torque",
+        type=number,
+        default=defaults.hip_torque,
+        help="constant hip torque tau on each stance limb (N m, + forward)",
+    )
+    add(
+        "--push-off",
+        type=number,
+        default=defaults.push_off,
+        help="push-off dL (m): the trailing limb's rest length is L0 + dL in double support",
+    )
+    add(
+        "--solve-for",
+        choices=("hip-torque", "push-off"),
+        help="the actuator solved for the speed (needed with --damping, --hip-torque or "
+        "--push-off: energy is then not conserved)",
+    )
+    add(
         "--gait",
         choices=("walk", "run", "any"),
         default="walk",
@@ -72,7 +97,8 @@ def format_table(result: dict) -> str:
     lines = [
         f"roller-foot spring-mass model: R = {prm['radius']} m, K = {prm['stiffness']:g} N/m, "
         f"Theta = {prm['angle']} deg, M = {prm['mass']} kg, H = {prm['height']} m"
-        + (f", retraction {prm['retraction']:g} rad/s" if prm["retraction"] else ""),
+        + (f", retraction {prm['retraction']:g} rad/s" if prm["retraction"] else "")
+        + (f", damping {prm['damping']:g} N s/m^2" if prm["damping"] else ""),
         f"gait {result['gait']}, requested speed {result['speed_requested']} m/s",
     ]
     if not result["converged"]:
@@ -82,6 +108,15 @@ def format_table(result: dict) -> str:
     rows = [
         ("initial L1(0)", init["L"], "m"),
         ("initial theta1_dot(0)", init["theta_dot"], "rad/s"),
+    ]
+    solved = result["solved_for"]
+    if solved is not None:
+        unit = "N m" if solved == "hip_torque" else "m"
+        rows += [
+            ("initial L1_dot(0)", init["L_dot"], "m/s"),
+            (f"solved {solved.replace('_', ' ')}", prm[solved], unit),
+        ]
+    rows += [
         ("step length", result["step_length"], "m"),
         ("cadence", result["cadence"], "steps/s"),
         ("half period t_f", result["half_period"], "s"),
@@ -102,7 +137,8 @@ def format_table(result: dict) -> str:
     width = max(len(r[0]) for r in rows)
     lines += [f"  {name:<{width}}  {value:>12.6g} {unit}" for name, value, unit in rows]
     multipliers = ", ".join(f"{re:+.4f}{im:+.4f}j" for re, im in result["floquet_multipliers"])
-    lines.append(f"  {'Floquet multipliers':<{width}}  {multipliers}  (first: trivial, energy)")
+    note = "(first: trivial, energy)" if solved is None else "(no trivial one: not conservative)"
+    lines.append(f"  {'Floquet multipliers':<{width}}  {multipliers}  {note}")
     lines.append(f"  {'stable':<{width}}  {'yes' if result['stable'] else 'no'}")
     return "\n".join(lines)
 
@@ -119,10 +155,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
             height=args.height,
             gravity=args.gravity,
             retraction=args.retraction,
+            damping=args.damping,
+            hip_torque=args.hip_torque,
+            push_off=args.push_off,
         )
         from ..solve.gait import solve
 
-        gait = solve(params, args.speed, rtol=args.rtol, gait=args.gait)
+        gait = solve(params, args.speed, rtol=args.rtol, gait=args.gait, solve_for=args.solve_for)
     except ParameterError as error:
         parser.error(str(error))
     result = gait.to_dict()

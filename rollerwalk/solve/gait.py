@@ -9,7 +9,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -31,6 +31,7 @@ from ..core.shooting import (
 from ..generated import layout as lay
 from ..generated.single_support import ss_energy
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from .actuated import solvable_field, solve_square
 from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
@@ -186,6 +187,11 @@ class Gait:
     multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
     #: "walk" or "run": the kind found, or the kind searched for when none was found
     kind: str = "walk"
+    #: L1_dot(0) in m/s: 0 for the paper's symmetric gaits, solved for the damped, actuated leg
+    initial_L_dot: float = 0.0
+    #: the actuator the square shooter solved ("hip_torque" or "push_off"; its value is in
+    #: ``params``), None for the paper's shooter (solve/actuated.py)
+    solved_for: str | None = None
 
     # --- gait measures (docs/conventions.md) ---
     @property
@@ -250,6 +256,7 @@ class Gait:
         """Eq. 4 in J (constant over the cycle), at the upright start."""
         x0 = np.zeros(lay.N_SS)
         x0[lay.SS_L], x0[lay.SS_THETA_DOT] = self.initial_L, self.initial_theta_dot
+        x0[lay.SS_L_DOT] = self.initial_L_dot
         return float(ss_energy(x0, self.params.to_array()))
 
     @property
@@ -266,7 +273,9 @@ class Gait:
 
     @property
     def stable(self) -> bool | None:
-        return is_stable(self.multipliers) if self.multipliers.size else None
+        if not self.multipliers.size:
+            return None
+        return is_stable(self.multipliers, conservative=self.solved_for is None)
 
     def _stance_forces(self):
         """One full stance of a limb by periodicity, unsorted: the leading limb 2 from its
@@ -333,11 +342,17 @@ class Gait:
                 height=self.params.height,
                 gravity=self.params.gravity,
                 retraction=self.params.retraction,
+                damping=self.params.damping,
+                hip_torque=self.params.hip_torque,
+                push_off=self.params.push_off,
             ),
             variant=self.params.variant,
             gait=self.kind,
             speed_requested=self.speed_requested,
-            initial_state=dict(L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=0.0),
+            solved_for=self.solved_for,
+            initial_state=dict(
+                L=self.initial_L, theta_dot=self.initial_theta_dot, L_dot=self.initial_L_dot
+            ),
             residual_norm=self.residual_norm,
             iterations=self.iterations,
         )
@@ -376,8 +391,14 @@ def solve(
     max_starts: int = MAX_STARTS,
     coarse: bool = False,
     gait: str = "walk",
+    solve_for: str | None = None,
 ) -> Gait:
     """Find the symmetric period-one gait of ``params`` at mean ``speed`` (m/s).
+
+    The damped, actuated leg (``params.damping``, ``hip_torque``, ``push_off``) conserves no
+    energy: ``solve_for`` ("hip-torque" or "push-off") names the actuator solved for the
+    speed, its value in ``params`` left at 0 (solve/actuated.py; ``Gait.params`` holds the
+    solved value).
 
     ``gait``: "walk" (double support, the paper's), "run" (flight), or "any" (the walk where
     one is found, else the run; with neither, the closer attempt).  ``guess`` = (L1(0) in m,
@@ -387,7 +408,9 @@ def solve(
     Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
     """
     if gait == "any":
-        options = dict(rtol=rtol, guess=guess, dt_out=dt_out, max_starts=max_starts)
+        options = dict(
+            rtol=rtol, guess=guess, dt_out=dt_out, max_starts=max_starts, solve_for=solve_for
+        )
         walk = solve(params, speed, coarse=coarse, gait="walk", **options)
         if walk.converged:
             return walk
@@ -398,6 +421,8 @@ def solve(
     code = gait_code(gait)
     speed = check_speed(speed)
     rtol = check_rtol(rtol)
+    if solve_for is not None or params.variant == "damped_actuated":
+        return _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, gait)
     p = params.to_array()
     start = np.full(2, np.nan) if guess is None else _check_guess(guess)
     grid = (
@@ -461,6 +486,76 @@ def solve(
     )
 
 
+def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, gait) -> Gait:
+    """The damped, actuated leg's gait by the square shooter (solve/actuated.py), started from
+    the paper's gait at the same (R, K, Theta, speed)."""
+    if solve_for is None:
+        raise ParameterError(
+            "with damping, hip torque or push-off set the energy is not conserved: say which "
+            "actuator is solved for the speed (solve_for='hip-torque' or 'push-off')"
+        )
+    field_name = solvable_field(solve_for)
+    if getattr(params, field_name) != 0.0:
+        raise ParameterError(
+            f"{field_name} is solved for (solve_for={solve_for!r}): leave it unset, got "
+            f"{getattr(params, field_name)!r}"
+        )
+    passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
+    start = solve(
+        passive, speed, rtol=rtol, guess=guess, dt_out=0.0, max_starts=max_starts, gait=gait
+    )
+    if not start.converged:
+        return replace(start, params=params, solved_for=field_name)
+    converged, solved, z, norm, iterations, failure = solve_square(
+        params,
+        speed,
+        field_name,
+        (start.initial_L, start.initial_theta_dot),
+        gait=gait_code(gait),
+        rtol=rtol,
+    )
+    iterations += start.iterations
+    initial = dict(initial_L=float(z[0]), initial_theta_dot=float(z[1]), initial_L_dot=float(z[2]))
+    if not converged:
+        return Gait(
+            solved,
+            speed,
+            False,
+            Outcome(int(failure)),
+            residual_norm=float(norm),
+            iterations=iterations,
+            kind=gait,
+            solved_for=field_name,
+            **initial,
+        )
+    half = simulate(solved, z[0], z[1], z[2], rtol=rtol, dt_out=dt_out, variational=True, gait=gait)
+    if half.outcome != Outcome.OK:
+        return Gait(
+            solved,
+            speed,
+            False,
+            half.outcome,
+            residual_norm=float(norm),
+            iterations=iterations,
+            kind=gait,
+            solved_for=field_name,
+            **initial,
+        )
+    return Gait(
+        solved,
+        speed,
+        True,
+        None,
+        residual_norm=float(norm),
+        iterations=iterations,
+        half=half,
+        multipliers=floquet_multipliers(half.sensitivity, conservative=False),
+        kind=gait,
+        solved_for=field_name,
+        **initial,
+    )
+
+
 def _check_guess(guess) -> np.ndarray:
     try:
         start = np.array(guess, dtype=float).reshape(2)
@@ -513,4 +608,7 @@ def _as_vector(params: ModelParameters) -> tuple[float, ...]:
         params.height,
         params.gravity,
         params.retraction,
+        params.damping,
+        params.hip_torque,
+        params.push_off,
     )
