@@ -38,19 +38,21 @@ def is_actuated(p):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def add_rates(phase, y, p, ncol, out, jac):
-    """Add the variant's terms to the rates ``out`` of ``phase`` (DS, FL or a single-support
-    code) and, for ncol > 0, to their state Jacobian ``jac``.  Flight has none."""
+def add_rates(phase, x, p, out):
+    """Add the variant's terms to the rates ``out`` of ``phase`` (flight has none)."""
     if phase == lay.PHASE_DS:
-        if ncol > 0:
-            ds_actuation_rhs_jacobian(y, p, out, jac)
-        else:
-            ds_actuation_rhs(y, p, out)
+        ds_actuation_rhs(x, p, out)
     elif phase != lay.PHASE_FL:
-        if ncol > 0:
-            ss_actuation_rhs_jacobian(y, p, out, jac)
-        else:
-            ss_actuation_rhs(y, p, out)
+        ss_actuation_rhs(x, p, out)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def add_rates_and_jacobian(phase, y, p, out, jac):
+    """Add the variant's terms to the rates ``out`` and to their state Jacobian ``jac``."""
+    if phase == lay.PHASE_DS:
+        ds_actuation_rhs_jacobian(y, p, out, jac)
+    elif phase != lay.PHASE_FL:
+        ss_actuation_rhs_jacobian(y, p, out, jac)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

@@ -67,6 +67,7 @@ from ..generated.transitions import (
     touchdown_step_length_parameter_gradient,
     touchdown_step_length_time_derivative,
 )
+from .actuation import add_rates, is_actuated
 from .integrator import (
     HIT_TIME_LIMIT,
     PHASE_SPECIALISED,
@@ -477,6 +478,8 @@ def _carry_sensitivities(
         ss_event_time_derivatives(x, p, t, g_t_ss)
         grad = grad_ss[event]
         g_t = g_t_ss[event]
+    if is_actuated(p):
+        add_rates(phase, x, p, f_minus)
     dt, gf = _event_time_sensitivity(grad, g_t, f_minus, phi)
     if pcols.size > 0:
         _add_event_parameter_terms(dt, _event_parameter_gradient(phase, event, x, p, t), gf, pcols)
@@ -515,6 +518,8 @@ def _carry_sensitivities(
         landing_reset_jacobian(x, p, t, reset_jac)
         landing_reset_time_derivative(x, p, t, reset_t)
         ss_rhs(x_new, p, f_plus)
+    if is_actuated(p):
+        add_rates(following, x_new, p, f_plus)
     phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
     if pcols.size > 0:
         _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, step_grad)

@@ -24,7 +24,7 @@ from ..generated import layout as lay
 from ..generated.double_support import ds_events, ds_parameter_jacobian, ds_rhs, ds_rhs_jacobian
 from ..generated.flight import fl_events, fl_parameter_jacobian, fl_rhs, fl_rhs_jacobian
 from ..generated.single_support import ss_events, ss_parameter_jacobian, ss_rhs, ss_rhs_jacobian
-from .actuation import add_parameter_rates, add_rates, is_actuated
+from .actuation import add_parameter_rates, add_rates, add_rates_and_jacobian, is_actuated
 
 SS1, DS, SS2, FL = lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2, lay.PHASE_FL
 PHASE_NAMES = lay.PHASE_NAMES
@@ -97,7 +97,10 @@ def phase_rhs(phase, y, p, ncol, npar, out, jac, pcols, pjac):
         else:
             ss_rhs(y, p, out)
     if is_actuated(p):  # the damped, actuated leg's terms (core/actuation.py)
-        add_rates(phase, y, p, ncol, out, jac)
+        if ncol > 0:
+            add_rates_and_jacobian(phase, y, p, out, jac)
+        else:
+            add_rates(phase, y, p, out)
     for i in range(n):
         for c in range(ncol):
             acc = 0.0

@@ -159,7 +159,6 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
 #: Limb 1's and limb 2's first column (Fx; Fy follows) in force_sensitivities' tables: int64
 #: values, not literals, so that _limb_force is compiled once for both.
 _LIMB1_FORCES, _LIMB2_FORCES = np.int64(0), np.int64(2)
-_NO_COLUMNS = np.int64(0)
 
 
 @njit(cache=True, error_model="numpy")
@@ -228,7 +227,7 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
         else:
             ss_rhs(x, p, rate[: lay.N_SS])
         if is_actuated(p):
-            add_rates(phase, x, p, _NO_COLUMNS, rate, reset_jac)  # ncol 0: reset_jac unread
+            add_rates(phase, x, p, rate)
         if phase == SS1 or phase == DS:
             limb1, d_limb1 = x[: lay.N_SS], d_x[: lay.N_SS]
             offset = rest_offset(p, phase == DS)

@@ -1,0 +1,306 @@
+"""The damped, actuated leg (issue 32; derive/actuation.py, core/actuation.py,
+solve/actuated.py), checked against routes that share none of its code:
+
+* at b = tau = dL = 0 every number is the one the code gave before the variant existed, to the
+  last bit (fingerprints recorded on commit 6d568df, tests/data/pre_actuation_fingerprints.json);
+* half cycles, ground reactions and the energy change against the independent Cartesian
+  reference (derive/actuated_reference.py: Newton's law, SciPy at rtol 1e-12);
+* the energy balance dE/dt = damper + actuator power (the generated power kernels integrated
+  over the samples), and the push-off's rest-length step;
+* exact sensitivities (state and the variant's parameters) and the square shooter's Jacobian
+  against central finite differences; its Floquet multipliers against a return map built from
+  plain simulations;
+* the square shooter at b = 0 from a perturbed start finds the paper's gait again (1e-10).
+"""
+
+import hashlib
+import json
+import math
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import simpson
+
+from derive.actuated_reference import actuated_half_cycle, actuated_reactions
+from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.core.hybrid import N_EVENT_TIMES, half_cycle
+from rollerwalk.core.shooting import ATOL_PER_RTOL
+from rollerwalk.generated import layout as lay
+from rollerwalk.generated.double_support import ds_power
+from rollerwalk.generated.single_support import ss_power
+from rollerwalk.solve.actuated import _HalfCycleMap, solve_square
+from rollerwalk.solve.sensitivity import stance_curves
+
+PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)  # Table 1, 1.35 m/s
+FINGERPRINTS = json.loads(
+    (Path(__file__).parent / "data" / "pre_actuation_fingerprints.json").read_text()
+)["fingerprints"]
+#: (damping N s/m^2, hip torque N m, push-off m): each channel alone, then all three
+CASES = ((3790.0, 0.0, 0.0), (0.0, 5.0, 0.0), (0.0, 0.0, 0.01), (3790.0, 5.0, 0.01))
+
+
+def _digest(*arrays) -> str:
+    d = hashlib.sha256()
+    for a in arrays:
+        d.update(np.ascontiguousarray(np.asarray(a, dtype=float)).tobytes())
+    return d.hexdigest()[:16]
+
+
+def fingerprints() -> dict:
+    """The cases of the recorded fingerprints, computed by today's code."""
+    out = {}
+    for v, K, angle in ((1.07, 21000, 23.5), (1.35, 22000, 25.25), (1.59, 25000, 27.5)):
+        g = solve(ModelParameters(radius=0.3, stiffness=K, angle=angle), speed=v)
+        out[f"table1_{v}"] = _digest(
+            [g.initial_L, g.initial_theta_dot, g.step_length, g.half_period],
+            g.multipliers.real,
+            g.multipliers.imag,
+            g.half.trajectory.data,
+            g.half.sensitivity,
+        )
+    g = solve(ModelParameters(radius=0.0, stiffness=20000, angle=22), speed=5, gait="run")
+    out["run"] = _digest(
+        [g.initial_L, g.initial_theta_dot, g.step_length],
+        g.multipliers.real,
+        g.half.trajectory.data,
+    )
+    g = solve(replace(PREFERRED, retraction=1.5), speed=1.35)
+    out["retraction"] = _digest(
+        [g.initial_L, g.initial_theta_dot, g.step_length],
+        g.multipliers.real,
+        g.half.trajectory.data,
+    )
+    half = simulate(ModelParameters(), L=0.68, theta_dot=1.28, L_dot=0.01, variational=True)
+    out["simulate"] = _digest(half.final_state, half.sensitivity, half.trajectory.data)
+    g = solve(PREFERRED, speed=1.35)
+    curves = stance_curves(g, np.linspace(0, 100, 51), ("radius", "stiffness", "angle"))
+    out["stance_curves"] = _digest(*[v for v in vars(curves).values() if isinstance(v, np.ndarray)])
+    return out
+
+
+def test_paper_model_numbers_unchanged_to_the_last_bit():
+    assert fingerprints() == FINGERPRINTS
+
+
+@pytest.fixture(scope="module")
+def start():
+    gait = solve(PREFERRED, 1.35, rtol=1e-12)
+    assert gait.converged
+    return gait.initial_L, gait.initial_theta_dot, 0.02  # an upright start with L_dot != 0
+
+
+def _params(b, tau, dl):
+    return replace(PREFERRED, damping=b, hip_torque=tau, push_off=dl)
+
+
+@pytest.mark.parametrize("b, tau, dl", CASES)
+def test_half_cycle_and_reactions_match_the_cartesian_reference(start, b, tau, dl):
+    params = _params(b, tau, dl)
+    ours = simulate(params, *start, rtol=1e-12, dt_out=5e-3)
+    ref = actuated_half_cycle(
+        *start,
+        radius=0.3,
+        stiffness=22000.0,
+        angle_rad=math.radians(25.25),
+        damping=b,
+        hip_torque=tau,
+        push_off=dl,
+    )
+    for name in ("touchdown_time", "liftoff_time", "half_period", "step_length"):
+        assert getattr(ours, name) == pytest.approx(getattr(ref, name), rel=1e-10, abs=0), name
+    np.testing.assert_allclose(ours.final_state[1:], ref.final_state, rtol=0, atol=1e-10)
+    data = ours.trajectory.data
+    t = data[:, lay.COL_T]
+    events = np.array([ref.touchdown_time, ref.liftoff_time, ref.half_period])
+    keep = np.min(np.abs(t[:, None] - events[None, :]), axis=1) > 1e-6
+    columns = [lay.COL_FX1, lay.COL_FY1, lay.COL_FX2, lay.COL_FY2]
+    np.testing.assert_allclose(
+        data[keep][:, columns],
+        actuated_reactions(ref, t[keep])[:, :4],
+        rtol=0,
+        atol=1e-9 * params.body_weight,
+    )
+    energy = data[:, lay.COL_TOTAL_ENERGY]
+    change = ref.damper_work + ref.actuator_work + ref.push_off_energy
+    assert energy[-1] - energy[0] == pytest.approx(change, rel=1e-9, abs=1e-9 * energy[0])
+
+
+def test_energy_changes_at_the_rate_of_the_generated_power(start):
+    """E(tf) - E(0) = integral of ss_power / ds_power over the phases + the push-off step at
+    touchdown (Simpson over fine samples; no reference code)."""
+    params = _params(*CASES[-1])
+    half = simulate(params, *start, rtol=1e-12, dt_out=2e-4)
+    data = half.trajectory.data
+    p = params.to_array()
+    t, phase = data[:, lay.COL_T], data[:, lay.COL_PHASE]
+    work = 0.0
+    for code in (lay.PHASE_SS1, lay.PHASE_DS, lay.PHASE_SS2):
+        rows = np.flatnonzero(phase == code)
+        if code == lay.PHASE_DS:
+            power = [ds_power(data[i, [2, 3, 4, 5, 6, 7]], p) for i in rows]
+        else:
+            cols = [lay.COL_THETA1, lay.COL_L1, lay.COL_THETA1_DOT, lay.COL_L1_DOT]
+            if code == lay.PHASE_SS2:
+                cols = [lay.COL_THETA2, lay.COL_L2, lay.COL_THETA2_DOT, lay.COL_L2_DOT]
+            power = [ss_power(data[i, cols], p) for i in rows]
+        work += simpson(np.array(power), x=t[rows])
+    first_ds = np.flatnonzero(phase == lay.PHASE_DS)[0]
+    l1 = data[first_ds, lay.COL_L1]
+    K, L0, dl = params.stiffness, params.slack_length, params.push_off
+    step = 0.5 * K * ((L0 + dl - l1) ** 2 - (L0 - l1) ** 2)
+    energy = data[:, lay.COL_TOTAL_ENERGY]
+    assert energy[-1] - energy[0] == pytest.approx(work + step, abs=1e-9 * energy[0])
+
+
+def _final(params, x0, pcols=np.empty(0, dtype=np.int64), ncol=0):
+    summary = np.empty(lay.N_SUMMARY)
+    x_final = np.empty(lay.N_SS)
+    phi = np.empty((lay.N_SS, ncol))
+    outcome, _ = half_cycle(
+        x0,
+        params.to_array(),
+        lay.GAIT_WALK,
+        1e-12,
+        1e-12 * ATOL_PER_RTOL,
+        10.0,
+        ncol,
+        pcols,
+        0.0,
+        np.empty(0),
+        np.empty(0),
+        np.empty((0, lay.N_DS)),
+        np.empty(0, dtype=np.int64),
+        np.zeros(1, dtype=np.int64),
+        summary,
+        x_final,
+        phi,
+        np.empty(ncol),
+        np.empty((N_EVENT_TIMES, ncol)),
+    )
+    assert outcome == lay.OUT_OK
+    return np.concatenate([x_final, summary[[lay.SUM_T_FINAL, lay.SUM_STEP_LENGTH]]]), phi
+
+
+def test_sensitivities_to_the_state_and_the_variant_parameters_match_differences(start):
+    params = _params(*CASES[-1])
+    x0 = np.array([0.0, *start])
+    pcols = np.array([lay.SENS_DAMPING, lay.SENS_HIP_TORQUE, lay.SENS_PUSH_OFF], dtype=np.int64)
+    _, phi = _final(params, x0, pcols, 6)
+    steps = (1e-6, 1e-5, 1e-6)
+    for c, h in enumerate(steps):  # initial L, theta_dot, L_dot
+        up, down = x0.copy(), x0.copy()
+        up[lay.SS_L + c] += h
+        down[lay.SS_L + c] -= h
+        fd = (_final(params, up)[0][:4] - _final(params, down)[0][:4]) / (2 * h)
+        np.testing.assert_allclose(phi[:, c], fd, rtol=1e-5, atol=1e-6)
+    for c, (name, h) in enumerate((("damping", 1.0), ("hip_torque", 1e-3), ("push_off", 1e-6))):
+        value = getattr(params, name)
+        up = _final(replace(params, **{name: value + h}), x0)[0][:4]
+        down = _final(replace(params, **{name: value - h}), x0)[0][:4]
+        np.testing.assert_allclose(phi[:, 3 + c], (up - down) / (2 * h), rtol=1e-5, atol=1e-7)
+
+
+@pytest.mark.parametrize("field", ["hip_torque", "push_off"])
+def test_square_shooter_jacobian_matches_differences(start, field):
+    evaluate = _HalfCycleMap(_params(3790.0, 0.0, 0.0), field, 1.35, lay.GAIT_WALK, 1e-12)
+    z = np.array([*start, 2.0 if field == "hip_torque" else 0.002])
+    _, _, jac = evaluate(z)
+    steps = np.array([1e-6, 1e-5, 1e-6, 1e-4 if field == "hip_torque" else 1e-7])
+    for c, h in enumerate(steps):
+        up, down = z.copy(), z.copy()
+        up[c] += h
+        down[c] -= h
+        fd = (evaluate(up)[1] - evaluate(down)[1]) / (2 * h)
+        np.testing.assert_allclose(jac[:, c], fd, rtol=1e-5, atol=1e-6)
+
+
+@pytest.fixture(scope="module")
+def damped_gait():
+    """Table 1 row 2 with leg damping 3790 N s/m^2, the hip torque solved for 1.35 m/s."""
+    gait = solve(_params(3790.0, 0.0, 0.0), 1.35, solve_for="hip-torque")
+    assert gait.converged, gait.failure_message
+    return gait
+
+
+def test_damped_gait_is_periodic_and_its_torque_pays_the_damper(damped_gait):
+    g = damped_gait
+    assert g.solved_for == "hip_torque" and g.params.hip_torque > 0
+    assert g.speed == pytest.approx(1.35, abs=1e-9)
+    half = simulate(g.params, g.initial_L, g.initial_theta_dot, g.initial_L_dot, rtol=1e-12)
+    final = half.final_state
+    np.testing.assert_allclose(
+        final[1:], [g.initial_L, g.initial_theta_dot, g.initial_L_dot], atol=1e-8
+    )
+    energy = half.trajectory.data[:, lay.COL_TOTAL_ENERGY]
+    assert energy[-1] == pytest.approx(energy[0], abs=1e-7)  # a cycle: work in = work out
+    assert g.initial_L_dot != 0.0  # not the symmetric gait of the passive model
+
+
+def test_damped_gait_multipliers_match_a_return_map_of_plain_simulations(damped_gait):
+    g = damped_gait
+    z0 = np.array([g.initial_L, g.initial_theta_dot, g.initial_L_dot])
+
+    def section_map(z):
+        half = simulate(g.params, *z, rtol=1e-12, dt_out=0)
+        return half.final_state[1:]
+
+    h = 1e-6
+    jac = np.column_stack(
+        [(section_map(z0 + h * e) - section_map(z0 - h * e)) / (2 * h) for e in np.eye(3)]
+    )
+    fd = sorted(np.linalg.eigvals(jac), key=lambda z: (-abs(z), z.imag))
+    np.testing.assert_allclose(np.abs(g.multipliers), np.abs(fd), rtol=1e-5)
+    assert g.stable == bool(np.all(np.abs(fd) <= 1.0 + 1e-6))
+
+
+def test_square_shooter_at_zero_damping_finds_the_paper_gait():
+    paper = solve(PREFERRED, 1.35)
+    perturbed = (paper.initial_L + 2e-3, paper.initial_theta_dot - 0.02)
+    converged, solved, z, norm, iterations, _ = solve_square(
+        PREFERRED, 1.35, "hip_torque", perturbed, gait=lay.GAIT_WALK, rtol=1e-10
+    )
+    assert converged and iterations > 0
+    assert z[0] == pytest.approx(paper.initial_L, abs=1e-10)
+    assert z[1] == pytest.approx(paper.initial_theta_dot, abs=1e-10)
+    assert abs(z[2]) < 1e-10 and abs(solved.hip_torque) < 1e-8
+
+
+def _shoot(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "rollerwalk.shoot", *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+
+
+@pytest.mark.slow
+def test_shoot_prints_the_solved_hip_torque_and_reduces_to_make_run():
+    damped = _shoot("--damping", "3790", "--solve-for", "hip-torque", "--json")
+    assert damped.returncode == 0, damped.stderr
+    result = json.loads(damped.stdout)
+    assert result["solved_for"] == "hip_torque" and result["parameters"]["hip_torque"] > 0
+    plain = json.loads(_shoot("--json").stdout)
+    zero = json.loads(_shoot("--damping", "0", "--solve-for", "hip-torque", "--json").stdout)
+    for key in ("step_length", "cadence", "half_period", "peak_fy_bw", "total_energy"):
+        assert zero[key] == pytest.approx(plain[key], abs=1e-10), key
+    assert _shoot("--damping", "0", "--json").stdout == _shoot("--json").stdout
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--damping", "-1", "--solve-for", "push-off"], "damping must be >= 0"),
+        (["--damping", "3790"], "say which actuator is solved"),
+        (["--hip-torque", "3", "--solve-for", "hip-torque"], "leave it unset"),
+        (["--push-off", "0.9", "--solve-for", "hip-torque"], "push_off must lie within"),
+    ],
+)
+def test_shoot_refuses_bad_variant_input_in_one_line(args, words):
+    run = _shoot(*args)
+    assert run.returncode == 2
+    assert words in run.stderr and len(run.stderr.strip().splitlines()) == 1
