@@ -9,8 +9,26 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .actuation import rest_offset
 from .printed import F_L, F_THETA, F_X, F_Y, LAG, PHI, TE, L, T, V, theta
-from .symbols import L0, LEADING, PARAMS, TRAILING, H, K, M, R, Theta, g, omega, t
+from .symbols import (
+    L0,
+    LEADING,
+    PARAMS,
+    STANCE,
+    TRAILING,
+    H,
+    K,
+    M,
+    R,
+    Theta,
+    damping,
+    g,
+    hip_torque,
+    omega,
+    push_off,
+    t,
+)
 from .variants import Theta_td
 
 Dim = tuple[sp.Rational, sp.Rational, sp.Rational]  # exponents of kg, m, s
@@ -38,6 +56,10 @@ def _units() -> dict[sp.Symbol, Dim]:
         K: (1, 0, -2),
         Theta: DIMENSIONLESS,
         omega: (0, 0, -1),
+        damping: (1, -1, -1),  # N s/m^2
+        hip_torque: ENERGY,  # N m
+        push_off: LENGTH,
+        rest_offset: LENGTH,
         Theta_td: DIMENSIONLESS,
         t: (0, 0, 1),
         L0: LENGTH,
@@ -53,7 +75,7 @@ def _units() -> dict[sp.Symbol, Dim]:
         theta: DIMENSIONLESS,
         L: LENGTH,
     }
-    for limb in (TRAILING, LEADING):
+    for limb in (TRAILING, LEADING, STANCE):
         units.update(
             {
                 limb.theta: DIMENSIONLESS,

@@ -82,6 +82,21 @@ def fingerprints() -> dict:
     return out
 
 
+def test_generalized_forces_are_dimensionally_consistent():
+    """Every term of what the variant adds has the dimension of what it is added to."""
+    from derive import actuation
+    from derive.dimensions import dimension
+
+    force, energy = (1, 1, -2), (1, 2, -2)
+    for acc in (actuation.single_support_accelerations(), actuation.double_support_accelerations()):
+        assert dimension(acc[0]) == (0, 0, -2)  # theta''
+        assert dimension(acc[1]) == (0, 1, -2)  # L''
+    assert all(dimension(f) == force for f in actuation.limb_force())
+    for power in (actuation.single_support_power(), actuation.double_support_power()):
+        assert dimension(power) == (1, 2, -3)
+    assert dimension(actuation.push_off_energy()) == energy
+
+
 def test_paper_model_numbers_unchanged_to_the_last_bit():
     assert fingerprints() == FINGERPRINTS
 

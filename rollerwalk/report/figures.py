@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from . import render, studies
+from . import actuated, render, studies
 from .results_doc import results_markdown, table1_markdown
 
 
@@ -47,10 +47,21 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     retraction = dict(
         families=family["families"], maps=maps["maps"], fits=studies.retraction_fit_study()
     )
+    actuation = actuated.actuation_study(out)
+    actuated.actuation_figure(actuation, out)
     results.parent.mkdir(parents=True, exist_ok=True)
     relative = Path(os.path.relpath(out.resolve(), results.resolve().parent)).as_posix()
     results.write_text(
         results_markdown(
-            energy, radius, plane, table1["table"], grid, fits, relative, retraction, running
+            energy,
+            radius,
+            plane,
+            table1["table"],
+            grid,
+            fits,
+            relative,
+            retraction,
+            running,
+            actuation,
         )
     )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import actuated
 from .studies import TABLE1
 
 
@@ -257,7 +258,16 @@ def _running_lines(running, image) -> list[str]:
 
 
 def results_markdown(
-    fig3, fig4, fig5, table, grid, fits, figures="../figures", retraction=None, running=None
+    fig3,
+    fig4,
+    fig5,
+    table,
+    grid,
+    fits,
+    figures="../figures",
+    retraction=None,
+    running=None,
+    actuation=None,
 ) -> str:
     """docs/results.md; ``figures`` is the figure directory relative to it (for the images)."""
 
@@ -367,6 +377,8 @@ def results_markdown(
         lines += _retraction_lines(retraction, fits, image)
     if running is not None:
         lines += _running_lines(running, image)
+    if actuation is not None:
+        lines += ["", *actuated.markdown_lines(actuation, image)]
     lines += _fit_lines(fits)
     lines += [
         image(f"fit_{f['trial']}", f"Model fit to {f['trial']}") + "\n"

@@ -1,0 +1,221 @@
+"""The damped, actuated leg at Table 1's preferred gait: what each actuator does to the forces.
+
+At R = 0.3 m, K = 22 kN/m, Theta = 25.25 deg, v = 1.35 m/s (Table 1, row 2) the leg damping is
+set to a damping ratio zeta = b (L0 - L_min) / (2 sqrt(K M)) of 0.1 (the damper's coefficient
+at the gait's peak compression L0 - L_min against the critical damping of the leg spring and the
+mass), and the square shooter (solve/actuated.py) solves one actuator, the hip torque or the
+push-off, for the speed.  Each gait's stance is described by the features people's forces are
+compared by (issue 32): the two vertical peaks with their % of stance, the mid-stance trough
+and the braking and propulsive extremes of Fx.  A damping series shows where the damped gaits
+become stable.  ``make figures`` writes the CSV and figure; results_doc describes them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from ..generated import layout as lay
+from ..model.parameters import ModelParameters
+from .studies import PREFERRED, SPEED, stance_rows, write_csv
+
+#: Damping ratio of the study, and the actuators it solves in turn.
+ZETA = 0.1
+CHANNELS = ("hip-torque", "push-off")
+#: Leg damping series (N s/m^2) for the stability of each channel's gaits.
+DAMPING_SERIES = (0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 8000.0, 10000.0)
+
+
+def peak_compression(gait) -> float:
+    """L0 - L_min over the gait's samples (m)."""
+    data = gait.half.trajectory.data
+    shortest = min(np.nanmin(data[:, lay.COL_L1]), np.nanmin(data[:, lay.COL_L2]))
+    return gait.params.slack_length - float(shortest)
+
+
+def damping_ratio(gait) -> float:
+    """zeta = b (L0 - L_min) / (2 sqrt(K M)) of a solved gait."""
+    p = gait.params
+    return p.damping * peak_compression(gait) / (2.0 * math.sqrt(p.stiffness * p.mass))
+
+
+def stance_features(gait) -> dict[str, float]:
+    """Fy peaks of the first and second half of stance, the trough between them (BW) and the
+    braking (min) and propulsive (max) Fx (BW), each with its % of stance."""
+    s = gait.stance()
+    bw = gait.params.body_weight
+    pct, fx, fy = s["percent"], s["fx"] / bw, s["fy"] / bw
+    first = pct <= 50.0
+    i1 = int(np.argmax(np.where(first, fy, -np.inf)))
+    i2 = int(np.argmax(np.where(first, -np.inf, fy)))
+    between = np.flatnonzero((pct >= pct[i1]) & (pct <= pct[i2]))
+    trough = int(between[np.argmin(fy[between])])
+    brake, propel = int(np.argmin(fx)), int(np.argmax(fx))
+    named = dict(fy_first=i1, fy_second=i2, fy_trough=trough, fx_brake=brake, fx_propel=propel)
+    out = {}
+    for name, index in named.items():
+        out[name] = float((fy if name.startswith("fy") else fx)[index])
+        out[name + "_percent"] = float(pct[index])
+    out["peak_ratio"] = out["fy_first"] / out["fy_second"]
+    return out
+
+
+def _solve(damping: float, channel: str | None):
+    from ..solve.gait import solve
+
+    params = replace(ModelParameters(**PREFERRED), damping=damping)
+    return solve(params, SPEED, solve_for=channel)
+
+
+def damping_for_ratio(channel: str, zeta: float = ZETA) -> float:
+    """The leg damping b (N s/m^2) whose gait (``channel`` solved) has damping ratio ``zeta``:
+    fixed-point iteration on the peak compression (it moves by < 1 % per step here)."""
+    p = ModelParameters(**PREFERRED)
+    critical = 2.0 * math.sqrt(p.stiffness * p.mass)
+    b = zeta * critical / 0.04
+    for _ in range(6):
+        gait = _solve(b, channel)
+        b_next = zeta * critical / peak_compression(gait)
+        if abs(b_next - b) < 1e-6 * b:
+            break
+        b = b_next
+    return b
+
+
+def actuation_study(out: Path) -> dict:
+    """The passive gait and each channel's gait at zeta = ZETA, their stance features, and the
+    largest |multiplier| along DAMPING_SERIES; CSVs ``actuation_stance.csv`` and
+    ``actuation_stability.csv``."""
+    passive = _solve(0.0, None)
+    rows = [dict(channel="none (passive)", gait=passive, features=stance_features(passive))]
+    stance = stance_rows((0,), passive)
+    for code, channel in enumerate(CHANNELS, start=1):
+        gait = _solve(damping_for_ratio(channel), channel)
+        rows.append(dict(channel=channel, gait=gait, features=stance_features(gait)))
+        stance += stance_rows((code,), gait)
+    write_csv(
+        out / "actuation_stance.csv",
+        ["channel", "percent_stance", "fx_bw", "fy_bw", "cop"],
+        stance,
+    )
+    series = []
+    for b in DAMPING_SERIES:
+        largest = []
+        for channel in CHANNELS:
+            gait = _solve(b, channel)
+            largest.append(float(np.max(np.abs(gait.multipliers))) if gait.converged else math.nan)
+        series.append((b, *largest))
+    write_csv(
+        out / "actuation_stability.csv",
+        ["damping", "largest_multiplier_hip_torque", "largest_multiplier_push_off"],
+        series,
+    )
+    return dict(rows=rows, series=series)
+
+
+def actuation_figure(study: dict, out: Path) -> None:
+    """Fx, Fy over % stance for each channel, and the damping series' stability."""
+    from .plotting import plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
+    for row in study["rows"]:
+        g = row["gait"]
+        s = g.stance()
+        bw = g.params.body_weight
+        label = row["channel"]
+        if g.solved_for is not None:
+            value = getattr(g.params, g.solved_for)
+            unit = "N m" if g.solved_for == "hip_torque" else "mm"
+            value = value if g.solved_for == "hip_torque" else 1000 * value
+            label += f" ({value:.3g} {unit}, zeta {damping_ratio(g):.2f})"
+        axes[0].plot(s["percent"], s["fx"] / bw, label=label)
+        axes[1].plot(s["percent"], s["fy"] / bw, label=label)
+    series = np.array(study["series"])
+    for k, channel in enumerate(CHANNELS, start=1):
+        axes[2].plot(series[:, 0], series[:, k], "o-", label=f"{channel} solved")
+    axes[2].axhline(1.0, color="k", lw=0.8)
+    axes[0].set(xlabel="% stance", ylabel="Fx (BW)")
+    axes[1].set(xlabel="% stance", ylabel="Fy (BW)")
+    axes[2].set(xlabel="leg damping b (N s/m^2)", ylabel="largest |Floquet multiplier|")
+    for ax in axes:
+        ax.legend(fontsize=7)
+    fig.suptitle(
+        "The damped, actuated leg at Table 1's preferred gait (R 0.3 m, K 22 kN/m, "
+        "25.25 deg, 1.35 m/s)"
+    )
+    fig.savefig(out / "actuation.png", dpi=110)
+    plt.close(fig)
+
+
+def _at(features: dict, name: str) -> str:
+    return f"{features[name]:.3f} @ {features[name + '_percent']:.1f}"
+
+
+def markdown_lines(study: dict, image) -> list[str]:
+    """The docs/results.md section."""
+    lines = [
+        "## The damped, actuated leg (issue 32; not in the paper)",
+        "",
+        "A compression-weighted leg damper, a hip torque and a push-off "
+        "(derive/actuation.py, docs/physics.md), at Table 1's preferred parameters and speed, "
+        f"the damping set to a damping ratio zeta = b (L0 - L_min) / (2 sqrt(K M)) = {ZETA:g} "
+        "and one actuator solved for the speed by the square shooter:",
+        "",
+        "| actuator solved | b (N s/m^2) | solved value | step (m) | cadence (steps/s) | "
+        "Fy 1st peak (BW @ %) | Fy 2nd peak | 1st / 2nd | trough | Fx braking | "
+        "Fx propulsive | largest abs(multiplier) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for row in study["rows"]:
+        g, f = row["gait"], row["features"]
+        if g.solved_for is None:
+            value = "-"
+        elif g.solved_for == "hip_torque":
+            value = f"tau {g.params.hip_torque:.3f} N m"
+        else:
+            value = f"dL {1000 * g.params.push_off:.3f} mm"
+
+        lines.append(
+            f"| {row['channel']} | {g.params.damping:.0f} | {value} | {g.step_length:.4f} | "
+            f"{g.cadence:.4f} | {_at(f, 'fy_first')} | {_at(f, 'fy_second')} | {f['peak_ratio']:.3f} | "
+            f"{_at(f, 'fy_trough')} | {_at(f, 'fx_brake')} | {_at(f, 'fx_propel')} | "
+            f"{np.max(np.abs(g.multipliers)):.3f} |"
+        )
+    passive, torque, push = (row["features"] for row in study["rows"])
+    series = np.array(study["series"])
+
+    def onset(k):
+        stable = series[series[:, k] <= 1.0, 0]
+        return f"{stable.min():g}" if stable.size else "none of the series"
+
+    lines += [
+        "",
+        image("actuation", "Stance forces of the damped, actuated leg and its stability"),
+        "",
+        "What each channel moves (the passive model's curves are mirror-symmetric: first / "
+        f"second peak {passive['peak_ratio']:.3f}, braking = propulsion):",
+        "",
+        f"* **hip torque** makes the first vertical peak the higher one "
+        f"({torque['peak_ratio']:.3f}; people: about 0.96 slow, 1.11 fast, 1.19 very fast) and "
+        f"moves it earlier ({passive['fy_first_percent']:.1f} -> "
+        f"{torque['fy_first_percent']:.1f} % of stance), deepens braking "
+        f"({passive['fx_brake']:.3f} -> {torque['fx_brake']:.3f} BW) and leaves the trough "
+        f"about where it was ({passive['fy_trough']:.3f} -> {torque['fy_trough']:.3f} BW);",
+        f"* **push-off** raises the trough ({passive['fy_trough']:.3f} -> "
+        f"{push['fy_trough']:.3f} BW) and the propulsive peak "
+        f"({passive['fx_propel']:.3f} -> {push['fx_propel']:.3f} BW), first / second ratio "
+        f"{push['peak_ratio']:.3f}. Its rest-length change is a step at the other limb's "
+        "touchdown, so the trailing limb's force jumps by K dL there (the figure's step near "
+        f"{push['fy_second_percent']:.0f} % of stance, where its second 'peak' sits): a "
+        "smooth push-off profile would be the next refinement.",
+        "",
+        "Damping stabilises the preferred gait, which the passive model leaves unstable (flip "
+        f"multiplier near -1.9): along b = {series[0, 0]:g}-{series[-1, 0]:g} N s/m^2 "
+        f"(figure, right) the largest abs(multiplier) falls below 1 from b = {onset(1)} "
+        f"(hip torque solved) and b = {onset(2)} N s/m^2 (push-off solved). The fits of "
+        "measured walking with the variant (issue 32 item 4) are not built yet.",
+    ]
+    return lines
