@@ -12,7 +12,24 @@ import numpy as np
 import sympy as sp
 
 from . import flight
-from .symbols import L0, LEADING, STANCE, TRAILING, H, K, M, R, Theta, g, omega, t
+from .actuation import rest_offset
+from .symbols import (
+    L0,
+    LEADING,
+    STANCE,
+    TRAILING,
+    H,
+    K,
+    M,
+    R,
+    Theta,
+    damping,
+    g,
+    hip_torque,
+    omega,
+    push_off,
+    t,
+)
 
 
 def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
@@ -51,6 +68,9 @@ def random_values(n: int, seed: int = 2009) -> dict[sp.Symbol, np.ndarray]:
     # flight (running), drawn after everything above for the same reason
     values[flight.x], values[flight.y] = u(-0.5, 1.5), values[R] + values[L0] * u(0.8, 1.0)
     values[flight.x_dot], values[flight.y_dot] = u(0.5, 6.0), u(-2.0, 2.0)
+    # the damped, actuated leg (derive/actuation.py), drawn last for the same reason
+    values[damping], values[hip_torque] = u(0.0, 1.0e4), u(-20.0, 20.0)
+    values[push_off], values[rest_offset] = u(-0.02, 0.02), u(-0.02, 0.02)
     return values
 
 

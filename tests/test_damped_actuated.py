@@ -171,7 +171,10 @@ def test_energy_changes_at_the_rate_of_the_generated_power(start):
     assert energy[-1] - energy[0] == pytest.approx(work + step, abs=1e-9 * energy[0])
 
 
-def _final(params, x0, pcols=np.empty(0, dtype=np.int64), ncol=0):
+NO_PARAMETERS = np.empty(0, dtype=np.int64)
+
+
+def _final(params, x0, pcols=NO_PARAMETERS, ncol=0):
     summary = np.empty(lay.N_SUMMARY)
     x_final = np.empty(lay.N_SS)
     phi = np.empty((lay.N_SS, ncol))

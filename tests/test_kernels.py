@@ -33,12 +33,13 @@ def _compiled(name):
 
 
 def _call(kernel, function, args):
-    """The kernel's output, flat (a kernel with ``rates`` writes those first, not returned)."""
+    """The kernel's output, flat (a kernel with ``rates`` writes those first, not returned; an
+    accumulating kernel adds into zeros)."""
     if kernel.returns_scalar:
         return np.array([function(*args)])
-    out = np.empty(kernel.output.shape if kernel.output.shape[1] > 1 else kernel.output.shape[0])
+    out = np.zeros(kernel.output.shape if kernel.output.shape[1] > 1 else kernel.output.shape[0])
     if kernel.rates is not None:
-        function(*args, np.empty(kernel.rates.output.shape[0]), out)
+        function(*args, np.zeros(kernel.rates.output.shape[0]), out)
     else:
         function(*args, out)
     return out.ravel()
@@ -53,7 +54,7 @@ def test_rates_written_with_a_jacobian_are_the_rates_kernels_to_the_last_bit(nam
     n = kernel.rates.output.shape[0]
     for i in range(N_STATES):
         args = _inputs(kernel, i)
-        together, alone, jac = np.empty(n), np.empty(n), np.empty((n, n))
+        together, alone, jac = np.zeros(n), np.zeros(n), np.zeros((n, n))
         fused(*args, together, jac)
         plain(*args, alone)
         assert np.array_equal(together, alone), i
@@ -88,6 +89,9 @@ JACOBIAN_PAIRS = [
     ("landing_reset_jacobian", "landing_reset"),
     ("landing_step_length_gradient", "landing_step_length"),
     ("limb_outputs_jacobian", "limb_outputs"),
+    ("ss_actuation_rhs_jacobian", "ss_actuation_rhs"),
+    ("ds_actuation_rhs_jacobian", "ds_actuation_rhs"),
+    ("limb_actuation_outputs_jacobian", "limb_actuation_outputs"),
 ]
 
 
@@ -162,12 +166,16 @@ PARAMETER_PAIRS = [
     ("touchdown_step_length_parameter_gradient", "touchdown_step_length"),
     ("landing_step_length_parameter_gradient", "landing_step_length"),
     ("limb_outputs_parameter_jacobian", "limb_outputs"),
+    ("ss_actuation_parameter_jacobian", "ss_actuation_rhs"),
+    ("ds_actuation_parameter_jacobian", "ds_actuation_rhs"),
+    ("limb_actuation_outputs_parameter_jacobian", "limb_actuation_outputs"),
 ]
 
 
 @pytest.mark.parametrize("derivative_name, function_name", PARAMETER_PAIRS)
 def test_parameter_jacobian_matches_central_differences(derivative_name, function_name):
-    """d/d(R, K, Theta, omega) of the generated kernels, with L0 = H - R moving with R."""
+    """d/d(R, K, Theta, omega, damping, hip_torque, push_off) of the generated kernels, with
+    L0 = H - R moving with R."""
     from rollerwalk.generated import layout as lay
 
     _check_against_central_differences(derivative_name, function_name, 1, lay.SENS_PARAMETER_INDEX)

@@ -180,7 +180,8 @@ def markdown_lines(study: dict, image) -> list[str]:
 
         lines.append(
             f"| {row['channel']} | {g.params.damping:.0f} | {value} | {g.step_length:.4f} | "
-            f"{g.cadence:.4f} | {_at(f, 'fy_first')} | {_at(f, 'fy_second')} | {f['peak_ratio']:.3f} | "
+            f"{g.cadence:.4f} | {_at(f, 'fy_first')} | {_at(f, 'fy_second')} | "
+            f"{f['peak_ratio']:.3f} | "
             f"{_at(f, 'fy_trough')} | {_at(f, 'fx_brake')} | {_at(f, 'fx_propel')} | "
             f"{np.max(np.abs(g.multipliers)):.3f} |"
         )
