@@ -12,7 +12,9 @@ four equations, four unknowns.  The Jacobian is exact, from one half cycle with 
 columns (the three initial rates, then ``a`` as a parameter column; core/hybrid.py).  The
 solve follows a path from the paper's gait at the same (R, K, Theta, v), where z = (L,
 theta_dot, 0, 0) solves it at b = 0, to the requested damping and given actuator (Newton with
-step halving at each point of the path, the path step halved where Newton fails).  At b = 0 and
+step halving at each point of the path, the path step halved where Newton fails).  Where the
+paper's model has no gait at v (fast walking), the path starts from its gait at the fastest of
+START_SPEED_FACTORS x v that has one, and the speed moves along the path too.  At b = 0 and
 tau solved, the paper's gait is the answer (tau = 0), the same to the shooter's tolerance.
 
 Floquet multipliers are those of the 3-D section map at the solved actuator: none is trivial
@@ -37,6 +39,8 @@ SOLVABLE = {"hip-torque": "hip_torque", "push-off": "push_off"}
 MAX_NEWTON = 12
 MAX_PATH_POINTS = 64
 RESIDUAL_TOL = 1e-9
+#: Fractions of the requested speed tried, in order, for the paper's gait the path starts from.
+START_SPEED_FACTORS = (1.0, 0.95, 0.9, 0.85, 0.8, 0.75, 0.7)
 #: Largest Newton step in (L m, theta_dot rad/s, L_dot m/s, tau N m | dL m).
 MAX_STEP = {
     "hip_torque": np.array([0.02, 0.3, 0.1, 20.0]),
@@ -146,11 +150,22 @@ def _newton(evaluate, z, limit):
     return norm <= RESIDUAL_TOL, z, norm, MAX_NEWTON, lay.OUT_NOT_CONVERGED
 
 
-def solve_square(params: ModelParameters, speed: float, field: str, start, *, gait: int, rtol):
+def solve_square(
+    params: ModelParameters,
+    speed: float,
+    field: str,
+    start,
+    *,
+    gait: int,
+    rtol,
+    start_speed: float | None = None,
+):
     """Follow the square problem from the paper's gait ``start`` = (L, theta_dot) of the
-    passive model to ``params`` (its ``field`` the initial actuator guess, replaced by the
-    solution).  Returns (converged, params with the solved actuator, z, |r|, iterations,
-    failure outcome)."""
+    passive model at ``start_speed`` (default ``speed``) to ``params`` at ``speed``, damping,
+    the other actuator and the speed moving together along the path (``field`` is solved).
+    Returns (converged, params with the solved actuator, z, |r|, iterations, failure
+    outcome)."""
+    start_speed = speed if start_speed is None else start_speed
     others = [name for name in ("damping", "hip_torque", "push_off") if name != field]
     target = {name: getattr(params, name) for name in others}
     passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
@@ -162,7 +177,8 @@ def solve_square(params: ModelParameters, speed: float, field: str, start, *, ga
     for _ in range(MAX_PATH_POINTS):
         s_next = min(1.0, s + ds)
         point = replace(passive, **{name: s_next * value for name, value in target.items()})
-        evaluate = _HalfCycleMap(point, field, speed, gait, rtol)
+        point_speed = start_speed + s_next * (speed - start_speed)
+        evaluate = _HalfCycleMap(point, field, point_speed, gait, rtol)
         converged, z_next, norm, used, failure = _newton(evaluate, z, limit)
         iterations += used
         if converged:

@@ -31,7 +31,7 @@ from ..core.shooting import (
 from ..generated import layout as lay
 from ..generated.single_support import ss_energy
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
-from .actuated import solvable_field, solve_square
+from .actuated import START_SPEED_FACTORS, solvable_field, solve_square
 from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
@@ -501,11 +501,22 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
             f"{getattr(params, field_name)!r}"
         )
     passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
-    start = solve(
-        passive, speed, rtol=rtol, guess=guess, dt_out=0.0, max_starts=max_starts, gait=gait
-    )
-    if not start.converged:
-        return replace(start, params=params, solved_for=field_name)
+    for factor in START_SPEED_FACTORS:  # the paper's gait the square shooter starts from
+        start_speed = factor * speed
+        start = solve(
+            passive,
+            start_speed,
+            rtol=rtol,
+            guess=guess,
+            dt_out=0.0,
+            max_starts=max_starts,
+            gait=gait,
+        )
+        if start.converged:
+            break
+    else:
+        first = solve(passive, speed, rtol=rtol, dt_out=0.0, max_starts=max_starts, gait=gait)
+        return replace(first, params=params, solved_for=field_name)
     converged, solved, z, norm, iterations, failure = solve_square(
         params,
         speed,
@@ -513,6 +524,7 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
         (start.initial_L, start.initial_theta_dot),
         gait=gait_code(gait),
         rtol=rtol,
+        start_speed=start_speed,
     )
     iterations += start.iterations
     initial = dict(initial_L=float(z[0]), initial_theta_dot=float(z[1]), initial_L_dot=float(z[2]))
