@@ -19,6 +19,7 @@ _configure_numba_cache()
 from .core.outcomes import Outcome  # noqa: E402
 from .model.parameters import ModelParameters, ParameterError  # noqa: E402
 from .solve.gait import Gait, HalfCycle, simulate, solve  # noqa: E402
+from .solve.stride import Stride, solve_stride  # noqa: E402
 from .solve.trajectory import Trajectory  # noqa: E402
 
 __all__ = [
@@ -27,8 +28,10 @@ __all__ = [
     "ModelParameters",
     "Outcome",
     "ParameterError",
+    "Stride",
     "Trajectory",
     "__version__",
     "simulate",
     "solve",
+    "solve_stride",
 ]

@@ -32,7 +32,7 @@ from rollerwalk.core.shooting import ATOL_PER_RTOL
 from rollerwalk.generated import layout as lay
 from rollerwalk.generated.double_support import ds_power
 from rollerwalk.generated.single_support import ss_power
-from rollerwalk.solve.actuated import _HalfCycleMap, solve_square
+from rollerwalk.solve.actuated import ReturnMap, solve_square
 from rollerwalk.solve.sensitivity import stance_curves
 
 PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)  # Table 1, 1.35 m/s
@@ -224,7 +224,7 @@ def test_sensitivities_to_the_state_and_the_variant_parameters_match_differences
 
 @pytest.mark.parametrize("field", ["hip_torque", "push_off"])
 def test_square_shooter_jacobian_matches_differences(start, field):
-    evaluate = _HalfCycleMap(_params(3790.0, 0.0, 0.0), field, 1.35, lay.GAIT_WALK, 1e-12)
+    evaluate = ReturnMap(_params(3790.0, 0.0, 0.0), field, 1.35, lay.GAIT_WALK, 1e-12)
     z = np.array([*start, 2.0 if field == "hip_torque" else 0.002])
     _, _, jac = evaluate(z)
     steps = np.array([1e-6, 1e-5, 1e-6, 1e-4 if field == "hip_torque" else 1e-7])

@@ -55,21 +55,25 @@ def solvable_field(solve_for: str) -> str:
     return SOLVABLE[solve_for]
 
 
-class _HalfCycleMap:
-    """r(z) and dr/dz of the square problem at fixed other parameters."""
+class ReturnMap:
+    """r(z) and dr/dz of the limit-cycle problem over ``halves`` half cycles (1: the
+    symmetric period-one gait, 2: a full stride, solve/stride.py) at fixed other parameters.
+    z = (L, theta_dot, L_dot at the upright start of limb 1[, the actuator ``field``]);
+    r = (the state after ``halves`` half cycles - z, the mean speed over them - v)."""
 
-    def __init__(self, params: ModelParameters, field: str, speed: float, gait: int, rtol: float):
+    def __init__(
+        self, params: ModelParameters, field, speed: float, gait: int, rtol: float, halves: int = 1
+    ):
         self.params, self.field, self.speed, self.gait = params, field, speed, gait
-        self.rtol = rtol
-        column = lay.SENS_HIP_TORQUE if field == "hip_torque" else lay.SENS_PUSH_OFF
-        self.pcols = np.array([column], dtype=np.int64)
+        self.rtol, self.halves = rtol, halves
+        columns = {"hip_torque": [lay.SENS_HIP_TORQUE], "push_off": [lay.SENS_PUSH_OFF]}
+        self.pcols = np.array(columns.get(field, []), dtype=np.int64)
+        self.n = 3 + self.pcols.size
 
-    def __call__(self, z):
-        """(outcome, r, jac) at z; r and jac NaN when the half cycle fails."""
-        p = replace(self.params, **{self.field: float(z[3])}).to_array()
-        x0 = np.zeros(lay.N_SS)
-        x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = z[0], z[1], z[2]
-        ncol = 4
+    def half(self, p, x0):
+        """One half cycle from the upright state x0 with sensitivity columns: (outcome, final
+        state, summary, d final / dz (4, n), d step / dz, d t_final / dz)."""
+        ncol = self.n
         summary = np.empty(lay.N_SUMMARY)
         x_final = np.empty(lay.N_SS)
         phi = np.empty((lay.N_SS, ncol))
@@ -96,26 +100,44 @@ class _HalfCycleMap:
             step_grad,
             time_grad,
         )
-        if outcome != lay.OUT_OK:
-            return outcome, None, None
-        tf, step = summary[lay.SUM_T_FINAL], summary[lay.SUM_STEP_LENGTH]
-        rows = (lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT)
-        r = np.array(
-            [
-                x_final[rows[0]] - z[0],
-                x_final[rows[1]] - z[1],
-                x_final[rows[2]] - z[2],
-                step / tf - self.speed,
-            ]
+        return outcome, x_final, summary, phi, step_grad, time_grad[lay.SUM_T_FINAL]
+
+    def __call__(self, z):
+        """(outcome, r, jac) at z; r and jac None when a half cycle fails."""
+        z = np.asarray(z, dtype=float)
+        params = (
+            self.params if self.field is None else replace(self.params, **{self.field: float(z[3])})
         )
-        jac = np.empty((4, 4))
-        jac[:3] = phi[list(rows)] - np.eye(3, 4)
-        jac[3] = (step_grad * tf - step * time_grad[lay.SUM_T_FINAL]) / (tf * tf)
+        p = params.to_array()
+        rows = [lay.SS_L, lay.SS_THETA_DOT, lay.SS_L_DOT]
+        x = np.zeros(lay.N_SS)
+        x[rows] = z[:3]
+        d_x = np.eye(3, self.n)  # d(upright state)/dz
+        step, d_step = 0.0, np.zeros(self.n)
+        time, d_time = 0.0, np.zeros(self.n)
+        for _ in range(self.halves):
+            outcome, x_final, summary, phi, step_grad, time_grad = self.half(p, x)
+            if outcome != lay.OUT_OK:
+                return outcome, None, None
+            chain = np.eye(self.n)  # d(this half's start, actuator)/dz
+            chain[:3] = d_x
+            step += summary[lay.SUM_STEP_LENGTH]
+            d_step += step_grad @ chain
+            time += summary[lay.SUM_T_FINAL]
+            d_time += time_grad @ chain
+            d_x = phi[rows] @ chain
+            x = np.zeros(lay.N_SS)
+            x[rows] = x_final[rows]
+        r = np.append(x[rows] - z[:3], step / time - self.speed)
+        jac = np.empty((4, self.n))
+        jac[:3] = d_x - np.eye(3, self.n)
+        jac[3] = (d_step * time - step * d_time) / (time * time)
         return outcome, r, jac
 
 
-def _newton(evaluate, z, limit):
-    """Damped Newton from z: (converged, z, |r|, iterations, last failed outcome)."""
+def newton(evaluate, z, limit):
+    """Damped Gauss-Newton from z (least squares where r has more entries than z):
+    (converged, z, |r|, iterations, last failed outcome)."""
     outcome, r, jac = evaluate(z)
     if r is None:
         return False, z, np.inf, 0, outcome
@@ -125,10 +147,10 @@ def _newton(evaluate, z, limit):
         if norm <= RESIDUAL_TOL:
             return True, z, norm, iteration - 1, failure
         try:
-            step = np.linalg.solve(jac, -r)
+            step = np.linalg.lstsq(jac, -r, rcond=None)[0]
         except np.linalg.LinAlgError:
             return False, z, norm, iteration, lay.OUT_NOT_CONVERGED
-        scale = min(1.0, float(np.min(limit / np.maximum(np.abs(step), 1e-300))))
+        scale = min(1.0, float(np.min(limit[: step.size] / np.maximum(np.abs(step), 1e-300))))
         for _ in range(8):  # halve the step until the residual falls
             trial = z + scale * step
             outcome, r_new, jac_new = evaluate(trial)
@@ -178,8 +200,8 @@ def solve_square(
         s_next = min(1.0, s + ds)
         point = replace(passive, **{name: s_next * value for name, value in target.items()})
         point_speed = start_speed + s_next * (speed - start_speed)
-        evaluate = _HalfCycleMap(point, field, point_speed, gait, rtol)
-        converged, z_next, norm, used, failure = _newton(evaluate, z, limit)
+        evaluate = ReturnMap(point, field, point_speed, gait, rtol)
+        converged, z_next, norm, used, failure = newton(evaluate, z, limit)
         iterations += used
         if converged:
             s, z = s_next, z_next
