@@ -322,3 +322,23 @@ def test_shoot_refuses_bad_variant_input_in_one_line(args, words):
     run = _shoot(*args)
     assert run.returncode == 2
     assert words in run.stderr and len(run.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("b, channel", [(0.0, None), (6000.0, "hip-torque"), (6000.0, "push-off")])
+def test_trailing_limb_does_the_double_support_positive_work(b, channel):
+    """Donelan, Kram & Kuo 2002 (J Exp Biol 205:3717): in double support the trailing limb does
+    the positive (push-off) work on the centre of mass, > 90 % of it, while the leading limb
+    does negative (collision) work.  Limb power F_i . v from the sampled forces and velocity."""
+    gait = solve(replace(PREFERRED, damping=b), 1.35, solve_for=channel)
+    assert gait.converged
+    half = simulate(
+        gait.params, gait.initial_L, gait.initial_theta_dot, gait.initial_L_dot, dt_out=1e-5
+    )
+    d = half.trajectory.data
+    ds = d[:, lay.COL_PHASE] == lay.PHASE_DS
+    t, vx, vy = d[ds, lay.COL_T], d[ds, lay.COL_X_DOT], d[ds, lay.COL_Y_DOT]
+    trailing = d[ds, lay.COL_FX1] * vx + d[ds, lay.COL_FY1] * vy
+    leading = d[ds, lay.COL_FX2] * vx + d[ds, lay.COL_FY2] * vy
+    positive = [np.trapezoid(np.clip(p, 0.0, None), t) for p in (trailing, leading)]
+    assert positive[0] / sum(positive) > 0.9
+    assert np.trapezoid(np.clip(leading, None, 0.0), t) < 0.0
