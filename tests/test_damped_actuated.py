@@ -27,12 +27,10 @@ from scipy.integrate import simpson
 
 from derive.actuated_reference import actuated_half_cycle, actuated_reactions
 from rollerwalk import ModelParameters, simulate, solve
-from rollerwalk.core.hybrid import N_EVENT_TIMES, half_cycle
-from rollerwalk.core.shooting import ATOL_PER_RTOL
 from rollerwalk.generated import layout as lay
 from rollerwalk.generated.double_support import ds_power
 from rollerwalk.generated.single_support import ss_power
-from rollerwalk.solve.actuated import ReturnMap, solve_square
+from rollerwalk.solve.actuated import ReturnMap, sensitivity_run, solve_square
 from rollerwalk.solve.sensitivity import stance_curves
 
 PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)  # Table 1, 1.35 m/s
@@ -175,29 +173,8 @@ NO_PARAMETERS = np.empty(0, dtype=np.int64)
 
 
 def _final(params, x0, pcols=NO_PARAMETERS, ncol=0):
-    summary = np.empty(lay.N_SUMMARY)
-    x_final = np.empty(lay.N_SS)
-    phi = np.empty((lay.N_SS, ncol))
-    outcome, _ = half_cycle(
-        x0,
-        params.to_array(),
-        lay.GAIT_WALK,
-        1e-12,
-        1e-12 * ATOL_PER_RTOL,
-        10.0,
-        ncol,
-        pcols,
-        0.0,
-        np.empty(0),
-        np.empty(0),
-        np.empty((0, lay.N_DS)),
-        np.empty(0, dtype=np.int64),
-        np.zeros(1, dtype=np.int64),
-        summary,
-        x_final,
-        phi,
-        np.empty(ncol),
-        np.empty((N_EVENT_TIMES, ncol)),
+    outcome, x_final, summary, phi, _, _ = sensitivity_run(
+        params.to_array(), x0, pcols, ncol, lay.GAIT_WALK, 1e-12
     )
     assert outcome == lay.OUT_OK
     return np.concatenate([x_final, summary[[lay.SUM_T_FINAL, lay.SUM_STEP_LENGTH]]]), phi

@@ -55,6 +55,40 @@ def solvable_field(solve_for: str) -> str:
     return SOLVABLE[solve_for]
 
 
+def sensitivity_run(p, x0, pcols, ncol, gait, rtol):
+    """One half cycle from the upright state ``x0`` with ``ncol`` sensitivity columns (the
+    initial L, theta_dot, L_dot, then the parameters of the SENS_* columns ``pcols``), no
+    samples: (outcome, final state, summary, d final / d columns (4, ncol), d step length,
+    d half period)."""
+    summary = np.empty(lay.N_SUMMARY)
+    x_final = np.empty(lay.N_SS)
+    phi = np.empty((lay.N_SS, ncol))
+    step_grad = np.empty(ncol)
+    time_grad = np.empty((N_EVENT_TIMES, ncol))
+    outcome, _ = half_cycle(
+        x0,
+        p,
+        gait,
+        rtol,
+        rtol * ATOL_PER_RTOL,
+        10.0,
+        ncol,
+        pcols,
+        0.0,
+        np.empty(0),
+        np.empty(0),
+        np.empty((0, lay.N_DS)),
+        np.empty(0, dtype=np.int64),
+        np.zeros(1, dtype=np.int64),
+        summary,
+        x_final,
+        phi,
+        step_grad,
+        time_grad,
+    )
+    return outcome, x_final, summary, phi, step_grad, time_grad[lay.SUM_T_FINAL]
+
+
 class ReturnMap:
     """r(z) and dr/dz of the limit-cycle problem over ``halves`` half cycles (1: the
     symmetric period-one gait, 2: a full stride, solve/stride.py) at fixed other parameters.
@@ -71,36 +105,8 @@ class ReturnMap:
         self.n = 3 + self.pcols.size
 
     def half(self, p, x0):
-        """One half cycle from the upright state x0 with sensitivity columns: (outcome, final
-        state, summary, d final / dz (4, n), d step / dz, d t_final / dz)."""
-        ncol = self.n
-        summary = np.empty(lay.N_SUMMARY)
-        x_final = np.empty(lay.N_SS)
-        phi = np.empty((lay.N_SS, ncol))
-        step_grad = np.empty(ncol)
-        time_grad = np.empty((N_EVENT_TIMES, ncol))
-        outcome, _ = half_cycle(
-            x0,
-            p,
-            self.gait,
-            self.rtol,
-            self.rtol * ATOL_PER_RTOL,
-            10.0,
-            ncol,
-            self.pcols,
-            0.0,
-            np.empty(0),
-            np.empty(0),
-            np.empty((0, lay.N_DS)),
-            np.empty(0, dtype=np.int64),
-            np.zeros(1, dtype=np.int64),
-            summary,
-            x_final,
-            phi,
-            step_grad,
-            time_grad,
-        )
-        return outcome, x_final, summary, phi, step_grad, time_grad[lay.SUM_T_FINAL]
+        """One half cycle from x0 with this map's sensitivity columns."""
+        return sensitivity_run(p, x0, self.pcols, self.n, self.gait, self.rtol)
 
     def __call__(self, z):
         """(outcome, r, jac) at z; r and jac None when a half cycle fails."""
