@@ -5,11 +5,19 @@ grid (mass, height, gravity, rtol, gait kind), and a row's key is its grid index
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from .output_table import OutputTable, meta_path
 
-__all__ = ["FORMAT_VERSION", "SweepFile", "describe", "meta_path"]
+__all__ = ["FORMAT_VERSION", "SweepFile", "describe", "lock_path", "meta_path"]
 
 FORMAT_VERSION = 2
+
+
+def lock_path(out: Path) -> Path:
+    """``OUT.lock``, where sweeps before the shared contract kept their lock (the table itself
+    is locked now): a leftover one beside a finished sweep may be removed."""
+    return out.with_name(out.name + ".lock")
 
 
 def describe(grid, columns) -> dict:
