@@ -13,8 +13,15 @@ import subprocess
 import sys
 
 #: Helpers with a copy per phase kind on purpose: the step, specialised to double support, and
-#: the parameter rates it computes.
-SPECIALISED = {"_rk_step": 2, "_add_parameter_rates": 2}
+#: the phase dispatchers it calls: the parameter rates and the damped, actuated leg's terms
+#: (core/actuation.py; each a few lines that pick a generated kernel by phase).
+SPECIALISED = {
+    "_rk_step": 2,
+    "_add_parameter_rates": 2,
+    "add_rates": 2,
+    "add_rates_and_jacobian": 2,
+    "add_parameter_rates": 2,
+}
 
 PROBE = """
 import json, sys, numba
