@@ -8,7 +8,13 @@
 Layers (docs/architecture.md): ``core/`` is everything numba compiles, ``model/`` the
 parameters, ``solve/`` the Python API over the core, ``data/`` measured walking and fitting,
 ``report/`` figures, ``cli/`` the commands.
+
+Importing the package is light (no numpy, no numba): the names below are imported on first
+use, so a command can install its signal and pipe handling before the heavy imports
+(:mod:`rollerwalk.cli.common`).
 """
+
+import importlib
 
 __version__ = "0.1.0"
 
@@ -16,19 +22,28 @@ from .core.cache import configure as _configure_numba_cache
 
 _configure_numba_cache()
 
-from .core.outcomes import Outcome  # noqa: E402
-from .model.parameters import ModelParameters, ParameterError  # noqa: E402
-from .solve.gait import Gait, HalfCycle, simulate, solve  # noqa: E402
-from .solve.trajectory import Trajectory  # noqa: E402
+#: Public name -> the module that defines it (imported on first access).
+_EXPORTS = {
+    "Gait": ".solve.gait",
+    "HalfCycle": ".solve.gait",
+    "ModelParameters": ".model.parameters",
+    "Outcome": ".core.outcomes",
+    "ParameterError": ".model.parameters",
+    "Trajectory": ".solve.trajectory",
+    "simulate": ".solve.gait",
+    "solve": ".solve.gait",
+}
 
-__all__ = [
-    "Gait",
-    "HalfCycle",
-    "ModelParameters",
-    "Outcome",
-    "ParameterError",
-    "Trajectory",
-    "__version__",
-    "simulate",
-    "solve",
-]
+__all__ = sorted([*_EXPORTS, "__version__"])
+
+
+def __getattr__(name):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'rollerwalk' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted({*globals(), *_EXPORTS})

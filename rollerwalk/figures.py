@@ -1,8 +1,6 @@
 """``python -m rollerwalk.figures``: the command line of :mod:`rollerwalk.cli.figures`."""
 
-from .cli.figures import main
-
 if __name__ == "__main__":
-    from .cli.common import exit_cli
+    from .cli.common import run_module
 
-    exit_cli(main())
+    run_module("figures")

@@ -1,8 +1,13 @@
-"""``python -m rollerwalk.shoot``: the command line of :mod:`rollerwalk.cli.shoot`."""
+"""``python -m rollerwalk.shoot`` and the ``rollerwalk-shoot`` script: the command line of
+:mod:`rollerwalk.cli.shoot`."""
 
-from .cli.shoot import main
+
+def run() -> None:
+    """Console-script entry point (``rollerwalk-shoot``)."""
+    from .cli.common import run_module
+
+    run_module("shoot")
+
 
 if __name__ == "__main__":
-    from .cli.common import exit_cli
-
-    exit_cli(main())
+    run()

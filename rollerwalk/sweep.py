@@ -1,8 +1,6 @@
 """``python -m rollerwalk.sweep``: the command line of :mod:`rollerwalk.cli.sweep`."""
 
-from .cli.sweep import main
-
 if __name__ == "__main__":
-    from .cli.common import exit_cli
+    from .cli.common import run_module
 
-    exit_cli(main())
+    run_module("sweep")

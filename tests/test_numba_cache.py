@@ -404,3 +404,42 @@ def test_a_first_run_says_it_compiles(tmp_path):
         cwd=ROOT,
     )
     assert warm.returncode == 0 and not warm.stderr
+
+
+FULL_DISK_PROBE = """
+import errno, sys
+import rollerwalk  # installs the cache handling (numba not imported yet)
+from numba.core import caching
+
+def full_disk(self, path):  # every cache write fails as on a full disk
+    raise OSError(errno.ENOSPC, "No space left on device")
+
+caching.IndexDataCacheFile._open_for_write = full_disk
+sys.path.insert(0, sys.argv[1])
+import kernels
+print(kernels.twice(21), kernels.halve(3.0))
+"""
+
+
+def test_a_full_disk_under_the_cache_runs_uncached_with_one_notice(tmp_path):
+    """Saving a compiled kernel fails with ENOSPC (injected at numba's file writes): the run
+    goes on, compiling without saving, and says so once, instead of an OSError traceback."""
+    (tmp_path / "kernels.py").write_text(
+        "from numba import njit\n\n\n@njit(cache=True)\ndef twice(x):\n    return 2 * x\n\n\n"
+        "@njit(cache=True)\ndef halve(x):\n    return x / 2\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    out = subprocess.run(
+        [sys.executable, "-c", FULL_DISK_PROBE, str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+        cwd=ROOT,
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["42", "1.5"]
+    notices = [line for line in out.stderr.splitlines() if "cannot save compiled kernels" in line]
+    assert len(notices) == 1 and "No space left on device" in notices[0], out.stderr
+    assert "Traceback" not in out.stderr
+    assert not list((tmp_path / "cache").rglob("*.nbc"))

@@ -6,7 +6,8 @@ numba compiles the kernels on first use, once per version of the compiled source
 on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
 command does that work up front, saying what it is doing, instead of inside the first solve
 (on a terminal, a stage's line names the function numba is compiling as it goes); ``make run``
-runs it before the paper's gait.  Exit status 0.
+runs it before the paper's gait.  Exit status 0, or 130 when interrupted (Ctrl-C: one line;
+what was compiled is kept).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import shutil
 import sys
 import time
 
-from .common import Parser, exit_cli
+from .common import EXIT_INTERRUPTED, Parser, run_command
 
 
 def _stages():
@@ -102,12 +103,20 @@ def main(argv=None, prog: str = "rollerwalk compile") -> int:
         began = time.perf_counter()
         line = f"{prog}: [{number}/{len(stages)}] {what} ..."
         print(line, end="", file=sys.stderr, flush=True)
-        if sys.stderr.isatty():
-            with _compiling_ticker(line, sys.stderr):
+        try:
+            if sys.stderr.isatty():
+                with _compiling_ticker(line, sys.stderr):
+                    call()
+                print(f"\r{line}\033[K", end="", file=sys.stderr)
+            else:
                 call()
-            print(f"\r{line}\033[K", end="", file=sys.stderr)
-        else:
-            call()
+        except KeyboardInterrupt:  # the stage's line ends, numba's stack is not shown
+            print(
+                f" interrupted; the kernels compiled so far are cached: run {prog} again to finish",
+                file=sys.stderr,
+                flush=True,
+            )
+            return EXIT_INTERRUPTED
         print(f" {time.perf_counter() - began:.1f} s", file=sys.stderr, flush=True)
     print(
         f"{prog}: every kernel is compiled ({time.perf_counter() - start:.0f} s); cached in "
@@ -118,4 +127,4 @@ def main(argv=None, prog: str = "rollerwalk compile") -> int:
 
 
 if __name__ == "__main__":
-    exit_cli(main())
+    run_command(main, "python -m rollerwalk.cli.compile")

@@ -7,28 +7,35 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import Parser, exit_cli
+from .common import Parser, run_command, writable_output
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.figures") -> int:
     parser = Parser(prog=prog, description=__doc__)
-    parser.add_argument("--out", type=Path, default=Path("figures"), help="figure folder")
+    parser.add_argument("--out", default="figures", help="figure folder")
     parser.add_argument("--workers", type=int, default=None, help="processes for the map")
-    parser.add_argument(
-        "--results", type=Path, default=Path("docs/results.md"), help="summary document to write"
-    )
+    parser.add_argument("--results", default="docs/results.md", help="summary document to write")
     args = parser.parse_args(argv)
-    if args.workers is not None and args.workers < 1:
-        parser.error("--workers must be >= 1")
+    from ..model.parameters import ParameterError
+
+    try:  # every argument, before the minutes of work
+        if args.workers is not None and args.workers < 1:
+            raise ParameterError(f"--workers must be >= 1, got {args.workers}")
+        out = Path(args.out)
+        if not args.out.strip() or (out.exists() and not out.is_dir()):
+            raise ParameterError(f"--out {args.out!r}: give a folder (made if missing)")
+        results = writable_output(args.results, (".md",), "--results")
+    except ParameterError as error:
+        parser.error(str(error))
     from ..report.figures import make_figures  # matplotlib: only when there is work
 
     try:
-        make_figures(args.out, args.results, args.workers)
+        make_figures(out, results, args.workers)
     except OSError as error:
         parser.error(f"cannot write output: {error}")
-    print(f"wrote figures to {args.out}/ and {args.results}")
+    print(f"wrote figures to {out}/ and {results}")
     return 0
 
 
 if __name__ == "__main__":
-    exit_cli(main())
+    run_command(main, "python -m rollerwalk.cli.figures")

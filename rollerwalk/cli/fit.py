@@ -10,7 +10,6 @@ input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to re
 from __future__ import annotations
 
 import argparse
-import os
 import signal
 import sys
 from pathlib import Path
@@ -20,24 +19,7 @@ from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
 from ..model.parameters import ParameterError
-from .common import Parser, exit_cli, strict_json
-
-#: Image formats the figure can be written in (matplotlib's, by extension).
-FIGURE_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff")
-
-
-def writable_output(path: Path, suffixes, option: str) -> None:
-    """Refuse, before any long work, an output that could not be written."""
-    if path.suffix.lower() not in suffixes:
-        raise ParameterError(
-            f"{option} {path}: unknown file type {path.suffix or '(none)'!r} "
-            f"(use {', '.join(suffixes)})"
-        )
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise ParameterError(f"{option} {path}: the folder {folder} does not exist")
-    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
-        raise ParameterError(f"{option} {path}: not writable")
+from .common import FIGURE_FORMATS, Parser, exit_cli, strict_json, writable_output
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:

@@ -3,7 +3,9 @@
     python -m rollerwalk.shoot --radius 0.3 --stiffness 22000 --angle 25.25 --speed 1.35
     python -m rollerwalk.shoot --gait run --radius 0 --stiffness 20000 --angle 22 --speed 5
 
-Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input.
+Exit status: 0 gait found, 1 no limit cycle (the reason is printed), 2 bad input (one line,
+before any work: e.g. a speed beyond a Froude number of 100, an output path that is a folder,
+empty, of an unknown type or not writable), 130 interrupted, 141 stdout closed.
 """
 
 from __future__ import annotations
@@ -12,8 +14,17 @@ import argparse
 import sys
 
 from ..model import paper
-from ..model.parameters import ModelParameters, ParameterError
-from .common import EXIT_NO_GAIT, EXIT_OK, EXIT_USAGE, Parser, exit_cli, number, strict_json
+from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from .common import (
+    EXIT_NO_GAIT,
+    EXIT_OK,
+    EXIT_USAGE,
+    FIGURE_FORMATS,
+    Parser,
+    number,
+    strict_json,
+    writable_output,
+)
 
 PAPER_PREFERRED = dict(
     radius=paper.RADIUS,
@@ -110,7 +121,7 @@ def format_table(result: dict) -> str:
 def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
-    try:
+    try:  # every argument, before any work or write
         params = ModelParameters(
             radius=args.radius,
             stiffness=args.stiffness,
@@ -120,11 +131,15 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
             gravity=args.gravity,
             retraction=args.retraction,
         )
-        from ..solve.gait import solve
-
-        gait = solve(params, args.speed, rtol=args.rtol, gait=args.gait)
+        check_speed(args.speed, params)
+        check_rtol(args.rtol)
+        csv = None if args.csv is None else writable_output(args.csv, (".csv",), "--csv")
+        plot = None if args.plot is None else writable_output(args.plot, FIGURE_FORMATS, "--plot")
     except ParameterError as error:
         parser.error(str(error))
+    from ..solve.gait import solve
+
+    gait = solve(params, args.speed, rtol=args.rtol, gait=args.gait)
     result = gait.to_dict()
     if args.json:
         print(strict_json(result))
@@ -135,12 +150,12 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
             print(f"error: no limit cycle: {gait.failure_message}", file=sys.stderr)
         return EXIT_NO_GAIT
     try:
-        if args.csv:
-            gait.half.trajectory.to_csv(args.csv)
-        if args.plot:
+        if csv:
+            gait.half.trajectory.to_csv(csv)
+        if plot:
             from ..report.plotting import gait_figure
 
-            gait_figure(gait).savefig(args.plot, dpi=120)
+            gait_figure(gait).savefig(plot, dpi=120, format=plot.suffix[1:].lower())
     except OSError as error:
         print(f"{parser.prog}: error: cannot write output: {error}", file=sys.stderr)
         return EXIT_USAGE
@@ -148,4 +163,6 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
 
 
 if __name__ == "__main__":
-    exit_cli(main())
+    from .common import run_command
+
+    run_command(main, "python -m rollerwalk.shoot")

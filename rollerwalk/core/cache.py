@@ -17,12 +17,14 @@ stderr).  A ``NUMBA_CACHE_DIR`` chosen by the user is left alone.
 
 The cache heals itself: a damaged or unreadable entry (a truncated or garbage ``.nbi`` index or
 ``.nbc`` data file) is discarded with one warning line and the function is compiled again,
-instead of failing every later run (:func:`install_self_healing`).
+instead of failing every later run, and a cache that cannot be written (a full disk) is
+skipped for the rest of the run with one notice (:func:`install_self_healing`).
 """
 
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import os
 import shutil
 import sys
@@ -80,8 +82,9 @@ def _remove_older(base: Path, keep: str) -> None:
 
 def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | None:
     """Point numba at the cache directory of the current sources; return it (None when the
-    user chose ``NUMBA_CACHE_DIR``).  Installs the self-healing cache loader either way."""
-    install_self_healing()
+    user chose ``NUMBA_CACHE_DIR``).  Installs the self-healing cache loader either way, when
+    numba's caching module is imported (so that importing rollerwalk does not import numba)."""
+    _when_imported("numba.core.caching", install_self_healing)
     if os.environ.get("NUMBA_CACHE_DIR"):
         _announce_first_compile(Path(os.environ["NUMBA_CACHE_DIR"]))
         return None
@@ -97,12 +100,9 @@ def configure(package: Path = PACKAGE, generated: Path | None = None) -> str | N
     cache_dir = _usable(base / digest)
     _announce_first_compile(Path(cache_dir))
     os.environ["NUMBA_CACHE_DIR"] = cache_dir
-    try:  # numba may already be imported by the caller: update its live config too
-        from numba.core import config
-
+    config = sys.modules.get("numba.core.config")
+    if config is not None:  # numba already imported by the caller: update its live config too
         config.CACHE_DIR = cache_dir
-    except ImportError:  # pragma: no cover - numba is a hard dependency
-        pass
     return cache_dir
 
 
@@ -143,9 +143,44 @@ def _discard(path: str, error: BaseException) -> None:
         )
 
 
+def _when_imported(name: str, callback) -> None:
+    """Call ``callback()`` now if module ``name`` is imported, else right after its import."""
+    if name in sys.modules:
+        callback()
+        return
+    if any(getattr(finder, "module", None) == name for finder in sys.meta_path):
+        return
+
+    class AfterImport:  # a meta path finder (importlib.abc would cost an import)
+        module = name
+
+        def find_spec(self, fullname, path=None, target=None):
+            if fullname != name:
+                return None
+            sys.meta_path.remove(self)
+            spec = importlib.util.find_spec(fullname)
+            execute = spec.loader.exec_module
+
+            def exec_module(module):
+                execute(module)
+                callback()
+
+            spec.loader.exec_module = exec_module
+            return spec
+
+    sys.meta_path.insert(0, AfterImport())
+
+
+#: Set when saving a compiled kernel failed (a full disk, a cache folder gone read-only): the
+#: rest of the run compiles without saving, said once.
+_uncached = False
+
+
 def install_self_healing() -> None:
     """Make numba treat a damaged cache entry as a cache miss (discarded, then recompiled and
-    saved anew) instead of raising UnpicklingError / EOFError on every later run."""
+    saved anew) instead of raising UnpicklingError / EOFError on every later run, and a cache
+    that cannot be written (ENOSPC, EACCES, EROFS) as no cache: the run goes on uncached with
+    one notice instead of an OSError traceback."""
     try:
         from numba.core import caching
     except ImportError:  # pragma: no cover - numba is a hard dependency
@@ -154,6 +189,7 @@ def install_self_healing() -> None:
     if getattr(files, "_rollerwalk_heals", False):
         return
     load_index, load_data, load_overload = files._load_index, files._load_data, cache._load_overload
+    save_overload = cache._save_overload
 
     def _load_index(self):
         try:
@@ -178,11 +214,22 @@ def install_self_healing() -> None:
             _discard(self._cache_file._index_path, error)
             return None
 
-    files._load_index, files._load_data, cache._load_overload = (
-        _load_index,
-        _load_data,
-        _load_overload,
-    )
+    def _save_overload(self, sig, data):
+        global _uncached
+        if _uncached:
+            return
+        try:
+            save_overload(self, sig, data)
+        except OSError as error:
+            _uncached = True
+            print(
+                f"rollerwalk: cannot save compiled kernels in {self._cache_path} "
+                f"({error.strerror or error}); running uncached (compiled again next run)",
+                file=sys.stderr,
+            )
+
+    files._load_index, files._load_data = _load_index, _load_data
+    cache._load_overload, cache._save_overload = _load_overload, _save_overload
     files._rollerwalk_heals = True
 
 

@@ -99,13 +99,66 @@ class ModelParameters:
         return p
 
 
-def check_speed(speed) -> float:
-    """A walking speed in m/s: finite and > 0."""
+#: Largest Froude number v^2 / (g H) a gait is solved at: 10 sqrt(g H) = 31 m/s at the default
+#: 1 m and 9.81 m/s^2, 2.5 times the fastest human sprint (12.4 m/s, Froude ~16).  Beyond it
+#: no start simulates and each solve spends seconds to minutes finding that out.
+MAX_FROUDE = 100.0
+
+
+def check_params(params, name: str = "params") -> ModelParameters:
+    """``params`` must be a :class:`ModelParameters`."""
+    if not isinstance(params, ModelParameters):
+        raise ParameterError(f"{name} must be a ModelParameters, got {params!r}")
+    return params
+
+
+def check_speed(speed, params: ModelParameters | None = None) -> float:
+    """A walking speed in m/s: finite and > 0 and, given the ``params`` it is walked with,
+    physically plausible (Froude number at most :data:`MAX_FROUDE`)."""
     if isinstance(speed, bool) or not isinstance(speed, (int, float, np.floating, np.integer)):
         raise ParameterError(f"speed must be a number, got {speed!r}")
     if not math.isfinite(speed) or speed <= 0:
         raise ParameterError(f"speed must be > 0 m/s, got {speed!r}")
+    if params is not None:
+        limit = math.sqrt(MAX_FROUDE * params.gravity * params.height)
+        if speed > limit:
+            raise ParameterError(
+                f"speed must be at most {limit:.3g} m/s, got {speed!r}: a Froude number "
+                f"v^2 / (g H) above {MAX_FROUDE:g} (g = {params.gravity:g} m/s^2, "
+                f"H = {params.height:g} m) is beyond any walking or running body"
+            )
     return float(speed)
+
+
+def check_count(value, name: str, low: int, high: int) -> int:
+    """An integer option (a count) in [low, high]."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ParameterError(f"{name} must be an integer, got {value!r}")
+    if not low <= value <= high:
+        raise ParameterError(f"{name} must be in [{low}, {high:,}], got {value!r}")
+    return int(value)
+
+
+#: Most trajectory samples one half cycle records (t_max / dt_out; 8 doubles each plus a
+#: phase: ~100 MB).  The default 10 s every 1 ms is 10^4.
+MAX_SAMPLES = 10**6
+
+
+def check_sampling(t_max, dt_out) -> tuple[float, float]:
+    """Simulated-time limit ``t_max`` (s, finite, > 0) and sampling interval ``dt_out`` (s,
+    finite, >= 0; 0: no samples), refused when the sample buffer they size would be absurd."""
+    for name, value in (("t_max", t_max), ("dt_out", dt_out)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+            raise ParameterError(f"{name} must be a number of seconds, got {value!r}")
+        if not math.isfinite(value) or value < 0 or (name == "t_max" and value == 0):
+            sign = ">" if name == "t_max" else ">="
+            raise ParameterError(f"{name} must be finite and {sign} 0 s, got {value!r}")
+    if dt_out > 0 and t_max / dt_out > MAX_SAMPLES:
+        raise ParameterError(
+            f"t_max / dt_out = {t_max:g} s / {dt_out:g} s asks for {t_max / dt_out:.3g} trajectory "
+            f"samples, more than {MAX_SAMPLES:,}: raise dt_out (or pass dt_out=0 for none)"
+        )
+    return float(t_max), float(dt_out)
 
 
 def check_rtol(rtol) -> float:

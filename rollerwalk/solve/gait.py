@@ -30,7 +30,15 @@ from ..core.shooting import (
 )
 from ..generated import layout as lay
 from ..generated.single_support import ss_energy
-from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from ..model.parameters import (
+    ModelParameters,
+    ParameterError,
+    check_count,
+    check_params,
+    check_rtol,
+    check_sampling,
+    check_speed,
+)
 from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
@@ -40,6 +48,8 @@ T_MAX = 10.0
 RESIDUAL_TOL = 1e-9
 #: How many ranked default starts the shooter tries before reporting no limit cycle.
 MAX_STARTS = 12
+#: Most straight-line steps of a :func:`continuation` (each one a warm-started solve).
+MAX_STEPS = 10_000
 #: Gait kinds of a half cycle (derive/layout.py GAITS); ``solve`` also takes "any".
 GAIT_KINDS = lay.GAIT_NAMES
 
@@ -91,7 +101,8 @@ def simulate(
     (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
     rtol = check_rtol(rtol)
     code = gait_code(gait)
-    p = params.to_array()
+    t_max, dt_out = check_sampling(t_max, dt_out)
+    p = check_params(params).to_array()
     x0 = np.zeros(lay.N_SS)  # upright: theta = 0
     x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = float(L), float(theta_dot), float(L_dot)
     ncol = NCOL_FULL if variational else 0
@@ -170,6 +181,10 @@ class _Outputs:
         )
 
 
+class NoGaitError(ValueError):
+    """A measure of a :class:`Gait` that was not found (``converged`` is False)."""
+
+
 @dataclass(frozen=True)
 class Gait:
     """Result of :func:`solve`: a periodic gait, or why none was found (``failure``)."""
@@ -187,21 +202,31 @@ class Gait:
     #: "walk" or "run": the kind found, or the kind searched for when none was found
     kind: str = "walk"
 
+    @property
+    def _half(self) -> HalfCycle:
+        """The gait's half cycle; a clear error when no gait was found."""
+        if self.half is None:
+            raise NoGaitError(
+                f"no gait: none was found at {self.speed_requested} m/s ({self.failure_message}),"
+                " so it has no measures, stance or forces; check Gait.converged first"
+            )
+        return self.half
+
     # --- gait measures (docs/conventions.md) ---
     @property
     def step_length(self) -> float:
         """c2 - c1 in m."""
-        return self.half.step_length
+        return self._half.step_length
 
     @property
     def half_period(self) -> float:
         """t_f in s."""
-        return self.half.half_period
+        return self._half.half_period
 
     @property
     def cadence(self) -> float:
         """Steps per second, 1 / t_f."""
-        return 1.0 / self.half.half_period
+        return 1.0 / self._half.half_period
 
     @property
     def speed(self) -> float:
@@ -211,18 +236,18 @@ class Gait:
     @property
     def double_support_time(self) -> float:
         """Both limbs on the ground, s (0 for a run)."""
-        return max(self.half.liftoff_time - self.half.touchdown_time, 0.0)
+        return max(self._half.liftoff_time - self._half.touchdown_time, 0.0)
 
     @property
     def flight_time(self) -> float:
         """Both limbs off the ground, s (0 for a walk)."""
-        return max(self.half.touchdown_time - self.half.liftoff_time, 0.0)
+        return max(self._half.touchdown_time - self._half.liftoff_time, 0.0)
 
     @property
     def stance_time(self) -> float:
         """Touchdown to lift-off of one limb (contact time): t_f + double-support time -
         flight time (s)."""
-        return self.half_period + (self.half.liftoff_time - self.half.touchdown_time)
+        return self.half_period + (self._half.liftoff_time - self._half.touchdown_time)
 
     @property
     def duty_factor(self) -> float:
@@ -233,11 +258,11 @@ class Gait:
     @property
     def cop_excursion(self) -> float:
         """Distance the contact point rolls in one stance, R (theta_liftoff + Theta_td), m."""
-        return self.params.radius * (self.half.theta1_liftoff + self._touchdown_angle_rad)
+        return self.params.radius * (self._half.theta1_liftoff + self._touchdown_angle_rad)
 
     @property
     def _touchdown_angle_rad(self) -> float:
-        return math.radians(self.params.angle) - self.params.retraction * self.half.touchdown_time
+        return math.radians(self.params.angle) - self.params.retraction * self._half.touchdown_time
 
     @property
     def touchdown_angle(self) -> float:
@@ -272,15 +297,15 @@ class Gait:
         """One full stance of a limb by periodicity, unsorted: the leading limb 2 from its
         touchdown to the end, then the same stance continued as limb 1 from t = 0 to lift-off.
         Returns the two sample slices and Fx, Fy (N) in that order."""
-        if self.half.trajectory is None:
+        if self._half.trajectory is None:
             raise ValueError(
                 "this gait was solved without samples (dt_out=0): solve with "
                 "dt_out > 0 for its stance and peak forces"
             )
-        data = self.half.trajectory.data
+        data = self._half.trajectory.data
         time = data[:, lay.COL_T]  # in sampling order (non-decreasing: events recur)
-        early = slice(int(time.searchsorted(self.half.touchdown_time, "left")), None)  # t >= t_td
-        late = slice(0, int(time.searchsorted(self.half.liftoff_time, "right")))  # t <= t_lo
+        early = slice(int(time.searchsorted(self._half.touchdown_time, "left")), None)  # t >= t_td
+        late = slice(0, int(time.searchsorted(self._half.liftoff_time, "right")))  # t <= t_lo
         fx = np.concatenate([data[early, lay.COL_FX2], data[late, lay.COL_FX1]])
         fy = np.concatenate([data[early, lay.COL_FY2], data[late, lay.COL_FY1]])
         return early, late, fx, fy
@@ -288,12 +313,12 @@ class Gait:
     def stance(self) -> dict[str, np.ndarray]:
         """One full stance of a limb: time (s) and % stance from its touchdown, Fx, Fy (N) and
         COP (m, from the limb's roller origin)."""
-        data = self.half.trajectory.data
+        data = self._half.trajectory.data
         early, late, fx, fy = self._stance_forces()
         time = np.concatenate(
             [
-                data[early, lay.COL_T] - self.half.touchdown_time,
-                data[late, lay.COL_T] + self.half_period - self.half.touchdown_time,
+                data[early, lay.COL_T] - self._half.touchdown_time,
+                data[late, lay.COL_T] + self.half_period - self._half.touchdown_time,
             ]
         )
         cop = np.concatenate(
@@ -396,8 +421,9 @@ def solve(
             return run
         return walk
     code = gait_code(gait)
-    speed = check_speed(speed)
+    speed = check_speed(speed, check_params(params))
     rtol = check_rtol(rtol)
+    check_sampling(T_MAX, dt_out)
     p = params.to_array()
     start = np.full(2, np.nan) if guess is None else _check_guess(guess)
     grid = (
@@ -405,6 +431,7 @@ def solve(
         if coarse
         else (GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL)
     )
+    max_starts = check_count(max_starts, "max_starts", 1, math.prod(len(a) for a in grid))
     out = _Outputs(dt_out, T_MAX, NCOL_FULL)
     solution = solve_periodic(
         p,
@@ -485,7 +512,9 @@ def continuation(
     """Follow the gait of ``start`` to ``end`` in ``steps`` straight-line parameter steps, each
     warm-started from the last: an independent search that finds gaits a default guess misses,
     and loses the gait where its family ends (the returned Gait then says why)."""
-    found = solve(start, speed, rtol=rtol, gait=gait)
+    steps = check_count(steps, "steps", 1, MAX_STEPS)
+    check_speed(speed, check_params(end, "end"))
+    found = solve(check_params(start, "start"), speed, rtol=rtol, gait=gait)
     if not found.converged:
         return found
     a, b = np.array(_as_vector(start)), np.array(_as_vector(end))
