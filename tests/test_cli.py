@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -151,3 +152,71 @@ def test_compile_names_what_numba_is_compiling_on_a_terminal():
     )
     njit(add_one)(2)  # the listener is gone after the stage
     assert stream.getvalue().count("add_one") == 1
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--plot", "gait"], "--plot gait: unknown file type '(none)'"),  # was gait.png
+        (["--plot", "folder"], "--plot folder: is a folder"),  # was folder.png
+        (["--plot", "gait.xyz"], "unknown file type '.xyz'"),  # was a traceback after the table
+        (["--plot", ""], "--plot: empty path"),  # was ignored
+        (["--csv", ""], "--csv: empty path"),  # was ignored
+        (["--csv", "folder"], "--csv folder: is a folder"),
+        (["--speed", "1e300"], "speed must be at most 31.3 m/s"),  # was minutes of solving
+    ],
+)
+def test_an_output_or_speed_is_refused_before_any_work(tmp_path, args, fragment):
+    """Issue 30, cases 7, 20 and 21: the path written is exactly the one typed, or the command
+    refuses in one line (exit 2) before solving (nothing on stdout) and writes nothing."""
+    (tmp_path / "folder").mkdir()
+    out = subprocess.run(CLI + args, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert out.returncode == 2 and out.stdout == ""
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], out.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder"]
+    assert not list((tmp_path / "folder").iterdir())
+
+
+def test_the_figure_is_written_exactly_where_asked(tmp_path):
+    """An upper-case suffix is still its format; nothing else is written beside it."""
+    out = run("--plot", str(tmp_path / "Gait.SVG"))
+    assert out.returncode == 0, out.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["Gait.SVG"]
+    assert (tmp_path / "Gait.SVG").read_text().lstrip().startswith("<?xml")
+
+
+WARN_THEN_REFUSE = """
+import warnings
+from rollerwalk.cli.common import Parser, run_command
+
+def main():
+    warnings.warn("overflow encountered in square", RuntimeWarning)
+    Parser(prog="probe").error("speed must be at most 31.3 m/s")
+
+run_command(main, "probe")
+"""
+
+
+def test_a_refusal_is_the_only_output(tmp_path):
+    """Case 21: a warning raised by work done before an argument is refused (e.g. numpy's
+    overflow while reading a file with speed 1e300) is not printed ahead of the one line."""
+    synthetic = subprocess.run(
+        [sys.executable, "-W", "always", "-c", WARN_THEN_REFUSE],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert synthetic.returncode == 2
+    assert synthetic.stderr == "probe: error: speed must be at most 31.3 m/s\n"
+    c3d = Path(__file__).resolve().parent.parent / "data/gaitalytics-SI02/treadmill_events.c3d"
+    fit = subprocess.run(
+        [sys.executable, "-m", "rollerwalk", "fit", str(c3d), "--mass", "55", "--speed", "1e300"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
+    assert fit.returncode == 2 and fit.stdout == ""
+    lines = fit.stderr.strip().splitlines()
+    assert len(lines) == 1 and "speed must be at most" in lines[0], fit.stderr

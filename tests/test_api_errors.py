@@ -1,0 +1,92 @@
+"""Python API errors name the argument and say why (issue 30, cases 10 and 19): a request
+that would do nothing, overflow, allocate an absurd buffer, or ask a gait that was not found
+for its measures is refused with a ParameterError / NoGaitError, never a silent wrong answer,
+numba's overflow message or AttributeError on None."""
+
+import math
+
+import pytest
+
+from rollerwalk import ModelParameters, ParameterError, simulate, solve
+from rollerwalk.model.parameters import MAX_FROUDE
+from rollerwalk.solve.gait import NoGaitError, continuation
+
+PREFERRED = ModelParameters()
+
+
+@pytest.mark.parametrize(
+    "call, fragment",
+    [
+        (lambda: continuation(PREFERRED, PREFERRED, 1.35, steps=0), "steps must be in [1,"),
+        (lambda: continuation(PREFERRED, PREFERRED, 1.35, steps=2.5), "steps must be an integer"),
+        (lambda: continuation(PREFERRED, "end", 1.35), "end must be a ModelParameters"),
+        (lambda: solve(PREFERRED, 1.35, max_starts=0), "max_starts must be in [1, 420]"),
+        (lambda: solve(PREFERRED, 1.35, max_starts=10**30), "max_starts must be in [1, 420]"),
+        (lambda: solve(PREFERRED, 1.35, max_starts=0, gait="any"), "max_starts must be in"),
+        (
+            lambda: solve(PREFERRED, 1.35, max_starts=50, coarse=True),
+            "max_starts must be in [1, 36]",
+        ),
+        (lambda: solve("not params", 1.35), "params must be a ModelParameters"),
+        (lambda: solve(PREFERRED, 1e300), "speed must be at most 31.3 m/s"),
+        (lambda: solve(PREFERRED, 1.35, dt_out=1e-12), "asks for 1e+13 trajectory samples"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, t_max=math.inf), "t_max must be finite"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, t_max=-1.0), "t_max must be finite and > 0"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, t_max=math.nan), "t_max must be finite"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=math.nan), "dt_out must be finite"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=1e-12), "raise dt_out"),
+        (lambda: simulate("not params", 0.9, 1.3), "params must be a ModelParameters"),
+    ],
+)
+def test_a_bad_argument_is_refused_by_name(call, fragment):
+    with pytest.raises(ParameterError) as refused:
+        call()
+    assert fragment in str(refused.value)
+
+
+def test_the_speed_bound_scales_with_gravity_and_height():
+    """The plausibility bound is a Froude number, v^2 / (g H) <= MAX_FROUDE: a tall body on a
+    heavy planet may go faster, and just below the bound a solve runs (and finds no gait
+    cheaply or a run) instead of being refused."""
+    tall = ModelParameters(height=2.0, gravity=20.0)
+    limit = math.sqrt(MAX_FROUDE * tall.gravity * tall.height)
+    with pytest.raises(ParameterError, match=f"at most {limit:.3g} m/s"):
+        solve(tall, limit * 1.001, gait="run")
+    solve(tall, limit * 0.999, gait="run", max_starts=1)  # not refused
+
+
+def test_smallest_counts_still_work():
+    """steps=1 and max_starts=1 are the bounds, not refused: one continuation step lands on
+    the same gait a direct solve of the end finds (the warm start is the only difference)."""
+    end = ModelParameters(stiffness=23000.0)
+    stepped = continuation(PREFERRED, end, 1.35, steps=1)
+    direct = solve(end, 1.35, max_starts=1)
+    assert stepped.converged and direct.converged
+    assert stepped.step_length == pytest.approx(direct.step_length, rel=1e-8)
+
+
+@pytest.fixture(scope="module")
+def no_gait():
+    gait = solve(ModelParameters(stiffness=15000.0, angle=20.0), 1.0)
+    assert not gait.converged and gait.half is None
+    return gait
+
+
+@pytest.mark.parametrize(
+    "ask",
+    [
+        lambda g: g.step_length,
+        lambda g: g.cadence,
+        lambda g: g.stance_time,
+        lambda g: g.cop_excursion,
+        lambda g: g.stance(),
+        lambda g: g.peak_forces_bw(),
+    ],
+)
+def test_a_gait_not_found_has_no_measures_and_says_why(no_gait, ask):
+    with pytest.raises(NoGaitError) as refused:
+        ask(no_gait)
+    message = str(refused.value)
+    assert message.startswith("no gait") and "Gait.converged" in message
+    assert no_gait.failure_message in message
+    assert no_gait.to_dict()["converged"] is False  # the summary still works
