@@ -174,18 +174,23 @@ print(sum(bool(s.cache_hits) for s in used), sum(bool(s.cache_misses) for s in u
 """
 
 
+def _python(script: str, *args, env: dict, cwd=None, check=False, timeout=300):
+    """``python -c script args...`` in a fresh interpreter (output as text)."""
+    return subprocess.run(
+        [sys.executable, "-c", script, *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+        cwd=cwd,
+        check=check,
+    )
+
+
 def _probe(root: Path) -> tuple[int, int, str]:
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
     env["PYTHONPATH"] = str(root)
-    out = subprocess.run(
-        [sys.executable, "-c", CACHE_PROBE],
-        capture_output=True,
-        text=True,
-        timeout=900,
-        env=env,
-        cwd=root,
-        check=True,
-    )
+    out = _python(CACHE_PROBE, env=env, cwd=root, check=True, timeout=900)
     hits, misses, directory = out.stdout.split()
     return int(hits), int(misses), directory
 
@@ -228,14 +233,7 @@ def test_editing_a_core_file_recompiles(tmp_path):
     def probe():
         env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
         env["PYTHONPATH"] = os.pathsep.join([str(tmp_path), str(ROOT)])
-        out = subprocess.run(
-            [sys.executable, "-c", RECOMPILE_PROBE, str(tmp_path)],
-            capture_output=True,
-            text=True,
-            timeout=300,
-            env=env,
-            check=True,
-        )
+        out = _python(RECOMPILE_PROBE, tmp_path, env=env, check=True)
         value, hit, miss, directory = out.stdout.split()
         return float(value), int(hit), int(miss), directory
 
@@ -429,14 +427,7 @@ def test_a_full_disk_under_the_cache_runs_uncached_with_one_notice(tmp_path):
         "@njit(cache=True)\ndef halve(x):\n    return x / 2\n"
     )
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
-    out = subprocess.run(
-        [sys.executable, "-c", FULL_DISK_PROBE, str(tmp_path)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-        cwd=ROOT,
-    )
+    out = _python(FULL_DISK_PROBE, tmp_path, env=env, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["42", "1.5"]
     notices = [line for line in out.stderr.splitlines() if "cannot save compiled kernels" in line]

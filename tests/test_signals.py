@@ -15,10 +15,12 @@ import pytest
 ROLLERWALK = [sys.executable, "-m", "rollerwalk"]
 
 
-def _interrupt(command, after, env=None, wait_for: bytes | None = None, timeout=120.0):
+def _interrupt(command, after, env=None, wait_for: bytes | None = None, timeout=120.0, cwd=None):
     """Run ``command``, send SIGINT ``after`` s after it started (or after ``wait_for`` has
     appeared on its stderr), and return (status, stderr)."""
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
+    process = subprocess.Popen(
+        command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=cwd
+    )
     try:
         err = b""
         if wait_for is not None:
@@ -39,16 +41,35 @@ def _interrupt(command, after, env=None, wait_for: bytes | None = None, timeout=
             process.wait()
 
 
-@pytest.mark.parametrize("after", [0.25, 0.6, 1.0])
-def test_ctrl_c_while_a_command_starts_is_one_line(after):
+ROOT = Path(__file__).resolve().parent.parent
+STARTS = {
+    "shoot": [],
+    "sweep": ["--stiffness", "20000:24000:3", "--angle", "24:26:3", "--no-progress"],
+    "fit": [
+        str(ROOT / "data/gaitalytics-SI02/treadmill_events.c3d"),
+        "--mass",
+        "55.3",
+        "--speed",
+        "1.08",
+    ],
+}
+
+
+@pytest.mark.parametrize(
+    "command, after",
+    [("shoot", 0.25), ("shoot", 0.6), ("shoot", 1.0), ("sweep", 0.6), ("fit", 0.6)],
+)
+def test_ctrl_c_while_a_command_starts_is_one_line(command, after, tmp_path):
     """Case 17: the first second of a run is its imports (numpy, numba, the cached kernels);
     Ctrl-C there used to print the traceback of whatever was being imported."""
-    status, err = _interrupt([*ROLLERWALK, "shoot"], after)
+    args = STARTS[command] + (["--out", str(tmp_path / "map.csv")] if command == "sweep" else [])
+    status, err = _interrupt([*ROLLERWALK, command, *args], after, cwd=tmp_path)
     if status == 0:  # a warm start on a fast machine finished first: nothing to check
         pytest.skip("the command ended before the signal")
     assert status == 130, err
     assert "Traceback" not in err
-    assert err.strip().splitlines()[-1] == "rollerwalk shoot: interrupted"
+    assert err.strip().splitlines()[-1].startswith(f"rollerwalk {command}: ")
+    assert "interrupted" in err.strip().splitlines()[-1]
 
 
 def test_ctrl_c_during_rollerwalk_compile_is_one_line(tmp_path):
