@@ -1,6 +1,6 @@
 """``python -m rollerwalk.figures``: the command line of :mod:`rollerwalk.cli.figures`."""
 
 if __name__ == "__main__":
-    from .cli.common import run_module
+    from .cli.process import run_module
 
     run_module("figures")

@@ -4,7 +4,7 @@
 
 def run() -> None:
     """Console-script entry point (``rollerwalk-shoot``)."""
-    from .cli.common import run_module
+    from .cli.process import run_module
 
     run_module("shoot")
 

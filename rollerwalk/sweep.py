@@ -1,6 +1,6 @@
 """``python -m rollerwalk.sweep``: the command line of :mod:`rollerwalk.cli.sweep`."""
 
 if __name__ == "__main__":
-    from .cli.common import run_module
+    from .cli.process import run_module
 
     run_module("sweep")

@@ -96,9 +96,11 @@ def test_no_limit_cycle_exits_1_with_reason():
 
 
 def test_unwritable_output_path_is_reported(tmp_path):
+    """Refused before the solve (nothing on stdout), in one line naming the folder."""
     out = run("--csv", str(tmp_path / "missing-dir" / "x.csv"))
-    assert out.returncode == 2 and "cannot write output" in out.stderr
-    assert "Traceback" not in out.stderr
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.count("\n") == 1 and "the folder" in out.stderr
+    assert "missing-dir does not exist" in out.stderr
 
 
 def test_json_of_a_failed_start_is_strict_json():
@@ -188,7 +190,8 @@ def test_the_figure_is_written_exactly_where_asked(tmp_path):
 
 WARN_THEN_REFUSE = """
 import warnings
-from rollerwalk.cli.common import Parser, run_command
+from rollerwalk.cli.common import Parser
+from rollerwalk.cli.process import run_command
 
 def main():
     warnings.warn("overflow encountered in square", RuntimeWarning)
@@ -220,3 +223,25 @@ def test_a_refusal_is_the_only_output(tmp_path):
     assert fit.returncode == 2 and fit.stdout == ""
     lines = fit.stderr.strip().splitlines()
     assert len(lines) == 1 and "speed must be at most" in lines[0], fit.stderr
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--results="], "--results: empty path"),  # was ".": minutes of work, then an error
+        (["--out="], "--out '': give a folder"),  # was the current folder
+        (["--results", "summary.txt"], "unknown file type '.txt' (use .md)"),
+        (["--workers", "0"], "--workers must be >= 1"),
+    ],
+)
+def test_figures_refuses_a_bad_output_before_any_work(tmp_path, args, fragment):
+    out = subprocess.run(
+        [sys.executable, "-m", "rollerwalk", "figures", *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.count("\n") == 1 and fragment in out.stderr
+    assert not list(tmp_path.iterdir())

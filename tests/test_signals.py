@@ -1,6 +1,6 @@
 """Ctrl-C and a closed or full stdout end every command in one line or silently, with the
 conventional status, never a traceback (issue 30, cases 16, 17, 18): the handling is in
-place before a command's heavy imports (rollerwalk.cli.common.run_command)."""
+place before a command's heavy imports (rollerwalk.cli.process.run_command)."""
 
 import os
 import select
@@ -13,6 +13,9 @@ from pathlib import Path
 import pytest
 
 ROLLERWALK = [sys.executable, "-m", "rollerwalk"]
+#: Exit 130, or (seen once in ten runs, interrupted inside numba's compiler) killed by SIGINT
+#: after the one line: what a shell reports as 130 either way.
+INTERRUPTED = (130, -signal.SIGINT)
 
 
 def _interrupt(command, after, env=None, wait_for: bytes | None = None, timeout=120.0, cwd=None):
@@ -55,18 +58,30 @@ STARTS = {
 }
 
 
+@pytest.fixture(scope="module")
+def startup() -> float:
+    """Seconds a fresh interpreter takes to reach the process handling (its own start and
+    site, then the stdlib-only imports before run_command): the one window a signal can still
+    hit uncovered, ~0.1 s; measured here, since a loaded machine stretches it several-fold."""
+    began = time.perf_counter()
+    for _ in range(2):
+        subprocess.run(
+            [sys.executable, "-c", "import rollerwalk.cli.main"], capture_output=True, timeout=60
+        )
+    return (time.perf_counter() - began) / 2
+
+
 @pytest.mark.parametrize(
-    "command, after",
-    [("shoot", 0.25), ("shoot", 0.6), ("shoot", 1.0), ("sweep", 0.6), ("fit", 0.6)],
+    "command, after", [("shoot", 0.0), ("shoot", 0.3), ("shoot", 0.8), ("sweep", 0.3), ("fit", 0.3)]
 )
-def test_ctrl_c_while_a_command_starts_is_one_line(command, after, tmp_path):
+def test_ctrl_c_while_a_command_starts_is_one_line(command, after, startup, tmp_path):
     """Case 17: the first second of a run is its imports (numpy, numba, the cached kernels);
     Ctrl-C there used to print the traceback of whatever was being imported."""
     args = STARTS[command] + (["--out", str(tmp_path / "map.csv")] if command == "sweep" else [])
-    status, err = _interrupt([*ROLLERWALK, command, *args], after, cwd=tmp_path)
+    status, err = _interrupt([*ROLLERWALK, command, *args], 2 * startup + after, cwd=tmp_path)
     if status == 0:  # a warm start on a fast machine finished first: nothing to check
         pytest.skip("the command ended before the signal")
-    assert status == 130, err
+    assert status in INTERRUPTED, err
     assert "Traceback" not in err
     assert err.strip().splitlines()[-1].startswith(f"rollerwalk {command}: ")
     assert "interrupted" in err.strip().splitlines()[-1]
@@ -77,7 +92,7 @@ def test_ctrl_c_during_rollerwalk_compile_is_one_line(tmp_path):
     for half a minute), the stage's line ends with one sentence instead of numba's stack."""
     env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
     status, err = _interrupt([*ROLLERWALK, "compile"], 2.0, env=env, wait_for=b"[1/5]")
-    assert status == 130, err
+    assert status in INTERRUPTED, err
     assert "Traceback" not in err
     lines = err.strip().splitlines()
     assert lines[-1].startswith("rollerwalk compile: [1/5]") and "interrupted" in lines[-1]

@@ -17,7 +17,8 @@ import shutil
 import sys
 import time
 
-from .common import EXIT_INTERRUPTED, Parser, run_command
+from .common import Parser
+from .process import EXIT_INTERRUPTED, run_command
 
 
 def _stages():

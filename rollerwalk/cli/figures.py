@@ -7,7 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import Parser, run_command, writable_output
+from .common import Parser, writable_output
+from .process import run_command
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.figures") -> int:

@@ -10,7 +10,7 @@ import importlib
 import sys
 
 from .. import __version__
-from .common import EXIT_USAGE, run_command
+from .process import EXIT_USAGE, run_command
 
 #: Subcommand -> (module of rollerwalk.cli, one-line description).
 COMMANDS = {
@@ -57,7 +57,7 @@ def main(argv=None) -> int:
 
 def run() -> None:
     """Console-script entry point: :func:`main` under the process handling of
-    :func:`~rollerwalk.cli.common.run_command` (this module and the package import only the
+    :func:`~rollerwalk.cli.process.run_command` (this module and the package import only the
     standard library, so that handling is in place before a command's heavy imports)."""
     command = sys.argv[1] if len(sys.argv) > 1 and sys.argv[1] in COMMANDS else None
     run_command(main, "rollerwalk" + (f" {command}" if command else ""))

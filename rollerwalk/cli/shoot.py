@@ -163,6 +163,6 @@ def main(argv=None, prog: str = "python -m rollerwalk.shoot") -> int:
 
 
 if __name__ == "__main__":
-    from .common import run_command
+    from .process import run_command
 
     run_command(main, "python -m rollerwalk.shoot")
