@@ -11,7 +11,7 @@ parameters, ``solve/`` the Python API over the core, ``data/`` measured walking 
 
 Importing the package is light (no numpy, no numba): the names below are imported on first
 use, so a command can install its signal and pipe handling before the heavy imports
-(:mod:`rollerwalk.cli.common`).
+(:mod:`rollerwalk.cli.process`).
 """
 
 import importlib
@@ -29,9 +29,11 @@ _EXPORTS = {
     "ModelParameters": ".model.parameters",
     "Outcome": ".core.outcomes",
     "ParameterError": ".model.parameters",
+    "Stride": ".solve.stride",
     "Trajectory": ".solve.trajectory",
     "simulate": ".solve.gait",
     "solve": ".solve.gait",
+    "solve_stride": ".solve.stride",
 }
 
 __all__ = sorted([*_EXPORTS, "__version__"])
