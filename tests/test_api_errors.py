@@ -36,6 +36,7 @@ PREFERRED = ModelParameters()
         (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=math.nan), "dt_out must be finite"),
         (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=1e-12), "raise dt_out"),
         (lambda: simulate("not params", 0.9, 1.3), "params must be a ModelParameters"),
+        (lambda: ModelParameters(stiffness=1e12), "above 1e+05: a leg that stiff is rigid"),
     ],
 )
 def test_a_bad_argument_is_refused_by_name(call, fragment):
@@ -53,6 +54,19 @@ def test_the_speed_bound_scales_with_gravity_and_height():
     with pytest.raises(ParameterError, match=f"at most {limit:.3g} m/s"):
         solve(tall, limit * 1.001, gait="run")
     solve(tall, limit * 0.999, gait="run", max_starts=1)  # not refused
+
+
+def test_the_stiffness_bound_is_dimensionless():
+    """K H / (M g) <= MAX_RELATIVE_STIFFNESS (issue 30 case 20: K = 1e12 N/m took 13-16 s per
+    solve): a heavier body may have a stiffer leg, and just below the bound the parameters are
+    accepted."""
+    from rollerwalk.model.parameters import MAX_RELATIVE_STIFFNESS
+
+    heavy = dict(mass=200.0, height=1.0, gravity=9.81)
+    limit = MAX_RELATIVE_STIFFNESS * 200.0 * 9.81
+    ModelParameters(stiffness=0.999 * limit, **heavy)
+    with pytest.raises(ParameterError, match="rigid"):
+        ModelParameters(stiffness=1.001 * limit, **heavy)
 
 
 def test_smallest_counts_still_work():

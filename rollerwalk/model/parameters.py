@@ -22,6 +22,11 @@ class ParameterError(ValueError):
 _DEFAULTS = dict(zip(lay.PARAM_NAMES, lay.PARAM_DEFAULTS))
 
 
+#: Largest dimensionless stiffness K H / (M g) accepted (people walk at ~20-50; 1e5 is 7.8e7 N/m
+#: for 80 kg and 1 m, whose stance oscillation of ~6 ms still takes ~10^3 steps per half cycle).
+MAX_RELATIVE_STIFFNESS = 1e5
+
+
 @dataclass(frozen=True)
 class ModelParameters:
     """Roller-foot spring-mass walker.
@@ -60,6 +65,13 @@ class ModelParameters:
         for name, unit in positive.items():
             if getattr(self, name) <= 0:
                 raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)!r}")
+        relative = self.stiffness * self.height / (self.mass * self.gravity)
+        if relative > MAX_RELATIVE_STIFFNESS:
+            raise ParameterError(
+                f"stiffness {self.stiffness:g} N/m is K H / (M g) = {relative:.3g}, above "
+                f"{MAX_RELATIVE_STIFFNESS:g}: a leg that stiff is rigid (its stance oscillation "
+                "would need millions of integration steps per half cycle)"
+            )
         if self.radius < 0:
             raise ParameterError(f"radius must be >= 0 m, got {self.radius!r}")
         if self.radius >= self.height:
