@@ -1,15 +1,19 @@
 """What every command line shares: a parser that reports a user mistake in one line (exit 2),
-number parsing, exit codes, and an exit that skips the interpreter's final collection."""
+number and output-path checks, and strict JSON.  The process around a command (Ctrl-C, a
+closed stdout, the exit codes) is :mod:`rollerwalk.cli.process`."""
 
 from __future__ import annotations
 
 import argparse
-import gc
 import json
 import math
-import sys
+import os
+from pathlib import Path
 
-EXIT_OK, EXIT_NO_GAIT, EXIT_USAGE = 0, 1, 2
+from .process import EXIT_NO_GAIT as EXIT_NO_GAIT
+from .process import EXIT_OK as EXIT_OK
+from .process import EXIT_USAGE
+from .process import exit_cli as exit_cli
 
 
 class Parser(argparse.ArgumentParser):
@@ -17,16 +21,6 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
-
-
-def exit_cli(status: int):
-    """sys.exit(status) without the interpreter's last full garbage collection.
-
-    numba's type and target registries stay alive to the end of a run, and the collection
-    over them at interpreter shutdown took ~0.3 s of a ~1 s CLI run here.  Frozen objects are
-    still freed by reference counting; only reference cycles are left to the OS at exit."""
-    gc.freeze()
-    sys.exit(status)
 
 
 def number(text: str) -> float:
@@ -37,6 +31,35 @@ def number(text: str) -> float:
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"must be finite: {text!r}")
     return value
+
+
+#: Image formats a figure can be written in (matplotlib's, by extension).
+FIGURE_FORMATS = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff")
+
+
+def writable_output(path, suffixes, option: str) -> Path:
+    """``path`` (as typed) as the file an output will be written to exactly; refused before
+    any work (a ParameterError naming ``option``) when it is empty, a folder, of a type not in
+    ``suffixes``, or in a folder that is missing or not writable."""
+    from ..model.parameters import ParameterError  # numpy: only once a command runs
+
+    text = os.fspath(path)
+    if not text.strip():
+        raise ParameterError(f"{option}: empty path (give a file name, e.g. out{suffixes[0]})")
+    path = Path(text)
+    if path.is_dir():
+        raise ParameterError(f"{option} {path}: is a folder (give a file name in it)")
+    if path.suffix.lower() not in suffixes:
+        raise ParameterError(
+            f"{option} {path}: unknown file type {path.suffix or '(none)'!r} "
+            f"(use {', '.join(suffixes)})"
+        )
+    folder = path.parent
+    if not folder.is_dir():
+        raise ParameterError(f"{option} {path}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise ParameterError(f"{option} {path}: not writable")
+    return path
 
 
 def strict_json(result: dict) -> str:
