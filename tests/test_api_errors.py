@@ -36,7 +36,7 @@ PREFERRED = ModelParameters()
         (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=math.nan), "dt_out must be finite"),
         (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=1e-12), "raise dt_out"),
         (lambda: simulate("not params", 0.9, 1.3), "params must be a ModelParameters"),
-        (lambda: ModelParameters(stiffness=1e12), "above 1e+05: a leg that stiff is rigid"),
+        (lambda: ModelParameters(stiffness=1e12), "above 100000: a leg that stiff is rigid"),
     ],
 )
 def test_a_bad_argument_is_refused_by_name(call, fragment):
