@@ -4,14 +4,14 @@
         --speed 1.35 --out map.csv
 
 An axis is one value, a comma list, or ``start:stop:count`` (inclusive, evenly spaced).  Rows
-are streamed to the CSV as lines of the grid finish; re-run the same command to resume.
-Exit status: 0 done, 2 bad input.
+are streamed to the CSV as they are solved; re-run the same command to resume.  Every option
+and output is checked before the first byte is written.
+Exit status: 0 done, 2 bad input, 130 / 143 stopped by SIGINT / SIGTERM (finished rows kept).
 """
 
 from __future__ import annotations
 
 import argparse
-import logging
 import sys
 from pathlib import Path
 
@@ -79,13 +79,6 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
 def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
-    if args.scheduler:
-        # a lost cluster is reported in one line; distributed's and asyncio's log records of
-        # its connection teardown (tracebacks included) would only bury it
-        for name in ("distributed", "asyncio"):
-            logging.getLogger(name).setLevel(logging.CRITICAL)
-    out = Path(args.out)
-    table = out.with_suffix(".partial.csv") if out.suffix == ".parquet" else out
     try:
         grid = Grid(
             args.radius,
@@ -103,7 +96,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
             raise ParameterError("--workers must be >= 1")
         run(
             grid,
-            table,
+            Path(args.out),
             workers=args.workers,
             scheduler=args.scheduler,
             progress=not args.no_progress,
@@ -113,16 +106,6 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
         return stop.exit_status
     except (ParameterError, OSError) as error:
         parser.error(str(error))
-    if out.suffix == ".parquet":
-        import pandas as pd
-
-        try:
-            pd.read_csv(table).sort_values("index").to_parquet(out, index=False)
-        except ImportError:
-            parser.error(
-                f"writing Parquet needs pyarrow (pip install pyarrow); the CSV is at {table}"
-            )
-        table.unlink()
     return 0
 
 

@@ -58,18 +58,27 @@ def die_with_parent() -> None:
         os._exit(1)
 
 
-def _worker(function, tasks, results) -> None:
-    """A worker process: apply ``function`` to items from ``tasks`` until the None sentinel."""
+def _results(function, item, streams: bool):
+    """The results of one item: ``function(item)``, or each value it yields if ``streams``."""
+    return function(item) if streams else (function(item),)
+
+
+def _worker(function, tasks, results, streams) -> None:
+    """A worker process: apply ``function`` to items from ``tasks`` until the None sentinel,
+    sending (False, result) for each result and (True, None) when an item is finished."""
     die_with_parent()
     while (item := tasks.get()) is not None:
-        results.put(function(item))
+        for result in _results(function, item, streams):
+            results.put((False, result))
+        results.put((True, None))
 
 
-def forked_map(function, items, workers, caught, name: str):
+def forked_map(function, items, workers, caught, name: str, *, streams: bool = False):
     """Yield ``function(item)`` for every item, in the order they complete, on ``workers``
-    forked processes (default: all cores; one: in this process).  Stops at once when
-    ``caught`` (signals) is non-empty: the processes are killed and whatever they were
-    computing is dropped.  A process that dies is an error naming the ``name`` ("sweep",
+    forked processes (default: all cores; one: in this process); with ``streams``,
+    ``function(item)`` is an iterator and each of its values is yielded as it comes.  Stops at
+    once when ``caught`` (signals) is non-empty: the processes are killed and whatever they
+    were computing is dropped.  A process that dies is an error naming the ``name`` ("sweep",
     "batch") whose finished results the caller kept."""
     if not items:
         return
@@ -78,7 +87,10 @@ def forked_map(function, items, workers, caught, name: str):
         for item in items:
             if caught:
                 return
-            yield function(item)
+            for result in _results(function, item, streams):
+                yield result
+                if caught:
+                    return
         return
     context = get_context("fork")
     tasks, results = context.Queue(), context.Queue()
@@ -87,27 +99,30 @@ def forked_map(function, items, workers, caught, name: str):
     for _ in range(workers):
         tasks.put(None)
     processes = [
-        context.Process(target=_worker, args=(function, tasks, results), daemon=True)
+        context.Process(target=_worker, args=(function, tasks, results, streams), daemon=True)
         for _ in range(workers)
     ]
     for process in processes:
         process.start()
     try:
-        for _ in items:
-            while True:
-                if caught:
-                    return
-                try:
-                    result = results.get(timeout=POLL_S)
-                    break
-                except queue.Empty:
-                    lost = [p for p in processes if p.exitcode not in (None, 0)]
-                    if lost and not caught:
-                        raise ParameterError(
-                            f"a {name} process died (exit code {lost[0].exitcode}); the rows "
-                            "finished so far are kept: run the same command to resume"
-                        ) from None
-            yield result
+        finished = 0
+        while finished < len(items):
+            if caught:
+                return
+            try:
+                item_done, result = results.get(timeout=POLL_S)
+            except queue.Empty:
+                lost = [p for p in processes if p.exitcode not in (None, 0)]
+                if lost and not caught:
+                    raise ParameterError(
+                        f"a {name} process died (exit code {lost[0].exitcode}); the rows "
+                        "finished so far are kept: run the same command to resume"
+                    ) from None
+                continue
+            if item_done:
+                finished += 1
+            else:
+                yield result
     finally:
         for process in processes:
             if process.is_alive():

@@ -3,9 +3,11 @@
 An axis is one value, a comma list, or ``start:stop:count`` (inclusive, evenly spaced).  The
 grid is cut into *lines* along the last axis that has more than one value; each line is solved
 by continuation (each point warm-started from its converged neighbour, falling back to the
-default guess).  Lines run on all cores (or on a Dask cluster with ``--scheduler``); finished
-rows are appended to the CSV as each line completes, so an interrupted sweep resumes where it
-stopped and never repeats or loses a point.  A point without a gait is a row with its reason.
+default guess).  Lines run on all cores (or on a Dask cluster with ``--scheduler``); rows are
+appended to the CSV as they are solved (at least every CHUNK_S seconds), so an interrupted sweep
+resumes where it stopped, continuing each line from its last row, and never repeats or loses a
+point.  A point without a gait is a row with its reason.  ``.parquet`` output is the finished
+CSV converted (pyarrow, the ``parquet`` extra) and carries the same record.
 """
 
 from __future__ import annotations
@@ -14,7 +16,10 @@ import csv
 import functools
 import io
 import itertools
+import json
+import logging
 import math
+import os
 import re
 import signal
 import sys
@@ -25,9 +30,9 @@ from pathlib import Path
 import numpy as np
 
 from ..generated.layout import GAIT_NAMES
-from ..model.parameters import ModelParameters, ParameterError, check_speed
+from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from .processes import POLL_S, forked_map, interrupts
-from .sweep_file import SweepFile
+from .sweep_file import SweepFile, describe, meta_path
 
 #: Grid axes, in index order (the last one varies fastest).
 AXES = ("radius", "stiffness", "angle", "speed", "retraction")
@@ -92,16 +97,29 @@ class Grid:
 
     def __post_init__(self):
         values = tuple(tuple(float(v) for v in getattr(self, a)) for a in AXES)
-        if any(len(v) == 0 for v in values):
-            raise ParameterError("every axis needs at least one value")
+        for axis, axis_values in zip(AXES, values):
+            if not axis_values:
+                raise ParameterError(f"the {axis} axis needs at least one value")
+            bad = [v for v in axis_values if not math.isfinite(v)]
+            if bad:
+                raise ParameterError(f"every {axis} value must be finite, got {bad[0]!r}")
         size = math.prod(len(v) for v in values)
         if size > MAX_POINTS:
             raise ParameterError(
                 f"the grid has {size:,} points, more than the {MAX_POINTS:,} one sweep takes: "
                 "split it into chunks (one --out each) or coarsen an axis"
             )
+        varying = [(axis, len(v)) for axis, v in zip(AXES, values) if len(v) > 1]
+        if varying and varying[-1][1] > MAX_LINE_POINTS:
+            axis, count = varying[-1]
+            raise ParameterError(
+                f"the {axis} axis has {count:,} values: one continuation line runs them in turn "
+                f"on one core, and the longest one sweep takes is {MAX_LINE_POINTS:,}: split it "
+                "into chunks (one --out each) or coarsen it"
+            )
         if self.gait not in (*GAIT_NAMES, "any"):
             raise ParameterError(f"gait must be walk, run or any, got {self.gait!r}")
+        check_rtol(self.rtol)
         object.__setattr__(self, "axes_values", values)
         for r, k, a, v, w in itertools.product(*({min(x), max(x)} for x in values)):
             self.params(r, k, a, w)  # validates the corners (the domain is a box)
@@ -174,13 +192,21 @@ def _row(index, point, gait) -> dict:
     return row
 
 
-def solve_line(grid: Grid, line: list[int]) -> list[dict]:
-    """Solve one continuation line; returns one row per index, in order."""
+def _carry(grid: Grid, converged: bool, L, theta_dot, kind: str):
+    """What continuation carries to a line's next point: the (L, theta_dot) guess of a
+    converged neighbour (else None) and the kind to search for (a map of either kind follows
+    its neighbour's)."""
+    if not converged:
+        return None, grid.gait
+    return (L, theta_dot), kind if grid.gait == "any" else grid.gait
+
+
+def line_rows(grid: Grid, line: list[int], start=None):
+    """Solve one continuation line, yielding one row per index, in order.  ``start`` is what
+    the point before ``line[0]`` carries (:func:`_carry`; None: the line's beginning)."""
     from .gait import solve
 
-    rows = []
-    guess = None
-    kind = grid.gait
+    guess, kind = start or (None, grid.gait)
     for index in line:
         point = grid.point(index)
         radius, stiffness, angle, speed, retraction = point
@@ -198,26 +224,79 @@ def solve_line(grid: Grid, line: list[int]) -> list[dict]:
                 coarse=True,
                 gait=kind,
             )
-        guess = (gait.initial_L, gait.initial_theta_dot) if gait.converged else None
-        # on a map of either kind, the neighbour's kind is the best guess for the next point
-        kind = gait.kind if gait.converged and grid.gait == "any" else grid.gait
-        rows.append(_row(index, point, gait))
-    return rows
+        guess, kind = _carry(
+            grid, gait.converged, gait.initial_L, gait.initial_theta_dot, gait.kind
+        )
+        yield _row(index, point, gait)
 
 
-def solve_line_csv(grid: Grid, line: list[int]) -> tuple[int, str]:
-    """(number of rows, their CSV lines): what a worker sends back, so that the process
-    writing the file does no per-row work while the workers compute."""
-    text = io.StringIO()
-    rows = solve_line(grid, line)
+def solve_line(grid: Grid, line: list[int], start=None) -> list[dict]:
+    """The rows of :func:`line_rows` as a list."""
+    return list(line_rows(grid, line, start))
+
+
+#: Longest time (s) a worker holds solved rows before sending them to be written.
+CHUNK_S = 0.5
+
+
+def solve_line_csv(grid: Grid, task) -> tuple[int, str]:
+    """Yield (number of rows, their CSV lines) for ``task`` = (line, start), at least every
+    CHUNK_S seconds: what a worker sends back, so that the process writing the file does no
+    per-row work while the workers compute, and a long line reaches the disk as it goes."""
+    text, count, since = io.StringIO(), 0, time.monotonic()
     # every row has every column: a plain writer skips DictWriter's per-row key check
-    csv.writer(text).writerows([row[column] for column in COLUMNS] for row in rows)
-    return len(rows), text.getvalue()
+    writer = csv.writer(text)
+    for row in line_rows(grid, *task):
+        writer.writerow([row[column] for column in COLUMNS])
+        count += 1
+        if time.monotonic() - since >= CHUNK_S:
+            yield count, text.getvalue()
+            text.seek(0)
+            text.truncate()
+            count, since = 0, time.monotonic()
+    if count:
+        yield count, text.getvalue()
 
 
 def _solve_line_remote(args):
-    grid, line = args
-    return solve_line_csv(grid, line)
+    """On a Dask worker: the whole of a task's line as one (count, text)."""
+    grid, task = args
+    chunks = list(solve_line_csv(grid, task))
+    return sum(count for count, _ in chunks), "".join(text for _, text in chunks)
+
+
+def _tasks(grid: Grid, out: Path, done: set[int]) -> list[tuple[list[int], tuple]]:
+    """The runs of unsolved points of every line, each with what its line carries into it
+    from the row before it in ``out`` (so a resumed line continues as an uninterrupted one
+    would, to the bit)."""
+    runs, before = [], []
+    for line in grid.lines():
+        previous, current = None, None
+        for index in line:
+            if index in done:
+                previous, current = index, None
+            elif current is None:
+                current = [index]
+                runs.append(current)
+                before.append(previous)
+            else:
+                current.append(index)
+    wanted = {str(i) for i in before if i is not None}
+    carried = {}  # a converged row's index -> what it carries (others carry nothing)
+    if wanted:
+        with open(out, newline="") as handle:
+            reader = csv.reader(handle)
+            column = {name: k for k, name in enumerate(next(reader))}
+            for fields in reader:
+                if fields and fields[0] in wanted and fields[column["converged"]] == "True":
+                    carried[int(fields[0])] = _carry(
+                        grid,
+                        True,
+                        float(fields[column["L_initial"]]),
+                        float(fields[column["theta_dot_initial"]]),
+                        fields[column["gait"]],
+                    )
+    return [(run, carried.get(i)) for run, i in zip(runs, before)]
 
 
 class SweepInterrupted(Exception):
@@ -244,30 +323,109 @@ def run(
     scheduler: str | None = None,
     progress: bool = True,
 ) -> Path:
-    """Solve every grid point not already in ``out`` (CSV), appending rows as lines finish.
+    """Solve every grid point not already in ``out``, appending rows as they are solved.
 
-    The file is a contract (:mod:`rollerwalk.solve.sweep_file`): a foreign file or a sweep of
-    another grid is refused untouched, and so is a second writer.  SIGINT/SIGTERM stop the
-    sweep within a second or two with every finished row written (:class:`SweepInterrupted`).
+    ``out`` is a CSV, or a ``.parquet`` file (needs pyarrow) written when the sweep is
+    complete from the CSV streamed beside it (``OUT.partial.csv``, removed after).  Every
+    argument, the output's writer and the Dask scheduler are checked before anything is
+    written.  The file is a contract (:mod:`rollerwalk.solve.sweep_file`): a foreign file or a
+    sweep of another grid is refused untouched, and so is a second writer.  SIGINT/SIGTERM
+    stop the sweep within a second or two with every finished row written
+    (:class:`SweepInterrupted`).
     """
-    with SweepFile(out, grid, COLUMNS) as target:
-        todo = [[i for i in line if i not in target.done] for line in grid.lines()]
-        todo = [line for line in todo if line]
-        written = len(target.done)
-        bar = _progress(grid.size, written, progress)
-        try:
-            with interrupts() as caught:
-                for count, text in _execute(grid, todo, workers, scheduler, caught):
-                    target.write(text)
-                    written += count
-                    bar.update(count)
-                    if caught:
-                        break
-        finally:
-            bar.close()
-        if caught:
-            raise SweepInterrupted(caught[0], written, grid.size, Path(out))
-    return Path(out)
+    out = Path(out)
+    if workers is not None and (
+        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+    ):
+        raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
+    parquet = out.suffix.lower() == ".parquet"
+    if parquet and _parquet_is_done(out, grid):
+        return out
+    table = out.with_suffix(".partial.csv") if parquet else out
+    client = _connect(scheduler) if scheduler is not None else None
+    try:
+        with SweepFile(table, grid, COLUMNS) as target:
+            tasks = _tasks(grid, table, target.done)
+            written = len(target.done)
+            bar = _progress(grid.size, written, progress)
+            try:
+                with interrupts() as caught:
+                    for count, text in _execute(grid, tasks, workers, client, caught):
+                        target.write(text)
+                        written += count
+                        bar.update(count)
+                        if caught:
+                            break
+            finally:
+                bar.close()
+            if caught:
+                raise SweepInterrupted(caught[0], written, grid.size, table)
+    finally:
+        if client is not None:
+            client.close()
+    if parquet:
+        _write_parquet(table, out, grid)
+    return out
+
+
+#: The key of a Parquet sweep's record (sweep_file.describe) in the file's schema metadata.
+PARQUET_RECORD = b"rollerwalk sweep"
+
+
+def _parquet_is_done(out: Path, grid: Grid) -> bool:
+    """Before any work: pyarrow is there, and ``out`` is absent (False) or a finished sweep of
+    this grid (True); anything else is refused untouched."""
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise ParameterError(
+            "writing Parquet needs pyarrow: pip install 'rollerwalk[parquet]' (or write a .csv)"
+        ) from None
+    if not out.exists():
+        return False
+    try:
+        metadata = pq.read_schema(out).metadata or {} if out.is_file() else None
+    except (OSError, ValueError, pq.lib.ArrowException):
+        metadata = {}
+    if metadata is None:
+        raise ParameterError(f"{out} exists and is not a regular file; choose another --out")
+    record = metadata.get(PARQUET_RECORD)
+    if record is None:
+        raise ParameterError(
+            f"{out} exists and is not a rollerwalk sweep; it was left untouched: choose another "
+            "--out"
+        )
+    if json.loads(record) != describe(grid, COLUMNS):
+        raise ParameterError(
+            f"{out} holds a finished sweep of another grid or parameters; it was left untouched: "
+            "choose another --out"
+        )
+    return True
+
+
+def _write_parquet(table: Path, out: Path, grid: Grid) -> None:
+    """The finished CSV as ``out`` in grid order, with the sweep's record; then the CSV and
+    its record go."""
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    frame = pd.read_csv(table).sort_values("index", ignore_index=True)
+    arrow = pa.Table.from_pandas(frame, preserve_index=False)
+    record = json.dumps(describe(grid, COLUMNS)).encode()
+    arrow = arrow.replace_schema_metadata({**arrow.schema.metadata, PARQUET_RECORD: record})
+    temporary = out.with_name(out.name + ".tmp")
+    try:
+        pq.write_table(arrow, temporary)
+        os.replace(temporary, out)
+    except OSError as error:
+        temporary.unlink(missing_ok=True)
+        raise ParameterError(
+            f"cannot write {out}: {error.strerror}; the finished sweep is kept in {table}: "
+            "run the same command again"
+        ) from None
+    table.unlink()
+    meta_path(table).unlink(missing_ok=True)
 
 
 def _progress(total, initial, enabled):
@@ -285,78 +443,85 @@ def _progress(total, initial, enabled):
 
 #: Largest grid one sweep takes: its index is held in memory and its table is one file.
 MAX_POINTS = 1_000_000
+#: Longest continuation line (the last varying axis) one sweep takes: its points are solved in
+#: turn on one core (~1-2 ms each here, so ~2-4 min; a line of 10^6 would take ~20-40 min).
+MAX_LINE_POINTS = 100_000
 #: Dask: how long a scheduler may take to answer, and to be without workers, before the
 #: sweep stops with a message (s).
 SCHEDULER_TIMEOUT_S = 5.0
 WORKERLESS_TIMEOUT_S = 30.0
 
 
-def _execute(grid, lines, workers, scheduler, caught):
-    """Yield each line's (row count, CSV text) as it completes: Dask if a scheduler is given,
-    else forked processes (:func:`rollerwalk.solve.processes.forked_map`).  Stops at once when
-    ``caught`` (signals) is non-empty."""
-    if not lines:
+def _execute(grid, tasks, workers, client, caught):
+    """Yield (row count, CSV text) chunks as they are solved: on the Dask ``client`` if there
+    is one, else on forked processes (:func:`rollerwalk.solve.processes.forked_map`).  Stops
+    at once when ``caught`` (signals) is non-empty."""
+    if client is not None:
+        yield from _run_on_cluster(grid, tasks, client, caught)
         return
-    if scheduler:
-        yield from _execute_dask(grid, lines, scheduler, caught)
-        return
-    yield from forked_map(functools.partial(solve_line_csv, grid), lines, workers, caught, "sweep")
+    work = functools.partial(solve_line_csv, grid)
+    yield from forked_map(work, tasks, workers, caught, "sweep", streams=True)
 
 
-def _execute_dask(grid, lines, scheduler, caught):
+def _connect(scheduler: str):
+    """A Dask client of the scheduler at ``scheduler``, checked before anything is written;
+    distributed's own log records (its connection teardown, tracebacks included) are silenced,
+    so that a lost cluster is reported in our one line."""
+    if not isinstance(scheduler, str) or not re.fullmatch(
+        r"(tcp|tls|inproc|ucx)://[^\s/:]+(:\d+)?", scheduler
+    ):
+        raise ParameterError(
+            f"--scheduler {scheduler!r} is not a Dask scheduler address (e.g. tcp://host:8786)"
+        )
     try:
         from dask.distributed import Client
     except ImportError:
         raise ParameterError(
             "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
         ) from None
-    if not re.fullmatch(r"(tcp|tls|inproc|ucx)://[^\s/:]+(:\d+)?", scheduler):
-        raise ParameterError(
-            f"--scheduler {scheduler!r} is not a Dask scheduler address (e.g. tcp://host:8786)"
-        )
-    yield from _run_on_cluster(grid, lines, scheduler, caught, Client)
-
-
-def _run_on_cluster(grid, lines, scheduler, caught, Client):
+    # after the import: distributed sets its loggers' levels from its config when imported
+    for name in ("distributed", "asyncio"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
     try:
-        client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+        return Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
     except (OSError, TimeoutError) as error:
         raise ParameterError(f"no Dask scheduler answers at {scheduler}: {error}") from None
-    try:
-        pending = list(client.map(_solve_line_remote, [(grid, line) for line in lines], pure=False))
-        workerless_since = None
-        while pending:
-            if caught:
-                return
-            done = [future for future in pending if future.done()]
-            if not done:
-                if not client.scheduler_info().get("workers"):
-                    workerless_since = workerless_since or time.monotonic()
-                    if time.monotonic() - workerless_since > WORKERLESS_TIMEOUT_S:
-                        raise ParameterError(
-                            f"the Dask cluster at {scheduler} has had no workers for "
-                            f"{WORKERLESS_TIMEOUT_S:.0f} s; the rows finished so far are kept: "
-                            "start workers and run the same command to resume"
-                        )
-                else:
-                    workerless_since = None
-                time.sleep(POLL_S)
-                continue
-            for future in done:
-                pending.remove(future)
-                try:  # the result lives on a worker: it is lost when every worker is
-                    result = future.result(timeout=WORKERLESS_TIMEOUT_S)
-                except TimeoutError:
+
+
+def _run_on_cluster(grid, tasks, client, caught):
+    scheduler = client.scheduler.address
+    pending = list(client.map(_solve_line_remote, [(grid, task) for task in tasks], pure=False))
+    workerless_since = None
+    while pending:
+        if caught:
+            return
+        done = [future for future in pending if future.done()]
+        if not done:
+            if not client.scheduler_info().get("workers"):
+                workerless_since = workerless_since or time.monotonic()
+                if time.monotonic() - workerless_since > WORKERLESS_TIMEOUT_S:
                     raise ParameterError(
-                        f"the Dask cluster at {scheduler} could not deliver a finished line for "
-                        f"{WORKERLESS_TIMEOUT_S:.0f} s (no workers?); the rows finished so far "
-                        "are kept: start workers and run the same command to resume"
-                    ) from None
-                except Exception as error:
-                    raise ParameterError(
-                        f"a line of the sweep failed on the Dask cluster ({error}); the rows "
-                        "finished so far are kept: run the same command to resume"
-                    ) from None
-                yield result
-    finally:
-        client.close()
+                        f"the Dask cluster at {scheduler} has had no workers for "
+                        f"{WORKERLESS_TIMEOUT_S:.0f} s; the rows finished so far are kept: "
+                        "start workers and run the same command to resume"
+                    )
+            else:
+                workerless_since = None
+            time.sleep(POLL_S)
+            continue
+        for future in done:
+            pending.remove(future)
+            try:  # the result lives on a worker: it is lost when every worker is
+                result = future.result(timeout=WORKERLESS_TIMEOUT_S)
+            except TimeoutError:
+                raise ParameterError(
+                    f"the Dask cluster at {scheduler} could not deliver a finished line for "
+                    f"{WORKERLESS_TIMEOUT_S:.0f} s (no workers?); the rows finished so far "
+                    "are kept: start workers and run the same command to resume"
+                ) from None
+            except Exception as error:
+                raise ParameterError(
+                    f"a line of the sweep failed on the Dask cluster ({error}); the rows "
+                    "finished so far are kept: run the same command to resume"
+                ) from None
+            yield result
