@@ -154,3 +154,83 @@ def test_not_a_sweep_table_is_refused(tmp_path):
     )
     assert out.returncode == 2 and "is not a rollerwalk sweep" in out.stderr
     assert bogus.read_text() == "a,b\n1,2\n"
+
+
+def _cli(*args, timeout=120):
+    return subprocess.run(
+        [sys.executable, "-m", "rollerwalk.sweep", "--no-progress", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["--rtol", "1e-20"], "rtol must be a number in [1e-14, 1e-3]"),
+        (["--rtol", "nan"], "rtol must be a number in [1e-14, 1e-3]"),
+        (["--stiffness", "20000,nan"], "every stiffness value must be finite"),
+        (["--speed", "1.2,inf"], "every speed value must be finite"),
+        (["--scheduler", ""], "--scheduler '' is not a Dask scheduler address"),
+    ],
+)
+def test_a_bad_option_is_refused_before_the_first_byte(tmp_path, args, fragment):
+    """Issue 30, cases 13 and 21: one line, no worker traceback, no meta.json or lock left to
+    refuse the corrected command."""
+    out = _cli("--stiffness", "20000,22000", "--out", str(tmp_path / "x.csv"), *args)
+    assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
+    assert fragment in out.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_corrected_command_runs_after_a_refused_rtol(tmp_path):
+    target = str(tmp_path / "x.csv")
+    assert _cli("--stiffness", "20000,22000", "--rtol", "1e-20", "--out", target).returncode == 2
+    fixed = _cli("--stiffness", "20000,22000", "--rtol", "1e-9", "--out", target)
+    assert fixed.returncode == 0, fixed.stderr
+    assert len(pd.read_csv(target)) == 2
+
+
+def test_parquet_sweep_end_to_end(tmp_path):
+    """Issue 30, case 22: the Parquet table holds the rows of the CSV sweep, in grid order,
+    alone in its folder; a re-run is a no-op, another grid or a foreign file is refused."""
+    grid = ["--stiffness", "20000,22000", "--angle", "5,25.25"]
+    target = tmp_path / "atlas.parquet"
+    out = _cli(*grid, "--out", str(target))
+    assert out.returncode == 0, out.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["atlas.parquet"]
+    table = pd.read_parquet(target)
+    csv_dir = tmp_path.parent / f"{tmp_path.name}-csv"
+    csv_dir.mkdir()
+    assert _cli(*grid, "--out", str(csv_dir / "atlas.csv")).returncode == 0
+    reference = _table(csv_dir / "atlas.csv")
+    assert list(table["index"]) == [0, 1, 2, 3] and list(table.columns) == list(COLUMNS)
+    assert table["converged"].tolist() == reference["converged"].tolist() == [False, True] * 2
+    numeric = [c for c in COLUMNS if reference[c].dtype.kind == "f"]
+    np.testing.assert_array_equal(table[numeric].to_numpy(), reference[numeric].to_numpy())
+    assert table["failure"].fillna("").tolist() == reference["failure"].fillna("").tolist()
+
+    before = target.read_bytes()
+    assert _cli(*grid, "--out", str(target)).returncode == 0
+    other = _cli("--stiffness", "20000", "--out", str(target))
+    assert other.returncode == 2 and "another grid" in other.stderr
+    assert target.read_bytes() == before
+    foreign = tmp_path / "notes.parquet"
+    foreign.write_bytes(b"PAR1 not ours")
+    refused = _cli("--out", str(foreign))
+    assert refused.returncode == 2 and "not a rollerwalk sweep" in refused.stderr
+    assert foreign.read_bytes() == b"PAR1 not ours"
+
+
+def test_parquet_without_pyarrow_is_refused_before_any_work(tmp_path, monkeypatch, capsys):
+    from rollerwalk.cli.sweep import main
+
+    monkeypatch.setitem(sys.modules, "pyarrow", None)  # as if it were not installed
+    monkeypatch.setitem(sys.modules, "pyarrow.parquet", None)
+    with pytest.raises(SystemExit) as stop:
+        main(["--no-progress", "--stiffness", "20000,22000", "--out", str(tmp_path / "a.parquet")])
+    assert stop.value.code == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "pip install 'rollerwalk[parquet]'" in error
+    assert list(tmp_path.iterdir()) == []

@@ -249,9 +249,13 @@ def _free_port():
 
 
 @pytest.mark.slow
-def test_a_dask_cluster_that_loses_every_worker_is_reported(tmp_path):
-    """A scheduler and one worker (no nanny) on loopback; the worker is killed mid-sweep: the
-    sweep stops within the 30 s limit with one line instead of waiting for ever."""
+@pytest.mark.parametrize(
+    "victim, fragment", [("worker", "no workers"), ("scheduler", "failed on the Dask cluster")]
+)
+def test_a_dask_cluster_that_loses_every_worker_is_reported(tmp_path, victim, fragment):
+    """A scheduler and one worker (no nanny) on loopback; the worker (or the scheduler) is
+    killed mid-sweep: the sweep stops within the 30 s limit with our one line, none of
+    distributed's log records, instead of waiting for ever."""
     pytest.importorskip("distributed")
     dask = Path(sys.executable).parent / "dask"
     port = _free_port()
@@ -261,7 +265,7 @@ def test_a_dask_cluster_that_loses_every_worker_is_reported(tmp_path):
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
-    worker = None
+    worker = sweep = None
     try:
         time.sleep(2)
         worker = subprocess.Popen(
@@ -273,15 +277,15 @@ def test_a_dask_cluster_that_loses_every_worker_is_reported(tmp_path):
         out = tmp_path / "m.csv"
         sweep = _start(out, "--scheduler", address)
         _wait_rows(out, 1, timeout=120)
-        worker.kill()
+        (worker if victim == "worker" else scheduler).kill()
         start = time.time()
         sweep.wait(timeout=90)
         assert time.time() - start < 45
         stderr = sweep.stderr.read()
-        assert sweep.returncode == 2 and "no workers" in stderr, stderr
-        assert "Traceback" not in stderr
+        assert sweep.returncode == 2 and fragment in stderr, stderr
+        assert stderr.count("\n") == 1, stderr  # ours only: none of distributed's records
     finally:
-        for process in (worker, scheduler):
+        for process in (sweep, worker, scheduler):
             if process is not None:
                 process.kill()
                 process.wait()

@@ -32,7 +32,7 @@ import numpy as np
 from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from .processes import POLL_S, forked_map, interrupts
-from .sweep_file import SweepFile, describe, meta_path
+from .sweep_file import SweepFile, describe, lock_path, meta_path
 
 #: Grid axes, in index order (the last one varies fastest).
 AXES = ("radius", "stiffness", "angle", "speed", "retraction")
@@ -360,11 +360,11 @@ def run(
                 bar.close()
             if caught:
                 raise SweepInterrupted(caught[0], written, grid.size, table)
+            if parquet:  # still under the lock: no other sweep writes the table meanwhile
+                _write_parquet(table, out, grid)
     finally:
         if client is not None:
             client.close()
-    if parquet:
-        _write_parquet(table, out, grid)
     return out
 
 
@@ -376,6 +376,7 @@ def _parquet_is_done(out: Path, grid: Grid) -> bool:
     """Before any work: pyarrow is there, and ``out`` is absent (False) or a finished sweep of
     this grid (True); anything else is refused untouched."""
     try:
+        import pyarrow as pa
         import pyarrow.parquet as pq
     except ImportError:
         raise ParameterError(
@@ -383,12 +384,12 @@ def _parquet_is_done(out: Path, grid: Grid) -> bool:
         ) from None
     if not out.exists():
         return False
-    try:
-        metadata = pq.read_schema(out).metadata or {} if out.is_file() else None
-    except (OSError, ValueError, pq.lib.ArrowException):
-        metadata = {}
-    if metadata is None:
+    if not out.is_file():
         raise ParameterError(f"{out} exists and is not a regular file; choose another --out")
+    try:
+        metadata = pq.read_schema(out).metadata or {}
+    except (OSError, pa.ArrowException):
+        metadata = {}
     record = metadata.get(PARQUET_RECORD)
     if record is None:
         raise ParameterError(
@@ -404,8 +405,8 @@ def _parquet_is_done(out: Path, grid: Grid) -> bool:
 
 
 def _write_parquet(table: Path, out: Path, grid: Grid) -> None:
-    """The finished CSV as ``out`` in grid order, with the sweep's record; then the CSV and
-    its record go."""
+    """The finished CSV as ``out`` in grid order, with the sweep's record; then the CSV, its
+    record and its lock go."""
     import pandas as pd
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -424,8 +425,8 @@ def _write_parquet(table: Path, out: Path, grid: Grid) -> None:
             f"cannot write {out}: {error.strerror}; the finished sweep is kept in {table}: "
             "run the same command again"
         ) from None
-    table.unlink()
-    meta_path(table).unlink(missing_ok=True)
+    for path in (table, meta_path(table), lock_path(table)):
+        path.unlink(missing_ok=True)
 
 
 def _progress(total, initial, enabled):
@@ -479,9 +480,11 @@ def _connect(scheduler: str):
         raise ParameterError(
             "--scheduler needs the dask extra: pip install 'rollerwalk[dask]'"
         ) from None
-    # after the import: distributed sets its loggers' levels from its config when imported
-    for name in ("distributed", "asyncio"):
-        logging.getLogger(name).setLevel(logging.CRITICAL)
+    # after the import, which sets the levels of distributed's loggers from its config: each
+    # one (a child's own level would let its warnings through a quiet parent)
+    for name in ["asyncio", "tornado", *logging.root.manager.loggerDict]:
+        if name.split(".")[0] in ("asyncio", "tornado", "distributed"):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
     try:
         return Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
     except (OSError, TimeoutError) as error:
@@ -520,8 +523,9 @@ def _run_on_cluster(grid, tasks, client, caught):
                     "are kept: start workers and run the same command to resume"
                 ) from None
             except Exception as error:
+                reason = " ".join(str(error).split())  # one line, whatever distributed says
                 raise ParameterError(
-                    f"a line of the sweep failed on the Dask cluster ({error}); the rows "
+                    f"a line of the sweep failed on the Dask cluster ({reason}); the rows "
                     "finished so far are kept: run the same command to resume"
                 ) from None
             yield result
