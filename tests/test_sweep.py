@@ -170,18 +170,18 @@ def _cli(*args, timeout=120):
     [
         (["--rtol", "1e-20"], "rtol must be a number in [1e-14, 1e-3]"),
         (["--rtol", "nan"], "rtol must be a number in [1e-14, 1e-3]"),
-        (["--stiffness", "20000,nan"], "every stiffness value must be finite"),
-        (["--speed", "1.2,inf"], "every speed value must be finite"),
+        (["--stiffness", "20000,nan,22000"], "every stiffness value must be finite"),
+        (["--speed", "1.2,nan,1.4"], "every speed value must be finite"),
         (["--scheduler", ""], "--scheduler '' is not a Dask scheduler address"),
     ],
 )
 def test_a_bad_option_is_refused_before_the_first_byte(tmp_path, args, fragment):
     """Issue 30, cases 13 and 21: one line, no worker traceback, no meta.json or lock left to
     refuse the corrected command."""
-    out = _cli("--stiffness", "20000,22000", "--out", str(tmp_path / "x.csv"), *args)
-    assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
-    assert fragment in out.stderr
-    assert list(tmp_path.iterdir()) == []
+    grid = ["--stiffness", "20000,22000", "--angle", "24,25"]  # two lines: worker processes
+    out = _cli(*grid, "--out", str(tmp_path / "x.csv"), *args)
+    assert out.returncode == 2 and list(tmp_path.iterdir()) == []
+    assert out.stderr.count("\n") == 1 and fragment in out.stderr, out.stderr
 
 
 def test_the_corrected_command_runs_after_a_refused_rtol(tmp_path):
