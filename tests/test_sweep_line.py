@@ -43,6 +43,7 @@ def test_a_resumed_line_continues_as_an_uninterrupted_one_would(tmp_path):
         assert sorted(out.read_text().splitlines()) == sorted(whole.read_text().splitlines())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143), (signal.SIGKILL, -9)]
 )

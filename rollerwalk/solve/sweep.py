@@ -24,6 +24,7 @@ import re
 import signal
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -239,10 +240,11 @@ def solve_line(grid: Grid, line: list[int], start=None) -> list[dict]:
 CHUNK_S = 0.5
 
 
-def solve_line_csv(grid: Grid, task) -> tuple[int, str]:
-    """Yield (number of rows, their CSV lines) for ``task`` = (line, start), at least every
-    CHUNK_S seconds: what a worker sends back, so that the process writing the file does no
-    per-row work while the workers compute, and a long line reaches the disk as it goes."""
+def solve_line_csv(grid: Grid, task) -> Iterator[tuple[int, str]]:
+    """Yield (number of rows, their CSV lines) for ``task`` = (line, start), each time CHUNK_S
+    seconds have passed since the last and at the line's end: what a worker sends back, so
+    that the process writing the file does no per-row work while the workers compute, and a
+    long line reaches the disk as it goes."""
     text, count, since = io.StringIO(), 0, time.monotonic()
     # every row has every column: a plain writer skips DictWriter's per-row key check
     writer = csv.writer(text)
@@ -288,7 +290,11 @@ def _tasks(grid: Grid, out: Path, done: set[int]) -> list[tuple[list[int], tuple
             reader = csv.reader(handle)
             column = {name: k for k, name in enumerate(next(reader))}
             for fields in reader:
-                if fields and fields[0] in wanted and fields[column["converged"]] == "True":
+                if (
+                    len(fields) == len(column)
+                    and fields[0] in wanted
+                    and fields[column["converged"]] == "True"
+                ):
                     carried[int(fields[0])] = _carry(
                         grid,
                         True,
@@ -335,7 +341,7 @@ def run(
     """
     out = Path(out)
     if workers is not None and (
-        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+        isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1
     ):
         raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
     parquet = out.suffix.lower() == ".parquet"
