@@ -173,12 +173,17 @@ def _cli(*args, timeout=120):
         (["--stiffness", "20000,nan,22000"], "every stiffness value must be finite"),
         (["--speed", "1.2,nan,1.4"], "every speed value must be finite"),
         (["--scheduler", ""], "--scheduler '' is not a Dask scheduler address"),
+        (["--out", ""], "--out: empty path"),
+        (["--out", "{tmp}"], "is a folder"),
+        (["--out", "{tmp}/map.txt"], "unknown file type '.txt' (use .csv, .parquet)"),
+        (["--out", "{tmp}/missing/map.csv"], "does not exist"),
     ],
 )
 def test_a_bad_option_is_refused_before_the_first_byte(tmp_path, args, fragment):
-    """Issue 30, cases 13 and 21: one line, no worker traceback, no meta.json or lock left to
-    refuse the corrected command."""
+    """Issue 30, cases 13, 21 and 22: one line, no worker traceback, no meta.json or lock left
+    to refuse the corrected command."""
     grid = ["--stiffness", "20000,22000", "--angle", "24,25"]  # two lines: worker processes
+    args = [arg.format(tmp=tmp_path) for arg in args]
     out = _cli(*grid, "--out", str(tmp_path / "x.csv"), *args)
     assert out.returncode == 2 and list(tmp_path.iterdir()) == []
     assert out.stderr.count("\n") == 1 and fragment in out.stderr, out.stderr

@@ -13,13 +13,12 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 import numpy as np
 
 from ..model.parameters import ModelParameters, ParameterError
 from ..solve.sweep import MAX_POINTS, Grid, SweepInterrupted, run
-from .common import Parser, exit_cli
+from .common import Parser, exit_cli, writable_output
 
 
 def parse_axis(text: str) -> tuple[float, ...]:
@@ -96,7 +95,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
             raise ParameterError("--workers must be >= 1")
         run(
             grid,
-            Path(args.out),
+            writable_output(args.out, (".csv", ".parquet"), "--out"),
             workers=args.workers,
             scheduler=args.scheduler,
             progress=not args.no_progress,
