@@ -153,7 +153,7 @@ def fit(
     objective = Objective(data, search, cadence_sd, step_sd, method)
     x = objective.refine(objective.start())
     value, gait = objective(x)
-    fx, fy = model_curves(gait)
+    fx, fy = objective.curves(gait)
     names, lower, upper = search.names, search.lower, search.upper
     box_edge = [
         n

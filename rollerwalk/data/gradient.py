@@ -49,9 +49,9 @@ class Linearisation:
         self.value = value
         search, data = objective.search, objective.data
         names = tuple(search.names[k] for k in free)
-        sens = stance_curves(gait, PERCENT, names)
-        unit = np.array([UNITS[n] for n in names])
         bw = gait.params.body_weight
+        sens = stance_curves(gait, PERCENT, names, threshold=data.contact_threshold_bw * bw)
+        unit = np.array([UNITS[n] for n in names])
         self.r = normalised_residuals(data, sens.fx / bw, sens.fy / bw)
         self.jac = np.vstack([sens.d_fx, sens.d_fy]) / (bw * residual_sds(data)[:, None]) * unit
         widths = np.array([objective.cadence_sd, objective.step_sd])

@@ -76,6 +76,10 @@ class GaitData:
     percent: np.ndarray = field(default_factory=lambda: PERCENT.copy())
     #: what the loader assumed: frame, units, plates used, stances kept and why others were not
     notes: tuple[str, ...] = ()
+    #: where the stances were cut (share of body weight): from the vertical force's rise
+    #: through it to its fall through it (CONTACT_THRESHOLD_BW for plate data), 0 for
+    #: touchdown to lift-off; the fit cuts the model's stance the same way
+    contact_threshold_bw: float = 0.0
     #: the kept stances' curves (n, 101; BW) and the step times (s) behind the means, when the
     #: loader saw the stances (not for averaged curves): what the fit's bootstrap resamples
     fx_stances: np.ndarray | None = field(default=None, repr=False)
@@ -113,6 +117,7 @@ class GaitData:
             cop_excursion=self.cop_excursion,
             cop_excursion_sd=self.cop_excursion_sd,
             n_stances=self.n_stances,
+            contact_threshold_bw=self.contact_threshold_bw,
         )
         header = "\n".join(
             [CSV_MAGIC]
@@ -140,7 +145,9 @@ def load_averaged_csv(path) -> GaitData:
     # rollerwalk gait data v1
     # speed = 1.35            (m/s; also cadence, cadence_sd in steps/s, step_length,
     # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
-    # ...                      stance_time_sd, cop_excursion, cop_excursion_sd)
+    # ...                      stance_time_sd, cop_excursion, cop_excursion_sd, and
+    #                          contact_threshold_bw: the BW share where the stances were
+    #                          cut, default 0 = touchdown to lift-off)
     percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
     0,-0.01,0.02,0.05,0.03
     ...
@@ -198,6 +205,7 @@ def load_averaged_csv(path) -> GaitData:
         meta.get("cop_excursion_sd", math.nan),
         int(meta.get("n_stances", 0)),
         str(path),
+        contact_threshold_bw=meta.get("contact_threshold_bw", 0.0),
     )
 
 
@@ -229,6 +237,9 @@ def _check_averaged(path: Path, table: np.ndarray, meta: dict) -> None:
     for key in ("speed", "cadence", "step_length"):
         if meta[key] <= 0:
             raise DataError(f"{path}: header {key} must be > 0, got {meta[key]:g}")
+    threshold = meta.get("contact_threshold_bw", 0.0)
+    if not 0 <= threshold < 0.5:
+        raise DataError(f"{path}: header contact_threshold_bw must be 0-0.5 BW, got {threshold:g}")
     for key in ("cadence_sd", "step_length_sd"):
         if meta[key] < 0 or meta[key] == math.inf:
             raise DataError(
@@ -399,11 +410,14 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         raise DataError(f"{source}: no usable stance found ({why or 'no plate contact'})")
     fx, fy, durations, cop = [], [], [], []
     for k, a, b in stances:
+        first, last = _cut(trial.vertical[k], a, b, CONTACT_THRESHOLD_BW * weight)
+        at = first + PERCENT / 100.0 * (last - first)  # fractional samples
+        near = slice(max(a - 1, 0), b + 1)  # the contact and its neighbours
+        samples = np.arange(len(trial.vertical[k]))[near]
+        fx.append(np.interp(at, samples, trial.forward[k][near]) / weight)
+        fy.append(np.interp(at, samples, trial.vertical[k][near]) / weight)
+        durations.append((last - first) / trial.rate)
         t = np.arange(a, b) / trial.rate
-        pct = 100.0 * (t - t[0]) / (t[-1] - t[0])
-        fx.append(np.interp(PERCENT, pct, trial.forward[k][a:b] / weight))
-        fy.append(np.interp(PERCENT, pct, trial.vertical[k][a:b] / weight))
-        durations.append((b - a) / trial.rate)
         if trial.cop_forward[k] is not None:
             loaded = trial.vertical[k][a:b] > 0.2 * weight
             belt = trial.cop_forward[k][a:b][loaded] + speed * t[loaded]
@@ -431,10 +445,23 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         n_stances=len(stances),
         source=source,
         notes=notes,
+        contact_threshold_bw=CONTACT_THRESHOLD_BW,
         fx_stances=fx,
         fy_stances=fy,
         step_times=step_times,
     )
+
+
+def _cut(vertical: np.ndarray, a: int, b: int, threshold: float) -> tuple[float, float]:
+    """The contact [a, b) (samples above ``threshold``) cut where the vertical force crosses
+    the threshold, linearly interpolated between samples (fractional sample indices; the
+    contact's own first and last samples where the recording starts or ends loaded)."""
+    first, last = float(a), float(b - 1)
+    if a > 0:
+        first = a - (vertical[a] - threshold) / (vertical[a] - vertical[a - 1])
+    if b < len(vertical):
+        last = b - 1 + (vertical[b - 1] - threshold) / (vertical[b - 1] - vertical[b])
+    return first, last
 
 
 def _summary(fx: np.ndarray, fy: np.ndarray, step_times: np.ndarray, speed: float) -> dict:
@@ -490,7 +517,7 @@ def load_c3d(
     if not plates:
         raise DataError(f"{path}: the file has no force plates")
     _check_complete(path, c3d)
-    body_mass = body_mass or _c3d_body_mass(c3d)
+    body_mass = body_mass or _c3d_body_mass(c3d, path)
     if not body_mass:
         raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
     if not speed:
@@ -504,7 +531,7 @@ def load_c3d(
     cops = [np.asarray(p["center_of_pressure"], dtype=float) * position_scale for p in plates]
     # event times count from the start of the recording, samples from the first stored frame
     start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
-    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d)]
+    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d, path)]
     units = f"units: force {force_unit}, position {position_unit}"
     return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units)
 
@@ -572,10 +599,8 @@ def load_mot(
         )
     if not np.all(np.isfinite(table)):
         raise DataError(f"{path}: a value is not a finite number")
-    t = table[:, names.index("time")]
-    if np.any(np.diff(t) <= 0):
-        raise DataError(f"{path}: the time column must increase from row to row")
-    rate = 1.0 / float(np.median(np.diff(t)))
+    rate, rate_notes = sample_rate(path, table[:, names.index("time")], "time")
+    _check_mot_header(path, lines[:end], table.shape, table[:, names.index("time")])
     forces, cops = [], []
     for prefix, columns in plates.items():
         forces.append(np.array([table[:, columns[a]] for a in "xyz"]))
@@ -585,7 +610,75 @@ def load_mot(
             if all(n in names for n in position)
             else None
         )
-    return _oriented(path, rate, forces, cops, [], body_mass, speed, forward, "units: N, m")
+    units = "; ".join(("units: N, m", *rate_notes))
+    return _oriented(path, rate, forces, cops, [], body_mass, speed, forward, units)
+
+
+def _check_mot_header(path: Path, header: list[str], shape: tuple[int, int], t) -> None:
+    """The header's nRows / nColumns and time range (SIMM's ``range t0 t1``), where it states
+    them, against the table read: a file cut short or with rows lost would otherwise be read
+    at a wrong length or rate."""
+    for line in header:
+        name, _, value = line.partition("=")
+        name = name.strip()
+        ranged = re.match(r"^range[=\s]+(\S+)\s+(\S+)\s*$", line.strip(), re.IGNORECASE)
+        if ranged:
+            try:
+                declared = (float(ranged[1]), float(ranged[2]))
+            except ValueError:
+                raise DataError(
+                    f"{path}: header line {line.strip()!r} is not 'range t0 t1'"
+                ) from None
+            step = (t[-1] - t[0]) / max(len(t) - 1, 1)
+            if max(abs(declared[0] - t[0]), abs(declared[1] - t[-1])) > step:
+                raise DataError(
+                    f"{path}: the header's time range {declared[0]:g}-{declared[1]:g} s is not "
+                    f"the table's {t[0]:g}-{t[-1]:g} s (cut short?)"
+                )
+            continue
+        if name.lower() not in ("nrows", "ncolumns"):
+            continue
+        try:
+            declared = int(value)
+        except ValueError:
+            raise DataError(f"{path}: header line {line.strip()!r} is not 'key=integer'") from None
+        rows = name.lower() == "nrows"
+        read = shape[0] if rows else shape[1]
+        if declared != read:
+            raise DataError(
+                f"{path}: the header declares {name}={declared} but the table has {read} "
+                f"{'rows' if rows else 'columns'} (cut short?)"
+            )
+
+
+#: A time column whose samples stray from even spacing by more than this share of a step is
+#: refused (a gap, a repeated block); below it the time was rounded when written.
+TIME_JITTER_SHARE = 0.5
+#: Steps between rows differing by more than this share of the mean step: a rounded column.
+ROUNDED_SHARE = 1e-3
+
+
+def sample_rate(path, t: np.ndarray, column: str) -> tuple[float, tuple[str, ...]]:
+    """The sampling rate (Hz) of a time column from its whole span, (n - 1) / (t_last -
+    t_first), and a note when the times were rounded (the steps between rows then differ,
+    and one step's reciprocal misreads the rate: 588.2 Hz for a 600 Hz file at 3 decimals)."""
+    if np.any(np.diff(t) <= 0):
+        raise DataError(f"{path}: the time column {column} must increase from row to row")
+    step = (t[-1] - t[0]) / (len(t) - 1)
+    stray = float(np.max(np.abs(t - (t[0] + step * np.arange(len(t))))))
+    if stray > TIME_JITTER_SHARE * step:
+        raise DataError(
+            f"{path}: the time column {column} is not evenly sampled (a row lies "
+            f"{stray / step:.2g} steps off even spacing: rows missing or repeated?)"
+        )
+    rate = 1.0 / step
+    steps = np.diff(t)
+    if np.ptp(steps) > ROUNDED_SHARE * step:
+        return rate, (
+            f"time column rounded (steps {steps.min():.6g}-{steps.max():.6g} s): rate "
+            f"{rate:.6g} Hz from the whole time span",
+        )
+    return rate, ()
 
 
 def _check_complete(path: Path, c3d) -> None:
@@ -611,25 +704,55 @@ def _check_complete(path: Path, c3d) -> None:
         )
 
 
-def _c3d_body_mass(c3d) -> float | None:
+def _c3d_body_mass(c3d, path) -> float | None:
+    """The body mass (kg) a C3D's PROCESSING or SUBJECTS group states, None when it states
+    none; a value that is not a positive number is refused naming the parameter."""
     for group in ("PROCESSING", "SUBJECTS"):
         params = c3d["parameters"].get(group, {})
         for key in ("Bodymass", "BODYMASS", "MASS"):
             if key in params:
-                return float(np.ravel(params[key]["value"])[0])
+                value = np.ravel(params[key]["value"])
+                try:
+                    mass = float(value[0])
+                except (IndexError, TypeError, ValueError):
+                    raise DataError(
+                        f"{path}: parameter {group}:{key} = {list(value)[:3]} is not a body "
+                        "mass in kg: give --mass"
+                    ) from None
+                if not (math.isfinite(mass) and mass > 0):
+                    raise DataError(
+                        f"{path}: parameter {group}:{key} = {mass:g} is not a body mass in kg: "
+                        "give --mass"
+                    )
+                return mass
     return None
 
 
-def _c3d_events(c3d) -> list[tuple[float, str, str]]:
+def _c3d_events(c3d, path="") -> list[tuple[float, str, str]]:
+    """(time s, side, "strike" | "off") of a C3D's EVENT group; a group whose LABELS, CONTEXTS
+    and TIMES (2 rows: minutes, seconds) do not fit together is refused naming them."""
     events = c3d["parameters"].get("EVENT", {})
     if "LABELS" not in events:
         return []
-    times = np.asarray(events["TIMES"]["value"])[1]
+    try:
+        times = np.asarray(events["TIMES"]["value"], dtype=float)
+        labels = list(events["LABELS"]["value"])
+        contexts = list(events["CONTEXTS"]["value"])
+    except (KeyError, TypeError, ValueError):
+        raise DataError(
+            f"{path}: parameters EVENT:TIMES / LABELS / CONTEXTS are missing or not numbers "
+            "and names"
+        ) from None
+    if times.ndim != 2 or times.shape[0] != 2 or not times.shape[1] >= len(labels):
+        raise DataError(
+            f"{path}: parameter EVENT:TIMES has shape {times.shape}, not 2 rows (minutes, "
+            f"seconds) of one column per each of the {len(labels)} EVENT:LABELS"
+        )
     out = []
-    for t, label, side in zip(times, events["LABELS"]["value"], events["CONTEXTS"]["value"]):
+    for minutes, t, label, side in zip(times[0], times[1], labels, contexts):
         kind = "strike" if "strike" in label.lower() else "off" if "off" in label.lower() else None
         if kind:
-            out.append((float(t), side.strip().lower(), kind))
+            out.append((float(60.0 * minutes + t), side.strip().lower(), kind))
     return out
 
 
@@ -682,16 +805,14 @@ def load_force_table(
         raise DataError(
             f"{path}: a value in {time}, {forward} or {vertical} is not a finite number"
         )
-    t = data[time]
-    if np.any(np.diff(t) <= 0):
-        raise DataError(f"{path}: the time column {time} must increase from row to row")
-    rate = 1.0 / float(np.median(np.diff(t)))
+    rate, rate_notes = sample_rate(path, data[time], time)
     fy = data[vertical]
     cop = None
     if moment in data:
         with np.errstate(divide="ignore", invalid="ignore"):
             cop = np.where(np.abs(fy) > 1.0, data[moment] / fy, 0.0)
-    return ensemble(_Trial(rate, [data[forward]], [fy], [cop], []), body_mass, speed, str(path))
+    trial = _Trial(rate, [data[forward]], [fy], [cop], [], rate_notes)
+    return ensemble(trial, body_mass, speed, str(path))
 
 
 def load(

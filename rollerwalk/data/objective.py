@@ -25,6 +25,8 @@ from .human import PERCENT, GaitData
 SD_FLOOR_BW = 0.02
 #: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
 FALLBACK_RELATIVE_SD = 0.05
+#: An SD below this share of its value is taken as zero (identical steps), i.e. unmeasured.
+ZERO_SD_SHARE = 1e-9
 #: The search box in dimensionless form, so that it scales with the subject: stiffness
 #: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
 #: the paper's adult range), impact angle in degrees, retraction rate in rad/s.
@@ -73,12 +75,14 @@ class FitInterrupted(Exception):
         super().__init__(f"interrupted by {signal.Signals(signum).name}: no fit")
 
 
-def model_curves(gait) -> tuple[np.ndarray, np.ndarray]:
-    """One limb's Fx, Fy (BW) exactly at PERCENT stance (solve/sensitivity.py)."""
+def model_curves(gait, percent=PERCENT, threshold_bw: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """One limb's Fx, Fy (BW) exactly at ``percent`` stance (solve/sensitivity.py): from
+    touchdown to lift-off, or with ``threshold_bw`` between the vertical force's crossings of
+    that share of body weight, as the data's stances were cut (GaitData.contact_threshold_bw)."""
     from ..solve.sensitivity import stance_curves
 
-    curves = stance_curves(gait, PERCENT)
     bw = gait.params.body_weight
+    curves = stance_curves(gait, percent, threshold=threshold_bw * bw)
     return curves.fx / bw, curves.fy / bw
 
 
@@ -115,15 +119,15 @@ def search_box(mass: float, height: float, gravity: float = 9.81) -> dict:
 
 def constraint_sds(data: GaitData, notes: list[str] | None = None) -> tuple[float, float]:
     """The 1-SD widths of the cadence and step-length constraint (FALLBACK_RELATIVE_SD of the
-    value where the data give no SD, said in ``notes``)."""
+    value where the data give no SD, or a zero one: one stride, identical steps; said in
+    ``notes``)."""
 
     def sd(value, spread, name):
-        if spread and math.isfinite(spread) and spread > 0:
+        if spread and math.isfinite(spread) and spread > ZERO_SD_SHARE * value:
             return spread
         if notes is not None:
-            notes.append(
-                f"{name} SD not measurable from these data: using {100 * FALLBACK_RELATIVE_SD:g} %"
-            )
+            why = "not measurable from these data" if not math.isfinite(spread) else "zero"
+            notes.append(f"{name} SD {why}: using {100 * FALLBACK_RELATIVE_SD:g} %")
         return FALLBACK_RELATIVE_SD * value
 
     return (
@@ -279,9 +283,13 @@ class Objective:
                 if gait.converged:
                     self._last = (gait.initial_L, gait.initial_theta_dot)
                 ok = gait.converged and self.inside(gait.cadence, gait.step_length)
-                result = (cost(self.data, *model_curves(gait)) if ok else math.inf, gait)
+                result = (cost(self.data, *self.curves(gait)) if ok else math.inf, gait)
         self._cache[key] = result
         return result
+
+    def curves(self, gait) -> tuple[np.ndarray, np.ndarray]:
+        """The gait's Fx, Fy (BW) on the data's % stance, cut as the data's stances were."""
+        return model_curves(gait, threshold_bw=self.data.contact_threshold_bw)
 
     def region(self):
         """The grid gaits within 1 SD of the cadence and step length."""

@@ -31,7 +31,6 @@ from .objective import (
     FitError,
     Objective,
     constraint_sds,
-    model_curves,
     normalised_residuals,
 )
 
@@ -91,7 +90,7 @@ def _profile_threshold(objective: Objective, x) -> tuple[float, float]:
     from scipy.stats import f
 
     value, gait = objective(x)
-    e = normalised_residuals(objective.data, *model_curves(gait))
+    e = normalised_residuals(objective.data, *objective.curves(gait))
     n_points = e.size // 2
     pairs = np.concatenate([e[: n_points - 1] * e[1:n_points], e[n_points:-1] * e[n_points + 1 :]])
     rho = float(np.clip(pairs.sum() / max(float(e @ e), 1e-300), 0.0, 0.99))
@@ -226,7 +225,7 @@ def _identifiability(objective: Objective, x, threshold) -> tuple[dict, float] |
             gait = objective(shifted)[1]
             if gait is None or not gait.converged:
                 return None
-            ends.append(normalised_residuals(objective.data, *model_curves(gait)))
+            ends.append(normalised_residuals(objective.data, *objective.curves(gait)))
         columns.append((ends[0] - ends[1]) / (2 * CURVATURE_STEP))
     jacobian = np.array(columns).T  # d residual / d (x / span)
     curvature = jacobian.T @ jacobian / jacobian.shape[0]

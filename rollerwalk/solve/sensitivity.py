@@ -37,6 +37,11 @@ FIELD_SCALE = dict(radius=1.0, stiffness=1.0, angle=math.pi / 180.0, retraction=
 #: A % point this close (s) below the end of the half cycle is taken from the next one's start
 #: (as limb 1 at t = 0): the sensitivity run's T may differ from the gait's by ~rtol.
 END_GUARD = 1e-9
+#: Contact-threshold cut: grid points over the contact that bracket the crossings, Newton
+#: polishing steps at most, and the time (s) to which they are polished.
+CUT_GRID = 201
+CUT_NEWTON = 4
+CUT_TOL = 1e-12
 
 
 @dataclass(frozen=True)
@@ -66,67 +71,85 @@ class StanceCurves:
         return -self.d_half_period / self.half_period**2
 
 
-def _query_times(gait: Gait, percent: np.ndarray):
-    """Times (sorted), their order back to ``percent``, and whether each % point is on limb 2
-    (from touchdown to the end of the half cycle) rather than limb 1 (the next one's start)."""
-    half = gait.half
-    t_td, t_lo, t_end = half.touchdown_time, half.liftoff_time, half.half_period
-    tau = np.asarray(percent, dtype=float) / 100.0 * (t_end + t_lo - t_td)
+def _limb_times(t_td: float, t_end: float, tau: np.ndarray):
+    """Half-cycle times of stance-clock times ``tau`` (s since touchdown) for a half cycle with
+    touchdown at ``t_td`` and end at ``t_end``, sorted, their order back to ``tau``, and
+    whether each is on limb 2 (touchdown to the end of the half cycle) rather than limb 1 (the
+    next one's start)."""
     on_limb2 = tau < t_end - t_td - END_GUARD
     times = np.where(on_limb2, t_td + tau, np.maximum(tau - (t_end - t_td), 0.0))
     order = np.argsort(times, kind="mergesort")
     return times[order], order, on_limb2
 
 
-def stance_curves(
-    gait: Gait, percent: np.ndarray, names=(), *, rtol: float = 1e-10
-) -> StanceCurves:
-    """One stance's Fx, Fy of a converged ``gait`` exactly at ``percent`` (% stance), and
-    with ``names`` (ModelParameters fields among FIELDS) their exact derivatives."""
-    if not gait.converged:
-        raise ValueError("stance curves need a converged gait")
-    unknown = [n for n in names if n not in FIELDS]
-    if unknown:
-        raise ValueError(f"no sensitivity for {unknown}: choose from {', '.join(FIELDS)}")
-    percent = np.asarray(percent, dtype=float)
+@dataclass(frozen=True)
+class _Run:
+    """One re-run half cycle sampled at stance-clock times: the stance limb's Fx, Fy (N), their
+    rates (N/s) and, with parameters, their derivatives with the stance-clock time held fixed
+    (points, 2, npar), and the gait's event-time and step derivatives."""
+
+    fx: np.ndarray
+    fy: np.ndarray
+    rates: np.ndarray  # (points, 2)
+    d_fixed: np.ndarray | None = None
+    du: np.ndarray | None = None
+    d_events: tuple | None = None  # d(t_td, t_lo, T)/dp
+    half_period: float = math.nan
+    step_length: float = math.nan
+    d_step_length: np.ndarray | None = None
+
+
+def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
+    """The half cycle of ``gait`` re-run and sampled at stance-clock times ``tau`` (s)."""
     p = gait.params.to_array()
-    pcols = np.array([FIELDS.index(n) for n in names], dtype=np.int64)
     npar = pcols.size
     n_u = lay.N_UNKNOWNS if npar else 0
     ncol = n_u + npar
     x0 = np.zeros(lay.N_SS)
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
-    times, order, on_limb2 = _query_times(gait, percent)
-    count = times.size
+    count = tau.size
     width = lay.N_DS * (1 + ncol)  # the widest augmented state: rows carry the sensitivities
     rec_t, rec_y = np.empty(count), np.empty((count, width))
     rec_phase, rec_count = np.empty(count, dtype=np.int64), np.zeros(1, dtype=np.int64)
     summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
     phi_final, step_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol)
     time_grad = np.empty((N_EVENT_TIMES, ncol))
-    outcome, _ = half_cycle(
-        x0,
-        p,
-        gait_code(gait.kind),
-        rtol,
-        rtol * ATOL_PER_RTOL,
-        T_MAX,
-        ncol,
-        pcols,
-        0.0,
-        times,
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
-        summary,
-        x_final,
-        phi_final,
-        step_grad,
-        time_grad,
-    )
+    # the seam between limb 2's end and limb 1's start is placed at the gait's event times;
+    # this run's own differ by ~rtol, and a point within that of the end would fall after the
+    # end and never be sampled: then the run is repeated with the seam at its own times
+    seam = (gait.half.touchdown_time, gait.half.half_period)
+    for _ in range(2):
+        times, order, on_limb2 = _limb_times(*seam, tau)
+        rec_count[0] = 0
+        outcome, _ = half_cycle(
+            x0,
+            p,
+            gait_code(gait.kind),
+            rtol,
+            rtol * ATOL_PER_RTOL,
+            T_MAX,
+            ncol,
+            pcols,
+            0.0,
+            times,
+            rec_t,
+            rec_y,
+            rec_phase,
+            rec_count,
+            summary,
+            x_final,
+            phi_final,
+            step_grad,
+            time_grad,
+        )
+        if outcome != lay.OUT_OK or rec_count[0] == count:
+            break
+        seam = (float(summary[lay.SUM_T_TOUCHDOWN]), float(summary[lay.SUM_T_FINAL]))
     if outcome != lay.OUT_OK or rec_count[0] != count:
-        raise ValueError(f"the gait's half cycle could not be re-run: {Outcome(outcome)}")
+        raise ValueError(
+            f"the gait's half cycle could not be re-run: {Outcome(outcome).name}, "
+            f"{rec_count[0]} of {count} samples"
+        )
     du = np.zeros((n_u, npar))
     if npar:
         jac = np.full((lay.N_RESIDUALS, ncol), np.nan)
@@ -140,29 +163,122 @@ def stance_curves(
     limb2 = on_limb2[order]  # per recorded row
 
     def stance_limb(columns, component):
-        """Per % point (in ``percent``'s order): ``component`` (0 Fx, 1 Fy) of the limb in
-        stance there, from the rows' fx1, fy1, fx2, fy2 ``columns``."""
+        """Per point (in ``tau``'s order): ``component`` (0 Fx, 1 Fy) of the limb in stance
+        there, from the rows' fx1, fy1, fx2, fy2 ``columns``."""
         mask = limb2.reshape((-1,) + (1,) * (columns.ndim - 2))
         return np.where(mask, columns[:, 2 + component], columns[:, component])[back]
 
+    rate = np.column_stack([stance_limb(rates, 0), stance_limb(rates, 1)])
     fx, fy = stance_limb(forces, 0), stance_limb(forces, 1)
     if not npar:
-        return StanceCurves(percent, fx, fy)
+        return _Run(fx, fy, rate)
 
     def total(grad):
         return grad[n_u:] + grad[:n_u] @ du
 
     d_td, d_lo, d_end = (total(time_grad[k]) for k in range(N_EVENT_TIMES))
-    share = (percent / 100.0)[:, None]
-    d_contact = d_end + d_lo - d_td
-    # how each % point's time moves: t_td + tau on limb 2, tau - (T - t_td) on limb 1
-    d_when = np.where(on_limb2[:, None], d_td + share * d_contact, share * d_contact - d_end + d_td)
+    # the half-cycle time of a fixed stance-clock time moves with t_td (and, on limb 1, -T)
+    d_time = np.where(on_limb2[:, None], d_td, d_td - d_end)
+    d_fixed = np.stack(
+        [stance_limb(d_forces, c) + rate[:, c : c + 1] * d_time for c in (0, 1)], axis=1
+    )
+    return _Run(
+        fx,
+        fy,
+        rate,
+        d_fixed,
+        du,
+        (d_td, d_lo, d_end),
+        float(summary[lay.SUM_T_FINAL]),
+        float(summary[lay.SUM_STEP_LENGTH]),
+        total(step_grad),
+    )
+
+
+def _crossings(gait: Gait, threshold: float, rtol: float) -> list[float | None]:
+    """Stance-clock times (s) where the stance limb's Fy first rises through and last falls
+    through ``threshold`` (N); None for an end where it is already above it at contact.
+    A grid of CUT_GRID points brackets each, cubic Hermite on force and rate estimates it and
+    Newton steps on re-run samples polish it to CUT_TOL."""
+    contact = gait.stance_time
+    none = np.zeros(0, dtype=np.int64)
+    tau = np.linspace(0.0, contact, CUT_GRID)
+    run = _run(gait, tau, none, rtol)
+    above = run.fy >= threshold
+    if not above.any():
+        raise ValueError(f"the gait's vertical force never reaches the {threshold:g} N cut")
+    first, last = int(np.argmax(above)), int(CUT_GRID - 1 - np.argmax(above[::-1]))
+    ends = []
+    for inside, outside in ((first, first - 1), (last, last + 1)):
+        if outside < 0 or outside >= CUT_GRID:  # above the cut at contact: the event is the end
+            ends.append(None)
+            continue
+        a, b = sorted((inside, outside))
+        ends.append(_hermite_root(tau[a], tau[b], run.fy[[a, b]] - threshold, run.rates[[a, b], 1]))
+    guesses = np.array([e for e in ends if e is not None])
+    for _ in range(CUT_NEWTON):
+        if not guesses.size:
+            break
+        polish = _run(gait, guesses, none, rtol)
+        step = (polish.fy - threshold) / polish.rates[:, 1]
+        guesses = guesses - step
+        if np.all(np.abs(step) <= CUT_TOL):
+            break
+    found = iter(guesses)
+    return [None if e is None else float(next(found)) for e in ends]
+
+
+def _hermite_root(t0, t1, f, df) -> float:
+    """The root in [t0, t1] of the cubic Hermite interpolant of values f and slopes df."""
+    h = t1 - t0
+    # f(s) on s in [0, 1]: Hermite basis in power form
+    c3 = 2 * f[0] - 2 * f[1] + h * (df[0] + df[1])
+    c2 = -3 * f[0] + 3 * f[1] - h * (2 * df[0] + df[1])
+    roots = np.roots([c3, c2, h * df[0], f[0]])
+    real = [r.real for r in roots if abs(r.imag) < 1e-9 and -1e-9 <= r.real <= 1 + 1e-9]
+    s = min(real, key=lambda r: abs(r - 0.5)) if real else f[0] / (f[0] - f[1])
+    return t0 + float(np.clip(s, 0.0, 1.0)) * h
+
+
+def stance_curves(
+    gait: Gait, percent: np.ndarray, names=(), *, rtol: float = 1e-10, threshold: float = 0.0
+) -> StanceCurves:
+    """One stance's Fx, Fy of a converged ``gait`` exactly at ``percent`` (% stance), and
+    with ``names`` (ModelParameters fields among FIELDS) their exact derivatives.  With a
+    ``threshold`` (N), the stance is cut as a force plate's is: from where the vertical force
+    rises through it to where it falls through it, its ends moving with the parameters by
+    d tau / dp = -(dFy/dp) / (dFy/dt) there."""
+    if not gait.converged:
+        raise ValueError("stance curves need a converged gait")
+    unknown = [n for n in names if n not in FIELDS]
+    if unknown:
+        raise ValueError(f"no sensitivity for {unknown}: choose from {', '.join(FIELDS)}")
+    percent = np.asarray(percent, dtype=float)
+    pcols = np.array([FIELDS.index(n) for n in names], dtype=np.int64)
+    share = percent / 100.0
+    cuts = _crossings(gait, threshold, rtol) if threshold > 0 else [None, None]
+    start, end = (edge if cut is None else cut for cut, edge in zip(cuts, (0.0, gait.stance_time)))
+    tau = np.concatenate([[start, end], start + share * (end - start)])
+    run = _run(gait, tau, pcols, rtol)
+    fx, fy = run.fx[2:], run.fy[2:]
+    if not pcols.size:
+        return StanceCurves(percent, fx, fy)
+    d_td, d_lo, d_end = run.d_events
+    # how the cut's ends move on the stance clock: with the events (no cut, or already
+    # loaded there), else where Fy crosses the threshold
+    d_ends = [np.zeros(pcols.size), d_end + d_lo - d_td]
+    for k, cut in enumerate(cuts):
+        if cut is not None:
+            d_ends[k] = -run.d_fixed[k, 1] / run.rates[k, 1]
+    d_tau = d_ends[0] + share[:, None] * (d_ends[1] - d_ends[0])
     scale = np.array([FIELD_SCALE[n] for n in names])
 
     def total_force(component):
-        """d(force at the moving % point)/dp: at its time, plus its rate times the time's move."""
-        rate = stance_limb(rates, component)[:, None]
-        return (stance_limb(d_forces, component) + rate * d_when) * scale
+        """d(force at the moving % point)/dp: at its stance-clock time, plus its rate times
+        that time's move."""
+        return (
+            run.d_fixed[2:, component] + run.rates[2:, component : component + 1] * d_tau
+        ) * scale
 
     return StanceCurves(
         percent,
@@ -171,9 +287,9 @@ def stance_curves(
         tuple(names),
         total_force(0),
         total_force(1),
-        du * scale,
-        float(summary[lay.SUM_T_FINAL]),
+        run.du * scale,
+        run.half_period,
         d_end * scale,
-        float(summary[lay.SUM_STEP_LENGTH]),
-        total(step_grad) * scale,
+        run.step_length,
+        run.d_step_length * scale,
     )
