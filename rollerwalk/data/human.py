@@ -695,7 +695,8 @@ def _check_complete(path: Path, c3d) -> None:
     declared = last - first + 1
     points = np.asarray(c3d["data"]["points"])
     analogs = np.asarray(c3d["data"]["analogs"])
-    per_frame = max(int(c3d["header"]["analogs"]["size"]), 1)
+    rates = c3d["header"]["analogs"]["frame_rate"], c3d["header"]["points"]["frame_rate"]
+    per_frame = max(round(rates[0] / rates[1]), 1)  # analog samples per frame (not "size")
     read = points.shape[-1] if points.size else analogs.shape[-1] // per_frame
     if read < declared:
         raise DataError(

@@ -115,6 +115,7 @@ def write_c3d(path, trial: Trial, *, labels=("Foot Strike", "Foot Off"), mass=No
     frames = trial.forces[0].shape[1] // 10
     c3d["parameters"]["POINT"]["RATE"]["value"] = [points_rate]
     c3d["parameters"]["POINT"]["FRAMES"]["value"] = [frames]
+    c3d["data"]["points"] = np.zeros((4, 0, frames))
     names, channels = [], []
     for k, force in enumerate(trial.forces, start=1):
         names += [f"Force.F{a}{k}" for a in "xyz"] + [f"Moment.M{a}{k}" for a in "xyz"]
@@ -138,15 +139,18 @@ def write_c3d(path, trial: Trial, *, labels=("Foot Strike", "Foot Off"), mass=No
     c3d.add_parameter("FORCE_PLATFORM", "CORNERS", corners)
     c3d.add_parameter("FORCE_PLATFORM", "ORIGIN", np.zeros((3, plates)))
     c3d.add_parameter(
-        "FORCE_PLATFORM", "CHANNEL", np.arange(1, 6 * plates + 1).reshape(plates, 6).T
+        "FORCE_PLATFORM", "CHANNEL", np.arange(1.0, 6 * plates + 1).reshape(plates, 6).T
     )
     c3d.add_parameter("FORCE_PLATFORM", "CAL_MATRIX", np.zeros((6, 6, plates)))
+    for name in ("USED", "TYPE", "ZERO", "CHANNEL"):
+        c3d["parameters"]["FORCE_PLATFORM"][name]["type"] = ezc3d.ezc3d.INT
     strike, off = labels
     events = [(t, side, strike if kind == "strike" else off) for t, side, kind in trial.events]
     c3d.add_parameter("EVENT", "USED", [len(events)])
     c3d.add_parameter("EVENT", "LABELS", [e[2] for e in events])
     c3d.add_parameter("EVENT", "CONTEXTS", [e[1].capitalize() for e in events])
     c3d.add_parameter("EVENT", "TIMES", np.array([[0.0] * len(events), [e[0] for e in events]]))
+    c3d["parameters"]["EVENT"]["USED"]["type"] = ezc3d.ezc3d.INT
     if mass is not None:
         c3d.add_parameter("SUBJECTS", "MASS", [float(mass)])
     c3d.write(str(path))

@@ -1,0 +1,117 @@
+"""What a file says about itself, read right or refused in one line (issue 31, item 3, and
+issue 30, case 14): rates from the whole time span (a rounded time column misread a 600 Hz
+.mot as 588.2 Hz), the .mot header's nRows / time range against its table, and malformed C3D
+parameters (a text body mass, a one-row event table) named instead of a traceback."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from rollerwalk import ModelParameters, solve
+from rollerwalk.data import synthetic
+from rollerwalk.data.human import DataError, load, sample_rate
+
+MASS, SPEED = 80.0, 1.35
+
+
+@pytest.fixture(scope="module")
+def made():
+    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), SPEED)
+    return synthetic.trial(gait, 5, seed=2, rate=600.0)
+
+
+def test_a_rounded_time_column_gives_the_true_rate_and_a_note(made, tmp_path):
+    """600 Hz written with 3 decimals: steps of 1 and 2 ms (their median's reciprocal was
+    588.2 Hz); the span gives 600 Hz, the notes say the column was rounded, and the ensemble
+    is that of the unrounded file."""
+    exact, rounded = tmp_path / "exact.mot", tmp_path / "rounded.mot"
+    synthetic.write_mot(exact, made)
+    synthetic.write_mot(rounded, made, decimals=3)
+    t = np.round(made.time, 3)
+    assert 1.0 / np.median(np.diff(t)) != pytest.approx(600.0, rel=1e-2)  # the old reading
+    rate, notes = sample_rate("x", t, "time")
+    assert rate == pytest.approx(600.0, rel=1e-6)
+    assert notes and notes[0].startswith("time column rounded")
+    want, got = load(exact, MASS, SPEED), load(rounded, MASS, SPEED)
+    assert not any("rounded" in n for n in want.notes)
+    assert any("time column rounded" in n for n in got.notes)
+    np.testing.assert_allclose(got.fy_mean, want.fy_mean, atol=1e-6)
+    assert got.cadence == pytest.approx(want.cadence, rel=1e-6)
+
+
+def _edited_mot(tmp_path, made, edit):
+    path = tmp_path / "edited.mot"
+    synthetic.write_mot(path, made)
+    path.write_text(edit(path.read_text()))
+    return path
+
+
+@pytest.mark.parametrize(
+    "edit, fragment",
+    [
+        (lambda text: text.replace("nRows=", "nRows=1"), "declares nRows="),
+        (lambda text: text.replace("nColumns=", "nColumns=9"), "declares nColumns="),
+        (lambda text: text.replace("endheader", "range 0 99.0\nendheader"), "time range"),
+        (lambda text: text.replace("nRows=", "nRows=x"), "is not 'key=integer'"),
+    ],
+)
+def test_a_mot_header_that_contradicts_its_table_is_refused(made, tmp_path, edit, fragment):
+    with pytest.raises(DataError, match=fragment):
+        load(_edited_mot(tmp_path, made, edit), MASS, SPEED)
+
+
+def test_a_time_column_with_a_gap_is_refused(made, tmp_path):
+    def drop_rows(text):
+        lines = text.splitlines()
+        return "\n".join(lines[:50] + lines[60:]).replace(
+            f"nRows={len(made.time)}", f"nRows={len(made.time) - 10}"
+        )
+
+    with pytest.raises(DataError, match="not evenly sampled"):
+        load(_edited_mot(tmp_path, made, drop_rows), MASS, SPEED)
+
+
+def _cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "rollerwalk.fit", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
+def _rewritten_c3d(tmp_path, made, change):
+    """A synthetic C3D whose parameters ``change`` edits (on ezc3d's read of the file)."""
+    ezc3d = pytest.importorskip("ezc3d")
+    path = tmp_path / "trial.c3d"
+    synthetic.write_c3d(path, made)
+    c3d = ezc3d.c3d(str(path))
+    change(c3d)
+    c3d.write(str(path))
+    return path
+
+
+def _text_mass(c3d):
+    c3d.add_parameter("SUBJECTS", "MASS", "heavy")
+
+
+def _one_row_events(c3d):
+    times = np.asarray(c3d["parameters"]["EVENT"]["TIMES"]["value"])
+    c3d["parameters"]["EVENT"]["TIMES"]["value"] = times[1:]
+
+
+@pytest.mark.parametrize(
+    "change, more, fragment",
+    [
+        (_text_mass, [], "SUBJECTS:MASS"),
+        (_one_row_events, ["--mass", MASS], "EVENT:TIMES has shape"),
+    ],
+)
+def test_malformed_c3d_parameters_are_one_line_errors(made, tmp_path, change, more, fragment):
+    path = _rewritten_c3d(tmp_path, made, change)
+    out = _cli(path, "--speed", SPEED, "--plot", tmp_path / "f.png", *more)
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], lines
