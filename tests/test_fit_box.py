@@ -73,3 +73,18 @@ def test_a_fit_on_the_constraint_edge_says_so():
     assert "cadence" in result.constraint_edge
     assert any("constraint, not the forces, decides" in note for note in result.notes)
     assert result.to_dict()["on_constraint_edge"] == ["cadence"]
+
+
+def test_a_body_height_given_as_the_leg_length_is_flagged():
+    """--height 1.803 (a body height) for a 1 m leg: the box scales by 1 / H, so the true K
+    (22 kN/m, K H / (M g) = 28 at H = 1 m) lies past its top; the fit says the H is longer
+    than a leg and where it sits in the dimensionless box."""
+    data = synthetic(ModelParameters(radius=0.3, stiffness=22000, angle=25.25), 1.35, seed=1)
+    result = fit(data, height=1.803, intervals=False, workers=1)
+    assert any(n.startswith("H = 1.803 m is longer than a human leg") for n in result.notes)
+    assert "stiffness" in result.box_edge
+    edge = next(n for n in result.notes if n.startswith("K H / (M g) = "))
+    assert "at H = 1.803 m: check that H is this subject's leg length" in edge
+    dimensionless = result.params.stiffness * 1.803 / (80.0 * 9.81)
+    assert f"K H / (M g) = {dimensionless:.1f}" in edge
+    assert not any("longer than a human leg" in n for n in fit(data, intervals=False).notes)

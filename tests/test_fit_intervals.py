@@ -132,7 +132,7 @@ def c3d_fit():
 
 
 def test_a_trial_with_stances_is_bootstrapped_over_them(c3d_fit):
-    assert c3d_fit.interval_method == "bootstrap over 5 stances, 100 replicates"
+    assert c3d_fit.interval_method == "bootstrap over 5 stances, 100 replicates (SE x t, 4 dof)"
     for name, value in (("stiffness", c3d_fit.params.stiffness), ("angle", c3d_fit.params.angle)):
         low, high = c3d_fit.intervals[name]
         assert low < high

@@ -10,6 +10,7 @@ input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to re
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import signal
 import sys
@@ -67,6 +68,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     )
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
     add(
+        "--speed-sd",
+        type=float,
+        default=0.0,
+        metavar="M_S",
+        help="the speed's SD (m/s): added to the 95 %% intervals, with its share of each",
+    )
+    add(
         "--forward",
         default=None,
         metavar="±AXIS",
@@ -115,6 +123,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             raise ParameterError(f"--mass must be > 0 kg, got {args.mass}")
         if args.speed is not None and not args.speed > 0:
             raise ParameterError(f"--speed must be > 0 m/s, got {args.speed}")
+        if not (math.isfinite(args.speed_sd) and args.speed_sd >= 0):
+            raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
         if args.grid < 3:
             raise ParameterError("--grid must be >= 3")
         if args.workers is not None and args.workers < 1:
@@ -176,6 +186,7 @@ def _fit_options(args) -> dict:
         intervals=not args.no_intervals,
         bootstrap=args.bootstrap,
         workers=args.workers,
+        speed_sd=args.speed_sd,
     )
 
 

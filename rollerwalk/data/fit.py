@@ -17,6 +17,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -42,6 +43,10 @@ EDGE_SHARE = 0.01
 CONSTRAINT_EDGE = 0.95
 #: The early stance over which heel-strike braking is compared (% stance).
 EARLY_STANCE_PERCENT = 15.0
+#: Longest plausible human leg (m, hip to floor); a longer H is likely a body height, of which
+#: the leg is about LEG_SHARE_OF_HEIGHT (Winter's anthropometry: greater trochanter 0.53 H).
+MAX_LEG_LENGTH = 1.25
+LEG_SHARE_OF_HEIGHT = 0.53
 
 __all__ = ["GRID_POINTS", "FitError", "FitInterrupted", "FitResult", "fit", "model_curves"]
 
@@ -70,6 +75,10 @@ class FitResult:
     #: region's half-length along it (share of the box); None when the forces fix every one
     weak_direction: dict | None = None
     weak_extent: float | None = None
+    #: the speed's SD (m/s) added to the intervals, and each interval's share from it (of its
+    #: squared half-width, 0-1)
+    speed_sd: float = 0.0
+    speed_share: dict | None = None
 
     @property
     def early_fx_error_percent_bw(self) -> float:
@@ -90,6 +99,8 @@ class FitResult:
             interval_method=self.interval_method,
             weak_direction=self.weak_direction,
             weak_extent_of_box=self.weak_extent,
+            speed_sd=self.speed_sd,
+            interval_speed_share=self.speed_share,
             touchdown_angle=self.gait.touchdown_angle,
             mass=self.params.mass,
             height=self.params.height,
@@ -133,15 +144,21 @@ def fit(
     bootstrap: int | None = None,
     seed: int = 0,
     method: str = "gauss-newton",
+    speed_sd: float = 0.0,
 ) -> FitResult:
     """Best (K, Theta[, R][, omega]) for ``data`` within its 1-SD cadence / step-length region
     (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s), with 95 % intervals
     (:mod:`rollerwalk.data.uncertainty`: ``bootstrap`` replicates over the stances where there
-    are >= 3, else the profile of the objective; ``intervals=False`` skips them)."""
+    are >= 3, else the profile of the objective; ``intervals=False`` skips them).  With
+    ``speed_sd`` (m/s), the speed's uncertainty is added to the intervals (refits at the speed
+    +- its SD) and its share of each is reported."""
+    if not (math.isfinite(speed_sd) and speed_sd >= 0):
+        raise ValueError(f"speed_sd must be a finite number >= 0 m/s, got {speed_sd}")
     notes = []
+    if height > MAX_LEG_LENGTH:
+        notes.append(_leg_note(height))
     cadence_sd, step_sd = constraint_sds(data, notes)
-    search = grid_search(
-        data,
+    options = dict(
         radius=radius,
         fit_radius=fit_radius,
         fit_retraction=fit_retraction,
@@ -150,8 +167,7 @@ def fit(
         workers=workers,
         progress=progress,
     )
-    objective = Objective(data, search, cadence_sd, step_sd, method)
-    x = objective.refine(objective.start())
+    search, objective, x = _optimum(data, cadence_sd, step_sd, method, options)
     value, gait = objective(x)
     fx, fy = objective.curves(gait)
     names, lower, upper = search.names, search.lower, search.upper
@@ -173,6 +189,7 @@ def fit(
             f"on the edge of the search box in {', '.join(box_edge)}: the best fit may lie "
             "outside it"
         )
+        notes += _dimensionless_notes(search, x, box_edge, height)
     if constraint_edge:
         notes.append(
             f"on the 1-SD edge of the {' and '.join(constraint_edge)} constraint: that "
@@ -184,6 +201,9 @@ def fit(
             objective, x, bootstrap=bootstrap, seed=seed, progress=progress, workers=workers
         )
         notes += found.notes
+        if speed_sd > 0:
+            found, more = _with_speed(found, data, x, speed_sd, method, search, options)
+            notes += more
     return FitResult(
         data,
         search.params_of(x),
@@ -204,7 +224,66 @@ def fit(
         found.method,
         found.weak_direction,
         found.weak_extent,
+        speed_sd,
+        found.speed_share,
     )
+
+
+def _optimum(data, cadence_sd, step_sd, method, options):
+    """(search, objective, refined optimum) of ``data`` over the grid ``options`` set."""
+    search = grid_search(data, **options)
+    objective = Objective(data, search, cadence_sd, step_sd, method)
+    return search, objective, objective.refine(objective.start())
+
+
+def _with_speed(found, data, x, speed_sd, method, search, options):
+    """``found``'s intervals widened by the speed's uncertainty: the data refitted at the speed
+    +- its SD (step lengths scaled with it), the parameters' change there taken as the SD the
+    speed adds (uncertainty.with_speed); notes when a shifted speed has no fit."""
+    shifted, notes = [], []
+    for sign in (-1.0, 1.0):
+        speed = data.speed + sign * speed_sd
+        moved = data.at_speed(speed)
+        try:
+            shifted.append(_optimum(moved, *constraint_sds(moved), method, options)[2])
+        except FitError as error:
+            notes.append(
+                f"no fit at {speed:g} m/s ({error}): the speed's SD is not in the intervals"
+            )
+            return found, notes
+    return uncertainty.with_speed(found, search, x, shifted), notes
+
+
+def _leg_note(height: float) -> str:
+    return (
+        f"H = {height:g} m is longer than a human leg (at most {MAX_LEG_LENGTH:g} m): the "
+        f"model's H is the leg length, hip to floor, about {LEG_SHARE_OF_HEIGHT:g} of body "
+        f"height ({LEG_SHARE_OF_HEIGHT * height:.2f} m if {height:g} m is a body height)"
+    )
+
+
+def _dimensionless_notes(search, x, box_edge, height: float) -> list[str]:
+    """Where a fit on the box's stiffness or radius edge sits in the box's dimensionless form
+    (K H / (M g), R / H: it scales with H, so a wrong H moves the whole box)."""
+    from .objective import RADIUS_RANGE_OF_HEIGHT, STIFFNESS_RANGE_DIMENSIONLESS
+
+    value = dict(zip(search.names, x))
+    weight_per_height = search.mass * 9.81 / height
+    shown = []
+    if "stiffness" in box_edge:
+        k = search.physical("stiffness", value["stiffness"]) / weight_per_height
+        low, high = STIFFNESS_RANGE_DIMENSIONLESS
+        shown.append(f"K H / (M g) = {k:.1f} (box {low:.1f}-{high:.1f})")
+    if "radius" in box_edge:
+        r = search.physical("radius", value["radius"]) / height
+        low, high = RADIUS_RANGE_OF_HEIGHT
+        shown.append(f"R / H = {r:.2f} (box {low:g}-{high:g})")
+    if not shown:
+        return []
+    return [
+        f"{' and '.join(shown)} at H = {height:g} m: check that H is this subject's leg "
+        "length (hip to floor), not the body height or a default"
+    ]
 
 
 def fit_figure(result: FitResult):
@@ -242,7 +321,8 @@ def fit_figure(result: FitResult):
 def format_report(result: FitResult) -> str:
     d = result.to_dict()
     lines = [
-        f"fit of {d['source']} ({d['n_stances']} stances) at {d['speed']} m/s",
+        f"fit of {d['source']} ({d['n_stances']} stances) at {d['speed']} m/s"
+        + (f" +- {d['speed_sd']:g}" if d["speed_sd"] else ""),
         f"  R = {d['radius']:.3f} m, K = {d['stiffness']:.0f} N/m, Theta = {d['angle']:.2f} deg "
         f"(M = {d['mass']} kg, H = {d['height']} m)"
         + (
@@ -277,4 +357,10 @@ def _interval_lines(result: FitResult) -> list[str]:
         f"{SHOWN[n][0]} {lo:{SHOWN[n][2]}}-{hi:{SHOWN[n][2]}} {SHOWN[n][1]}"
         for n, (lo, hi) in result.intervals.items()
     )
-    return [f"  95 % intervals ({result.interval_method}): {shown}"]
+    lines = [f"  95 % intervals ({result.interval_method}): {shown}"]
+    if result.speed_share:
+        lines.append(
+            "  share of each interval from the speed's SD: "
+            + ", ".join(f"{SHOWN[n][0]} {v:.0%}" for n, v in result.speed_share.items())
+        )
+    return lines

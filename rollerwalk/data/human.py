@@ -103,6 +103,17 @@ class GaitData:
             ),
         )
 
+    def at_speed(self, speed: float) -> GaitData:
+        """The same trial at another walking speed (m/s): cadence and the curves as measured,
+        step lengths (speed x step time) scaled with the speed."""
+        scale = speed / self.speed
+        return dataclasses.replace(
+            self,
+            speed=speed,
+            step_length=self.step_length * scale,
+            step_length_sd=self.step_length_sd * scale,
+        )
+
     def to_csv(self, path) -> None:
         """Write the documented averaged format (see :func:`load_averaged_csv`)."""
         meta = dict(
@@ -130,7 +141,7 @@ class GaitData:
             delimiter=",",
             header=header,
             comments="",
-            fmt="%.6g",
+            fmt="%.10g",
         )
 
 

@@ -25,8 +25,9 @@ from .human import PERCENT, GaitData
 SD_FLOOR_BW = 0.02
 #: Relative SD assumed for cadence or step length when the data cannot give one (< 2 steps).
 FALLBACK_RELATIVE_SD = 0.05
-#: An SD below this share of its value is taken as zero (identical steps), i.e. unmeasured.
-ZERO_SD_SHARE = 1e-9
+#: An SD below this share of its value is taken as zero (identical steps, or steps equal to
+#: within the event clock: 6e-7 steps/s in a Schreiber & Moissenet trial), i.e. unmeasured.
+ZERO_SD_SHARE = 1e-4
 #: The search box in dimensionless form, so that it scales with the subject: stiffness
 #: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
 #: the paper's adult range), impact angle in degrees, retraction rate in rad/s.

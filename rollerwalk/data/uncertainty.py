@@ -3,9 +3,11 @@
 * **Bootstrap over stances** (data with >= MIN_BOOTSTRAP_STANCES stances whose curves the
   loader kept): each replicate resamples the stances and the step times with replacement,
   rebuilds mean +- SD, cadence and step length with their SDs (:meth:`GaitData.resampled`),
-  and is refitted (Nelder-Mead from the fit's optimum, or from the replicate's best grid gait
-  when its own 1-SD constraint excludes that optimum); the interval is the 2.5-97.5 percentile
-  range.  Replicates with no gait inside their constraint are left out and counted.
+  and is refitted (from the fit's optimum, or from the replicate's best grid gait when its own
+  1-SD constraint excludes that optimum); the interval is the optimum +- t(0.975; n - 1)
+  sqrt(n / (n - 1)) times the replicates' SD (n stances: the small-sample correction the
+  plain percentile range lacks).  Replicates with no gait inside their constraint are left out
+  and counted.
 * **Profile of the objective** otherwise (averaged curves): for each parameter, the range over
   which the cost, minimised over the other parameters, stays within the likelihood-ratio
   threshold of least squares with an unknown error scale,
@@ -21,6 +23,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -60,6 +63,7 @@ class Uncertainty:
     notes: list[str]
     weak_direction: dict | None = None
     weak_extent: float | None = None
+    speed_share: dict | None = None  # {name: share of the squared half-width from the speed}
 
 
 def intervals(
@@ -188,27 +192,44 @@ def _bootstrap(
         from tqdm import tqdm
 
         found_rows = tqdm(found_rows, total=replicates, desc="bootstrap", unit="replicate")
-    # percentiles do not depend on the order in which the processes finish
+    # the SD does not depend on the order in which the processes finish
     rows = [row for row in found_rows if row is not None]
     failed = replicates - len(rows)
     if len(rows) < 2:
         raise FitError(f"{failed} of {replicates} bootstrap replicates found no gait")
     rows = np.array(rows)
-    tail = 100 * (1 - LEVEL) / 2
-    found = {
-        name: tuple(
-            float(search.physical(name, v)) for v in np.percentile(rows[:, j], [tail, 100 - tail])
-        )
-        for j, name in enumerate(search.names)
-    }
-    notes = []
+    found, notes = _student_bounds(search, x, rows, data.n_stances)
     if failed:
         notes.append(
             f"{failed} of {replicates} bootstrap replicates found no gait within their 1-SD "
             "constraint and were left out"
         )
-    method = f"bootstrap over {data.n_stances} stances, {len(rows)} replicates"
+    method = (
+        f"bootstrap over {data.n_stances} stances, {len(rows)} replicates "
+        f"(SE x t, {data.n_stances - 1} dof)"
+    )
     return found, method, notes
+
+
+def _student_bounds(search, x, rows, stances: int) -> tuple[dict, list[str]]:
+    """The optimum ``x`` +- t(LEVEL; n - 1) sqrt(n / (n - 1)) times the replicates' SD per
+    parameter (n stances), cut at the search box (said in a note).  The bootstrap's own
+    percentiles treat n stances as the population: their spread is short by sqrt((n - 1) /
+    n) and its quantiles are the normal's, not Student's, so they cover ~75 % at 3 stances
+    and ~89 % at 8 (the coverage study, docs/fitting.md)."""
+    from scipy.stats import t
+
+    n = max(stances, 2)
+    reach = t.ppf(0.5 + LEVEL / 2, n - 1) * math.sqrt(n / (n - 1)) * rows.std(axis=0, ddof=1)
+    found, notes = {}, []
+    for j, name in enumerate(search.names):
+        low, high = x[j] - reach[j], x[j] + reach[j]
+        for end, bound, side in ((low, search.lower[j], "lower"), (high, search.upper[j], "upper")):
+            if (end < bound) if side == "lower" else (end > bound):
+                notes.append(f"the {name} interval's {side} end is the search box edge")
+        low, high = max(low, search.lower[j]), min(high, search.upper[j])
+        found[name] = (float(search.physical(name, low)), float(search.physical(name, high)))
+    return found, notes
 
 
 def _identifiability(objective: Objective, x, threshold) -> tuple[dict, float] | None:
@@ -252,3 +273,23 @@ def _weak_note(direction: dict, reach: float) -> str:
         f"weakly identified: the forces barely change along ({change}) per tenth of the box; "
         f"the 95 % region that way {extent}"
     )
+
+
+def with_speed(found: Uncertainty, search, x, shifted) -> Uncertainty:
+    """``found`` with the speed's uncertainty added: ``shifted`` are the optima (UNITS) refitted
+    at the speed -SD and +SD, so half their difference is the SD the speed gives each
+    parameter (linearised); each interval's half-widths grow to sqrt(w^2 + (z s)^2), z the
+    normal's LEVEL quantile, and ``speed_share`` is (z s)^2 over that."""
+    from scipy.stats import norm
+
+    z = norm.ppf(0.5 + LEVEL / 2)
+    intervals, share = {}, {}
+    for j, name in enumerate(search.names):
+        centre = search.physical(name, x[j])
+        spread = z * abs(search.physical(name, shifted[1][j] - shifted[0][j])) / 2
+        low, high = found.intervals[name]
+        widths = [math.hypot(centre - low, spread), math.hypot(high - centre, spread)]
+        intervals[name] = (float(centre - widths[0]), float(centre + widths[1]))
+        total = (widths[0] ** 2 + widths[1] ** 2) / 2
+        share[name] = float(spread**2 / total) if total > 0 else 0.0
+    return dataclasses.replace(found, intervals=intervals, speed_share=share)
