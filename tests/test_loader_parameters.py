@@ -115,3 +115,33 @@ def test_malformed_c3d_parameters_are_one_line_errors(made, tmp_path, change, mo
     assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], lines
+
+
+def _schreiber_layout(c3d):
+    """The events and subject of Schreiber & Moissenet's files: numbered strikes per side
+    ("Foot Strike1", "Foot Strike2"), foot-offs marked 33 ms after the plate's 5 % BW edge
+    (kinematic events on a 100 Hz clock), and a SUBJECT group of LABELS / VALUES."""
+    events = c3d["parameters"]["EVENT"]
+    labels, sides = list(events["LABELS"]["value"]), list(events["CONTEXTS"]["value"])
+    times = np.asarray(events["TIMES"]["value"], dtype=float)
+    count = {}
+    for k, (label, side) in enumerate(zip(labels, sides)):
+        if label == "Foot Strike":
+            count[side] = count.get(side, 0) + 1
+            labels[k] = f"Foot Strike{count[side]}"
+        else:
+            times[1, k] += 0.033
+    events["LABELS"]["value"] = labels
+    events["TIMES"]["value"] = times
+    c3d.add_parameter("SUBJECT", "LABELS", ["age", "weight", "R_legLength", "L_legLength"])
+    c3d.add_parameter("SUBJECT", "VALUES", [31.0, MASS, 0.731, 0.735])
+
+
+def test_numbered_events_late_foot_offs_and_a_subject_group(made, tmp_path):
+    path = _rewritten_c3d(tmp_path, made, _schreiber_layout)
+    data = load(path, None, SPEED)
+    assert data.n_stances == 5  # every stance, with no --mass
+    assert data.body_mass == MASS
+    notes = " ".join(data.notes)
+    assert f"body mass {MASS:g} kg from the file" in notes
+    assert "leg length 0.733 m in the file: give --height 0.733" in notes

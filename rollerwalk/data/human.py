@@ -36,8 +36,10 @@ CONTACT_THRESHOLD_BW = 0.05
 STANCE_RANGE_S = (0.3, 1.6)
 #: % stance grid of every ensemble (0, 1, ..., 100).
 PERCENT = np.linspace(0.0, 100.0, 101)
-#: How close (s) a plate's contact edges must be to the foot's strike / off events.
-EVENT_TOLERANCE_S = 0.03
+#: How close (s) a plate's contact edges must be to the foot's strike / off events: 30 ms and
+#: one frame of the 100 Hz marker clock the events are marked on (a Schreiber & Moissenet
+#: foot-off lies 33 ms after its plate's 5 % BW edge).
+EVENT_TOLERANCE_S = 0.04
 #: Without foot events: a whole stance lasts within this share of the median contact, and no
 #: other plate is loaded over this part of it (share of the contact: the other foot's swing).
 DURATION_SHARE = 0.15
@@ -528,6 +530,7 @@ def load_c3d(
     if not plates:
         raise DataError(f"{path}: the file has no force plates")
     _check_complete(path, c3d)
+    given = body_mass
     body_mass = body_mass or _c3d_body_mass(c3d, path)
     if not body_mass:
         raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
@@ -543,8 +546,13 @@ def load_c3d(
     # event times count from the start of the recording, samples from the first stored frame
     start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
     events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d, path)]
-    units = f"units: force {force_unit}, position {position_unit}"
-    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units)
+    said = [f"units: force {force_unit}, position {position_unit}"]
+    if not given:
+        said.append(f"body mass {body_mass:g} kg from the file (--mass overrides)")
+    leg = _c3d_leg_length(c3d)
+    if leg is not None:
+        said.append(f"leg length {leg:.3f} m in the file: give --height {leg:.3f} to fit with it")
+    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, "; ".join(said))
 
 
 def _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units) -> GaitData:
@@ -716,12 +724,38 @@ def _check_complete(path: Path, c3d) -> None:
         )
 
 
+def _subject_values(c3d) -> dict:
+    """A SUBJECT group's LABELS -> VALUES (Schreiber & Moissenet's layout: weight in kg,
+    R_legLength and L_legLength in m), as parameters {label: {"value": ...}}."""
+    group = c3d["parameters"].get("SUBJECT", {})
+    if "LABELS" not in group or "VALUES" not in group:
+        return {}
+    values = np.ravel(group["VALUES"]["value"])
+    return {label: {"value": [v]} for label, v in zip(group["LABELS"]["value"], values)}
+
+
+def _c3d_leg_length(c3d) -> float | None:
+    """The mean of the left and right leg lengths (m) a C3D states (PROCESSING's LLegLength /
+    RLegLength in mm, or SUBJECT's L_legLength / R_legLength in m), None without both."""
+    for params, keys, scale in (
+        (c3d["parameters"].get("PROCESSING", {}), ("LLegLength", "RLegLength"), 1e-3),
+        (_subject_values(c3d), ("L_legLength", "R_legLength"), 1.0),
+    ):
+        try:
+            legs = [scale * float(np.ravel(params[k]["value"])[0]) for k in keys]
+        except (KeyError, IndexError, TypeError, ValueError):
+            continue
+        if all(0.2 < leg < 1.5 for leg in legs):
+            return float(np.mean(legs))
+    return None
+
+
 def _c3d_body_mass(c3d, path) -> float | None:
-    """The body mass (kg) a C3D's PROCESSING or SUBJECTS group states, None when it states
-    none; a value that is not a positive number is refused naming the parameter."""
-    for group in ("PROCESSING", "SUBJECTS"):
-        params = c3d["parameters"].get(group, {})
-        for key in ("Bodymass", "BODYMASS", "MASS"):
+    """The body mass (kg) a C3D's PROCESSING, SUBJECTS or SUBJECT group states, None when it
+    states none; a value that is not a positive number is refused naming the parameter."""
+    for group in ("PROCESSING", "SUBJECTS", "SUBJECT"):
+        params = c3d["parameters"].get(group, {}) if group != "SUBJECT" else _subject_values(c3d)
+        for key in ("Bodymass", "BODYMASS", "MASS", "weight", "mass"):
             if key in params:
                 value = np.ravel(params[key]["value"])
                 try:
