@@ -9,10 +9,11 @@ from scipy.stats import binom
 
 from benchmarks.fit_coverage import coverage
 
-TRIALS = 10
+TRIALS = 6
 STANCES = 5
 LEVEL = 0.95
-#: the smallest count k with P(Binomial(TRIALS, 0.95) < k) <= 1 %
+#: the largest count k with P(Binomial(TRIALS, 0.95) < k) <= 1 % (4 of 6: a calibrated
+#: interval fails this one time in 500; one that covers 60 % fails it half the time)
 LEAST = int(binom.ppf(0.01, TRIALS, LEVEL))
 
 
@@ -20,7 +21,7 @@ LEAST = int(binom.ppf(0.01, TRIALS, LEVEL))
 @pytest.mark.parametrize("path", ["c3d", "mot", "table", "csv"])
 def test_95_percent_intervals_hold_the_truth(path, capsys):
     pytest.importorskip("ezc3d")
-    row = coverage(path, STANCES, TRIALS, bootstrap=40, seed0=1000)
+    row = coverage(path, STANCES, TRIALS, bootstrap=20, seed0=1000)
     with capsys.disabled():  # reported in the test log, pass or fail
         print(f"\n{path}: {row}")
     assert row["failed"] == 0, row

@@ -8,11 +8,10 @@ rollerwalk.data.uncertainty (bootstrap; profile; bootstrap failing over to the p
 here through the command line, which turns a traceback into a failure."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from test_fit import _cli
 
 from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
@@ -42,15 +41,6 @@ def test_points_just_before_the_half_cycle_end_are_sampled(params, speed):
     for curve in (plain.fx, plain.fy, with_derivatives.fy):
         assert np.ptp(curve) < 1e-2  # N: the change over 1e-5 s at up to 1000 N/s
     assert np.all(np.isfinite(with_derivatives.d_fy))
-
-
-def _cli(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "rollerwalk.fit", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=900,
-    )
 
 
 @pytest.fixture(scope="module")

@@ -3,11 +3,9 @@ issue 30, case 14): rates from the whole time span (a rounded time column misrea
 .mot as 588.2 Hz), the .mot header's nRows / time range against its table, and malformed C3D
 parameters (a text body mass, a one-row event table) named instead of a traceback."""
 
-import subprocess
-import sys
-
 import numpy as np
 import pytest
+from test_fit import _cli
 
 from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
@@ -71,15 +69,6 @@ def test_a_time_column_with_a_gap_is_refused(made, tmp_path):
 
     with pytest.raises(DataError, match="not evenly sampled"):
         load(_edited_mot(tmp_path, made, drop_rows), MASS, SPEED)
-
-
-def _cli(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "rollerwalk.fit", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def _rewritten_c3d(tmp_path, made, change):

@@ -9,6 +9,13 @@ next half cycle from 0 to lift-off t_lo (symmetry), so % stance P falls at
     tau = P S / 100,  S = T + t_lo - t_td:  t = t_td + tau (limb 2) while tau < T - t_td,
     else t = tau - (T - t_td) (limb 1).
 
+With a contact threshold the stance is cut as a force plate's is: its % points span the
+stance-clock times tau_a, tau_b where the stance limb's Fy rises through and falls through the
+threshold (found on a grid, Hermite interpolation and Newton steps), and those ends move with
+the parameters by d tau / dp = -(dFy/dp) / (dFy/dt) at fixed tau.  A point a hair before the
+half cycle's end (the re-run's own end differs from the gait's by ~rtol) is sampled by
+re-running with the seam at the re-run's event times.
+
 For the derivatives the half cycle carries dx/dp for the parameters R, K, Theta, omega beside
 dx/du (core/hybrid.py).  At the limit cycle r(u*, p) = 0, so du*/dp = -r_u^+ r_p (least
 squares: four consistent equations in two unknowns); a force at % point P has the total
