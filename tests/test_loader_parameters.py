@@ -134,3 +134,19 @@ def test_numbered_events_late_foot_offs_and_a_subject_group(made, tmp_path):
     notes = " ".join(data.notes)
     assert f"body mass {MASS:g} kg from the file" in notes
     assert "leg length 0.733 m in the file: give --height 0.733" in notes
+
+
+def test_the_walking_speed_from_pelvis_markers(made, tmp_path):
+    """Overground C3D with pelvis markers walking at the trial's speed (swaying and bobbing):
+    the speed over whole strides is the trial's, said in the notes, and --speed overrides it;
+    a C3D without them still asks for --speed."""
+    with_markers, without = tmp_path / "pelvis.c3d", tmp_path / "plain.c3d"
+    synthetic.write_c3d(with_markers, made, pelvis=True)
+    synthetic.write_c3d(without, made)
+    data = load(with_markers, MASS, None)
+    assert data.speed == pytest.approx(made.speed, rel=2e-3)  # markers on a 100 Hz clock
+    note = next(n for n in data.notes if "from the pelvis markers" in n)
+    assert "(L_IAS, R_IAS, L_IPS, R_IPS) over 3 strides, SD" in note
+    assert load(with_markers, MASS, 1.2).speed == 1.2
+    with pytest.raises(DataError, match="no pelvis markers over whole strides"):
+        load(without, MASS, None)

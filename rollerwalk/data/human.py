@@ -534,8 +534,19 @@ def load_c3d(
     body_mass = body_mass or _c3d_body_mass(c3d, path)
     if not body_mass:
         raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
+    # event times count from the start of the recording, samples from the first stored frame
+    start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
+    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d, path)]
+    said = []
     if not speed:
-        raise DataError(f"{path}: walking speed is not in the file: give --speed (m/s)")
+        measured = _c3d_marker_speed(c3d, events)
+        if measured is None:
+            raise DataError(
+                f"{path}: walking speed is not in the file and no pelvis markers over whole "
+                "strides give it: give --speed (m/s)"
+            )
+        speed, speed_note = measured
+        said.append(speed_note)
     rate = float(c3d["header"]["analogs"]["frame_rate"])
     force_unit = plates[0].get("unit_force", "N")
     position_unit = plates[0].get("unit_position", "mm")
@@ -543,10 +554,7 @@ def load_c3d(
     position_scale = {"mm": 1e-3, "m": 1.0}.get(position_unit, 1e-3)
     forces = [np.asarray(p["force"], dtype=float) * scale for p in plates]
     cops = [np.asarray(p["center_of_pressure"], dtype=float) * position_scale for p in plates]
-    # event times count from the start of the recording, samples from the first stored frame
-    start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
-    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d, path)]
-    said = [f"units: force {force_unit}, position {position_unit}"]
+    said.insert(0, f"units: force {force_unit}, position {position_unit}")
     if not given:
         said.append(f"body mass {body_mass:g} kg from the file (--mass overrides)")
     leg = _c3d_leg_length(c3d)
@@ -722,6 +730,51 @@ def _check_complete(path: Path, c3d) -> None:
             f"{path}: the file is incomplete: its header declares {declared} frames "
             f"but only {read} are stored (cut short?)"
         )
+
+
+#: Marker sets whose mean position is the pelvis (or sacrum), for the walking speed.
+PELVIS_MARKERS = (
+    ("L_IAS", "R_IAS", "L_IPS", "R_IPS"),
+    ("LASI", "RASI", "LPSI", "RPSI"),
+    ("SACR",),
+    ("SACRUM",),
+)
+#: A pelvis slower than this (m/s) over a stride is on a treadmill: no walking speed from it.
+MIN_MARKER_SPEED = 0.2
+
+
+def _c3d_marker_speed(c3d, events) -> tuple[float, str] | None:
+    """The walking speed (m/s) from the pelvis markers over each whole stride (one foot's
+    strike to its next: the pelvis's sway and bob return, so the displacement is the
+    progression), averaged over the strides, with a note giving its SD; None without pelvis
+    markers, whole strides, or with a pelvis that does not travel (a treadmill)."""
+    labels = list(c3d["parameters"].get("POINT", {}).get("LABELS", {}).get("value", []))
+    names = next((set_ for set_ in PELVIS_MARKERS if all(n in labels for n in set_)), None)
+    if names is None:
+        return None
+    points = np.asarray(c3d["data"]["points"], dtype=float)
+    unit = c3d["parameters"]["POINT"].get("UNITS", {}).get("value", ["mm"])
+    scale = 1e-3 if (unit[0] if len(unit) else "mm").strip() == "mm" else 1.0
+    pelvis = scale * points[:3, [labels.index(n) for n in names], :].mean(axis=1)
+    rate = float(c3d["header"]["points"]["frame_rate"])
+    speeds = []
+    for side in {s for _, s, _ in events}:
+        strikes = sorted(t for t, s, kind in events if s == side and kind == "strike")
+        for t0, t1 in zip(strikes, strikes[1:]):
+            a, b = round(t0 * rate), round(t1 * rate)
+            if not (0 <= a < b < pelvis.shape[1]):
+                continue
+            shift = pelvis[:, b] - pelvis[:, a]
+            if np.all(np.isfinite(shift)):
+                speeds.append(float(np.linalg.norm(shift)) / ((b - a) / rate))
+    if not speeds or min(speeds) < MIN_MARKER_SPEED:
+        return None
+    speed = float(np.mean(speeds))
+    spread = f"SD {np.std(speeds, ddof=1):.3f} m/s" if len(speeds) > 1 else "SD not measurable"
+    return speed, (
+        f"walking speed {speed:.3f} m/s from the pelvis markers ({', '.join(names)}) over "
+        f"{len(speeds)} strides, {spread} (--speed overrides; --speed-sd adds its SD)"
+    )
 
 
 def _subject_values(c3d) -> dict:

@@ -104,10 +104,23 @@ def trial(
     return Trial(rate, forces, cops, sorted(events), gait.params.mass, gait.speed)
 
 
-def write_c3d(path, trial: Trial, *, labels=("Foot Strike", "Foot Off"), mass=None) -> None:
+#: Pelvis markers written with ``write_c3d(pelvis=True)``: (name, forward, lateral offset, m).
+PELVIS = (
+    ("L_IAS", 0.12, 0.12),
+    ("R_IAS", 0.12, -0.12),
+    ("L_IPS", -0.05, 0.05),
+    ("R_IPS", -0.05, -0.05),
+)
+
+
+def write_c3d(
+    path, trial: Trial, *, labels=("Foot Strike", "Foot Off"), mass=None, pelvis=False
+) -> None:
     """``trial`` as a C3D (ezc3d): type-2 plates (Fx, Fy, Fz in N, moments 0) at its rate,
-    markers at a tenth of it (none stored), its foot events labelled ``labels`` with a Left /
-    Right context, and ``mass`` (kg) in SUBJECTS:MASS when given."""
+    markers at a tenth of it (with ``pelvis``, the four PELVIS markers in mm walking at the
+    trial's speed along +x, swaying 2 cm sideways once a stride and bobbing 2 cm twice; else
+    none), its foot events labelled ``labels`` with a Left / Right context, and ``mass`` (kg)
+    in SUBJECTS:MASS when given."""
     import ezc3d
 
     c3d = ezc3d.c3d()
@@ -115,7 +128,18 @@ def write_c3d(path, trial: Trial, *, labels=("Foot Strike", "Foot Off"), mass=No
     frames = trial.forces[0].shape[1] // 10
     c3d["parameters"]["POINT"]["RATE"]["value"] = [points_rate]
     c3d["parameters"]["POINT"]["FRAMES"]["value"] = [frames]
-    c3d["data"]["points"] = np.zeros((4, 0, frames))
+    markers = np.zeros((4, 0, frames))
+    if pelvis:
+        t = np.arange(frames) / points_rate
+        stride = 2 * np.mean(np.diff([e for e, _, kind in trial.events if kind == "strike"]))
+        markers = np.ones((4, len(PELVIS), frames))
+        for k, (_, forward, lateral) in enumerate(PELVIS):
+            markers[0, k] = 1e3 * (forward + trial.speed * t)
+            markers[1, k] = 1e3 * (lateral + 0.02 * np.sin(2 * math.pi * t / stride))
+            markers[2, k] = 1e3 * (0.95 + 0.02 * np.sin(4 * math.pi * t / stride))
+        c3d["parameters"]["POINT"]["LABELS"]["value"] = [name for name, _, _ in PELVIS]
+        c3d["parameters"]["POINT"]["UNITS"]["value"] = ["mm"]
+    c3d["data"]["points"] = markers
     names, channels = [], []
     for k, force in enumerate(trial.forces, start=1):
         names += [f"Force.F{a}{k}" for a in "xyz"] + [f"Moment.M{a}{k}" for a in "xyz"]
