@@ -227,8 +227,11 @@ def _crossings(gait: Gait, threshold: float, rtol: float) -> list[float | None]:
         if not guesses.size:
             break
         polish = _run(gait, guesses, none, rtol)
-        step = (polish.fy - threshold) / polish.rates[:, 1]
-        guesses = guesses - step
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = (polish.fy - threshold) / polish.rates[:, 1]
+        if not np.all(np.isfinite(step)):  # a flat crossing: keep the Hermite estimate
+            break
+        guesses = np.clip(guesses - step, 0.0, contact)
         if np.all(np.abs(step) <= CUT_TOL):
             break
     found = iter(guesses)
@@ -275,7 +278,7 @@ def stance_curves(
     # loaded there), else where Fy crosses the threshold
     d_ends = [np.zeros(pcols.size), d_end + d_lo - d_td]
     for k, cut in enumerate(cuts):
-        if cut is not None:
+        if cut is not None and run.rates[k, 1] != 0.0:  # a tangent crossing: moves as the edge
             d_ends[k] = -run.d_fixed[k, 1] / run.rates[k, 1]
     d_tau = d_ends[0] + share[:, None] * (d_ends[1] - d_ends[0])
     scale = np.array([FIELD_SCALE[n] for n in names])
