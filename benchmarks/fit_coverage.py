@@ -8,7 +8,8 @@ plates) and a force table (one plate, one foot), and the profile on the averaged
 
     python -m benchmarks.fit_coverage [--trials 20] [--stances 3 8] [--out FILE.json]
 
-docs/fitting.md states the result; tests/test_fit_coverage.py runs a small version.
+docs/fitting.md states the result (its last run: benchmarks/fit_coverage.json);
+tests/test_fit_coverage.py runs a small version.
 """
 
 from __future__ import annotations
