@@ -36,8 +36,10 @@ CONTACT_THRESHOLD_BW = 0.05
 STANCE_RANGE_S = (0.3, 1.6)
 #: % stance grid of every ensemble (0, 1, ..., 100).
 PERCENT = np.linspace(0.0, 100.0, 101)
-#: How close (s) a plate's contact edges must be to the foot's strike / off events.
-EVENT_TOLERANCE_S = 0.03
+#: How close (s) a plate's contact edges must be to the foot's strike / off events: 30 ms and
+#: one frame of the 100 Hz marker clock the events are marked on (a Schreiber & Moissenet
+#: foot-off lies 33 ms after its plate's 5 % BW edge).
+EVENT_TOLERANCE_S = 0.04
 #: Without foot events: a whole stance lasts within this share of the median contact, and no
 #: other plate is loaded over this part of it (share of the contact: the other foot's swing).
 DURATION_SHARE = 0.15
@@ -76,6 +78,10 @@ class GaitData:
     percent: np.ndarray = field(default_factory=lambda: PERCENT.copy())
     #: what the loader assumed: frame, units, plates used, stances kept and why others were not
     notes: tuple[str, ...] = ()
+    #: where the stances were cut (share of body weight): from the vertical force's rise
+    #: through it to its fall through it (CONTACT_THRESHOLD_BW for plate data), 0 for
+    #: touchdown to lift-off; the fit cuts the model's stance the same way
+    contact_threshold_bw: float = 0.0
     #: the kept stances' curves (n, 101; BW) and the step times (s) behind the means, when the
     #: loader saw the stances (not for averaged curves): what the fit's bootstrap resamples
     fx_stances: np.ndarray | None = field(default=None, repr=False)
@@ -99,6 +105,17 @@ class GaitData:
             ),
         )
 
+    def at_speed(self, speed: float) -> GaitData:
+        """The same trial at another walking speed (m/s): cadence and the curves as measured,
+        step lengths (speed x step time) scaled with the speed."""
+        scale = speed / self.speed
+        return dataclasses.replace(
+            self,
+            speed=speed,
+            step_length=self.step_length * scale,
+            step_length_sd=self.step_length_sd * scale,
+        )
+
     def to_csv(self, path) -> None:
         """Write the documented averaged format (see :func:`load_averaged_csv`)."""
         meta = dict(
@@ -113,6 +130,7 @@ class GaitData:
             cop_excursion=self.cop_excursion,
             cop_excursion_sd=self.cop_excursion_sd,
             n_stances=self.n_stances,
+            contact_threshold_bw=self.contact_threshold_bw,
         )
         header = "\n".join(
             [CSV_MAGIC]
@@ -125,7 +143,7 @@ class GaitData:
             delimiter=",",
             header=header,
             comments="",
-            fmt="%.6g",
+            fmt="%.10g",
         )
 
 
@@ -140,7 +158,9 @@ def load_averaged_csv(path) -> GaitData:
     # rollerwalk gait data v1
     # speed = 1.35            (m/s; also cadence, cadence_sd in steps/s, step_length,
     # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
-    # ...                      stance_time_sd, cop_excursion, cop_excursion_sd)
+    # ...                      stance_time_sd, cop_excursion, cop_excursion_sd, and
+    #                          contact_threshold_bw: the BW share where the stances were
+    #                          cut, default 0 = touchdown to lift-off)
     percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
     0,-0.01,0.02,0.05,0.03
     ...
@@ -198,6 +218,7 @@ def load_averaged_csv(path) -> GaitData:
         meta.get("cop_excursion_sd", math.nan),
         int(meta.get("n_stances", 0)),
         str(path),
+        contact_threshold_bw=meta.get("contact_threshold_bw", 0.0),
     )
 
 
@@ -229,6 +250,9 @@ def _check_averaged(path: Path, table: np.ndarray, meta: dict) -> None:
     for key in ("speed", "cadence", "step_length"):
         if meta[key] <= 0:
             raise DataError(f"{path}: header {key} must be > 0, got {meta[key]:g}")
+    threshold = meta.get("contact_threshold_bw", 0.0)
+    if not 0 <= threshold < 0.5:
+        raise DataError(f"{path}: header contact_threshold_bw must be 0-0.5 BW, got {threshold:g}")
     for key in ("cadence_sd", "step_length_sd"):
         if meta[key] < 0 or meta[key] == math.inf:
             raise DataError(
@@ -399,11 +423,14 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         raise DataError(f"{source}: no usable stance found ({why or 'no plate contact'})")
     fx, fy, durations, cop = [], [], [], []
     for k, a, b in stances:
+        first, last = _cut(trial.vertical[k], a, b, CONTACT_THRESHOLD_BW * weight)
+        at = first + PERCENT / 100.0 * (last - first)  # fractional samples
+        near = slice(max(a - 1, 0), b + 1)  # the contact and its neighbours
+        samples = np.arange(len(trial.vertical[k]))[near]
+        fx.append(np.interp(at, samples, trial.forward[k][near]) / weight)
+        fy.append(np.interp(at, samples, trial.vertical[k][near]) / weight)
+        durations.append((last - first) / trial.rate)
         t = np.arange(a, b) / trial.rate
-        pct = 100.0 * (t - t[0]) / (t[-1] - t[0])
-        fx.append(np.interp(PERCENT, pct, trial.forward[k][a:b] / weight))
-        fy.append(np.interp(PERCENT, pct, trial.vertical[k][a:b] / weight))
-        durations.append((b - a) / trial.rate)
         if trial.cop_forward[k] is not None:
             loaded = trial.vertical[k][a:b] > 0.2 * weight
             belt = trial.cop_forward[k][a:b][loaded] + speed * t[loaded]
@@ -431,10 +458,23 @@ def ensemble(trial: _Trial, body_mass: float, speed: float, source: str) -> Gait
         n_stances=len(stances),
         source=source,
         notes=notes,
+        contact_threshold_bw=CONTACT_THRESHOLD_BW,
         fx_stances=fx,
         fy_stances=fy,
         step_times=step_times,
     )
+
+
+def _cut(vertical: np.ndarray, a: int, b: int, threshold: float) -> tuple[float, float]:
+    """The contact [a, b) (samples above ``threshold``) cut where the vertical force crosses
+    the threshold, linearly interpolated between samples (fractional sample indices; the
+    contact's own first and last samples where the recording starts or ends loaded)."""
+    first, last = float(a), float(b - 1)
+    if a > 0:
+        first = a - (vertical[a] - threshold) / (vertical[a] - vertical[a - 1])
+    if b < len(vertical):
+        last = b - 1 + (vertical[b - 1] - threshold) / (vertical[b - 1] - vertical[b])
+    return first, last
 
 
 def _summary(fx: np.ndarray, fy: np.ndarray, step_times: np.ndarray, speed: float) -> dict:
@@ -490,11 +530,23 @@ def load_c3d(
     if not plates:
         raise DataError(f"{path}: the file has no force plates")
     _check_complete(path, c3d)
-    body_mass = body_mass or _c3d_body_mass(c3d)
+    given = body_mass
+    body_mass = body_mass or _c3d_body_mass(c3d, path)
     if not body_mass:
         raise DataError(f"{path}: body mass is not in the file: give --mass (kg)")
+    # event times count from the start of the recording, samples from the first stored frame
+    start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
+    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d, path)]
+    said = []
     if not speed:
-        raise DataError(f"{path}: walking speed is not in the file: give --speed (m/s)")
+        measured = _c3d_marker_speed(c3d, events)
+        if measured is None:
+            raise DataError(
+                f"{path}: walking speed is not in the file and no pelvis markers over whole "
+                "strides give it: give --speed (m/s)"
+            )
+        speed, speed_note = measured
+        said.append(speed_note)
     rate = float(c3d["header"]["analogs"]["frame_rate"])
     force_unit = plates[0].get("unit_force", "N")
     position_unit = plates[0].get("unit_position", "mm")
@@ -502,11 +554,13 @@ def load_c3d(
     position_scale = {"mm": 1e-3, "m": 1.0}.get(position_unit, 1e-3)
     forces = [np.asarray(p["force"], dtype=float) * scale for p in plates]
     cops = [np.asarray(p["center_of_pressure"], dtype=float) * position_scale for p in plates]
-    # event times count from the start of the recording, samples from the first stored frame
-    start = c3d["header"]["points"]["first_frame"] / float(c3d["header"]["points"]["frame_rate"])
-    events = [(t - start, side, kind) for t, side, kind in _c3d_events(c3d)]
-    units = f"units: force {force_unit}, position {position_unit}"
-    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units)
+    said.insert(0, f"units: force {force_unit}, position {position_unit}")
+    if not given:
+        said.append(f"body mass {body_mass:g} kg from the file (--mass overrides)")
+    leg = _c3d_leg_length(c3d)
+    if leg is not None:
+        said.append(f"leg length {leg:.3f} m in the file: give --height {leg:.3f} to fit with it")
+    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, "; ".join(said))
 
 
 def _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units) -> GaitData:
@@ -572,10 +626,8 @@ def load_mot(
         )
     if not np.all(np.isfinite(table)):
         raise DataError(f"{path}: a value is not a finite number")
-    t = table[:, names.index("time")]
-    if np.any(np.diff(t) <= 0):
-        raise DataError(f"{path}: the time column must increase from row to row")
-    rate = 1.0 / float(np.median(np.diff(t)))
+    rate, rate_notes = sample_rate(path, table[:, names.index("time")], "time")
+    _check_mot_header(path, lines[:end], table.shape, table[:, names.index("time")])
     forces, cops = [], []
     for prefix, columns in plates.items():
         forces.append(np.array([table[:, columns[a]] for a in "xyz"]))
@@ -585,7 +637,75 @@ def load_mot(
             if all(n in names for n in position)
             else None
         )
-    return _oriented(path, rate, forces, cops, [], body_mass, speed, forward, "units: N, m")
+    units = "; ".join(("units: N, m", *rate_notes))
+    return _oriented(path, rate, forces, cops, [], body_mass, speed, forward, units)
+
+
+def _check_mot_header(path: Path, header: list[str], shape: tuple[int, int], t) -> None:
+    """The header's nRows / nColumns and time range (SIMM's ``range t0 t1``), where it states
+    them, against the table read: a file cut short or with rows lost would otherwise be read
+    at a wrong length or rate."""
+    for line in header:
+        name, _, value = line.partition("=")
+        name = name.strip()
+        ranged = re.match(r"^range[=\s]+(\S+)\s+(\S+)\s*$", line.strip(), re.IGNORECASE)
+        if ranged:
+            try:
+                declared = (float(ranged[1]), float(ranged[2]))
+            except ValueError:
+                raise DataError(
+                    f"{path}: header line {line.strip()!r} is not 'range t0 t1'"
+                ) from None
+            step = (t[-1] - t[0]) / max(len(t) - 1, 1)
+            if max(abs(declared[0] - t[0]), abs(declared[1] - t[-1])) > step:
+                raise DataError(
+                    f"{path}: the header's time range {declared[0]:g}-{declared[1]:g} s is not "
+                    f"the table's {t[0]:g}-{t[-1]:g} s (cut short?)"
+                )
+            continue
+        if name.lower() not in ("nrows", "ncolumns"):
+            continue
+        try:
+            declared = int(value)
+        except ValueError:
+            raise DataError(f"{path}: header line {line.strip()!r} is not 'key=integer'") from None
+        rows = name.lower() == "nrows"
+        read = shape[0] if rows else shape[1]
+        if declared != read:
+            raise DataError(
+                f"{path}: the header declares {name}={declared} but the table has {read} "
+                f"{'rows' if rows else 'columns'} (cut short?)"
+            )
+
+
+#: A time column whose samples stray from even spacing by more than this share of a step is
+#: refused (a gap, a repeated block); below it the time was rounded when written.
+TIME_JITTER_SHARE = 0.5
+#: Steps between rows differing by more than this share of the mean step: a rounded column.
+ROUNDED_SHARE = 1e-3
+
+
+def sample_rate(path, t: np.ndarray, column: str) -> tuple[float, tuple[str, ...]]:
+    """The sampling rate (Hz) of a time column from its whole span, (n - 1) / (t_last -
+    t_first), and a note when the times were rounded (the steps between rows then differ,
+    and one step's reciprocal misreads the rate: 588.2 Hz for a 600 Hz file at 3 decimals)."""
+    if np.any(np.diff(t) <= 0):
+        raise DataError(f"{path}: the time column {column} must increase from row to row")
+    step = (t[-1] - t[0]) / (len(t) - 1)
+    stray = float(np.max(np.abs(t - (t[0] + step * np.arange(len(t))))))
+    if stray > TIME_JITTER_SHARE * step:
+        raise DataError(
+            f"{path}: the time column {column} is not evenly sampled (a row lies "
+            f"{stray / step:.2g} steps off even spacing: rows missing or repeated?)"
+        )
+    rate = 1.0 / step
+    steps = np.diff(t)
+    if np.ptp(steps) > ROUNDED_SHARE * step:
+        return rate, (
+            f"time column rounded (steps {steps.min():.6g}-{steps.max():.6g} s): rate "
+            f"{rate:.6g} Hz from the whole time span",
+        )
+    return rate, ()
 
 
 def _check_complete(path: Path, c3d) -> None:
@@ -602,7 +722,8 @@ def _check_complete(path: Path, c3d) -> None:
     declared = last - first + 1
     points = np.asarray(c3d["data"]["points"])
     analogs = np.asarray(c3d["data"]["analogs"])
-    per_frame = max(int(c3d["header"]["analogs"]["size"]), 1)
+    rates = c3d["header"]["analogs"]["frame_rate"], c3d["header"]["points"]["frame_rate"]
+    per_frame = max(round(rates[0] / rates[1]), 1)  # analog samples per frame (not "size")
     read = points.shape[-1] if points.size else analogs.shape[-1] // per_frame
     if read < declared:
         raise DataError(
@@ -611,25 +732,126 @@ def _check_complete(path: Path, c3d) -> None:
         )
 
 
-def _c3d_body_mass(c3d) -> float | None:
-    for group in ("PROCESSING", "SUBJECTS"):
-        params = c3d["parameters"].get(group, {})
-        for key in ("Bodymass", "BODYMASS", "MASS"):
-            if key in params:
-                return float(np.ravel(params[key]["value"])[0])
+#: Marker sets whose mean position is the pelvis (or sacrum), for the walking speed.
+PELVIS_MARKERS = (
+    ("L_IAS", "R_IAS", "L_IPS", "R_IPS"),
+    ("LASI", "RASI", "LPSI", "RPSI"),
+    ("SACR",),
+    ("SACRUM",),
+)
+#: A pelvis slower than this (m/s) over a stride is on a treadmill: no walking speed from it.
+MIN_MARKER_SPEED = 0.2
+
+
+def _c3d_marker_speed(c3d, events) -> tuple[float, str] | None:
+    """The walking speed (m/s) from the pelvis markers over each whole stride (one foot's
+    strike to its next: the pelvis's sway and bob return, so the displacement is the
+    progression), averaged over the strides, with a note giving its SD; None without pelvis
+    markers, whole strides, or with a pelvis that does not travel (a treadmill)."""
+    labels = list(c3d["parameters"].get("POINT", {}).get("LABELS", {}).get("value", []))
+    names = next((set_ for set_ in PELVIS_MARKERS if all(n in labels for n in set_)), None)
+    if names is None:
+        return None
+    points = np.asarray(c3d["data"]["points"], dtype=float)
+    unit = c3d["parameters"]["POINT"].get("UNITS", {}).get("value", ["mm"])
+    scale = 1e-3 if (unit[0] if len(unit) else "mm").strip() == "mm" else 1.0
+    pelvis = scale * points[:3, [labels.index(n) for n in names], :].mean(axis=1)
+    rate = float(c3d["header"]["points"]["frame_rate"])
+    speeds = []
+    for side in {s for _, s, _ in events}:
+        strikes = sorted(t for t, s, kind in events if s == side and kind == "strike")
+        for t0, t1 in zip(strikes, strikes[1:]):
+            a, b = round(t0 * rate), round(t1 * rate)
+            if not (0 <= a < b < pelvis.shape[1]):
+                continue
+            shift = pelvis[:, b] - pelvis[:, a]
+            if np.all(np.isfinite(shift)):
+                speeds.append(float(np.linalg.norm(shift)) / ((b - a) / rate))
+    if not speeds or min(speeds) < MIN_MARKER_SPEED:
+        return None
+    speed = float(np.mean(speeds))
+    spread = f"SD {np.std(speeds, ddof=1):.3f} m/s" if len(speeds) > 1 else "SD not measurable"
+    return speed, (
+        f"walking speed {speed:.3f} m/s from the pelvis markers ({', '.join(names)}) over "
+        f"{len(speeds)} strides, {spread} (--speed overrides; --speed-sd adds its SD)"
+    )
+
+
+def _subject_values(c3d) -> dict:
+    """A SUBJECT group's LABELS -> VALUES (Schreiber & Moissenet's layout: weight in kg,
+    R_legLength and L_legLength in m), as parameters {label: {"value": ...}}."""
+    group = c3d["parameters"].get("SUBJECT", {})
+    if "LABELS" not in group or "VALUES" not in group:
+        return {}
+    values = np.ravel(group["VALUES"]["value"])
+    return {label: {"value": [v]} for label, v in zip(group["LABELS"]["value"], values)}
+
+
+def _c3d_leg_length(c3d) -> float | None:
+    """The mean of the left and right leg lengths (m) a C3D states (PROCESSING's LLegLength /
+    RLegLength in mm, or SUBJECT's L_legLength / R_legLength in m), None without both."""
+    for params, keys, scale in (
+        (c3d["parameters"].get("PROCESSING", {}), ("LLegLength", "RLegLength"), 1e-3),
+        (_subject_values(c3d), ("L_legLength", "R_legLength"), 1.0),
+    ):
+        try:
+            legs = [scale * float(np.ravel(params[k]["value"])[0]) for k in keys]
+        except (KeyError, IndexError, TypeError, ValueError):
+            continue
+        if all(0.2 < leg < 1.5 for leg in legs):
+            return float(np.mean(legs))
     return None
 
 
-def _c3d_events(c3d) -> list[tuple[float, str, str]]:
+def _c3d_body_mass(c3d, path) -> float | None:
+    """The body mass (kg) a C3D's PROCESSING, SUBJECTS or SUBJECT group states, None when it
+    states none; a value that is not a positive number is refused naming the parameter."""
+    for group in ("PROCESSING", "SUBJECTS", "SUBJECT"):
+        params = c3d["parameters"].get(group, {}) if group != "SUBJECT" else _subject_values(c3d)
+        for key in ("Bodymass", "BODYMASS", "MASS", "weight", "mass"):
+            if key in params:
+                value = np.ravel(params[key]["value"])
+                try:
+                    mass = float(value[0])
+                except (IndexError, TypeError, ValueError):
+                    raise DataError(
+                        f"{path}: parameter {group}:{key} = {list(value)[:3]} is not a body "
+                        "mass in kg: give --mass"
+                    ) from None
+                if not (math.isfinite(mass) and mass > 0):
+                    raise DataError(
+                        f"{path}: parameter {group}:{key} = {mass:g} is not a body mass in kg: "
+                        "give --mass"
+                    )
+                return mass
+    return None
+
+
+def _c3d_events(c3d, path="") -> list[tuple[float, str, str]]:
+    """(time s, side, "strike" | "off") of a C3D's EVENT group; a group whose LABELS, CONTEXTS
+    and TIMES (2 rows: minutes, seconds) do not fit together is refused naming them."""
     events = c3d["parameters"].get("EVENT", {})
     if "LABELS" not in events:
         return []
-    times = np.asarray(events["TIMES"]["value"])[1]
+    try:
+        times = np.asarray(events["TIMES"]["value"], dtype=float)
+        labels = list(events["LABELS"]["value"])
+        contexts = list(events["CONTEXTS"]["value"])
+    except (KeyError, TypeError, ValueError):
+        raise DataError(
+            f"{path}: parameters EVENT:TIMES / LABELS / CONTEXTS are missing or not numbers "
+            "and names"
+        ) from None
+    if times.ndim != 2 or times.shape[0] != 2 or not times.shape[1] >= len(labels):
+        raise DataError(
+            f"{path}: parameter EVENT:TIMES has shape {times.shape}, not 2 rows (minutes, "
+            f"seconds) of one column per each of the {len(labels)} EVENT:LABELS"
+        )
     out = []
-    for t, label, side in zip(times, events["LABELS"]["value"], events["CONTEXTS"]["value"]):
+    for minutes, t, label, side in zip(times[0], times[1], labels, contexts):
         kind = "strike" if "strike" in label.lower() else "off" if "off" in label.lower() else None
         if kind:
-            out.append((float(t), side.strip().lower(), kind))
+            out.append((float(60.0 * minutes + t), side.strip().lower(), kind))
     return out
 
 
@@ -682,16 +904,14 @@ def load_force_table(
         raise DataError(
             f"{path}: a value in {time}, {forward} or {vertical} is not a finite number"
         )
-    t = data[time]
-    if np.any(np.diff(t) <= 0):
-        raise DataError(f"{path}: the time column {time} must increase from row to row")
-    rate = 1.0 / float(np.median(np.diff(t)))
+    rate, rate_notes = sample_rate(path, data[time], time)
     fy = data[vertical]
     cop = None
     if moment in data:
         with np.errstate(divide="ignore", invalid="ignore"):
             cop = np.where(np.abs(fy) > 1.0, data[moment] / fy, 0.0)
-    return ensemble(_Trial(rate, [data[forward]], [fy], [cop], []), body_mass, speed, str(path))
+    trial = _Trial(rate, [data[forward]], [fy], [cop], [], rate_notes)
+    return ensemble(trial, body_mass, speed, str(path))
 
 
 def load(
