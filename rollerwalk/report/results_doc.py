@@ -66,7 +66,13 @@ def _fit_lines(fits) -> list[str]:
         "subjects with few clean stances (a narrow SD band), H = 1 m and M = the subject's "
         "mass; figures `figures/fit_*.png`. The 95 % intervals: "
         + "; ".join(f"{f['trial']}: {f['interval_method']}" for f in fits if "error" not in f)
-        + " (docs/fitting.md). Notes of the fits: "
+        + " (docs/fitting.md). The model's stance is cut where its own vertical force "
+        "crosses the data's contact threshold (5 % BW for force plates), as the data's is, so "
+        "the curves are compared over the same span: this removed a bias in K of about +1.4 % "
+        "on noise-free synthetic plate trials, and it raises the rms Fy against the earlier "
+        "fits, which stretched the model's full contact over the data's cut stance (the "
+        "shipped trials: 9.9 -> 11.4 and 9.1 -> 11.2 % BW, K within 0.3 %; "
+        "docs/fitting.md). Notes of the fits: "
         + " ".join(f"{f['trial']}: {'; '.join(f['notes'])}." for f in fits if "error" not in f),
         "",
     ]
