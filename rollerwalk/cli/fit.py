@@ -10,6 +10,7 @@ input, 130 / 143 a batch stopped by Ctrl-C / SIGTERM (run the same command to re
 from __future__ import annotations
 
 import argparse
+import math
 import signal
 import sys
 from pathlib import Path
@@ -49,6 +50,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         help="body mass (kg): needed when the file lacks it; overrides a C3D's own",
     )
     add("--speed", type=float, default=None, help="walking speed (m/s) if the file lacks it")
+    add(
+        "--speed-sd",
+        type=float,
+        default=0.0,
+        metavar="M_S",
+        help="the speed's SD (m/s): added to the 95 %% intervals, with its share of each",
+    )
     add(
         "--forward",
         default=None,
@@ -161,8 +169,10 @@ def check_options(args) -> None:
             raise ParameterError(f"--{name.replace('_', '-')} does not apply to {mode}")
     for name, unit in (("mass", "kg"), ("speed", "m/s")):
         value = getattr(args, name)
-        if value is not None and not 0 < value < float("inf"):
+        if value is not None and not 0 < value < math.inf:
             raise ParameterError(f"--{name} must be > 0 {unit} and finite, got {value}")
+    if not 0 <= args.speed_sd < math.inf:
+        raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
     if args.grid < 3:
         raise ParameterError(f"--grid must be >= 3, got {args.grid}")
     if args.workers is not None and args.workers < 1:
@@ -201,6 +211,7 @@ def _fit_options(args) -> dict:
         intervals=not args.no_intervals,
         bootstrap=args.bootstrap,
         workers=args.workers,
+        speed_sd=args.speed_sd,
     )
 
 
