@@ -56,25 +56,21 @@ def _free_port() -> int:
 
 
 @pytest.fixture(scope="module")
-def server():
+def server(tmp_path_factory):
+    """The explorer on a free port; yields (url, process, log path: its stdout + stderr)."""
     port = _free_port()
-    process = subprocess.Popen(
-        [sys.executable, "-m", "rollerwalk.explore", "--port", str(port)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-    )
-    url = None
-    deadline = time.time() + WAIT_S
-    while time.time() < deadline:
-        line = process.stdout.readline()
-        if "rollerwalk explorer at" in line:
-            url = line.split(" at ")[1].split()[0]
-            break
-        if process.poll() is not None:
-            break
-    assert url == f"http://127.0.0.1:{port}/", f"server did not start: {line!r}"
-    yield url, process
+    log = tmp_path_factory.mktemp("explorer") / "server.log"
+    with open(log, "w") as out:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "rollerwalk.explore", "--port", str(port)],
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+    want = f"rollerwalk explorer at http://127.0.0.1:{port}/"
+    wait_for(lambda: want in log.read_text() or process.poll() is not None, what="the server")
+    assert want in log.read_text(), f"server did not start: {log.read_text()!r}"
+    yield f"http://127.0.0.1:{port}/", process, log
     process.terminate()
     process.wait(timeout=10)
 
@@ -164,7 +160,7 @@ def _type(driver, name, value):
 
 
 def test_every_number_of_the_preferred_gait_matches_shoot_json(server, browser):
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     out = subprocess.run(
         [sys.executable, "-m", "rollerwalk.shoot", "--json"], capture_output=True, text=True
@@ -179,7 +175,7 @@ def test_every_number_of_the_preferred_gait_matches_shoot_json(server, browser):
 def test_moving_the_stiffness_slider_resolves_the_gait(server, browser):
     from selenium.webdriver.common.keys import Keys
 
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     handle = find(browser, ".stiffness-slider", ".noUi-handle")
     for _ in range(8):
@@ -192,7 +188,7 @@ def test_moving_the_stiffness_slider_resolves_the_gait(server, browser):
 def test_twenty_rapid_moves_show_the_last_ones_gait(server, browser):
     from selenium.webdriver.common.keys import Keys
 
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     handle = find(browser, ".angle-slider", ".noUi-handle")
     for _ in range(20):
@@ -204,7 +200,7 @@ def test_twenty_rapid_moves_show_the_last_ones_gait(server, browser):
 
 
 def test_an_impossible_gait_shows_the_reason(server, browser):
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     _type(browser, "stiffness", 60000)
     text = wait_for(
@@ -215,20 +211,106 @@ def test_an_impossible_gait_shows_the_reason(server, browser):
         what="the reason",
     )
     assert solve(ModelParameters(stiffness=60000.0), 1.35).failure_message in text
+    # nothing to download: the buttons are disabled and say why
+    wait_for(lambda: shown(browser, "download_note"), what="the download note")
+    assert "downloads need a limit cycle" in shown(browser, "download_note")
+    assert all(_download_disabled(browser))
+
+
+def _download_disabled(driver) -> list[bool]:
+    """Whether each download button (its <button>/<a> in the page) is disabled."""
+    return driver.execute_script(
+        """
+        const found = [];
+        function walk(root) {
+          for (const n of root.querySelectorAll('*')) {
+            if (n.tagName === 'BUTTON' && /gait CSV|gait JSON|figure PNG/.test(n.textContent))
+              found.push(n.disabled);
+            if (n.shadowRoot) walk(n.shadowRoot);
+          }
+        }
+        walk(document);
+        return found;
+        """
+    )
 
 
 def test_out_of_range_input_is_refused_with_a_message(server, browser):
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
-    before = _page_numbers(browser)
+    want = _expected(solve(ModelParameters(), 1.35))
+    wait_for(lambda: _page_numbers(browser) == want, what="the default gait")
     _type(browser, "angle", 95)
     wait_for(lambda: "refused" in (shown(browser, "message") or ""), what="the message")
-    assert "angle must be in (0, 90) degrees" in shown(browser, "message")
-    assert _page_numbers(browser) == before  # the last valid gait stays on the page
+    message = shown(browser, "message")
+    assert "impact angle Theta must be in [1, 70] deg, got 95" in message
+    assert "Still shown: the walk at radius 0.3 m, stiffness 22000 N/m, angle 25.25 deg" in message
+    assert _page_numbers(browser) == want  # the last valid gait stays on the page
+    assert "angle=25.25" in browser.current_url  # the URL keeps the accepted value
+    assert "95" not in browser.current_url
+    assert _message_is_above_the_numbers(browser)
+
+
+def _message_is_above_the_numbers(driver) -> bool:
+    """The refusal is at the top of the main area: above the status line, right of the
+    sidebar."""
+    script = FIND.replace(
+        "if (arguments[1] === '') return host;",
+        "return host.getBoundingClientRect().toJSON();",
+    )
+    message, status = (driver.execute_script(script, f"#{i}", "") for i in ("message", "status"))
+    sidebar = driver.execute_script(script, ".stiffness", "")
+    return message["bottom"] <= status["top"] and message["left"] > sidebar["right"]
+
+
+def test_a_comma_is_refused_not_read_as_ten_times_the_number(server, browser):
+    url, *_ = server
+    _open(browser, url)
+    want = _expected(solve(ModelParameters(), 1.35))
+    wait_for(lambda: _page_numbers(browser) == want, what="the default gait")
+    _type(browser, "speed", "1,5")
+    wait_for(lambda: "refused" in (shown(browser, "message") or ""), what="the message")
+    assert "speed v: write '1,5' with a decimal point, not a comma" in shown(browser, "message")
+    assert "speed=1.35" in browser.current_url
+    time.sleep(1.0)
+    assert _page_numbers(browser) == want
+
+
+def test_a_hostile_url_is_refused_while_another_tab_answers(server, browser):
+    """Issue 30 case 12: ?mass=1e308&speed=1e308 used to hold the server for hours."""
+    url, *_ = server
+    _open(browser, url)
+    other = browser.current_window_handle
+    browser.switch_to.new_window("tab")
+    hostile = browser.current_window_handle
+    try:
+        browser.get(f"{url}?mass=1e308&speed=1e308&gait=fly&stiffness=20000")
+        wait_for(lambda: "refused" in (shown(browser, "message") or ""), 10, "the refusal")
+        message = shown(browser, "message")
+        assert "mass M must be in [10, 300] kg, got 1e+308" in message
+        assert "speed v must be in [0.1, 12] m/s, got 1e+308" in message
+        assert "gait must be walk or run, got 'fly'" in message
+        # the accepted value is used and kept, the refused ones are not in the URL
+        want = _expected(solve(ModelParameters(stiffness=20000.0), 1.35))
+        wait_for(lambda: _page_numbers(browser) == want, 10, "the accepted inputs' gait")
+        assert "1e308" not in browser.current_url and "fly" not in browser.current_url
+        assert "stiffness=20000" in browser.current_url
+        browser.switch_to.window(other)
+        start = time.time()
+        _type(browser, "stiffness", 24000)
+        want = _expected(solve(ModelParameters(stiffness=24000.0), 1.35))
+        step = want["step_length"]
+        wait_for(lambda: shown(browser, "step_length") == step, 10, "the other tab's gait")
+        assert time.time() - start < 5.0
+        assert _page_numbers(browser) == want
+    finally:
+        browser.switch_to.window(hostile)
+        browser.close()
+        browser.switch_to.window(other)
 
 
 def test_a_shared_url_restores_the_view(server, browser):
-    url, _ = server
+    url, *_ = server
     shared = f"{url}?stiffness=20000&angle=24&speed=1.2&gait=walk"
     want = _expected(solve(ModelParameters(radius=0.3, stiffness=20000.0, angle=24.0), 1.2))
     for _ in range(2):  # the link, then a reload
@@ -239,7 +321,7 @@ def test_a_shared_url_restores_the_view(server, browser):
 
 
 def test_a_run_is_shown_with_its_flight(server, browser):
-    url, _ = server
+    url, *_ = server
     _open(browser, f"{url}?radius=0&stiffness=20000&angle=22&speed=5&gait=run")
     want = _expected(
         solve(ModelParameters(radius=0.0, stiffness=20000.0, angle=22.0), 5.0, gait="run")
@@ -251,7 +333,7 @@ def test_a_run_is_shown_with_its_flight(server, browser):
 def test_plot_areas_are_not_blank(server, browser, tmp_path):
     from PIL import Image
 
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     wait_for(lambda: shown(browser, "step_length"), what="a gait")
     wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
@@ -287,7 +369,7 @@ def test_plot_areas_are_not_blank(server, browser, tmp_path):
 
 
 def test_the_server_survives_a_browser_that_leaves_mid_update(server):
-    url, process = server
+    url, process, log = server
     leaving = _chrome()
     try:
         leaving.get(url)
@@ -302,8 +384,14 @@ def test_the_server_survives_a_browser_that_leaves_mid_update(server):
         _open(fresh, url)
         want = _expected(solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35))
         wait_for(lambda: _page_numbers(fresh) == want, what="a fresh page")
+        assert len(_download_disabled(fresh)) == 3 and not any(_download_disabled(fresh))
     finally:
         fresh.quit()
+    time.sleep(2.0)  # the closed sessions' clean-up
+    # a clean terminal: the URL line, and no traceback or warning from any closed tab
+    text = log.read_text()
+    for word in ("Traceback", "WARNING", "ERROR", "Error", "Warning", "Exception"):
+        assert word not in text, text
 
 
 # ----- without a browser: the view the page draws, and the command line -----
@@ -358,7 +446,7 @@ def test_ci_runs_the_browser_tests():
 def test_a_click_on_the_map_picks_that_gait(server, browser):
     from selenium.webdriver.common.action_chains import ActionChains
 
-    url, _ = server
+    url, *_ = server
     _open(browser, url)
     wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
     canvas = find(browser, ".map-figure", "canvas")
@@ -389,3 +477,131 @@ def test_downloads_are_what_shoot_writes(tmp_path):
     assert explorer._csv().getvalue() == csv_path.read_text()
     assert json.loads(explorer._json().getvalue()) == json.loads(out.stdout)
     assert explorer._png().getvalue()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+#: The map's plot view's frame on the page: the canvas rectangle (CSS px) and a function
+#: from (K, Theta) to page coordinates, through BokehJS's own scales.
+MAP_CELLS = """
+const plot = Bokeh.documents[0].get_model_by_name('map');
+function* walk(view) { yield view; for (const c of (view.child_views ?? [])) yield* walk(c); }
+let view = null;
+for (const root of Bokeh.index.roots) for (const v of walk(root)) if (v.model === plot) view = v;
+if (arguments[1]) view.canvas_view.el.scrollIntoView({block: 'center'});
+const rect = view.canvas_view.el.getBoundingClientRect();
+const cells = Bokeh.documents[0].get_model_by_name('map_cells');
+const mapper = cells.glyph.fill_color.transform;
+const bar = Bokeh.documents[0].get_model_by_name('map_colour_bar');
+return {
+  points: arguments[0].map(([K, a]) => [rect.left + view.frame.x_scale.compute(K),
+                                        rect.top + view.frame.y_scale.compute(a)]),
+  mapper: {palette: mapper.palette, low: mapper.low, high: mapper.high,
+           nan_color: mapper.nan_color, type: mapper.type, id: mapper.id},
+  bar: {mapper: bar.color_mapper.id, title: bar.title},
+};
+"""
+
+
+def _rgb(colour: str) -> np.ndarray:
+    return np.array([int(colour[i : i + 2], 16) for i in (1, 3, 5)])
+
+
+def _pixels(driver, points) -> list[np.ndarray]:
+    from PIL import Image
+
+    image = np.asarray(Image.open(io.BytesIO(driver.get_screenshot_as_png())).convert("RGB"))
+    scale = image.shape[1] / driver.execute_script("return window.innerWidth")
+    return [image[int(round(y * scale)), int(round(x * scale))].astype(int) for x, y in points]
+
+
+@pytest.fixture(scope="module")
+def map_cells():
+    """A stable, an unstable and a no-limit-cycle cell of the default map, each confirmed by
+    its own solve (not by the map), far from each other and from the default gait's star."""
+    result = stability_map({"speed": 1.35})
+    K, angles, largest = result["stiffness"], result["angle"], result["largest"]
+    picked = {}
+    tests = {
+        "stable": lambda g: g.converged and g.stable,
+        "unstable": lambda g: g.converged and not g.stable,
+        "none": lambda g: not g.converged,
+    }
+    found = np.nan_to_num(largest, nan=-1.0)
+    wanted = {
+        "stable": (0 <= found) & (found < 0.95),
+        "unstable": (1.5 < found) & (found < 3.5),
+        "none": np.isnan(largest),
+    }
+    for name in tests:
+        for i, j in zip(*np.nonzero(wanted[name])):
+            cell = (float(K[j]), float(angles[i]))
+            far = all(
+                abs(cell[0] - other[0]) > 2500 or abs(cell[1] - other[1]) > 2.5
+                for other in [(22000.0, 25.0), *picked.values()]
+            )
+            if not far or not (0 < i < len(angles) - 1 and 0 < j < len(K) - 1):
+                continue
+            gait = solve(ModelParameters(stiffness=cell[0], angle=cell[1]), 1.35)
+            if tests[name](gait):
+                if gait.converged:
+                    assert float(np.abs(gait.multipliers[1:]).max()) == pytest.approx(
+                        largest[i, j], rel=1e-6
+                    )
+                picked[name] = cell
+                break
+        assert name in picked, f"no {name} cell on the default map"
+    return picked, result
+
+
+def test_map_colours_read_as_the_colour_bar_says(server, browser, map_cells):
+    """Issue 27: the palette was reversed (the unstable default gait's star on blue).  The
+    rendered colour of a stable cell is blue, an unstable one red, a cell with no limit cycle
+    the grey of its legend entry; each is the colour bar's mapper's colour for its value."""
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    url, *_ = server
+    cells, result = map_cells
+    _open(browser, url)
+    wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
+    time.sleep(1.0)
+    order = ["stable", "unstable", "none"]
+    page = browser.execute_script(MAP_CELLS, [cells[n] for n in order], True)
+    time.sleep(0.5)
+    page = browser.execute_script(MAP_CELLS, [cells[n] for n in order], False)
+    mapper, bar = page["mapper"], page["bar"]
+    assert bar["mapper"] == mapper["id"] and mapper["type"] == "LogColorMapper"
+    assert "blue < 1 stable, red > 1 unstable" in bar["title"]
+    assert mapper["low"] * mapper["high"] == pytest.approx(1.0)  # diverging at |lambda| = 1
+    before = dict(zip(order, _pixels(browser, page["points"])))
+    r, g, b = before["stable"]
+    assert b > r + 40, f"a stable cell is drawn {before['stable']}, not blue"
+    r, g, b = before["unstable"]
+    assert r > b + 40, f"an unstable cell is drawn {before['unstable']}, not red"
+    assert np.abs(before["none"] - _rgb(mapper["nan_color"])).max() <= 3
+    assert np.ptp(before["none"]) <= 3  # grey, unlike every palette colour near 1
+    # each cell has the mapper's colour for its value (log bins between low and high)
+    palette, low, high = mapper["palette"], mapper["low"], mapper["high"]
+    for name in ("stable", "unstable"):
+        i = list(result["angle"]).index(cells[name][1])
+        j = list(result["stiffness"]).index(cells[name][0])
+        fraction = np.log(result["largest"][i, j] / low) / np.log(high / low)
+        colour = palette[min(int(fraction * len(palette)), len(palette) - 1)]
+        assert np.abs(before[name] - _rgb(colour)).max() <= 3, name
+    # a click picks the stable cell: it gets an outline, the other cells keep their colour
+    x, y = page["points"][0]
+    canvas = find(browser, ".map-figure", "canvas")
+    box = browser.execute_script("return arguments[0].getBoundingClientRect().toJSON()", canvas)
+    offset = (int(x - box["x"] - box["width"] / 2), int(y - box["y"] - box["height"] / 2))
+    ActionChains(browser).move_to_element_with_offset(canvas, *offset).click().perform()
+    K, angle = cells["stable"]
+    wait_for(lambda: value_of(browser, "stiffness") == f"{K:g}", what="the picked K")
+    assert value_of(browser, "angle") == f"{angle:g}"
+    wait_for(lambda: (shown(browser, "verdict") or "").startswith("stable"), what="verdict")
+    time.sleep(1.0)
+    page = browser.execute_script(MAP_CELLS, [cells[n] for n in order], False)
+    after = dict(zip(order, _pixels(browser, page["points"])))
+    for name in ("unstable", "none"):
+        assert np.abs(after[name] - before[name]).max() <= 3, f"the {name} cell faded"
+    edge = browser.execute_script(
+        MAP_CELLS, [(K, angle + 0.5 * float(np.diff(result["angle"])[0]))], False
+    )["points"]
+    assert _pixels(browser, edge)[0].max() < 80  # the black outline on the cell's edge

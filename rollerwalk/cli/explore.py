@@ -3,14 +3,19 @@
     python -m rollerwalk.explore --port 5006     # then open http://127.0.0.1:5006
 
 Serves on 127.0.0.1 only (``--address`` to change), prints the URL and opens no browser
-unless ``--open``.  ``--data`` shows a measured data set (C3D, force table or averaged CSV,
-as ``fit`` reads them) beside the model's forces; by default the repository's GATK trial
-when it is there.  Ctrl-C stops the server.  Exit status: 0 stopped, 2 bad input.
+unless ``--open``.  Inputs outside their bounds are refused on the page, and every solve runs
+in a worker process under a wall-time cap (rollerwalk.explore.work), so no request can stall
+the others.  ``--data`` shows a measured data set (C3D, force table or averaged CSV, as
+``fit`` reads them) beside the model's walking forces; by default the repository's GATK
+trial when it is there.  Ctrl-C or SIGTERM stops the server.  Exit status: 0 stopped, 2 bad input.
 """
 
 from __future__ import annotations
 
 import argparse
+import logging
+import re
+import signal
 import sys
 from pathlib import Path
 
@@ -19,6 +24,9 @@ from .common import EXIT_OK, EXIT_USAGE, Parser, number
 #: The measured trial shown by default (in a clone of the repository), with its subject's
 #: body mass (kg) and treadmill speed (m/s) as `make figures` uses them.
 DEFAULT_DATA = (Path(__file__).resolve().parents[2] / "data/gatk-subject7/rawdata.txt", 67.2, 0.98)
+
+
+_OPTION = re.compile(r"--(mass|speed)\b")
 
 
 def build_parser(prog: str = "python -m rollerwalk.explore") -> argparse.ArgumentParser:
@@ -45,7 +53,8 @@ def _human(args, parser):
         try:
             return load(args.data, args.data_mass, args.data_speed)
         except (DataError, OSError) as error:
-            parser.error(f"cannot use --data: {error}")
+            # the loader names fit's options; here they are --data-mass / --data-speed
+            parser.error("cannot use --data: " + _OPTION.sub(r"--data-\1", str(error)))
     path, mass, speed = DEFAULT_DATA
     if not path.is_file():
         return None
@@ -53,6 +62,19 @@ def _human(args, parser):
         return load(path, mass, speed)
     except (DataError, OSError):
         return None
+
+
+def _quiet_closed_tabs(loop):
+    """A tab closed with messages on their way: tornado reports each failed write as an
+    unretrieved task exception; those are expected, every other error is still printed."""
+    from tornado.iostream import StreamClosedError
+    from tornado.websocket import WebSocketClosedError
+
+    def handler(loop, context):
+        if not isinstance(context.get("exception"), (StreamClosedError, WebSocketClosedError)):
+            loop.default_exception_handler(context)
+
+    loop.set_exception_handler(handler)
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
@@ -69,11 +91,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
             file=sys.stderr,
         )
         return EXIT_USAGE
-    from ..explore.app import build_page
+    from ..explore.app import build_page, start_workers, stop_workers
 
     def page():
         return build_page(human)
 
+    # a tab closed while its page updates: Bokeh logs each dropped message; nothing is wrong
+    logging.getLogger("bokeh.server.views.ws").setLevel(logging.ERROR)
     origins = [f"{args.address}:{args.port}", f"localhost:{args.port}", f"127.0.0.1:{args.port}"]
     try:
         server = pn.serve(
@@ -85,6 +109,9 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
             start=False,
             title="rollerwalk explorer",
             print=False,
+            # a closed tab's session (its timers, its references) goes within a few seconds
+            check_unused_sessions=1000,
+            unused_session_lifetime=2000,
         )
     except OSError as error:
         print(
@@ -98,11 +125,22 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
         import webbrowser
 
         webbrowser.open(url)
+
+    _quiet_closed_tabs(server.io_loop.asyncio_loop)
+
+    def stop(_signum, _frame):
+        raise KeyboardInterrupt  # SIGTERM stops the server as Ctrl-C does
+
+    signal.signal(signal.SIGTERM, stop)
+    start_workers()
     try:
         server.start()
         server.io_loop.start()
     except KeyboardInterrupt:
-        print("stopped", file=sys.stderr)
+        pass
+    finally:
+        stop_workers()
+    print("stopped", file=sys.stderr)
     return EXIT_OK
 
 

@@ -1,14 +1,16 @@
 """The explorer's page: Panel (on a Bokeh server) around :mod:`rollerwalk.explore.view`.
 
 Why Panel: it is the HoloViz web-app library of the scientific Python stack, serves live Bokeh
-plots from a Python process (each slider move re-solves on the server in a few milliseconds
-and only the changed data goes to the browser), syncs widgets with the URL, and has file
+plots from a Python process (only the changed data goes to the browser), and has file
 downloads and progress indicators built in.
 
-Each browser session gets its own :class:`Explorer`.  Inputs are number boxes (the source of
-truth, kept in the URL) with sliders beside them; a change is validated, then solved after a
-short debounce, so a burst of slider moves solves only the last one.  The (K, Theta) map is
-computed in a background thread with a progress bar and cached across sessions.
+Each browser session gets its own :class:`Explorer`.  Inputs are text boxes (parsed by
+:func:`.view.parse_number`: a decimal point, never a comma) with sliders beside them; a change
+is validated against the inputs' bounds, then solved after a short debounce, so a burst of
+slider moves solves only the last one.  Only accepted values reach the URL.  Every solve runs
+in a worker process under a wall-time cap (:mod:`.work`): a session has at most one gait and
+one map in work, and the server's event loop never waits on a solve.  (K, Theta) maps are
+cached across sessions.
 """
 
 from __future__ import annotations
@@ -17,87 +19,146 @@ import io
 import threading
 from functools import partial
 from pathlib import Path
+from urllib.parse import urlencode
 
 import numpy as np
 import panel as pn
 from bokeh.events import Tap
-from bokeh.models import ColumnDataSource, LinearColorMapper, Range1d
-from bokeh.palettes import RdBu11
+from bokeh.models import ColumnDataSource, Range1d
 from bokeh.plotting import figure
 
 from ..model.parameters import ParameterError
+from .map_figure import MapFigure
 from .view import INPUTS, NUMBERS, check_inputs, describe_stability, gait_view, stability_map
+from .work import Lane, WorkerLost, WorkTimeout
 
 #: A change is solved this long after the last one (ms): a burst of moves solves only the last.
 DEBOUNCE_MS = 60
 #: Stick-figure animation period (ms).
 ANIMATION_MS = 50
+#: Wall-time caps (s) of one gait solve and of one (K, Theta) map (713 solves).  Inside the
+#: inputs' bounds the slowest solve measured took 1.5 s (of 256 corners, a loaded machine) and
+#: the slowest map 16 s.
+GAIT_WALL_S = 20.0
+MAP_WALL_S = 240.0
+#: A map costs at most this many times its page's gait solve (measured 51-139): a map whose
+#: estimate is over MAP_WALL_S is not started.
+MAP_COST_PER_SOLVE = 150.0
+#: Worker processes: gait solves (two, so one session's slow solve does not queue another's)
+#: and maps (one: a map waits for the one before it, a gait never waits for a map).
+GAIT_WORKERS, MAP_WORKERS = 2, 1
 #: (K, Theta) maps kept across sessions, keyed by the other inputs and the gait kind.
 MAP_CACHE: dict[tuple, dict] = {}
 MAP_CACHE_SIZE = 32
 _MAP_LOCK = threading.Lock()
 PLOT = dict(height=260, sizing_mode="stretch_width", toolbar_location="above")
-#: The stick figure's plot area (px): its ranges keep these proportions.
-STICK_FRAME = (900, 300)
+#: The stick figure's width / height: its ranges keep this proportion (1 m across = 1 m up).
+STICK_ASPECT = 3.0
+_LANES: dict[str, Lane] = {}
+
+
+def lanes() -> dict[str, Lane]:
+    """The server's worker lanes ("gait", "map"), created on first use."""
+    if not _LANES:
+        _LANES.update(gait=Lane(GAIT_WORKERS), map=Lane(MAP_WORKERS))
+    return _LANES
+
+
+def start_workers():
+    """Start every worker in the background (the first page then finds them warm)."""
+    for lane in lanes().values():
+        lane.warm()
+
+
+def stop_workers():
+    for lane in _LANES.values():
+        lane.close()
 
 
 def _map_key(values: dict, kind: str) -> tuple:
     return (kind, *(round(values[k], 9) for k in INPUTS if k not in ("stiffness", "angle")))
 
 
+def _text(value: float) -> str:
+    """A number as its box shows it (shortest round trip to 10 digits: 22000, 24.25)."""
+    return f"{value:.10g}"
+
+
+def _describe(values: dict, kind: str) -> str:
+    return f"the {kind} at " + ", ".join(
+        f"{name} {_text(values[name])} {spec.unit}".rstrip() for name, spec in INPUTS.items()
+    )
+
+
 class Explorer:
-    """One session's page.  ``human``: a rollerwalk GaitData shown beside the model's forces."""
+    """One session's page.  ``human``: a rollerwalk GaitData shown beside the model's
+    walking forces."""
 
     def __init__(self, human=None):
         self.human = human
         self.doc = pn.state.curdoc
         self._generation = 0
         self._syncing = False
+        self._closed = False
+        self._solving = False  # a gait in work; the latest inputs are solved when it returns
         self._map_shown = None
         self._map_running = None
+        self._map_failed = None
         self._frame = 0
         self.view = None
+        self.accepted = {name: spec.default for name, spec in INPUTS.items()}
+        self.accepted_kind = "walk"
+        self.shown = None  # (values, kind) of the gait on the page
         self.inputs = {
-            name: pn.widgets.FloatInput(
-                label=f"{label} ({unit})", value=default, step=step, width=160, css_classes=[name]
+            name: pn.widgets.TextInput(
+                label=f"{spec.label} ({spec.unit})".replace(" ()", ""),
+                value=_text(spec.default),
+                width=150,
+                css_classes=[name],
             )
-            for name, (label, unit, default, _, _, step) in INPUTS.items()
+            for name, spec in INPUTS.items()
         }
         self.sliders = {
             name: pn.widgets.FloatSlider(
-                label=label,
-                start=start,
-                end=end,
-                step=step,
-                value=min(max(default, start), end),
+                label=spec.label,
+                start=spec.start,
+                end=spec.end,
+                step=spec.step,
+                value=min(max(spec.default, spec.start), spec.end),
                 show_value=False,
                 sizing_mode="stretch_width",
                 css_classes=[f"{name}-slider"],
             )
-            for name, (label, _, default, start, end, step) in INPUTS.items()
+            for name, spec in INPUTS.items()
         }
         self.kind = pn.widgets.RadioButtonGroup(label="gait", options=["walk", "run"], value="walk")
-        self.message = pn.pane.HTML("", visible=False)
-        self.status = pn.pane.HTML("", sizing_mode="stretch_width")
+        self.message = pn.pane.HTML("", visible=False, sizing_mode="stretch_width")
+        self.status = pn.pane.HTML(
+            '<p id="status">Building the first gait (the solver is starting)...</p>',
+            sizing_mode="stretch_width",
+        )
         self.numbers = pn.pane.HTML("", sizing_mode="stretch_width")
         self.verdict = pn.pane.HTML("")
         self.map_progress = pn.indicators.Progress(value=0, max=100, visible=False, width=300)
         self.map_note = pn.pane.HTML("")
         self._sources()
         self._figures()
-        self.downloads = pn.Row(
-            pn.widgets.FileDownload(callback=self._csv, filename="gait.csv", label="gait CSV"),
-            pn.widgets.FileDownload(callback=self._json, filename="gait.json", label="gait JSON"),
-            pn.widgets.FileDownload(callback=self._png, filename="gait.png", label="figure PNG"),
-        )
+        self.download_note = pn.pane.HTML("")
+        self.download_buttons = [
+            pn.widgets.FileDownload(
+                callback=callback, filename=filename, label=label, disabled=True
+            )
+            for callback, filename, label in (
+                (self._csv, "gait.csv", "gait CSV"),
+                (self._json, "gait.json", "gait JSON"),
+                (self._png, "gait.png", "figure PNG"),
+            )
+        ]
+        self._read_url()
         for name in INPUTS:
             self.inputs[name].param.watch(self._on_input, "value")
             self.sliders[name].param.watch(partial(self._on_slider, name), "value")
         self.kind.param.watch(self._on_input, "value")
-        if pn.state.location is not None:
-            for name, widget in self.inputs.items():
-                pn.state.location.sync(widget, {"value": name})
-            pn.state.location.sync(self.kind, {"value": "gait"})
 
     # ----- data sources and figures -----
     def _sources(self):
@@ -111,8 +172,6 @@ class Explorer:
         self.stick_source = ColumnDataSource(
             dict(x=[], y=[], limb1_x=[], limb1_y=[], limb2_x=[], limb2_y=[], r=[])
         )
-        self.map_source = ColumnDataSource(dict(K=[], angle=[], value=[], width=[], height=[]))
-        self.point_source = ColumnDataSource(dict(K=[], angle=[]))
 
     def _human_data(self) -> dict:
         h = self.human
@@ -128,27 +187,42 @@ class Explorer:
             fy_hi=h.fy_mean + h.fy_sd,
         )
 
-    def _figures(self):
-        human_label = (
-            "human" if self.human is None else f"human ({Path(self.human.source).parent.name})"
+    def human_label(self) -> str:
+        """The measured trial's legend: subject (its folder), speed and source file."""
+        h = self.human
+        source = Path(h.source)
+        return (
+            f"measured walk: {source.parent.name or 'subject'}, {h.speed:.3g} m/s, "
+            f"{h.n_stances} stances ({source.name})"
         )
+
+    def _figures(self):
         self.fy_figure = figure(title="vertical ground reaction", **PLOT)
         self.fx_figure = figure(title="fore-aft ground reaction", **PLOT)
+        self.human_renderers = []
         for fig, comp in ((self.fy_figure, "fy"), (self.fx_figure, "fx")):
             if self.human is not None:
-                fig.varea(
-                    "percent", f"{comp}_lo", f"{comp}_hi", source=self.human_source, alpha=0.2
-                )
-                fig.line(
-                    "percent",
-                    comp,
-                    source=self.human_source,
-                    color="grey",
-                    legend_label=human_label,
-                )
+                self.human_renderers += [
+                    fig.varea(
+                        "percent",
+                        f"{comp}_lo",
+                        f"{comp}_hi",
+                        source=self.human_source,
+                        alpha=0.2,
+                        legend_label=self.human_label(),
+                    ),
+                    fig.line(
+                        "percent",
+                        comp,
+                        source=self.human_source,
+                        color="grey",
+                        legend_label=self.human_label(),
+                    ),
+                ]
             fig.line("percent", comp, source=self.stance_source, line_width=2, legend_label="model")
             fig.xaxis.axis_label = "% stance"
             fig.legend.location = "bottom_center" if comp == "fy" else "top_left"
+            fig.legend.label_text_font_size = "9pt"
         self.fy_figure.yaxis.axis_label = "Fy (BW)"
         self.fx_figure.yaxis.axis_label = "Fx (BW)"
         self.cop_figure = figure(title="centre of pressure", **PLOT)
@@ -176,13 +250,14 @@ class Explorer:
         self.floquet_figure.scatter("re", "im", source=self.multiplier_source, size=9)
         self.floquet_figure.xaxis.axis_label = "Re"
         self.floquet_figure.yaxis.axis_label = "Im"
-        # fixed frame and ranges in its proportions: 1 m is as long across as it is high
+        # scales with the page's width, keeping its proportions (and the ranges' 1 m = 1 m)
         self.stick_figure = figure(
             title="one stride",
-            frame_width=STICK_FRAME[0],
-            frame_height=STICK_FRAME[1],
+            sizing_mode="scale_width",
+            aspect_ratio=STICK_ASPECT,
             x_range=Range1d(-1.0, 1.0),
             y_range=Range1d(-0.1, 1.3),
+            css_classes=["stick-figure"],
         )
         self.stick_figure.line([-5, 10], [0, 0], color="black")
         for limb, colour in (("limb1", "royalblue"), ("limb2", "darkorange")):
@@ -204,32 +279,8 @@ class Explorer:
                 color=colour,
             )
         self.stick_figure.scatter("x", "y", source=self.stick_source, size=16, color="black")
-        # log10 |largest non-trivial multiplier|: blue below 0 (stable), red above
-        mapper = LinearColorMapper(
-            palette=list(reversed(RdBu11)), low=-0.5, high=0.5, nan_color="white"
-        )
-        self.map_figure = figure(
-            title="(K, Theta) map: blue stable, red unstable, white no limit cycle (click to pick)",
-            height=300,
-            sizing_mode="stretch_width",
-            tools="tap",
-            css_classes=["map-figure"],
-        )
-        self.map_figure.rect(
-            "K",
-            "angle",
-            "width",
-            "height",
-            source=self.map_source,
-            fill_color={"field": "value", "transform": mapper},
-            line_color=None,
-        )
-        self.map_figure.scatter(
-            "K", "angle", source=self.point_source, size=14, marker="star", color="black"
-        )
-        self.map_figure.xaxis.axis_label = "K (N/m)"
-        self.map_figure.yaxis.axis_label = "Theta (deg)"
-        self.map_figure.on_event(Tap, self._on_map_tap)
+        self.map = MapFigure()
+        self.map.figure.on_event(Tap, self._on_map_tap)
 
     # ----- page -----
     def page(self):
@@ -238,11 +289,21 @@ class Explorer:
             for name in INPUTS
         ]
         controls = pn.Column(
-            "### Parameters", self.kind, *rows, self.message, self.downloads, width=480
+            "### Parameters",
+            self.kind,
+            *rows,
+            pn.Row(*self.download_buttons),
+            self.download_note,
+            sizing_mode="stretch_width",
         )
         results = pn.Column(
+            self.message,
             self.status,
-            pn.Row(self.numbers, pn.Column(self.verdict, pn.pane.Bokeh(self.floquet_figure))),
+            pn.Row(
+                self.numbers,
+                pn.Column(self.verdict, pn.pane.Bokeh(self.floquet_figure)),
+                sizing_mode="stretch_width",
+            ),
             sizing_mode="stretch_width",
         )
         plots = pn.GridBox(
@@ -255,47 +316,107 @@ class Explorer:
         )
         map_column = pn.Column(
             pn.Row(self.map_progress, self.map_note),
-            pn.pane.Bokeh(self.map_figure),
+            pn.pane.Bokeh(self.map.figure, sizing_mode="stretch_width"),
             sizing_mode="stretch_width",
         )
-        self.doc.add_periodic_callback(self._animate, ANIMATION_MS)
+        self._animation = self.doc.add_periodic_callback(self._animate, ANIMATION_MS)
+        self.doc.on_session_destroyed(self._on_closed)
+        pn.state.onload(self._write_url)  # the browser's URL: only the accepted values
         self._schedule()
         return pn.template.BootstrapTemplate(
             title="rollerwalk explorer: the roller-foot spring-mass model",
             sidebar=[controls],
-            main=[results, pn.pane.Bokeh(self.stick_figure), plots, map_column],
-            sidebar_width=500,
+            main=[
+                results,
+                pn.pane.Bokeh(self.stick_figure, sizing_mode="stretch_width"),
+                plots,
+                map_column,
+            ],
+            sidebar_width=400,
         )
 
+    def _on_closed(self, _context):
+        """The browser is gone: stop drawing (work in flight finishes and is dropped)."""
+        self._closed = True
+
     # ----- inputs -----
-    def values(self) -> dict:
-        return {name: widget.value for name, widget in self.inputs.items()}
+    def _read_url(self):
+        """Start from the URL's accepted values; the first bad one is refused (the others are
+        used) and the URL is rewritten without it."""
+        args = {
+            key: values[-1].decode(errors="replace")
+            for key, values in (pn.state.session_args or {}).items()
+            if values
+        }
+        errors = []
+        kind = args.pop("gait", "walk")
+        if kind in ("walk", "run"):
+            self.accepted_kind = kind
+        else:
+            errors.append(f"gait must be walk or run, got {kind!r}")
+        for name in INPUTS:
+            if name in args:
+                try:
+                    check_inputs({**self.accepted, name: args[name]}, self.accepted_kind)
+                except ParameterError as error:
+                    errors.append(str(error))
+                else:
+                    self.accepted[name] = float(args[name])
+        self._syncing = True
+        try:
+            for name, widget in self.inputs.items():
+                widget.value = _text(self.accepted[name])
+            self.kind.value = self.accepted_kind
+            self._sync_sliders()
+        finally:
+            self._syncing = False
+        if errors:
+            self._refuse("; ".join(errors) + " (from the URL)")
+        self._write_url()
+
+    def _write_url(self):
+        if pn.state.location is None:
+            return
+        query = {name: _text(value) for name, value in self.accepted.items()}
+        pn.state.location.search = "?" + urlencode({**query, "gait": self.accepted_kind})
 
     def _on_slider(self, name, event):
         if self._syncing:
             return
-        self.inputs[name].value = event.new
+        self.inputs[name].value = _text(round(event.new, 10))
 
     def _on_input(self, _event):
+        if self._syncing:
+            return
+        texts = {name: widget.value for name, widget in self.inputs.items()}
         try:
-            check_inputs(self.values(), self.kind.value)
-        except (ParameterError, TypeError) as error:
+            params, speed = check_inputs(texts, self.kind.value)
+        except ParameterError as error:
             self._refuse(error)
             return
         self.message.visible = False
+        self.accepted = {
+            **{name: getattr(params, name) for name in INPUTS if name != "speed"},
+            "speed": speed,
+        }
+        self.accepted_kind = self.kind.value
         self._syncing = True
         try:
-            for name, widget in self.inputs.items():
-                slider = self.sliders[name]
-                slider.value = min(max(widget.value, slider.start), slider.end)
+            self._sync_sliders()
         finally:
             self._syncing = False
+        self._write_url()
         self._schedule()
 
+    def _sync_sliders(self):
+        for name, slider in self.sliders.items():
+            slider.value = min(max(self.accepted[name], slider.start), slider.end)
+
     def _refuse(self, error):
+        still = "nothing yet" if self.shown is None else _describe(*self.shown)
         self.message.object = (
-            f'<div id="message" style="color:#900;background:#fdd;padding:6px">refused: {error}'
-            "</div>"
+            '<div id="message" style="color:#900;background:#fdd;padding:6px;'
+            f'border:1px solid #c66">refused: {error}. Still shown: {still}.</div>'
         )
         self.message.visible = True
 
@@ -309,14 +430,39 @@ class Explorer:
 
     # ----- solving and drawing -----
     def update(self):
-        """Solve the current inputs and redraw (a missing limit cycle shows its reason)."""
-        values, kind = self.values(), self.kind.value
+        """Solve the accepted inputs in a worker; the answer is drawn in the session's thread
+        (a missing limit cycle shows its reason, a capped solve a refusal)."""
+        if self._solving:
+            return  # _solved starts the latest inputs when the one in work returns
+        values, kind = dict(self.accepted), self.accepted_kind
+        self._solving = True
+        threading.Thread(target=self._solve, args=(values, kind), daemon=True).start()
+
+    def _solve(self, values, kind):
         try:
-            view = gait_view(values, kind)
-        except ParameterError as error:
-            self._refuse(error)
-            return
+            answer = lanes()["gait"].call(gait_view, values, kind, seconds=GAIT_WALL_S)
+        except (ParameterError, WorkTimeout, WorkerLost) as error:
+            answer = error
+        except Exception as error:  # never a silent failure: the page says what it was
+            answer = RuntimeError(f"{type(error).__name__}: {error}")
+        self._next_tick(partial(self._solved, values, kind, answer))
+
+    def _solved(self, values, kind, answer):
+        self._solving = False
+        if isinstance(answer, Exception):
+            if isinstance(answer, WorkTimeout):
+                answer = f"no answer for {_describe(values, kind)}: the solve {answer}"
+            self._refuse(answer)
+        else:
+            self._show(values, kind, answer)
+        if (values, kind) != (self.accepted, self.accepted_kind):
+            self.update()
+
+    def _show(self, values, kind, view):
         self.view = view
+        self.shown = (values, kind)
+        for renderer in self.human_renderers:
+            renderer.visible = kind == "walk"
         if not view.converged:
             self.status.object = (
                 f'<p id="status" style="color:#b00">No limit cycle: {view.reason}</p>'
@@ -328,8 +474,16 @@ class Explorer:
             self.stick_source.data = {key: [] for key in self.stick_source.data}
         else:
             self._draw(view, kind)
-        self.point_source.data = dict(K=[values["stiffness"]], angle=[values["angle"]])
-        self._request_map(values, kind)
+        for button in self.download_buttons:
+            button.disabled = not view.converged
+        self.download_note.object = (
+            ""
+            if view.converged
+            else '<span id="download_note">downloads need a limit cycle: none at these '
+            "inputs</span>"
+        )
+        self.map.mark(values["stiffness"], values["angle"])
+        self._request_map(values, kind, MAP_COST_PER_SOLVE * view.seconds)
 
     def _draw(self, view, kind):
         gait = view.gait
@@ -355,7 +509,7 @@ class Explorer:
         frames = view.frames
         top = float(np.max(frames["y"])) + 0.25
         self.stick_figure.y_range.start, self.stick_figure.y_range.end = -0.1, top
-        span = (top + 0.1) * STICK_FRAME[0] / STICK_FRAME[1]
+        span = (top + 0.1) * STICK_ASPECT
         centre = 0.5 * (float(np.min(frames["limb1_x"])) + float(np.max(frames["limb2_x"])))
         self.stick_figure.x_range.start = centre - span / 2
         self.stick_figure.x_range.end = centre + span / 2
@@ -364,7 +518,7 @@ class Explorer:
 
     def _animate(self):
         view = self.view
-        if view is None or not view.converged:
+        if self._closed or view is None or not view.converged:
             return
         frames = view.frames
         k = self._frame % len(frames["x"])
@@ -375,15 +529,24 @@ class Explorer:
         }
 
     # ----- the (K, Theta) map -----
-    def _request_map(self, values, kind):
+    def _request_map(self, values, kind, estimate):
+        """Show the map of these inputs: cached, or computed unless ``estimate`` (s) is over
+        the cap or one is in work (that one requests the latest when it ends)."""
         key = _map_key(values, kind)
         with _MAP_LOCK:
             cached = MAP_CACHE.get(key)
         if cached is not None:
             self._show_map(key, cached)
             return
-        if self._map_running is not None:
-            return  # the running computation requests the latest key when it ends
+        if self._map_running is not None or key == self._map_failed:
+            return
+        if estimate > MAP_WALL_S:
+            self.map_note.object = (
+                f'<span id="map_note">no map at these inputs: it would take about '
+                f"{estimate:.0f} s (one solve took {estimate / MAP_COST_PER_SOLVE:.2g} s), over "
+                f"the {MAP_WALL_S:g} s cap</span>"
+            )
+            return
         self._map_running = key
         self.map_progress.visible = True
         self.map_progress.value = 0
@@ -397,57 +560,64 @@ class Explorer:
             self._next_tick(partial(setattr, self.map_progress, "value", int(100 * done / total)))
 
         try:
-            result = stability_map(values, kind, progress)
+            result = lanes()["map"].call(
+                stability_map, values, kind, seconds=MAP_WALL_S, progress=progress
+            )
         except Exception as error:
-            note = f'<span id="map_note">map failed: {error}</span>'
-            self._next_tick(partial(setattr, self.map_note, "object", note))
-            self._map_running = None
+            self._next_tick(partial(self._map_done, key, None, error))
             return
         with _MAP_LOCK:
             if len(MAP_CACHE) >= MAP_CACHE_SIZE:
                 MAP_CACHE.pop(next(iter(MAP_CACHE)))
             MAP_CACHE[key] = result
-        self._next_tick(partial(self._map_done, key, result))
+        self._next_tick(partial(self._map_done, key, result, None))
 
     def _next_tick(self, callback):
         """Run ``callback`` in the session's thread; a closed session (browser gone) drops it."""
+        if self._closed:
+            return
         try:
             self.doc.add_next_tick_callback(callback)
         except Exception:
             pass
 
-    def _map_done(self, key, result):
+    def _map_done(self, key, result, error):
         self._map_running = None
         self.map_progress.visible = False
-        self._show_map(key, result)
-        latest = _map_key(self.values(), self.kind.value)
-        if latest != key:
-            self._request_map(self.values(), self.kind.value)
+        if error is not None:
+            self._map_failed = key
+            self.map_note.object = f'<span id="map_note">no map at these inputs: {error}</span>'
+        else:
+            self._show_map(key, result)
+        if self.shown is not None and _map_key(*self.shown) != key:
+            self._request_map(*self.shown, MAP_COST_PER_SOLVE * self.view.seconds)
 
     def _show_map(self, key, result):
         if self._map_shown == key:
             return
         self._map_shown = key
-        K, angle = np.meshgrid(result["stiffness"], result["angle"])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            value = np.log10(result["largest"])
-        found = np.isfinite(value).sum()
-        self.map_source.data = dict(
-            K=K.ravel(),
-            angle=angle.ravel(),
-            value=value.ravel(),
-            width=np.full(K.size, np.diff(result["stiffness"])[0]),
-            height=np.full(K.size, np.diff(result["angle"])[0]),
-        )
+        self.map.show(result)
+        if self.shown is not None:
+            self.map.mark(self.shown[0]["stiffness"], self.shown[0]["angle"])
+        largest = result["largest"]
         self.map_note.object = (
-            f'<span id="map_note">{found} limit cycles of {value.size} points</span>'
+            f'<span id="map_note">{np.isfinite(largest).sum()} limit cycles of '
+            f"{largest.size} points</span>"
         )
 
     def _on_map_tap(self, event):
+        """A click picks the gait of the cell under it (its grid point, the map's value)."""
         if event.x is None or event.y is None:
             return
-        self.inputs["stiffness"].value = float(round(event.x / 250.0) * 250.0)
-        self.inputs["angle"].value = float(round(event.y, 2))
+        cell = self.map.nearest(event.x, event.y)
+        if cell is None:
+            return
+        self._syncing = True
+        try:
+            self.inputs["stiffness"].value = _text(cell[0])
+        finally:
+            self._syncing = False
+        self.inputs["angle"].value = _text(cell[1])
 
     # ----- downloads -----
     def _gait(self):

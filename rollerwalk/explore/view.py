@@ -10,21 +10,39 @@ and speed.  Units: SI, forces in body weights, angles in degrees.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from ..model.parameters import ModelParameters, ParameterError, check_speed
 
-#: The page's inputs: name -> (label, unit, default, slider start, slider end, slider step).
+
+class Field(NamedTuple):
+    """One input of the page: its label and unit, default, slider range and step, and the
+    accepted bounds (a person-sized walker: inside them a solve takes well under a second,
+    ``tests/test_explorer_bounds.py`` times the corners)."""
+
+    label: str
+    unit: str
+    default: float
+    start: float
+    end: float
+    step: float
+    low: float
+    high: float
+
+
+#: The page's inputs, by name (the URL's keys and ModelParameters' fields, and speed).
 INPUTS = {
-    "radius": ("roller radius R", "m", 0.3, 0.0, 0.45, 0.01),
-    "stiffness": ("stiffness K", "N/m", 22000.0, 8000.0, 60000.0, 250.0),
-    "angle": ("impact angle Theta", "deg", 25.25, 10.0, 40.0, 0.05),
-    "speed": ("speed v", "m/s", 1.35, 0.5, 6.0, 0.01),
-    "mass": ("mass M", "kg", 80.0, 20.0, 150.0, 0.5),
-    "height": ("height H", "m", 1.0, 0.5, 2.0, 0.01),
-    "retraction": ("retraction omega", "rad/s", 0.0, 0.0, 6.0, 0.05),
+    "radius": Field("roller radius R", "m", 0.3, 0.0, 0.45, 0.01, 0.0, 1.0),
+    "stiffness": Field("stiffness K", "N/m", 22000.0, 8000.0, 60000.0, 250.0, 1000.0, 500000.0),
+    "angle": Field("impact angle Theta", "deg", 25.25, 10.0, 40.0, 0.05, 1.0, 70.0),
+    "speed": Field("speed v", "m/s", 1.35, 0.5, 6.0, 0.01, 0.1, 12.0),
+    "mass": Field("mass M", "kg", 80.0, 20.0, 150.0, 0.5, 10.0, 300.0),
+    "height": Field("height H", "m", 1.0, 0.5, 2.0, 0.01, 0.2, 3.0),
+    "retraction": Field("retraction omega", "rad/s", 0.0, 0.0, 6.0, 0.05, 0.0, 20.0),
 }
 #: Key numbers shown in the page's table: name -> (label, unit); values from Gait.to_dict().
 NUMBERS = {
@@ -48,15 +66,38 @@ MAP_STIFFNESS = (10000.0, 40000.0, 31)
 MAP_ANGLES = (12.0, 34.0, 23)
 
 
+def parse_number(name: str, text) -> float:
+    """The number typed in (or in the URL) for input ``name``: a decimal point, never a comma
+    ("1,5" is refused, not read as 15); ParameterError names the field."""
+    if isinstance(text, (int, float)) and not isinstance(text, bool):
+        return float(text)
+    label = INPUTS[name].label if name in INPUTS else name
+    shown = str(text).strip()
+    if "," in shown:
+        raise ParameterError(f"{label}: write {shown!r} with a decimal point, not a comma")
+    try:
+        return float(shown)
+    except ValueError:
+        raise ParameterError(f"{label} must be a number, got {shown!r}") from None
+
+
 def check_inputs(values: dict, gait: str = "walk") -> tuple[ModelParameters, float]:
-    """(ModelParameters, speed) from the page's values; ParameterError says what is wrong."""
+    """(ModelParameters, speed) from the page's values (numbers or their text); ParameterError
+    names the first field outside its bounds (INPUTS) or otherwise wrong."""
     unknown = set(values) - set(INPUTS)
     if unknown:
         raise ParameterError(f"unknown inputs: {', '.join(sorted(unknown))}")
-    merged = {name: spec[2] for name, spec in INPUTS.items()} | dict(values)
-    speed = check_speed(merged.pop("speed"))
     if gait not in ("walk", "run"):
         raise ParameterError(f"gait must be walk or run, got {gait!r}")
+    merged = {name: spec.default for name, spec in INPUTS.items()}
+    for name, text in values.items():
+        value, spec = parse_number(name, text), INPUTS[name]
+        if not spec.low <= value <= spec.high:  # NaN fails too
+            raise ParameterError(
+                f"{spec.label} must be in [{spec.low:g}, {spec.high:g}] {spec.unit}, got {value:g}"
+            )
+        merged[name] = value
+    speed = check_speed(merged.pop("speed"))
     return ModelParameters(**merged), speed
 
 
@@ -73,6 +114,7 @@ class GaitView:
     multipliers: np.ndarray = field(default_factory=lambda: np.empty(0, complex))
     frames: dict = field(default_factory=dict)  # see _stick_frames
     gait: object = None  # the solved rollerwalk Gait
+    seconds: float = 0.0  # wall time of the solve (s): what a map at these inputs may cost
 
 
 def gait_view(values: dict, gait: str = "walk") -> GaitView:
@@ -81,10 +123,12 @@ def gait_view(values: dict, gait: str = "walk") -> GaitView:
     from ..solve.gait import solve
 
     params, speed = check_inputs(values, gait)
+    start = time.perf_counter()
     solved = solve(params, speed, gait=gait)
+    seconds = time.perf_counter() - start
     result = solved.to_dict()
     if not solved.converged:
-        return GaitView(False, solved.failure_message, result, gait=solved)
+        return GaitView(False, solved.failure_message, result, gait=solved, seconds=seconds)
     data = solved.half.trajectory.to_dataframe()
     stance = solved.stance()
     bw = params.body_weight
@@ -106,6 +150,7 @@ def gait_view(values: dict, gait: str = "walk") -> GaitView:
         multipliers=solved.multipliers,
         frames=_stick_frames(solved),
         gait=solved,
+        seconds=seconds,
     )
 
 
