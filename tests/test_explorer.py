@@ -605,3 +605,65 @@ def test_map_colours_read_as_the_colour_bar_says(server, browser, map_cells):
         MAP_CELLS, [(K, angle + 0.5 * float(np.diff(result["angle"])[0]))], False
     )["points"]
     assert _pixels(browser, edge)[0].max() < 80  # the black outline on the cell's edge
+
+
+@pytest.mark.parametrize("width", [1280, 1920])
+def test_the_page_follows_the_window_width(server, browser, width):
+    """Issue 27: the stride plot was 900 px wide and ran off a 1280 px screen."""
+    url, *_ = server
+    browser.set_window_size(width, 1000)
+    try:
+        _open(browser, url)
+        wait_for(lambda: shown(browser, "step_length"), what="a gait")
+        time.sleep(1.0)
+        inner, scroll, rights = browser.execute_script(
+            """
+            const rights = [];
+            function walk(root) {
+              for (const n of root.querySelectorAll('*')) {
+                if (n.tagName === 'CANVAS') rights.push(n.getBoundingClientRect().right);
+                if (n.shadowRoot) walk(n.shadowRoot);
+              }
+            }
+            walk(document);
+            return [window.innerWidth, document.documentElement.scrollWidth, rights];
+            """
+        )
+        assert scroll <= inner and len(rights) >= 7
+        assert max(rights) <= inner, f"a plot ends at {max(rights)} px of {inner}"
+        stride = find(browser, ".stick-figure", "canvas")
+        box = browser.execute_script("return arguments[0].getBoundingClientRect().toJSON()", stride)
+        assert box["width"] > 0.45 * inner  # it grows with the window
+    finally:
+        browser.set_window_size(1600, 1800)
+
+
+def test_the_measured_trial_is_labelled_and_shown_on_walks_only(monkeypatch):
+    from rollerwalk.cli.explore import DEFAULT_DATA
+    from rollerwalk.data.human import load
+    from rollerwalk.explore.app import Explorer
+
+    path, mass, speed = DEFAULT_DATA
+    if not path.is_file():
+        pytest.skip("the repository's GATK trial is not here")
+    monkeypatch.setattr(Explorer, "_request_map", lambda *args: None)
+    explorer = Explorer(load(path, mass, speed))
+    assert "Building the first gait" in explorer.status.object  # the page before any solve
+    label = explorer.human_label()
+    assert "gatk-subject7" in label and "0.98 m/s" in label and path.name in label
+    legends = [item.label.value for fig in (explorer.fy_figure,) for item in fig.legend.items]
+    assert label in legends
+    walk = gait_view({})
+    run = gait_view({"radius": 0.0, "stiffness": 20000.0, "angle": 22.0, "speed": 5.0}, "run")
+    for view, kind, visible in ((run, "run", False), (walk, "walk", True)):
+        explorer._show(explorer.accepted, kind, view)
+        assert [r.visible for r in explorer.human_renderers] == [visible] * 4
+
+
+def test_a_map_estimated_over_its_cap_is_not_started():
+    from rollerwalk.explore.app import MAP_WALL_S, Explorer
+
+    explorer = Explorer()
+    explorer._request_map({**explorer.accepted, "mass": 123.0}, "walk", 2 * MAP_WALL_S)
+    assert explorer._map_running is None
+    assert f"it would take about {2 * MAP_WALL_S:.0f} s" in explorer.map_note.object
