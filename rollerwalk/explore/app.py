@@ -409,8 +409,12 @@ class Explorer:
         self._schedule()
 
     def _sync_sliders(self):
+        """Sliders to the accepted values; one already there (to rounding) is left alone, so
+        a slider being dragged gets no echo of its own move."""
         for name, slider in self.sliders.items():
-            slider.value = min(max(self.accepted[name], slider.start), slider.end)
+            value = min(max(self.accepted[name], slider.start), slider.end)
+            if abs(slider.value - value) > 1e-9 * slider.step:
+                slider.value = value
 
     def _refuse(self, error):
         still = "nothing yet" if self.shown is None else _describe(*self.shown)

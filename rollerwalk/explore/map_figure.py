@@ -76,13 +76,14 @@ class MapFigure:
             line_width=3,
         )
         fig.scatter("K", "angle", source=self.point, size=14, marker="star", color="black")
-        # the grey swatch of the legend: a glyph with no data
-        fig.scatter(
-            [],
-            [],
-            marker="square",
-            size=12,
-            color=NO_CYCLE,
+        # the grey swatch of the legend: a glyph at no place (a legend swatch needs a row)
+        fig.rect(
+            [np.nan],
+            [np.nan],
+            1,
+            1,
+            fill_color=NO_CYCLE,
+            line_color=None,
             legend_label="no limit cycle",
             name="no_cycle",
         )
