@@ -71,8 +71,26 @@ def server(tmp_path_factory):
     wait_for(lambda: want in log.read_text() or process.poll() is not None, what="the server")
     assert want in log.read_text(), f"server did not start: {log.read_text()!r}"
     yield f"http://127.0.0.1:{port}/", process, log
-    process.terminate()
-    process.wait(timeout=10)
+    workers = _children(process.pid)
+    process.terminate()  # SIGTERM: stops as Ctrl-C does, with its worker processes
+    assert process.wait(timeout=20) == 0 and log.read_text().rstrip().endswith("stopped")
+    assert len(workers) >= 3
+    wait_for(lambda: not any(os.path.exists(f"/proc/{pid}") for pid in workers), 10, "workers")
+
+
+def _children(pid: int) -> list[int]:
+    """The process ids whose parent is ``pid`` (Linux /proc)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as stat:
+                    parent = int(stat.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            if parent == pid:
+                found.append(int(entry))
+    return found
 
 
 def _chrome():
