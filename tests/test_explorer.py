@@ -348,6 +348,20 @@ def test_a_run_is_shown_with_its_flight(server, browser):
     assert float(shown(browser, "flight_time")) > 0
 
 
+def test_the_first_load_is_not_a_blank_page(server):
+    """Issue 27: the first load was blank for 3-14 s.  The served page carries Panel's
+    loading spinner until the document is built; the document starts with a placeholder."""
+    from urllib.request import urlopen
+
+    from rollerwalk.explore.app import Explorer
+
+    url, *_ = server
+    with urlopen(url, timeout=60) as response:
+        html = response.read().decode()
+    assert '<body class="pn-loading' in html
+    assert "Building the first gait" in Explorer().status.object
+
+
 def test_plot_areas_are_not_blank(server, browser, tmp_path):
     from PIL import Image
 
@@ -666,7 +680,6 @@ def test_the_measured_trial_is_labelled_and_shown_on_walks_only(monkeypatch):
         pytest.skip("the repository's GATK trial is not here")
     monkeypatch.setattr(Explorer, "_request_map", lambda *args: None)
     explorer = Explorer(load(path, mass, speed))
-    assert "Building the first gait" in explorer.status.object  # the page before any solve
     label = explorer.human_label()
     assert "gatk-subject7" in label and "0.98 m/s" in label and path.name in label
     legends = [item.label.value for fig in (explorer.fy_figure,) for item in fig.legend.items]

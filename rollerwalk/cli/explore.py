@@ -96,6 +96,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
     def page():
         return build_page(human)
 
+    pn.config.global_loading_spinner = True  # not a blank page while the first one is built
     # a tab closed while its page updates: Bokeh logs each dropped message; nothing is wrong
     logging.getLogger("bokeh.server.views.ws").setLevel(logging.ERROR)
     origins = [f"{args.address}:{args.port}", f"localhost:{args.port}", f"127.0.0.1:{args.port}"]
