@@ -24,7 +24,8 @@ CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 BROWSER_FLAGS = (
     "--headless=new --no-sandbox --disable-gpu --disable-dev-shm-usage --disable-quic "
     "--no-first-run --disable-background-networking --disable-component-update --disable-sync "
-    "--window-size=1600,1800"
+    "--window-size=1600,1800 --disable-background-timer-throttling "
+    "--disable-renderer-backgrounding --disable-backgrounding-occluded-windows"
 ).split()
 #: Finds an element through the page's nested shadow roots: arguments[0] a CSS selector of
 #: the host, arguments[1] a selector inside the host's shadow roots ('' for the host).
@@ -313,13 +314,14 @@ def test_a_hostile_url_is_refused_while_another_tab_answers(server, browser):
         wait_for(lambda: _page_numbers(browser) == want, 10, "the accepted inputs' gait")
         assert "1e308" not in browser.current_url and "fly" not in browser.current_url
         assert "stiffness=20000" in browser.current_url
+        want = _expected(solve(ModelParameters(stiffness=24000.0), 1.35))
+        step = want["step_length"]
         browser.switch_to.window(other)
         start = time.time()
         _type(browser, "stiffness", 24000)
-        want = _expected(solve(ModelParameters(stiffness=24000.0), 1.35))
-        step = want["step_length"]
         wait_for(lambda: shown(browser, "step_length") == step, 10, "the other tab's gait")
-        assert time.time() - start < 5.0
+        elapsed = time.time() - start
+        assert elapsed < 5.0, f"the other tab answered in {elapsed:.1f} s"
         assert _page_numbers(browser) == want
     finally:
         browser.switch_to.window(hostile)
