@@ -120,9 +120,14 @@ def find(driver, host, inner=""):
 
 
 def wait_for(condition, timeout=WAIT_S, what="condition"):
+    from selenium.common.exceptions import TimeoutException
+
     deadline = time.time() + timeout
     while time.time() < deadline:
-        value = condition()
+        try:
+            value = condition()
+        except TimeoutException:  # a page busy rendering let a script time out: ask again
+            value = None
         if value:
             return value
         time.sleep(0.2)
