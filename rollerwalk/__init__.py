@@ -15,6 +15,8 @@ use, so a command can install its signal and pipe handling before the heavy impo
 """
 
 import importlib
+import sys
+import types
 
 __version__ = "0.1.0"
 
@@ -49,3 +51,21 @@ def __getattr__(name):
 
 def __dir__():
     return sorted({*globals(), *_EXPORTS})
+
+
+class _Package(types.ModuleType):
+    """``rollerwalk.solve`` is the function, as the eager package had it: importing the
+    subpackage ``rollerwalk.solve`` makes the import system bind the module under that name
+    (which would shadow the lazy function); the subpackage stays reachable as
+    ``sys.modules["rollerwalk.solve"]``."""
+
+    @property
+    def solve(self):
+        return importlib.import_module(".solve.gait", __name__).solve
+
+    @solve.setter
+    def solve(self, value):
+        pass
+
+
+sys.modules[__name__].__class__ = _Package

@@ -104,3 +104,17 @@ def test_a_gait_not_found_has_no_measures_and_says_why(no_gait, ask):
     assert message.startswith("no gait") and "Gait.converged" in message
     assert no_gait.failure_message in message
     assert no_gait.to_dict()["converged"] is False  # the summary still works
+
+
+@pytest.mark.parametrize(
+    "first", ["from rollerwalk import simulate", "import rollerwalk.solve.actuated", "pass"]
+)
+def test_rollerwalk_solve_is_the_function_whatever_was_imported_first(first):
+    """The lazy package (rollerwalk/__init__.py) must not let the subpackage rollerwalk.solve
+    shadow the function: ``from rollerwalk import simulate, solve`` once gave the module."""
+    import subprocess
+    import sys
+
+    code = f"{first}\nfrom rollerwalk import simulate, solve\nprint(callable(solve))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.stdout.strip() == "True", done.stderr
