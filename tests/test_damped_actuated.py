@@ -76,7 +76,8 @@ def fingerprints() -> dict:
     out["simulate"] = _digest(half.final_state, half.sensitivity, half.trajectory.data)
     g = solve(PREFERRED, speed=1.35)
     curves = stance_curves(g, np.linspace(0, 100, 51), ("radius", "stiffness", "angle"))
-    out["stance_curves"] = _digest(*[v for v in vars(curves).values() if isinstance(v, np.ndarray)])
+    fields = ("percent", "fx", "fy", "d_initial", "d_half_period", "d_step_length")
+    out["stance_curves_values"] = _digest(*[getattr(curves, f) for f in fields])
     return out
 
 
