@@ -55,6 +55,19 @@ def solvable_field(solve_for: str) -> str:
     return SOLVABLE[solve_for]
 
 
+def actuator_to_solve(params: ModelParameters, solve_for: str | None) -> str | None:
+    """The ModelParameters field ``solve_for`` names, or None for the paper's (conservative)
+    leg; the damped, actuated leg without one is refused: its energy is not conserved."""
+    if solve_for is not None:
+        return solvable_field(solve_for)
+    if params.variant == "damped_actuated":
+        raise ParameterError(
+            "with damping, hip torque or push-off set the energy is not conserved: say which "
+            "actuator is solved for the speed (solve_for='hip-torque' or 'push-off')"
+        )
+    return None
+
+
 def sensitivity_run(p, x0, pcols, ncol, gait, rtol):
     """One half cycle from the upright state ``x0`` with ``ncol`` sensitivity columns (the
     initial L, theta_dot, L_dot, then the parameters of the SENS_* columns ``pcols``), no

@@ -39,7 +39,7 @@ from ..model.parameters import (
     check_sampling,
     check_speed,
 )
-from .actuated import START_SPEED_FACTORS, solvable_field, solve_square
+from .actuated import START_SPEED_FACTORS, actuator_to_solve, solve_square
 from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
@@ -516,19 +516,15 @@ def solve(
 def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, gait) -> Gait:
     """The damped, actuated leg's gait by the square shooter (solve/actuated.py), started from
     the paper's gait at the same (R, K, Theta, speed)."""
-    if solve_for is None:
-        raise ParameterError(
-            "with damping, hip torque or push-off set the energy is not conserved: say which "
-            "actuator is solved for the speed (solve_for='hip-torque' or 'push-off')"
-        )
-    field_name = solvable_field(solve_for)
+    field_name = actuator_to_solve(params, solve_for)
     if getattr(params, field_name) != 0.0:
         raise ParameterError(
             f"{field_name} is solved for (solve_for={solve_for!r}): leave it unset, got "
             f"{getattr(params, field_name)!r}"
         )
     passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
-    for factor in START_SPEED_FACTORS:  # the paper's gait the square shooter starts from
+    attempts = []  # the paper's gait the square shooter starts from, fastest speed first
+    for factor in START_SPEED_FACTORS:
         start_speed = factor * speed
         start = solve(
             passive,
@@ -541,9 +537,9 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
         )
         if start.converged:
             break
-    else:
-        first = solve(passive, speed, rtol=rtol, dt_out=0.0, max_starts=max_starts, gait=gait)
-        return replace(first, params=params, solved_for=field_name)
+        attempts.append(start)
+    else:  # none: report the attempt at the requested speed
+        return replace(attempts[0], params=params, solved_for=field_name)
     converged, solved, z, norm, iterations, failure = solve_square(
         params,
         speed,

@@ -21,7 +21,7 @@ import numpy as np
 from ..core.outcomes import Outcome
 from ..generated import layout as lay
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
-from .actuated import MAX_STEP, ReturnMap, newton, solvable_field
+from .actuated import MAX_STEP, ReturnMap, actuator_to_solve, newton
 from .gait import HalfCycle, gait_code, simulate
 from .stability import floquet_multipliers, is_stable
 
@@ -86,12 +86,7 @@ def solve_stride(
     ("hip-torque" or "push-off") as in :func:`rollerwalk.solve` (needed with damping, hip
     torque or push-off set).  Never raises for a missing limit cycle: see ``converged``."""
     speed, rtol, code = check_speed(speed), check_rtol(rtol), gait_code(gait)
-    field = None if solve_for is None else solvable_field(solve_for)
-    if field is None and params.variant == "damped_actuated":
-        raise ParameterError(
-            "with damping, hip torque or push-off set the energy is not conserved: say which "
-            "actuator is solved for the speed (solve_for='hip-torque' or 'push-off')"
-        )
+    field = actuator_to_solve(params, solve_for)
     n = 3 if field is None else 4
     try:
         z0 = np.array(guess, dtype=float).reshape(-1)
