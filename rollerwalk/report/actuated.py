@@ -216,7 +216,9 @@ def markdown_lines(study: dict, image) -> list[str]:
         "Damping stabilises the preferred gait, which the passive model leaves unstable (flip "
         f"multiplier near -1.9): along b = {series[0, 0]:g}-{series[-1, 0]:g} N s/m^2 "
         f"(figure, right) the largest abs(multiplier) falls below 1 from b = {onset(1)} "
-        f"(hip torque solved) and b = {onset(2)} N s/m^2 (push-off solved). The fits of "
+        f"(hip torque solved) and b = {onset(2)} N s/m^2 (push-off solved), read off the "
+        f"series' grid ({', '.join(f'{b:g}' for b in series[:, 0])} N s/m^2, each point a "
+        "converged gait): the onset lies between that value and the one before it. The fits of "
         "measured walking with the variant (issue 32 item 4) are not built yet.",
     ]
     return lines
