@@ -339,6 +339,13 @@ _LAGRANGE = "derive.lagrange.{}_support_accelerations"
 _EVENTS = "derive.kernels.{}_support_events"
 
 
+def _push_off_column(column: sp.Matrix) -> sp.Matrix:
+    """``column`` as the push-off column of a parameter Jacobian (column = layout SENS_*)."""
+    jac = sp.zeros(column.shape[0], len(SENSITIVITY_SYMBOLS))
+    jac[:, SENSITIVITY_SYMBOLS.index(push_off)] = column
+    return jac
+
+
 def _limb_actuation_kernels() -> tuple[Kernel, ...]:
     """What the damper, hip torque and push-off add to limb_outputs (the ground reaction), its
     state Jacobian and its parameter Jacobian, each added into ``out``."""
@@ -373,6 +380,17 @@ def _limb_actuation_kernels() -> tuple[Kernel, ...]:
             added,
             7,
             derived_by,
+            accumulate=True,
+        ),
+        Kernel(
+            "limb_trailing_offset_parameter_jacobian",
+            "What the trailing limb's rest-length offset (the push-off dL in double support) adds "
+            "to the push-off column of limb_actuation_outputs_parameter_jacobian.",
+            "the same, differentiated in rest_offset = dL",
+            _SS_REST,
+            _push_off_column(added.diff(actuation.rest_offset)),
+            "out: shape (7, 7), column = layout SENS_*, added to",
+            derived_by + ", differentiated in rest_offset",
             accumulate=True,
         ),
     )

@@ -1,6 +1,6 @@
 # Generated from templates/package_init.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 09f1fbdea6d8e23c
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 e5e16e9c6b7709fe
 """Numba kernels generated from the symbolic model in derive/ (installed as rollerwalk.generated).
 
 single_support: Single support: one stance limb, the swing spring slack (L2 = L0).
@@ -12,5 +12,5 @@ flight: Flight: the mass flies ballistically, both limbs off the ground (running
 transitions: Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.
     touchdown_reset, touchdown_reset_jacobian, touchdown_reset_parameter_jacobian, touchdown_reset_time_derivative, touchdown_step_length, touchdown_step_length_gradient, touchdown_step_length_parameter_gradient, touchdown_step_length_time_derivative, liftoff_reset, liftoff_reset_jacobian, liftoff_reset_parameter_jacobian, takeoff_reset, takeoff_reset_jacobian, takeoff_reset_parameter_jacobian, landing_reset, landing_reset_jacobian, landing_reset_parameter_jacobian, landing_reset_time_derivative, landing_step_length, landing_step_length_gradient, landing_step_length_parameter_gradient, landing_step_length_time_derivative, upright_start
 limb: Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
-    limb_outputs, limb_outputs_jacobian, limb_outputs_parameter_jacobian, limb_actuation_outputs, limb_actuation_outputs_jacobian, limb_actuation_outputs_parameter_jacobian, swing_limb_state, slack_length
+    limb_outputs, limb_outputs_jacobian, limb_outputs_parameter_jacobian, limb_actuation_outputs, limb_actuation_outputs_jacobian, limb_actuation_outputs_parameter_jacobian, limb_trailing_offset_parameter_jacobian, swing_limb_state, slack_length
 """

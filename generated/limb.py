@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 4eef607b65f7da62
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 4bbbeba416937022
 """Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -338,6 +338,36 @@ def limb_actuation_outputs_parameter_jacobian(x, p, rest_offset, out):
     out[5, 1] += rest_offset*w15
     out[5, 4] += -L_dot*w13*w15
     out[5, 5] += -w2
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def limb_trailing_offset_parameter_jacobian(x, p, rest_offset, out):
+    """What the trailing limb's rest-length offset (the push-off dL in double support) adds to the push-off column of limb_actuation_outputs_parameter_jacobian.
+
+    Implements: the same, differentiated in rest_offset = dL.
+    Derived by: derive.actuation.limb_force, differentiated in rest_offset (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    rest_offset: the limb's rest length less L0 (push-off in double support) (m)
+    out: shape (7, 7), column = layout SENS_*, added to
+    Total ops: 16
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    L_dot = x[3]
+    R = p[3]
+    K = p[4]
+    damping = p[7]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    w0 = 1/(L + R*cos_theta)
+    w1 = L*sin_theta
+    w2 = L_dot*damping
+    # outputs
+    out[4, 6] += w0*(K*w1 - w1*w2)
+    out[5, 6] += w0*(K - w2)*(L*cos_theta + R)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

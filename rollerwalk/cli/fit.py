@@ -15,12 +15,21 @@ import signal
 import sys
 from pathlib import Path
 
-from ..data.fit import GRID_POINTS, FitError, FitInterrupted, fit, fit_figure, format_report
+from ..data.fit import (
+    GRID_POINTS,
+    VARIANTS,
+    FitError,
+    FitInterrupted,
+    fit,
+    fit_figure,
+    format_report,
+)
 from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS, search_grid
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
 from ..model.parameters import ParameterError
+from ..solve.actuated import SOLVABLE
 from .common import FIGURE_FORMATS, Parser, exit_cli, strict_json, writable_output
 
 
@@ -72,6 +81,19 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         help="fit the swing-leg retraction rate omega in 0-4 rad/s too",
     )
     add("--height", type=float, default=1.0, help="model height H (m)")
+    add(
+        "--variant",
+        choices=[v for v in VARIANTS if v],
+        default=None,
+        help="fit the damped, actuated leg too: its leg damping b free, the --solve-for actuator "
+        "solved for the speed, compared with the paper's model on the same data",
+    )
+    add(
+        "--solve-for",
+        choices=sorted(SOLVABLE),
+        default=None,
+        help="with --variant: the actuator solved for the speed (default hip-torque)",
+    )
     add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
     add(
         "--refinement",
@@ -173,6 +195,8 @@ def check_options(args) -> None:
             raise ParameterError(f"--{name} must be > 0 {unit} and finite, got {value}")
     if not 0 <= args.speed_sd < math.inf:
         raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
+    if args.solve_for is not None and args.variant is None:
+        raise ParameterError("--solve-for needs --variant damped_actuated")
     if args.grid < 3:
         raise ParameterError(f"--grid must be >= 3, got {args.grid}")
     if args.workers is not None and args.workers < 1:
@@ -212,6 +236,12 @@ def _fit_options(args) -> dict:
         bootstrap=args.bootstrap,
         workers=args.workers,
         speed_sd=args.speed_sd,
+        # only when asked: a batch records every option, and older tables have none of these
+        **(
+            dict(variant=args.variant, solve_for=args.solve_for or "hip-torque")
+            if args.variant
+            else {}
+        ),
     )
 
 

@@ -23,6 +23,7 @@ from ..generated.limb import (
     limb_actuation_outputs,
     limb_actuation_outputs_jacobian,
     limb_actuation_outputs_parameter_jacobian,
+    limb_trailing_offset_parameter_jacobian,
 )
 from ..generated.single_support import (
     ss_actuation_parameter_jacobian,
@@ -78,9 +79,14 @@ def add_limb_outputs(limb, p, offset, out):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
-def add_limb_output_derivatives(limb, p, offset, jac, jac_p):
+def add_limb_output_derivatives(limb, p, trailing_in_double_support, jac, jac_p):
     """Add the variant's terms to limb_outputs' state Jacobian ``jac`` (only when actuated)
-    and parameter Jacobian ``jac_p`` (always: its own columns are nonzero at zero)."""
+    and parameter Jacobian ``jac_p`` (always: its own columns are nonzero at zero); for the
+    trailing limb in double support, whose rest-length offset is the push-off, also that
+    offset's share of the push-off column."""
+    offset = rest_offset(p, trailing_in_double_support)
     if is_actuated(p):
         limb_actuation_outputs_jacobian(limb, p, offset, jac)
     limb_actuation_outputs_parameter_jacobian(limb, p, offset, jac_p)
+    if trailing_in_double_support:
+        limb_trailing_offset_parameter_jacobian(limb, p, offset, jac_p)

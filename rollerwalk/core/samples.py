@@ -162,9 +162,10 @@ _LIMB1_FORCES, _LIMB2_FORCES = np.int64(0), np.int64(2)
 
 
 @njit(cache=True, error_model="numpy")
-def _limb_force(limb, d_limb, limb_rate, p, offset, pcols, row, column, forces, d_forces, rates):
+def _limb_force(limb, d_limb, limb_rate, p, trailing, pcols, row, column, forces, d_forces, rates):
     """Fx, Fy of a limb in contact (state ``limb``, its total derivative ``d_limb`` (4, npar)
-    and time derivative ``limb_rate``; rest length L0 + ``offset``) into forces[row, column :
+    and time derivative ``limb_rate``; ``trailing``: the trailing limb in double support, rest
+    length L0 + push-off) into forces[row, column :
     column + 2], their parameter derivatives into d_forces[row, column : column + 2] and their
     rates (N/s) into rates[row, column : column + 2]."""
     values = np.empty(lay.N_LIMB_OUTPUTS)
@@ -173,8 +174,8 @@ def _limb_force(limb, d_limb, limb_rate, p, offset, pcols, row, column, forces, 
     limb_outputs(limb, p, values)
     limb_outputs_jacobian(limb, p, jac)
     limb_outputs_parameter_jacobian(limb, p, jac_p)
-    add_limb_outputs(limb, p, offset, values)
-    add_limb_output_derivatives(limb, p, offset, jac, jac_p)
+    add_limb_outputs(limb, p, rest_offset(p, trailing), values)
+    add_limb_output_derivatives(limb, p, trailing, jac, jac_p)
     for k, output in enumerate((lay.LIMB_FX, lay.LIMB_FY)):
         forces[row, column + k] = values[output]
         rate = 0.0
@@ -230,9 +231,18 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
             add_rates(phase, x, p, rate)
         if phase == SS1 or phase == DS:
             limb1, d_limb1 = x[: lay.N_SS], d_x[: lay.N_SS]
-            offset = rest_offset(p, phase == DS)
             _limb_force(
-                limb1, d_limb1, rate, p, offset, pcols, i, _LIMB1_FORCES, forces, d_forces, rates
+                limb1,
+                d_limb1,
+                rate,
+                p,
+                phase == DS,
+                pcols,
+                i,
+                _LIMB1_FORCES,
+                forces,
+                d_forces,
+                rates,
             )
         if phase == DS:
             liftoff_reset(x, p, limb2)
@@ -250,8 +260,18 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
                         acc += reset_jac[k, m] * d_x[m, j]
                     d_limb2[k, j] = acc
             _limb_force(
-                limb2, d_limb2, limb2_rate, p, 0.0, pcols, i, _LIMB2_FORCES, forces, d_forces, rates
+                limb2,
+                d_limb2,
+                limb2_rate,
+                p,
+                False,
+                pcols,
+                i,
+                _LIMB2_FORCES,
+                forces,
+                d_forces,
+                rates,
             )
         elif phase != SS1:
-            _limb_force(x, d_x, rate, p, 0.0, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
+            _limb_force(x, d_x, rate, p, False, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
     return forces, rates, d_forces

@@ -1,6 +1,7 @@
 """Fit many trials at once: ``python -m rollerwalk.fit DIR-or-GLOB --out results.csv``.
 
-One tidy row per trial (COLUMNS, then the manifest's subject fields), appended and flushed as
+One tidy row per trial (COLUMNS, VARIANT_COLUMNS with a model variant, then the manifest's
+subject fields), appended and flushed as
 each trial finishes, so a run that is stopped (Ctrl-C, ``kill -9``) resumes where it stopped
 when started again with the same command: trials already in the table are skipped.  The table
 is the output contract sweeps share (:mod:`rollerwalk.solve.output_table`): its record
@@ -68,6 +69,19 @@ COLUMNS = (
     "step_length_model",
     "stable",
     "input_notes",
+)
+#: Columns added with ``variant="damped_actuated"`` (the paper's model fitted beside it:
+#: data.fit.model_comparison).
+VARIANT_COLUMNS = (
+    "damping",
+    "damping_low",
+    "damping_high",
+    "solved_for",
+    "solved_actuator",
+    "damping_ratio",
+    "paper_rms_fx_percent_bw",
+    "paper_rms_fy_percent_bw",
+    "delta_aic",
 )
 #: The manifest a folder's batch reads when present, and the columns with a meaning: the
 #: numbers (unit, and whether 0 is allowed; else > 0) override the command line's for that
@@ -171,7 +185,7 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`,
     ``height`` included, ``speed_sd`` when given); never raises for a trial that cannot be
     fitted, whatever the reason (only a signal stops it: FitInterrupted)."""
-    row = dict.fromkeys(COLUMNS, "")
+    row = dict.fromkeys(COLUMNS + VARIANT_COLUMNS, "")
     row.update(file=str(path), height=options["height"], speed_sd=options.get("speed_sd", 0.0))
     try:
         data = load(path, mass, speed, forward)
@@ -213,7 +227,22 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
         "cadence_model": result.gait.cadence,
         "step_length_model": result.gait.step_length,
         "stable": result.gait.stable,
+        **(_variant_cells(result) if result.comparison else {}),
     }
+
+
+def _variant_cells(result) -> dict:
+    """The VARIANT_COLUMNS of a damped, actuated fit."""
+    comparison, solved = result.comparison, result.gait.solved_for
+    return dict(
+        damping=result.params.damping,
+        solved_for=solved,
+        solved_actuator=getattr(result.params, solved),
+        damping_ratio=comparison["damping_ratio"],
+        paper_rms_fx_percent_bw=comparison["paper"]["rms_fx_percent_bw"],
+        paper_rms_fy_percent_bw=comparison["paper"]["rms_fy_percent_bw"],
+        delta_aic=comparison["delta_aic"],
+    )
 
 
 def _unexpected(error: Exception) -> str:
@@ -276,7 +305,8 @@ def run_batch(
         },
         manifest=dict(file=str(listed.path), sha256=listed.sha256) if listed else None,
     )
-    with BatchTable(out, record, COLUMNS + extra) as table, interrupts() as caught:
+    columns = COLUMNS + (VARIANT_COLUMNS if options.get("variant") else ()) + extra
+    with BatchTable(out, record, columns) as table, interrupts() as caught:
         todo = [p for p in paths if str(p) not in table.done]
         workers = min(workers or os.cpu_count() or 1, max(len(todo), 1))
         if workers > 1:

@@ -18,12 +18,14 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from ..model.parameters import ModelParameters
+from ..model.parameters import ModelParameters, ParameterError
+from ..solve.actuated import solvable_field
+from ..solve.gait import solve
 from . import uncertainty
 from .human import PERCENT, GaitData
 from .objective import (
@@ -35,6 +37,8 @@ from .objective import (
     constraint_sds,
     grid_search,
     model_curves,
+    normalised_residuals,
+    warm_start,
 )
 
 #: A fitted value this close to a bound (share of the range) is "on the edge" of the box; a
@@ -43,6 +47,8 @@ EDGE_SHARE = 0.01
 CONSTRAINT_EDGE = 0.95
 #: The early stance over which heel-strike braking is compared (% stance).
 EARLY_STANCE_PERCENT = 15.0
+#: Model variants a fit can use: the paper's (None) and the damped, actuated leg.
+VARIANTS = (None, "damped_actuated")
 #: Longest plausible human leg (m, hip to floor); a longer H is likely a body height, of which
 #: the leg is about LEG_SHARE_OF_HEIGHT (Winter's anthropometry: greater trochanter 0.53 H).
 MAX_LEG_LENGTH = 1.25
@@ -79,6 +85,17 @@ class FitResult:
     #: squared half-width, 0-1)
     speed_sd: float = 0.0
     speed_share: dict | None = None
+    #: the damped, actuated leg's fit (``variant``): the paper's model fitted to the same data
+    #: beside it ({"paper" | "damped_actuated": {parameters, rms, cost, aic}}, see
+    #: :func:`model_comparison`); None for the paper's model alone
+    comparison: dict | None = None
+    #: the paper's model's Fx, Fy (BW on PERCENT) fitted beside the variant
+    paper_curves: tuple | None = None
+
+    @property
+    def damping_ratio(self) -> float | None:
+        """zeta = b (L0 - L_min) / (2 sqrt(K M)) of the fitted gait (None: no damping fitted)."""
+        return None if self.comparison is None else self.comparison["damping_ratio"]
 
     @property
     def early_fx_error_percent_bw(self) -> float:
@@ -95,6 +112,13 @@ class FitResult:
             stiffness=self.params.stiffness,
             angle=self.params.angle,
             retraction=self.params.retraction,
+            variant=self.params.variant,
+            damping=self.params.damping,
+            hip_torque=self.params.hip_torque,
+            push_off=self.params.push_off,
+            solved_for=self.gait.solved_for,
+            damping_ratio=self.damping_ratio,
+            model_comparison=self.comparison,
             intervals={k: list(v) for k, v in self.intervals.items()},
             interval_method=self.interval_method,
             weak_direction=self.weak_direction,
@@ -145,15 +169,29 @@ def fit(
     seed: int = 0,
     method: str = "gauss-newton",
     speed_sd: float = 0.0,
+    variant: str | None = None,
+    solve_for: str = "hip-torque",
 ) -> FitResult:
     """Best (K, Theta[, R][, omega]) for ``data`` within its 1-SD cadence / step-length region
     (``fit_retraction``: the swing-leg retraction rate too, 0-4 rad/s), with 95 % intervals
     (:mod:`rollerwalk.data.uncertainty`: ``bootstrap`` replicates over the stances where there
     are >= 3, else the profile of the objective; ``intervals=False`` skips them).  With
     ``speed_sd`` (m/s), the speed's uncertainty is added to the intervals (refits at the speed
-    +- its SD) and its share of each is reported."""
+    +- its SD) and its share of each is reported.
+
+    ``variant="damped_actuated"``: the damped, actuated leg, its leg damping b fitted too and
+    the ``solve_for`` actuator ("hip-torque" or "push-off") solved for the speed, refined by
+    Gauss-Newton on the exact gradient from the paper's fit (b = 0, where the two models are
+    the same gait); ``comparison`` sets the two models side by side."""
     if not (math.isfinite(speed_sd) and speed_sd >= 0):
         raise ValueError(f"speed_sd must be a finite number >= 0 m/s, got {speed_sd}")
+    if variant not in VARIANTS:
+        raise ParameterError(
+            f"variant must be one of {', '.join(str(v) for v in VARIANTS)}, got {variant!r}"
+        )
+    solve_for = solve_for if variant else None
+    if solve_for is not None:
+        solvable_field(solve_for)
     notes = []
     if height > MAX_LEG_LENGTH:
         notes.append(_leg_note(height))
@@ -167,8 +205,12 @@ def fit(
         workers=workers,
         progress=progress,
     )
-    search, objective, x = _optimum(data, cadence_sd, step_sd, method, options)
+    search, objective, x, paper = _optimum(data, cadence_sd, step_sd, method, options, solve_for)
     value, gait = objective(x)
+    comparison = paper_curves = None
+    if paper is not None:
+        comparison = model_comparison(paper, (objective, x))
+        paper_curves = paper[0].curves(paper[0](paper[1])[1])
     fx, fy = objective.curves(gait)
     names, lower, upper = search.names, search.lower, search.upper
     box_edge = [
@@ -202,11 +244,11 @@ def fit(
         )
         notes += found.notes
         if speed_sd > 0:
-            found, more = _with_speed(found, data, x, speed_sd, method, search, options)
+            found, more = _with_speed(found, data, x, speed_sd, method, search, options, solve_for)
             notes += more
     return FitResult(
         data,
-        search.params_of(x),
+        gait.params,  # with the solved actuator of the damped, actuated leg
         gait,
         fx,
         fy,
@@ -226,17 +268,63 @@ def fit(
         found.weak_extent,
         speed_sd,
         found.speed_share,
+        comparison,
+        paper_curves,
     )
 
 
-def _optimum(data, cadence_sd, step_sd, method, options):
-    """(search, objective, refined optimum) of ``data`` over the grid ``options`` set."""
+def _optimum(data, cadence_sd, step_sd, method, options, solve_for=None):
+    """(search, objective, refined optimum, None) of ``data`` over the grid ``options`` set;
+    with ``solve_for``, those of the damped, actuated leg refined from the paper's optimum at
+    b = 0, and the paper's (objective, optimum) last."""
     search = grid_search(data, **options)
     objective = Objective(data, search, cadence_sd, step_sd, method)
-    return search, objective, objective.refine(objective.start())
+    x = objective.refine(objective.start())
+    if solve_for is None:
+        return search, objective, x, None
+    damped = Objective(data, search.with_damping(solve_for), cadence_sd, step_sd, method)
+    if not math.isfinite(damped(np.append(x, 0.0))[0]):
+        raise FitError(
+            f"the square shooter found no damped, actuated gait ({solve_for} solved) at the "
+            "paper's optimum, where the two are the same gait"
+        )
+    return damped.search, damped, damped.refine(np.append(x, 0.0)), (objective, x)
 
 
-def _with_speed(found, data, x, speed_sd, method, search, options):
+def model_comparison(*fits) -> dict:
+    """The paper's model and the damped, actuated leg on the same data, from their (objective,
+    optimum) ``fits``: per model the fitted parameters k, rms Fx and Fy (% BW), the cost and
+    Akaike's criterion on the independent residuals, AIC = n ln(RSS / N) + 2 k (N = 202
+    SD-normalised residuals, n = N / kappa of the paper's fit: uncertainty.correlation_factor;
+    the same n for both, so their difference is the comparison), and the damped fit's damping
+    ratio."""
+    rows, n = {}, None
+    for objective, x in fits:
+        value, gait = objective(x)
+        fx, fy = objective.curves(gait)
+        e = normalised_residuals(objective.data, fx, fy)
+        n = e.size / uncertainty.correlation_factor(e) if n is None else n
+        data = objective.data
+        name = "paper" if objective.search.solve_for is None else "damped_actuated"
+        rows[name] = dict(
+            parameters=len(x),
+            rms_fx_percent_bw=100 * float(np.sqrt(np.mean((fx - data.fx_mean) ** 2))),
+            rms_fy_percent_bw=100 * float(np.sqrt(np.mean((fy - data.fy_mean) ** 2))),
+            cost=float(value),
+            aic=float(n * math.log(float(e @ e) / e.size) + 2 * len(x)),
+        )
+        if name == "damped_actuated":
+            solve_for = objective.search.solve_for  # re-solved with samples for L_min
+            unset = replace(gait.params, **{gait.solved_for: 0.0})
+            resolved = solve(unset, data.speed, solve_for=solve_for, guess=warm_start(gait))
+            rows["damping_ratio"] = resolved.damping_ratio
+            rows["solved_for"] = gait.solved_for
+    rows["independent_residuals"] = float(n)
+    rows["delta_aic"] = rows["damped_actuated"]["aic"] - rows["paper"]["aic"]
+    return rows
+
+
+def _with_speed(found, data, x, speed_sd, method, search, options, solve_for):
     """``found``'s intervals widened by the speed's uncertainty: the data refitted at the speed
     +- its SD (step lengths scaled with it), the parameters' change there taken as the SD the
     speed adds (uncertainty.with_speed); notes when a shifted speed has no fit."""
@@ -245,7 +333,7 @@ def _with_speed(found, data, x, speed_sd, method, search, options):
         speed = data.speed + sign * speed_sd
         moved = data.at_speed(speed)
         try:
-            shifted.append(_optimum(moved, *constraint_sds(moved), method, options)[2])
+            shifted.append(_optimum(moved, *constraint_sds(moved), method, options, solve_for)[2])
         except FitError as error:
             notes.append(
                 f"no fit at {speed:g} m/s ({error}): the speed's SD is not in the intervals"
@@ -303,7 +391,10 @@ def fit_figure(result: FitResult):
             label=f"data mean +- SD ({data.n_stances} stances)",
         )
         ax.plot(PERCENT, mean, color="0.3", lw=1)
-        ax.plot(PERCENT, model, color="tab:red", label="model")
+        if result.paper_curves is not None:
+            paper = result.paper_curves[0 if name == "Fx" else 1]
+            ax.plot(PERCENT, paper, color="tab:blue", ls="--", label="paper's model")
+        ax.plot(PERCENT, model, color="tab:red", label=_model_label(result))
         rms = result.rms_fx_percent_bw if name == "Fx" else result.rms_fy_percent_bw
         ax.set(xlabel="% stance", ylabel=f"{name} (BW)", title=f"{name}: rms error {rms:.1f} % BW")
         ax.legend(fontsize=8)
@@ -316,6 +407,31 @@ def fit_figure(result: FitResult):
         fontsize=9,
     )
     return fig
+
+
+def _model_label(result: FitResult) -> str:
+    if result.comparison is None:
+        return "model"
+    return f"damped, actuated leg (b = {result.params.damping:.0f} N s/m^2)"
+
+
+def _variant_lines(result: FitResult) -> list[str]:
+    """The damped, actuated fit beside the paper's model (format_report)."""
+    c = result.comparison
+    if c is None:
+        return []
+    p, solved = result.params, result.gait.solved_for
+    unit = "N m" if solved == "hip_torque" else "m"
+    paper, damped = c["paper"], c["damped_actuated"]
+    return [
+        f"  damped, actuated leg: b = {p.damping:.0f} N s/m^2 (damping ratio "
+        f"{c['damping_ratio']:.3f}), {solved.replace('_', ' ')} solved for the speed: "
+        f"{getattr(p, solved):.4g} {unit}",
+        f"  paper's model on the same data: Fx {paper['rms_fx_percent_bw']:.2f}, Fy "
+        f"{paper['rms_fy_percent_bw']:.2f} % BW rms; AIC {damped['aic'] - paper['aic']:+.1f} "
+        f"against it (on {c['independent_residuals']:.0f} independent residuals; < -2 favours "
+        "the damped leg)",
+    ]
 
 
 def format_report(result: FitResult) -> str:
@@ -332,6 +448,7 @@ def format_report(result: FitResult) -> str:
             else ""
         ),
         *_interval_lines(result),
+        *_variant_lines(result),
         f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
         "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
         f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "

@@ -10,6 +10,7 @@ are built on :class:`Objective`.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import signal
 import tempfile
@@ -35,6 +36,10 @@ STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81)
 RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
 ANGLE_RANGE = (12.0, 34.0)  # deg
 RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction
+#: Leg damping b (N s/m^2) of the damped, actuated leg's fit, as b H / (M sqrt(g / H)): 0-25
+#: kN s/m^2 for M = 80 kg, H = 1 m (a damping ratio b (L0 - L_min) / (2 sqrt(K M)) up to about
+#: 0.6 at the paper's preferred gait, whose peak compression is 7 cm).
+DAMPING_RANGE_DIMENSIONLESS = (0.0, 100.0)
 #: Grid points per axis: coarse, since the Gauss-Newton refinement converges from any grid
 #: gait in or near the band (25 with Nelder-Mead, the first version's; make bench compares).
 GRID_POINTS = 9
@@ -46,13 +51,14 @@ SERIAL_GRID_SIZE = 200
 FIT_DT_OUT = 0.0
 #: The optimiser's unit of each parameter (kN/m, deg, cm, rad/s), in which the refinement's
 #: tolerances are set.
-UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0)
+UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0, damping=1000.0)
 #: How each parameter is shown: symbol, unit, number format.
 SHOWN = dict(
     stiffness=("K", "N/m", ".0f"),
     angle=("Theta", "deg", ".2f"),
     radius=("R", "m", ".3f"),
     retraction=("omega", "rad/s", ".2f"),
+    damping=("b", "N s/m^2", ".0f"),
 )
 #: How Objective.refine refines: exact-gradient Gauss-Newton, or Nelder-Mead (the first
 #: version's, kept for comparison: make bench).
@@ -107,14 +113,17 @@ def cost(data: GaitData, fx: np.ndarray, fy: np.ndarray) -> float:
 
 
 def search_box(mass: float, height: float, gravity: float = 9.81) -> dict:
-    """Bounds of the fitted parameters for a subject: K (N/m) and R (m) scaled by M g / H and
-    H (STIFFNESS_RANGE_DIMENSIONLESS, RADIUS_RANGE_OF_HEIGHT), Theta (deg), omega (rad/s)."""
+    """Bounds of the fitted parameters for a subject: K (N/m), R (m) and b (N s/m^2) scaled by
+    M g / H, H and M sqrt(g / H) / H (STIFFNESS_RANGE_DIMENSIONLESS, RADIUS_RANGE_OF_HEIGHT,
+    DAMPING_RANGE_DIMENSIONLESS), Theta (deg), omega (rad/s)."""
     weight_per_height = mass * gravity / height
+    damping_scale = mass * math.sqrt(gravity / height) / height
     return dict(
         stiffness=tuple(v * weight_per_height for v in STIFFNESS_RANGE_DIMENSIONLESS),
         angle=ANGLE_RANGE,
         radius=tuple(v * height for v in RADIUS_RANGE_OF_HEIGHT),
         retraction=RETRACTION_RANGE,
+        damping=tuple(v * damping_scale for v in DAMPING_RANGE_DIMENSIONLESS),
     )
 
 
@@ -151,6 +160,9 @@ class Search:
     height: float
     table: object  # pandas.DataFrame of the converged grid gaits
     grid_size: int
+    #: the damped, actuated leg's fit: the actuator solved for the speed ("hip-torque" or
+    #: "push-off"; solve/actuated.py), with "damping" among the names; None: the paper's model
+    solve_for: str | None = None
 
     def params_of(self, x) -> ModelParameters:
         value = dict(zip(self.names, x))
@@ -161,6 +173,20 @@ class Search:
             mass=self.mass,
             height=self.height,
             retraction=value.get("retraction", 0.0),
+            damping=value.get("damping", 0.0) * UNITS["damping"],
+        )
+
+    def with_damping(self, solve_for: str) -> Search:
+        """This search with the leg damping b fitted too (the damped, actuated leg, its
+        ``solve_for`` actuator solved for the speed): b in the subject's box, from 0."""
+        box = search_box(self.mass, self.height)["damping"]
+        return dataclasses.replace(
+            self,
+            names=self.names + ("damping",),
+            lower=np.append(self.lower, box[0] / UNITS["damping"]),
+            upper=np.append(self.upper, box[1] / UNITS["damping"]),
+            step=np.append(self.step, (box[1] - box[0]) / UNITS["damping"] / 8),
+            solve_for=solve_for,
         )
 
     def x_of(self, row) -> np.ndarray:
@@ -264,6 +290,15 @@ def grid_search(
     )
 
 
+def warm_start(gait) -> tuple[float, ...]:
+    """The solve's guess for a gait near ``gait``: its initial (L, theta_dot), and for the
+    damped, actuated leg also L_dot and the solved actuator (Newton starts there)."""
+    start = (gait.initial_L, gait.initial_theta_dot)
+    if gait.solved_for is None:
+        return start
+    return start + (gait.initial_L_dot, getattr(gait.params, gait.solved_for))
+
+
 class Objective:
     """The score of candidate parameters x (in UNITS) against ``data``: :func:`cost`, or
     infinity outside the box or when the gait is not within 1 SD of the cadence and step
@@ -285,7 +320,7 @@ class Objective:
         self.data, self.search = data, search
         self.cadence_sd, self.step_sd = cadence_sd, step_sd
         self._cache: dict = {}
-        self._last = None  # initial (L, theta_dot) of the last converged gait
+        self._last = None  # the last converged gait's warm start (warm_start)
 
     def inside(self, cadence: float, step_length: float) -> bool:
         return (
@@ -308,11 +343,12 @@ class Objective:
                 params = None
             if params is not None:
                 guess = self._last if guess is None else guess
-                gait = solve(params, speed, guess=guess, dt_out=FIT_DT_OUT)
+                options = dict(dt_out=FIT_DT_OUT, solve_for=search.solve_for)
+                gait = solve(params, speed, guess=guess, **options)
                 if guess is not None and not gait.converged:
-                    gait = solve(params, speed, dt_out=FIT_DT_OUT, max_starts=4, coarse=True)
+                    gait = solve(params, speed, max_starts=4, coarse=True, **options)
                 if gait.converged:
-                    self._last = (gait.initial_L, gait.initial_theta_dot)
+                    self._last = warm_start(gait)
                 ok = gait.converged and self.inside(gait.cadence, gait.step_length)
                 result = (cost(self.data, *self.curves(gait)) if ok else math.inf, gait)
         self._cache[key] = result

@@ -95,13 +95,20 @@ def _profile_threshold(objective: Objective, x) -> tuple[float, float]:
 
     value, gait = objective(x)
     e = normalised_residuals(objective.data, *objective.curves(gait))
-    n_points = e.size // 2
-    pairs = np.concatenate([e[: n_points - 1] * e[1:n_points], e[n_points:-1] * e[n_points + 1 :]])
-    rho = float(np.clip(pairs.sum() / max(float(e @ e), 1e-300), 0.0, 0.99))
-    kappa = (1 + rho) / (1 - rho)
+    kappa = correlation_factor(e)
     p = len(x)
     dof = max(e.size / kappa - p, 1.0)
     return value * kappa * f.ppf(LEVEL, 1, dof) / (e.size - p), kappa
+
+
+def correlation_factor(e: np.ndarray) -> float:
+    """kappa = (1 + rho) / (1 - rho) of the SD-normalised Fx-then-Fy residuals ``e``, rho their
+    lag-1 autocorrelation along % stance (within each component; clipped to 0-0.99): N residuals
+    are worth N / kappa independent ones."""
+    n_points = e.size // 2
+    pairs = np.concatenate([e[: n_points - 1] * e[1:n_points], e[n_points:-1] * e[n_points + 1 :]])
+    rho = float(np.clip(pairs.sum() / max(float(e @ e), 1e-300), 0.0, 0.99))
+    return (1 + rho) / (1 - rho)
 
 
 def _profile(objective: Objective, x, threshold) -> tuple[dict, str, list[str]]:

@@ -18,9 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..generated import layout as lay
 from ..model.parameters import ModelParameters
-from .studies import PREFERRED, SPEED, stance_rows, write_csv
+from .studies import HUMAN_TRIALS, PREFERRED, SPEED, stance_rows, write_csv
 
 #: Damping ratio of the study, and the actuators it solves in turn.
 ZETA = 0.1
@@ -29,17 +28,19 @@ CHANNELS = ("hip-torque", "push-off")
 DAMPING_SERIES = (0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 8000.0, 10000.0)
 
 
-def peak_compression(gait) -> float:
-    """L0 - L_min over the gait's samples (m)."""
-    data = gait.half.trajectory.data
-    shortest = min(np.nanmin(data[:, lay.COL_L1]), np.nanmin(data[:, lay.COL_L2]))
-    return gait.params.slack_length - float(shortest)
+def _peaks(pct, fy) -> tuple[int, int]:
+    """Indices of the vertical force's largest value in the first and in the second half of
+    stance."""
+    first = pct <= 50.0
+    return int(np.argmax(np.where(first, fy, -np.inf))), int(
+        np.argmax(np.where(first, -np.inf, fy))
+    )
 
 
-def damping_ratio(gait) -> float:
-    """zeta = b (L0 - L_min) / (2 sqrt(K M)) of a solved gait."""
-    p = gait.params
-    return p.damping * peak_compression(gait) / (2.0 * math.sqrt(p.stiffness * p.mass))
+def peak_ratio(pct, fy) -> float:
+    """First / second vertical peak of a stance (``fy`` over % stance ``pct``)."""
+    i1, i2 = _peaks(pct, fy)
+    return float(fy[i1] / fy[i2])
 
 
 def stance_features(gait) -> dict[str, float]:
@@ -48,9 +49,7 @@ def stance_features(gait) -> dict[str, float]:
     s = gait.stance()
     bw = gait.params.body_weight
     pct, fx, fy = s["percent"], s["fx"] / bw, s["fy"] / bw
-    first = pct <= 50.0
-    i1 = int(np.argmax(np.where(first, fy, -np.inf)))
-    i2 = int(np.argmax(np.where(first, -np.inf, fy)))
+    i1, i2 = _peaks(pct, fy)
     between = np.flatnonzero((pct >= pct[i1]) & (pct <= pct[i2]))
     trough = int(between[np.argmin(fy[between])])
     brake, propel = int(np.argmin(fx)), int(np.argmax(fx))
@@ -78,7 +77,7 @@ def damping_for_ratio(channel: str, zeta: float = ZETA) -> float:
     b = zeta * critical / 0.04
     for _ in range(6):
         gait = _solve(b, channel)
-        b_next = zeta * critical / peak_compression(gait)
+        b_next = zeta * critical / gait.peak_compression
         if abs(b_next - b) < 1e-6 * b:
             break
         b = b_next
@@ -113,7 +112,114 @@ def actuation_study(out: Path) -> dict:
         ["damping", "largest_multiplier_hip_torque", "largest_multiplier_push_off"],
         series,
     )
-    return dict(rows=rows, series=series)
+    fits = fit_study()
+    write_csv(
+        out / "actuation_fits.csv",
+        list(FIT_COLUMNS),
+        [[f.get(c, math.nan) for c in FIT_COLUMNS] for f in fits],
+    )
+    return dict(rows=rows, series=series, fits=fits)
+
+
+#: The fit study's columns (actuation_fits.csv).
+FIT_COLUMNS = (
+    "trial",
+    "channel",
+    "data_peak_ratio",
+    "damping",
+    "damping_ratio",
+    "solved",
+    "stiffness",
+    "angle",
+    "paper_rms_fx",
+    "paper_rms_fy",
+    "rms_fx",
+    "rms_fy",
+    "delta_aic",
+)
+
+
+def fit_study() -> list[dict]:
+    """The shipped trials fitted with the damped, actuated leg beside the paper's model, each
+    actuator solved in turn (``rollerwalk fit --variant damped_actuated``, no intervals)."""
+    from ..data.fit import FitError, fit
+    from ..data.human import load
+
+    fits = []
+    for path, mass, speed in HUMAN_TRIALS:
+        data = load(path, mass, speed)
+        for channel in CHANNELS:
+            row = dict(
+                trial=Path(path).parent.name,
+                channel=channel,
+                data_peak_ratio=peak_ratio(data.percent, data.fy_mean),
+            )
+            try:
+                result = fit(data, variant="damped_actuated", solve_for=channel, intervals=False)
+            except FitError as error:
+                fits.append({**row, "error": str(error)})
+                continue
+            c, p = result.comparison, result.params
+            fits.append(
+                {
+                    **row,
+                    "damping": p.damping,
+                    "damping_ratio": c["damping_ratio"],
+                    "solved": getattr(p, result.gait.solved_for),
+                    "stiffness": p.stiffness,
+                    "angle": p.angle,
+                    "paper_rms_fx": c["paper"]["rms_fx_percent_bw"],
+                    "paper_rms_fy": c["paper"]["rms_fy_percent_bw"],
+                    "rms_fx": c["damped_actuated"]["rms_fx_percent_bw"],
+                    "rms_fy": c["damped_actuated"]["rms_fy_percent_bw"],
+                    "delta_aic": c["delta_aic"],
+                }
+            )
+    return fits
+
+
+def _fit_lines(fits: list[dict]) -> list[str]:
+    """The fit study's paragraph and table (markdown_lines)."""
+    lines = [
+        "",
+        "### Fits of the shipped trials with both models",
+        "",
+        "`rollerwalk fit --variant damped_actuated --solve-for CHANNEL` fits K, Theta and the "
+        "leg damping b, the channel solved for the speed, by Gauss-Newton on the exact gradient "
+        "from the paper's fit (b = 0, where the two models are the same gait); delta AIC is "
+        "the variant's Akaike criterion less the paper model's on the independent residuals "
+        "(docs/fitting.md; below -2 favours the variant):",
+        "",
+        "| trial | actuator solved | b (N s/m^2) | zeta | solved value | K (N/m) | Theta (deg) "
+        "| Fx rms paper -> variant (% BW) | Fy rms paper -> variant | delta AIC |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for f in fits:
+        if "error" in f:
+            lines.append(f"| {f['trial']} | {f['channel']} | no fit: {f['error']} |||||||")
+            continue
+        solved = (
+            f"tau {f['solved']:.3f} N m"
+            if f["channel"] == "hip-torque"
+            else f"dL {1000 * f['solved']:.3f} mm"
+        )
+        lines.append(
+            f"| {f['trial']} | {f['channel']} | {f['damping']:.0f} | {f['damping_ratio']:.3f} | "
+            f"{solved} | {f['stiffness']:.0f} | {f['angle']:.2f} | {f['paper_rms_fx']:.2f} -> "
+            f"{f['rms_fx']:.2f} | {f['paper_rms_fy']:.2f} -> {f['rms_fy']:.2f} | "
+            f"{f['delta_aic']:+.1f} |"
+        )
+    undamped = [f for f in fits if "error" not in f and f["damping_ratio"] < 0.01]
+    ratios = ", ".join(f"{f['trial']} {f['data_peak_ratio']:.3f}" for f in fits[:: len(CHANNELS)])
+    lines += [
+        "",
+        f"In {len(undamped)} of {len(fits)} fits the damping ratio stays below 0.01: the fit "
+        "keeps (nearly) the paper's model. The data's first / second vertical peak ratios are "
+        f"{ratios}; the hip torque channel raises the first peak (table above), so it can only "
+        "help where people's first peak is the higher, as in fast walking (docs/fitting.md: "
+        "the adult fast-speed set).",
+    ]
+    return lines
 
 
 def actuation_figure(study: dict, out: Path) -> None:
@@ -130,7 +236,7 @@ def actuation_figure(study: dict, out: Path) -> None:
             value = getattr(g.params, g.solved_for)
             unit = "N m" if g.solved_for == "hip_torque" else "mm"
             value = value if g.solved_for == "hip_torque" else 1000 * value
-            label += f" ({value:.3g} {unit}, zeta {damping_ratio(g):.2f})"
+            label += f" ({value:.3g} {unit}, zeta {g.damping_ratio:.2f})"
         axes[0].plot(s["percent"], s["fx"] / bw, label=label)
         axes[1].plot(s["percent"], s["fy"] / bw, label=label)
     series = np.array(study["series"])
@@ -218,7 +324,8 @@ def markdown_lines(study: dict, image) -> list[str]:
         f"(figure, right) the largest abs(multiplier) falls below 1 from b = {onset(1)} "
         f"(hip torque solved) and b = {onset(2)} N s/m^2 (push-off solved), read off the "
         f"series' grid ({', '.join(f'{b:g}' for b in series[:, 0])} N s/m^2, each point a "
-        "converged gait): the onset lies between that value and the one before it. The fits of "
-        "measured walking with the variant (issue 32 item 4) are not built yet.",
+        "converged gait): the onset lies between that value and the one before it.",
     ]
+    if "fits" in study:
+        lines += _fit_lines(study["fits"])
     return lines

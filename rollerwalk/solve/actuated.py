@@ -191,6 +191,17 @@ def newton(evaluate, z, limit):
     return norm <= RESIDUAL_TOL, z, norm, MAX_NEWTON, lay.OUT_NOT_CONVERGED
 
 
+def solve_near(params: ModelParameters, speed: float, field: str, z0, *, gait: int, rtol):
+    """Newton on the square problem of ``params`` at ``speed`` from a nearby solution ``z0`` =
+    (L, theta_dot, L_dot, actuator) (a fit's small steps): the result tuple of
+    :func:`solve_square`."""
+    z0 = np.asarray(z0, dtype=float)
+    evaluate = ReturnMap(params, field, speed, gait, rtol)
+    converged, z, norm, iterations, failure = newton(evaluate, z0, MAX_STEP[field])
+    solved = replace(params, **{field: float(z[3])})
+    return converged, solved, z, norm, iterations, failure if not converged else lay.OUT_OK
+
+
 def solve_square(
     params: ModelParameters,
     speed: float,

@@ -39,7 +39,7 @@ from ..model.parameters import (
     check_sampling,
     check_speed,
 )
-from .actuated import START_SPEED_FACTORS, actuator_to_solve, solve_square
+from .actuated import START_SPEED_FACTORS, actuator_to_solve, solve_near, solve_square
 from .stability import floquet_multipliers, is_stable
 from .trajectory import Trajectory
 
@@ -256,6 +256,23 @@ class Gait:
         return self.half_period + (self._half.liftoff_time - self._half.touchdown_time)
 
     @property
+    def peak_compression(self) -> float:
+        """L0 - L_min (m): the stance spring's largest compression over the trajectory's
+        samples (needs them: solve with dt_out > 0)."""
+        data = self.half.trajectory.data
+        if not len(data):
+            raise ValueError("the peak compression needs trajectory samples: solve with dt_out > 0")
+        shortest = min(np.nanmin(data[:, lay.COL_L1]), np.nanmin(data[:, lay.COL_L2]))
+        return self.params.slack_length - float(shortest)
+
+    @property
+    def damping_ratio(self) -> float:
+        """zeta = b (L0 - L_min) / (2 sqrt(K M)): the leg damper's coefficient at peak
+        compression against the critical damping of the leg spring and the mass."""
+        p = self.params
+        return p.damping * self.peak_compression / (2.0 * math.sqrt(p.stiffness * p.mass))
+
+    @property
     def duty_factor(self) -> float:
         """Fraction of the stride a limb is on the ground, stance time / (2 t_f): above 1/2
         for a walk, below for a run."""
@@ -427,9 +444,10 @@ def solve(
 
     ``gait``: "walk" (double support, the paper's), "run" (flight), or "any" (the walk where
     one is found, else the run; with neither, the closer attempt).  ``guess`` = (L1(0) in m,
-    theta1_dot(0) in rad/s); by default the ``max_starts`` best of a ranked grid of starts
-    are tried (``coarse``: a smaller grid, for sweeps that mostly warm-start).  ``dt_out`` is
-    the trajectory sampling interval (s).
+    theta1_dot(0) in rad/s; with ``solve_for``, a nearby solution's (L, theta_dot, L_dot,
+    actuator) may be given instead, from which Newton starts); by default the ``max_starts``
+    best of a ranked grid of starts are tried (``coarse``: a smaller grid, for sweeps that
+    mostly warm-start).  ``dt_out`` is the trajectory sampling interval (s).
     Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
     """
     if gait == "any":
@@ -522,6 +540,13 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
             f"{field_name} is solved for (solve_for={solve_for!r}): leave it unset, got "
             f"{getattr(params, field_name)!r}"
         )
+    if guess is not None and np.size(guess) == 4:  # a nearby solution: Newton from it
+        found = solve_near(
+            params, speed, field_name, _check_guess(guess, 4), gait=gait_code(gait), rtol=rtol
+        )
+        if found[0]:
+            return _actuated_gait(params, speed, field_name, found, 0, rtol, dt_out, gait)
+        guess = None
     passive = replace(params, damping=0.0, hip_torque=0.0, push_off=0.0)
     attempts = []  # the paper's gait the square shooter starts from, fastest speed first
     for factor in START_SPEED_FACTORS:
@@ -540,7 +565,7 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
         attempts.append(start)
     else:  # none: report the attempt at the requested speed
         return replace(attempts[0], params=params, solved_for=field_name)
-    converged, solved, z, norm, iterations, failure = solve_square(
+    found = solve_square(
         params,
         speed,
         field_name,
@@ -549,7 +574,14 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
         rtol=rtol,
         start_speed=start_speed,
     )
-    iterations += start.iterations
+    return _actuated_gait(params, speed, field_name, found, start.iterations, rtol, dt_out, gait)
+
+
+def _actuated_gait(params, speed, field_name, found, iterations, rtol, dt_out, gait) -> Gait:
+    """The Gait of a square-shooter result ``found`` (solve/actuated.py), ``iterations`` spent
+    before it."""
+    converged, solved, z, norm, used, failure = found
+    iterations += used
     initial = dict(initial_L=float(z[0]), initial_theta_dot=float(z[1]), initial_L_dot=float(z[2]))
     if not converged:
         return Gait(
@@ -591,13 +623,16 @@ def _solve_actuated(params, speed, solve_for, rtol, guess, dt_out, max_starts, g
     )
 
 
-def _check_guess(guess) -> np.ndarray:
+def _check_guess(guess, size: int = 2) -> np.ndarray:
+    """``guess`` as a finite vector: (L1(0) m, theta1_dot(0) rad/s), or with ``size`` 4 a
+    damped, actuated gait's (L, theta_dot, L_dot m/s, solved actuator)."""
     try:
-        start = np.array(guess, dtype=float).reshape(2)
+        start = np.array(guess, dtype=float).reshape(size)
     except (TypeError, ValueError):
-        raise ParameterError(
-            f"guess must be (L1(0) in m, theta1_dot(0) in rad/s), got {guess!r}"
-        ) from None
+        shape = "(L1(0) in m, theta1_dot(0) in rad/s)"
+        if size == 4:
+            shape = "(L1(0), theta1_dot(0), L1_dot(0), the solved actuator)"
+        raise ParameterError(f"guess must be {shape}, got {guess!r}") from None
     if not np.isfinite(start).all():
         raise ParameterError(f"guess must be finite, got {guess!r}")
     return start

@@ -16,11 +16,15 @@ the parameters by d tau / dp = -(dFy/dp) / (dFy/dt) at fixed tau.  A point a hai
 half cycle's end (the re-run's own end differs from the gait's by ~rtol) is sampled by
 re-running with the seam at the re-run's event times.
 
-For the derivatives the half cycle carries dx/dp for the parameters R, K, Theta, omega beside
-dx/du (core/hybrid.py).  At the limit cycle r(u*, p) = 0, so du*/dp = -r_u^+ r_p (least
-squares: four consistent equations in two unknowns); a force at % point P has the total
-derivative dF/dx (dx/du du*/dp + dx/dp) + dF/dp + (dF/dt) dt_P/dp.  Derivatives are per unit
-of the ModelParameters field: radius m, stiffness N/m, angle deg, retraction rad/s.
+For the derivatives the half cycle carries dx/dp for the parameters (R, K, Theta, omega and
+the damped, actuated leg's b, tau, dL) beside dx/du (core/hybrid.py).  At the limit cycle
+r(u*, p) = 0, so du*/dp = -r_u^+ r_p (least squares: four consistent equations in two
+unknowns); a force at % point P has the total derivative dF/dx (dx/du du*/dp + dx/dp) + dF/dp
++ (dF/dt) dt_P/dp.  A gait of the square shooter (solve/actuated.py) has four unknowns, u =
+(L, theta_dot, L_dot, the solved actuator a), and four residuals: du*/dp = -r_u^-1 r_p, the
+actuator entering the forces both through the state and directly (dF/da).  Derivatives are
+per unit of the ModelParameters field: radius m, stiffness N/m, angle deg, retraction rad/s,
+damping N s/m^2, hip_torque N m, push_off m.
 """
 
 from __future__ import annotations
@@ -38,9 +42,12 @@ from ..generated import layout as lay
 from .gait import T_MAX, Gait, gait_code
 
 #: The ModelParameters field of each SENS_* column (layout.SENS_R, SENS_K, ...).
-FIELDS = ("radius", "stiffness", "angle", "retraction")
+FIELDS = ("radius", "stiffness", "angle", "retraction", "damping", "hip_torque", "push_off")
+#: The damped, actuated leg's fields: derivatives only for its gaits (solved by the square
+#: shooter), whose energy the paper's shooter's least squares would wrongly assume conserved.
+ACTUATION_FIELDS = ("damping", "hip_torque", "push_off")
 #: d(p entry)/d(field): the angle field is in degrees, p's Theta in radians.
-FIELD_SCALE = dict(radius=1.0, stiffness=1.0, angle=math.pi / 180.0, retraction=1.0)
+FIELD_SCALE = dict.fromkeys(FIELDS, 1.0) | dict(angle=math.pi / 180.0)
 #: A % point this close (s) below the end of the half cycle is taken from the next one's start
 #: (as limb 1 at t = 0): the sensitivity run's T may differ from the gait's by ~rtol.
 END_GUARD = 1e-9
@@ -62,7 +69,9 @@ class StanceCurves:
     names: tuple[str, ...] = ()
     d_fx: np.ndarray | None = None  # (len(percent), npar)
     d_fy: np.ndarray | None = None
-    d_initial: np.ndarray | None = None  # (2, npar): d(L in m, theta_dot in rad/s)/dp
+    #: (2, npar): d(L in m, theta_dot in rad/s)/dp; with an actuator solved (4, npar): d(L,
+    #: theta_dot, L_dot in m/s, the actuator)/dp
+    d_initial: np.ndarray | None = None
     half_period: float = math.nan  # s
     d_half_period: np.ndarray | None = None  # (npar,)
     step_length: float = math.nan  # m
@@ -106,14 +115,41 @@ class _Run:
     d_step_length: np.ndarray | None = None
 
 
+def _unknowns(gait: Gait) -> tuple[int, np.ndarray]:
+    """The gait's unknowns as sensitivity columns: how many of the initial (L, theta_dot,
+    L_dot) it solves (2 for the paper's shooter, 3 for the square one), and the SENS_* column
+    of the actuator the square shooter solves (none for the paper's)."""
+    if gait.solved_for is None:
+        return lay.N_UNKNOWNS, np.zeros(0, dtype=np.int64)
+    return 3, np.array([FIELDS.index(gait.solved_for)], dtype=np.int64)
+
+
+def _gait_derivatives(gait, summary, phi_final, step_grad, time_grad, n_state, n_z):
+    """dz/dp (n_z, npar) of the gait's unknowns z (its n_state initial rates, then a solved
+    actuator) from one half cycle's sensitivities (columns: z, then the parameters).  At the
+    limit cycle r(z, p) = 0: the paper's shooter has four consistent residuals in two unknowns
+    (least squares), the square shooter four in four (solve/actuated.py; its L_dot is an
+    unknown too, which r subtracts)."""
+    ncol = phi_final.shape[1]
+    jac = np.full((lay.N_RESIDUALS, ncol), np.nan)
+    residual_jacobian(summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], 2, jac)
+    if n_state == 3:
+        jac[lay.RES_L_DOT, lay.SS_L_DOT - lay.SS_L] -= 1.0  # column c is d/d(initial SS_L + c)
+        return -np.linalg.solve(jac[:, :n_z], jac[:, n_z:])
+    return -np.linalg.lstsq(jac[:, :n_z], jac[:, n_z:], rcond=None)[0]
+
+
 def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
     """The half cycle of ``gait`` re-run and sampled at stance-clock times ``tau`` (s)."""
     p = gait.params.to_array()
     npar = pcols.size
-    n_u = lay.N_UNKNOWNS if npar else 0
-    ncol = n_u + npar
+    n_state, solved = _unknowns(gait) if npar else (0, np.zeros(0, dtype=np.int64))
+    n_z = n_state + solved.size  # the unknowns' columns: initial rates, then the actuator
+    pcols = np.concatenate([solved, pcols])
+    ncol = n_state + pcols.size
     x0 = np.zeros(lay.N_SS)
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
+    x0[lay.SS_L_DOT] = gait.initial_L_dot
     count = tau.size
     width = lay.N_DS * (1 + ncol)  # the widest augmented state: rows carry the sensitivities
     rec_t, rec_y = np.empty(count), np.empty((count, width))
@@ -157,14 +193,18 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
             f"the gait's half cycle could not be re-run: {Outcome(outcome).name}, "
             f"{rec_count[0]} of {count} samples"
         )
-    du = np.zeros((n_u, npar))
+    du = np.zeros((n_z, npar))
     if npar:
-        jac = np.full((lay.N_RESIDUALS, ncol), np.nan)
-        residual_jacobian(summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], n_u, jac)
-        du = -np.linalg.lstsq(jac[:, :n_u], jac[:, n_u:], rcond=None)[0]
+        du = _gait_derivatives(gait, summary, phi_final, step_grad, time_grad, n_state, n_z)
+    # the solved actuator is a parameter column of the run: its forces' derivative at fixed
+    # initial rates, chained through d actuator / dp below
+    chained = np.zeros((n_state, pcols.size))
+    chained[:, solved.size :] = du[:n_state]
     forces, rates, d_forces = force_sensitivities(
-        rec_t, rec_y, rec_phase, count, p, ncol, pcols, du
+        rec_t, rec_y, rec_phase, count, p, ncol, pcols, chained
     )
+    if solved.size:
+        d_forces = d_forces[:, :, 1:] + d_forces[:, :, :1] * du[n_state]
     back = np.empty_like(order)
     back[order] = np.arange(count)
     limb2 = on_limb2[order]  # per recorded row
@@ -181,7 +221,7 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
         return _Run(fx, fy, rate)
 
     def total(grad):
-        return grad[n_u:] + grad[:n_u] @ du
+        return grad[n_z:] + grad[:n_z] @ du
 
     d_td, d_lo, d_end = (total(time_grad[k]) for k in range(N_EVENT_TIMES))
     # the half-cycle time of a fixed stance-clock time moves with t_td (and, on limb 1, -T)
@@ -263,6 +303,13 @@ def stance_curves(
     unknown = [n for n in names if n not in FIELDS]
     if unknown:
         raise ValueError(f"no sensitivity for {unknown}: choose from {', '.join(FIELDS)}")
+    if gait.solved_for is None and set(names) & set(ACTUATION_FIELDS):
+        raise ValueError(
+            "derivatives in damping, hip_torque or push_off need a gait of the damped, "
+            "actuated leg solved with solve_for (the paper's shooter assumes the energy kept)"
+        )
+    if gait.solved_for in names:
+        raise ValueError(f"{gait.solved_for} is solved for the speed: it has no derivative")
     percent = np.asarray(percent, dtype=float)
     pcols = np.array([FIELDS.index(n) for n in names], dtype=np.int64)
     share = percent / 100.0
