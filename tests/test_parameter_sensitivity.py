@@ -14,7 +14,15 @@ from rollerwalk.solve.sensitivity import FIELDS, stance_curves
 
 RTOL = 1e-12
 #: Central-difference steps per field (m, N/m, deg, rad/s): truncation ~h^2, noise ~RTOL/h.
-STEP = dict(radius=1e-5, stiffness=0.5, angle=1e-4, retraction=1e-5)
+STEP = dict(
+    radius=1e-5,
+    stiffness=0.5,
+    angle=1e-4,
+    retraction=1e-5,
+    damping=0.5,  # the damped, actuated leg's columns, nonzero at b = tau = dL = 0
+    hip_torque=1e-3,
+    push_off=1e-6,
+)
 CASES = [
     ("walk", dict(radius=0.3, stiffness=22000.0, angle=25.25), 1.35),
     ("walk, retracting", dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=1.5), 1.35),

@@ -239,9 +239,9 @@ def _variant_cells(result) -> dict:
         solved_for=solved,
         solved_actuator=getattr(result.params, solved),
         damping_ratio=comparison["damping_ratio"],
-        paper_rms_fx_percent_bw=comparison["paper"]["rms_fx_percent_bw"],
-        paper_rms_fy_percent_bw=comparison["paper"]["rms_fy_percent_bw"],
-        delta_aic=comparison["delta_aic"],
+        paper_rms_fx_percent_bw=comparison["paper"].get("rms_fx_percent_bw", ""),
+        paper_rms_fy_percent_bw=comparison["paper"].get("rms_fy_percent_bw", ""),
+        delta_aic=comparison["delta_aic"] if comparison["delta_aic"] is not None else "",
     )
 
 

@@ -17,6 +17,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -27,6 +28,7 @@ from ..model.parameters import ModelParameters, ParameterError
 from ..solve.actuated import solvable_field
 from ..solve.gait import solve
 from . import uncertainty
+from .gradient import band_violation
 from .human import PERCENT, GaitData
 from .objective import (
     GRID_POINTS,
@@ -210,7 +212,8 @@ def fit(
     comparison = paper_curves = None
     if paper is not None:
         comparison = model_comparison(paper, (objective, x))
-        paper_curves = paper[0].curves(paper[0](paper[1])[1])
+        if paper[1] is not None:
+            paper_curves = paper[0].curves(paper[0](paper[1])[1])
     fx, fy = objective.curves(gait)
     names, lower, upper = search.names, search.lower, search.upper
     box_edge = [
@@ -279,26 +282,65 @@ def _optimum(data, cadence_sd, step_sd, method, options, solve_for=None):
     b = 0, and the paper's (objective, optimum) last."""
     search = grid_search(data, **options)
     objective = Objective(data, search, cadence_sd, step_sd, method)
-    x = objective.refine(objective.start())
     if solve_for is None:
-        return search, objective, x, None
+        return search, objective, objective.refine(objective.start()), None
     damped = Objective(data, search.with_damping(solve_for), cadence_sd, step_sd, method)
+    try:
+        x = objective.refine(objective.start())
+    except FitError as error:  # the variant may have gaits where the paper's model has none
+        start = _damped_grid_start(damped, error)
+        return damped.search, damped, damped.refine(start), (objective, None, str(error))
     if not math.isfinite(damped(np.append(x, 0.0))[0]):
         raise FitError(
             f"the square shooter found no damped, actuated gait ({solve_for} solved) at the "
             "paper's optimum, where the two are the same gait"
         )
-    return damped.search, damped, damped.refine(np.append(x, 0.0)), (objective, x)
+    return damped.search, damped, damped.refine(np.append(x, 0.0)), (objective, x, None)
 
 
-def model_comparison(*fits) -> dict:
+#: The damped, actuated leg's own start grid, searched where the paper's model has no gait in
+#: the 1-SD band: points per axis of K and Theta, and b as shares of the box's upper bound.
+DAMPED_GRID_POINTS = 5
+DAMPED_GRID_DAMPING = (0.1, 0.3)
+
+
+def _damped_grid_start(damped, error: FitError) -> np.ndarray:
+    """The best gait of a small (K, Theta, b) grid of the damped, actuated leg (the other fitted
+    parameters at the box's middle): the least score in the 1-SD band, else the least band
+    violation (the refinement then moves into the band); FitError when none has a gait."""
+    search = damped.search
+    middle = (search.lower + search.upper) / 2
+    index = {name: k for k, name in enumerate(search.names)}
+    best, best_key = None, (math.inf, math.inf)
+    for k_value, angle, share in itertools.product(
+        np.linspace(search.lower[0], search.upper[0], DAMPED_GRID_POINTS),
+        np.linspace(search.lower[1], search.upper[1], DAMPED_GRID_POINTS),
+        DAMPED_GRID_DAMPING,
+    ):
+        x = middle.copy()
+        x[index["stiffness"]], x[index["angle"]] = k_value, angle
+        x[index["damping"]] = share * search.upper[index["damping"]]
+        value, gait = damped(x)
+        key = (band_violation(damped, gait), value)
+        if gait is not None and gait.converged and key < best_key:
+            best, best_key = x, key
+    if best is None:
+        raise FitError(f"{error}; nor has the damped, actuated leg a gait on its start grid")
+    return best
+
+
+def model_comparison(paper, damped) -> dict:
     """The paper's model and the damped, actuated leg on the same data, from their (objective,
-    optimum) ``fits``: per model the fitted parameters k, rms Fx and Fy (% BW), the cost and
-    Akaike's criterion on the independent residuals, AIC = n ln(RSS / N) + 2 k (N = 202
-    SD-normalised residuals, n = N / kappa of the paper's fit: uncertainty.correlation_factor;
-    the same n for both, so their difference is the comparison), and the damped fit's damping
-    ratio."""
+    optimum[, why the paper's has none]): per model the fitted parameters k, rms Fx and Fy (%
+    BW), the cost and Akaike's criterion on the independent residuals, AIC = n ln(RSS / N) + 2 k
+    (N = 202 SD-normalised residuals, n = N / kappa of the paper's fit, else the variant's:
+    uncertainty.correlation_factor; the same n for both, so their difference is the
+    comparison), and the damped fit's damping ratio.  Where the paper's model has no fit, its
+    entry says why and delta_aic is None."""
     rows, n = {}, None
+    if paper[1] is None:
+        rows["paper"] = dict(error=paper[2])
+    fits = [fit for fit in (paper[:2], damped) if fit[1] is not None]
     for objective, x in fits:
         value, gait = objective(x)
         fx, fy = objective.curves(gait)
@@ -320,7 +362,9 @@ def model_comparison(*fits) -> dict:
             rows["damping_ratio"] = resolved.damping_ratio
             rows["solved_for"] = gait.solved_for
     rows["independent_residuals"] = float(n)
-    rows["delta_aic"] = rows["damped_actuated"]["aic"] - rows["paper"]["aic"]
+    rows["delta_aic"] = (
+        rows["damped_actuated"]["aic"] - rows["paper"]["aic"] if "aic" in rows["paper"] else None
+    )
     return rows
 
 
@@ -422,15 +466,18 @@ def _variant_lines(result: FitResult) -> list[str]:
         return []
     p, solved = result.params, result.gait.solved_for
     unit = "N m" if solved == "hip_torque" else "m"
-    paper, damped = c["paper"], c["damped_actuated"]
-    return [
+    paper = c["paper"]
+    lines = [
         f"  damped, actuated leg: b = {p.damping:.0f} N s/m^2 (damping ratio "
         f"{c['damping_ratio']:.3f}), {solved.replace('_', ' ')} solved for the speed: "
-        f"{getattr(p, solved):.4g} {unit}",
+        f"{getattr(p, solved):.4g} {unit}"
+    ]
+    if "error" in paper:
+        return lines + [f"  paper's model on the same data: no fit ({paper['error']})"]
+    return lines + [
         f"  paper's model on the same data: Fx {paper['rms_fx_percent_bw']:.2f}, Fy "
-        f"{paper['rms_fy_percent_bw']:.2f} % BW rms; AIC {damped['aic'] - paper['aic']:+.1f} "
-        f"against it (on {c['independent_residuals']:.0f} independent residuals; < -2 favours "
-        "the damped leg)",
+        f"{paper['rms_fy_percent_bw']:.2f} % BW rms; AIC {c['delta_aic']:+.1f} against it (on "
+        f"{c['independent_residuals']:.0f} independent residuals; < -2 favours the damped leg)"
     ]
 
 

@@ -59,7 +59,7 @@ class Linearisation:
         self.band_jac = np.vstack([sens.d_cadence, sens.d_step_length]) * unit / widths[:, None]
 
 
-def _violation(objective, gait) -> float:
+def band_violation(objective, gait) -> float:
     """How far a gait lies outside the 1-SD band (sum of squared excesses in SDs; infinite
     without a gait)."""
     if gait is None or not gait.converged:
@@ -184,7 +184,7 @@ def refine(objective, x0: np.ndarray, free=None) -> np.ndarray:
         if feasible:
             better = value < point.value
         else:
-            better = math.isfinite(value) or _violation(objective, trial_gait) < _violation(
+            better = math.isfinite(value) or band_violation(objective, trial_gait) < band_violation(
                 objective, gait
             )
         if feasible and not better and _left_band(objective, trial, trial_gait):

@@ -190,8 +190,10 @@ class Search:
         )
 
     def x_of(self, row) -> np.ndarray:
-        """A grid row's parameters in UNITS."""
-        return np.array([getattr(row, n) / UNITS[n] for n in self.names])
+        """A grid row's parameters in UNITS (the grid is the paper model's: b = 0)."""
+        return np.array(
+            [(0.0 if n == "damping" else getattr(row, n)) / UNITS[n] for n in self.names]
+        )
 
     def physical(self, name: str, value: float) -> float:
         """A value in UNITS as N/m, deg, m or rad/s."""

@@ -168,11 +168,11 @@ def fit_study() -> list[dict]:
                     "solved": getattr(p, result.gait.solved_for),
                     "stiffness": p.stiffness,
                     "angle": p.angle,
-                    "paper_rms_fx": c["paper"]["rms_fx_percent_bw"],
-                    "paper_rms_fy": c["paper"]["rms_fy_percent_bw"],
+                    "paper_rms_fx": c["paper"].get("rms_fx_percent_bw", math.nan),
+                    "paper_rms_fy": c["paper"].get("rms_fy_percent_bw", math.nan),
                     "rms_fx": c["damped_actuated"]["rms_fx_percent_bw"],
                     "rms_fy": c["damped_actuated"]["rms_fy_percent_bw"],
-                    "delta_aic": c["delta_aic"],
+                    "delta_aic": math.nan if c["delta_aic"] is None else c["delta_aic"],
                 }
             )
     return fits
