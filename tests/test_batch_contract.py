@@ -145,7 +145,7 @@ def test_a_locked_table_is_refused_before_anything_is_read_or_cut(table, trials,
 @pytest.mark.parametrize(
     "change, fragment",
     [
-        (["--height", "0.95"], "options.height 1.0 -> 0.95"),
+        (["--height", "0.95"], "options.height None -> 0.95"),
         (["--mass", "60"], "options.mass None -> 60.0"),
         (["--speed", "1.2"], "options.speed None -> 1.2"),
         (["--grid", "7"], "options.grid_points 9 -> 7"),

@@ -49,10 +49,11 @@ def trials(tmp_path_factory):
         [np.asarray(p["center_of_pressure"], dtype=float) * 1e-3 for p in plates],
     )
     (folder / "e_gatk.txt").write_bytes(GATK.read_bytes())
+    leg = load(C3D, MASS, SPEED).leg_length  # the .mot states none: the manifest gives it
     (folder / "trials.csv").write_text(
-        "file,mass,speed,subject\n"
-        f"a_trial.c3d,{MASS},{SPEED},SI02\nb_averaged.csv,,,SI02\nd_trial.mot,{MASS},{SPEED},SI02\n"
-        "e_gatk.txt,67.2,0.98,GATK-7\n"
+        "file,mass,speed,height,subject\n"
+        f"a_trial.c3d,{MASS},{SPEED},,SI02\nb_averaged.csv,,,,SI02\n"
+        f"d_trial.mot,{MASS},{SPEED},{leg},SI02\ne_gatk.txt,67.2,0.98,,GATK-7\n"
     )
     return folder
 
@@ -68,6 +69,8 @@ def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     assert "no column" in table.loc["c_broken.csv", "reason"]
     assert list(table["subject"].fillna("")) == ["SI02", "SI02", "", "SI02", "GATK-7"]
     assert table.loc["e_gatk.txt", "body_mass"] == 67.2  # the manifest's, per trial
+    leg = load(C3D, MASS, SPEED).leg_length  # PROCESSING's, kept by the averaged CSV
+    assert list(table["height"].fillna(0)) == [leg, leg, 0, leg, 1.0]  # .mot: the manifest's
     same = table.loc[["a_trial.c3d", "b_averaged.csv", "d_trial.mot"]]
     assert list(same["interval_method"].str.split().str[0]) == ["bootstrap", "profile", "bootstrap"]
     assert same["weakly_identified"].all()  # K and Theta trade off (tests/test_fit_intervals.py)
@@ -82,7 +85,7 @@ def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     assert "frame: up = +y, forward = +x (detected)" in same.loc["d_trial.mot", "input_notes"]
     c3d = table.loc["a_trial.c3d"]
     assert c3d["stiffness_dimensionless"] == pytest.approx(
-        c3d["stiffness"] * 1.0 / (MASS * 9.81), rel=1e-12
+        c3d["stiffness"] * c3d["height"] / (MASS * 9.81), rel=1e-12
     )
     assert (tmp_path / "results_summary.png").stat().st_size > 10_000
 

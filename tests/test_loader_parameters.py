@@ -133,7 +133,8 @@ def test_numbered_events_late_foot_offs_and_a_subject_group(made, tmp_path):
     assert data.body_mass == MASS
     notes = " ".join(data.notes)
     assert f"body mass {MASS:g} kg from the file" in notes
-    assert "leg length 0.733 m in the file: give --height 0.733" in notes
+    assert "leg length 0.733 m, the mean of SUBJECT:L_legLength 0.735 m and R_legLength" in notes
+    assert data.leg_length == 0.733
 
 
 def test_the_walking_speed_from_pelvis_markers(made, tmp_path):

@@ -1,11 +1,11 @@
 """What every command line shares: a parser that reports a user mistake in one line (exit 2),
-number and output-path checks, and strict JSON.  The process around a command (Ctrl-C, a
-closed stdout, the exit codes) is :mod:`rollerwalk.cli.process`."""
+and number and output-path checks.  The process around a command (Ctrl-C, a closed stdout,
+the exit codes) is :mod:`rollerwalk.cli.process`; strict JSON is
+:mod:`rollerwalk.solve.json_output`."""
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 from pathlib import Path
@@ -60,24 +60,3 @@ def writable_output(path, suffixes, option: str) -> Path:
     if not os.access(folder, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise ParameterError(f"{option} {path}: not writable")
     return path
-
-
-def strict_json(result: dict) -> str:
-    """JSON that every parser accepts: a non-finite number (no gait was found, so e.g. the
-    residual is infinite) becomes null, and ``not_finite`` says what it was and where."""
-    replaced = {}
-
-    def clean(value, path):
-        if isinstance(value, float) and not math.isfinite(value):
-            replaced[path] = repr(value)
-            return None
-        if isinstance(value, dict):
-            return {k: clean(v, f"{path}.{k}" if path else k) for k, v in value.items()}
-        if isinstance(value, (list, tuple)):
-            return [clean(v, f"{path}[{i}]") for i, v in enumerate(value)]
-        return value
-
-    cleaned = clean(result, "")
-    if replaced:
-        cleaned["not_finite"] = replaced
-    return json.dumps(cleaned, indent=2, allow_nan=False)

@@ -19,9 +19,11 @@ from ..data.fit import GRID_POINTS, FitError, FitInterrupted, fit, fit_figure, f
 from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS, search_grid
+from ..data.subject import DEFAULT_HEIGHT, sized
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
 from ..model.parameters import ParameterError
-from .common import FIGURE_FORMATS, Parser, exit_cli, strict_json, writable_output
+from ..solve.json_output import strict_json
+from .common import FIGURE_FORMATS, Parser, exit_cli, writable_output
 
 
 def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
@@ -71,7 +73,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         action="store_true",
         help="fit the swing-leg retraction rate omega in 0-4 rad/s too",
     )
-    add("--height", type=float, default=1.0, help="model height H (m)")
+    add(
+        "--height",
+        type=float,
+        default=None,
+        help="model height H (m): the leg length, hip to floor (default: the leg length the "
+        "file states, else 1 m; in a batch a manifest's height comes first)",
+    )
     add("--grid", type=int, default=GRID_POINTS, help="grid points per axis of the search")
     add(
         "--refinement",
@@ -113,9 +121,10 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         data = load(args.file, args.mass, args.speed, args.forward)
         if args.export_csv:
             data.to_csv(args.export_csv)
+        data, height = sized(data, args.height, args.radius, args.fit_radius)
         result = fit(
             data,
-            **_fit_options(args),
+            **{**_fit_options(args), "height": height},
             progress=not args.no_progress and sys.stderr.isatty(),  # bars only in a terminal
         )
     except (DataError, ParameterError, OSError) as error:
@@ -191,7 +200,7 @@ def check_options(args) -> None:
             radius=args.radius,
             fit_radius=args.fit_radius,
             fit_retraction=args.fit_retraction,
-            height=args.height,
+            height=DEFAULT_HEIGHT if args.height is None else args.height,
             grid_points=args.grid,
         )
     except ParameterError as error:
@@ -200,7 +209,7 @@ def check_options(args) -> None:
 
 def _fit_options(args) -> dict:
     """The options of :func:`rollerwalk.data.fit.fit` the command line sets (in a batch,
-    ``workers`` counts trials at a time)."""
+    ``workers`` counts trials at a time; ``height`` None: the file's leg length or 1 m)."""
     return dict(
         radius=args.radius,
         fit_radius=args.fit_radius,
@@ -217,7 +226,8 @@ def _fit_options(args) -> dict:
 
 def _batch(args, parser) -> int:
     """Every trial of a folder or glob into one table, with a summary figure."""
-    from ..data.batch import STATUSES, BatchError, BatchInterrupted, run_batch, summary_figure
+    from ..data.batch import STATUSES, BatchError, BatchInterrupted, run_batch
+    from ..report.batch_summary import summary_figure  # matplotlib: only for a batch
 
     out = Path(args.out)
     figure = Path(args.plot) if args.plot else out.with_name(out.stem + "_summary.png")

@@ -15,6 +15,7 @@ import sys
 
 from ..model import paper
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from ..solve.json_output import strict_json
 from .common import (
     EXIT_NO_GAIT,
     EXIT_OK,
@@ -22,7 +23,6 @@ from .common import (
     FIGURE_FORMATS,
     Parser,
     number,
-    strict_json,
     writable_output,
 )
 

@@ -14,10 +14,11 @@ on.  Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.pr
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
-(m/s), ``speed_sd`` (m/s, >= 0: the fit's speed SD), ``height`` (the model's H, m) and
-``forward`` (+x, -y, ...) overriding the command line's for that trial (the values used are in
-the trial's row), and any other columns (subject, session, condition ...), copied into the
-trial's row.
+(m/s), ``speed_sd`` (m/s, >= 0: the fit's speed SD), ``height`` (the model's H, m; without it
+the command line's ``--height``, else the leg length the file states, else 1 m:
+:mod:`rollerwalk.data.subject`) and ``forward`` (+x, -y, ...) overriding the command line's
+for that trial (the values used are in the trial's row), and any other columns (subject,
+session, condition ...), copied into the trial's row.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from ..solve.processes import forked_map, interrupts
 from .fit import FitError, FitInterrupted, fit
 from .frames import FrameError, parse_direction
 from .human import DataError, load, regular_file
+from .subject import sized
 
 #: Parameters a fit may vary, each with its 95 % interval's columns <name>_low, <name>_high.
 FITTED = ("stiffness", "angle", "radius", "retraction")
@@ -168,14 +170,18 @@ class BatchTable(OutputTable):
 
 
 def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
-    """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`,
-    ``height`` included, ``speed_sd`` when given); never raises for a trial that cannot be
-    fitted, whatever the reason (only a signal stops it: FitInterrupted)."""
+    """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`;
+    ``height`` None or absent: the file's leg length, else 1 m); never raises for a trial that
+    cannot be fitted, whatever the reason (only a signal stops it: FitInterrupted)."""
     row = dict.fromkeys(COLUMNS, "")
-    row.update(file=str(path), height=options["height"], speed_sd=options.get("speed_sd", 0.0))
+    row.update(file=str(path), height=options.get("height"), speed_sd=options.get("speed_sd", 0.0))
     try:
         data = load(path, mass, speed, forward)
+        radius = options.get("radius", ModelParameters().radius)
+        data, height = sized(data, options.get("height"), radius, options.get("fit_radius", False))
+        options = {**options, "height": height}
         row.update(
+            height=height,
             speed=data.speed,
             body_mass=data.body_mass,
             n_stances=data.n_stances,
@@ -246,9 +252,10 @@ def run_batch(
     """Fit every trial of ``target`` into the table ``out``, ``workers`` trials at a time
     (default: one per core, each fit's grid then on one core); returns (rows written now,
     trials skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed,
-    height, forward and subject fields (default: ``trials.csv`` in a ``target`` folder, when
-    there).  Rows are written as trials finish (in that order); SIGINT / SIGTERM stop the batch
-    with every finished row kept (:class:`BatchInterrupted`).  The options (those of
+    height (before ``height``, then the file's leg length), forward and subject fields
+    (default: ``trials.csv`` in a ``target`` folder, when there).  Rows are written as trials
+    finish (in that order); SIGINT / SIGTERM stop the batch with every finished row kept
+    (:class:`BatchInterrupted`).  The options (those of
     :func:`rollerwalk.data.fit.fit`) are checked by the caller (``rollerwalk fit`` checks them
     as for one trial)."""
     out = Path(out)
@@ -284,7 +291,7 @@ def run_batch(
 
         def one(path):
             given = facts.get(str(path), {})
-            trial = {"height": ModelParameters().height, **options}
+            trial = dict(options)
             trial.update({n: given[n] for n in FIT_OPTIONS if given.get(n) is not None})
             row = fit_trial(
                 path,
@@ -331,33 +338,3 @@ def _cell(value):
     if isinstance(value, float) and not math.isfinite(value):
         return ""
     return " ".join(value.splitlines()) if isinstance(value, str) else value
-
-
-def summary_figure(out: Path, figure_path: Path) -> None:
-    """One page across the trials of a batch table: K and Theta against speed (bars: the 95 %
-    intervals), the rms errors, and how many trials were fitted / not fitted / unusable."""
-    import pandas as pd
-
-    from ..report.plotting import plt
-
-    table = pd.read_csv(out)
-    fitted = table[table["status"] == "fitted"]
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7), constrained_layout=True)
-    for ax, column, label in (
-        (axes[0, 0], "stiffness", "K (N/m)"),
-        (axes[0, 1], "angle", "Theta (deg)"),
-    ):
-        low, high = fitted[f"{column}_low"], fitted[f"{column}_high"]
-        bars = [(fitted[column] - low).fillna(0), (high - fitted[column]).fillna(0)]
-        ax.errorbar(fitted["speed"], fitted[column], yerr=bars, fmt="o", capsize=3)
-        ax.set(xlabel="speed (m/s)", ylabel=label)
-    axes[1, 0].plot(fitted["speed"], fitted["rms_fx_percent_bw"], "o", label="Fx")
-    axes[1, 0].plot(fitted["speed"], fitted["rms_fy_percent_bw"], "s", label="Fy")
-    axes[1, 0].set(xlabel="speed (m/s)", ylabel="rms error (% BW)")
-    axes[1, 0].legend()
-    counts = table["status"].value_counts().reindex(STATUSES, fill_value=0)
-    axes[1, 1].bar(counts.index, counts.values)
-    axes[1, 1].set(ylabel="trials", title=f"{len(table)} trials")
-    fig.suptitle(f"rollerwalk batch fit: {out.name}")
-    fig.savefig(figure_path, dpi=110)
-    plt.close(fig)

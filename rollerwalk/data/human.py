@@ -87,6 +87,10 @@ class GaitData:
     fx_stances: np.ndarray | None = field(default=None, repr=False)
     fy_stances: np.ndarray | None = field(default=None, repr=False)
     step_times: np.ndarray | None = field(default=None, repr=False)
+    #: the subject's leg length (m, hip to floor) the file states (a C3D's SUBJECT or
+    #: PROCESSING group, an averaged CSV's header), NaN when it states none: the model's H
+    #: when none is given (rollerwalk.data.subject)
+    leg_length: float = math.nan
 
     def resampled(self, rng: np.random.Generator) -> GaitData:
         """A bootstrap replicate: the stances and the step times drawn with replacement, the
@@ -131,6 +135,7 @@ class GaitData:
             cop_excursion_sd=self.cop_excursion_sd,
             n_stances=self.n_stances,
             contact_threshold_bw=self.contact_threshold_bw,
+            leg_length=self.leg_length,
         )
         header = "\n".join(
             [CSV_MAGIC]
@@ -160,7 +165,8 @@ def load_averaged_csv(path) -> GaitData:
     # cadence = 1.83           step_length_sd in m; optional body_mass, stance_time,
     # ...                      stance_time_sd, cop_excursion, cop_excursion_sd, and
     #                          contact_threshold_bw: the BW share where the stances were
-    #                          cut, default 0 = touchdown to lift-off)
+    #                          cut, default 0 = touchdown to lift-off; leg_length in m,
+    #                          the model's H when no --height is given)
     percent_stance,fx_mean_bw,fx_sd_bw,fy_mean_bw,fy_sd_bw
     0,-0.01,0.02,0.05,0.03
     ...
@@ -201,6 +207,8 @@ def load_averaged_csv(path) -> GaitData:
     def resample(y):
         return np.interp(PERCENT, percent, y)
 
+    leg = meta.get("leg_length", math.nan)
+    notes = (f"leg length {leg:g} m from the header (--height overrides)",)
     return GaitData(
         resample(table[:, 1]),
         resample(table[:, 2]),
@@ -219,6 +227,8 @@ def load_averaged_csv(path) -> GaitData:
         int(meta.get("n_stances", 0)),
         str(path),
         contact_threshold_bw=meta.get("contact_threshold_bw", 0.0),
+        notes=notes if math.isfinite(leg) else (),
+        leg_length=leg,
     )
 
 
@@ -231,10 +241,16 @@ def _check_averaged(path: Path, table: np.ndarray, meta: dict) -> None:
     for key in ("speed", "cadence", "step_length"):  # the SDs may be nan: not measurable
         if not math.isfinite(meta[key]):
             raise DataError(f"{path}: header value {key} = {meta[key]} is not a finite number")
-    mass = meta.get("body_mass", math.nan)
+    mass, leg = meta.get("body_mass", math.nan), meta.get("leg_length", math.nan)
     if not (math.isnan(mass) or 0 < mass < math.inf):  # the search box scales with it
         raise DataError(
             f"{path}: header body_mass must be > 0 kg (or nan: not known), got {mass:g}"
+        )
+    low, high = LEG_LENGTH_RANGE
+    if not (math.isnan(leg) or low < leg < high):  # the model's H, unless given
+        raise DataError(
+            f"{path}: header leg_length must lie in {low:g}-{high:g} m (or nan: not known), "
+            f"got {leg:g}"
         )
     percent = table[:, 0]
     if np.any(np.diff(percent) <= 0):
@@ -562,10 +578,11 @@ def load_c3d(
     said.insert(0, f"units: force {force_unit}, position {position_unit}")
     if not given:
         said.append(f"body mass {body_mass:g} kg from the file (--mass overrides)")
-    leg = _c3d_leg_length(c3d)
-    if leg is not None:
-        said.append(f"leg length {leg:.3f} m in the file: give --height {leg:.3f} to fit with it")
-    return _oriented(path, rate, forces, cops, events, body_mass, speed, forward, "; ".join(said))
+    leg, leg_note = _c3d_leg_length(c3d)
+    if leg_note:
+        said.append(leg_note)
+    data = _oriented(path, rate, forces, cops, events, body_mass, speed, forward, "; ".join(said))
+    return dataclasses.replace(data, leg_length=leg)
 
 
 def _oriented(path, rate, forces, cops, events, body_mass, speed, forward, units) -> GaitData:
@@ -783,29 +800,50 @@ def _c3d_marker_speed(c3d, events) -> tuple[float, str] | None:
 
 
 def _subject_values(c3d) -> dict:
-    """A SUBJECT group's LABELS -> VALUES (Schreiber & Moissenet's layout: weight in kg,
-    R_legLength and L_legLength in m), as parameters {label: {"value": ...}}."""
+    """A SUBJECT group's LABELS -> VALUES and UNITS (Schreiber & Moissenet's layout: weight
+    in kg, R_legLength and L_legLength in m), as parameters {label: {"value": ..., "unit":
+    ...}} (unit "" where the group has no UNITS)."""
     group = c3d["parameters"].get("SUBJECT", {})
     if "LABELS" not in group or "VALUES" not in group:
         return {}
+    labels = list(group["LABELS"]["value"])
     values = np.ravel(group["VALUES"]["value"])
-    return {label: {"value": [v]} for label, v in zip(group["LABELS"]["value"], values)}
+    units = list(group.get("UNITS", {}).get("value", [])) + [""] * len(labels)
+    return {label: {"value": [v], "unit": unit} for label, v, unit in zip(labels, values, units)}
 
 
-def _c3d_leg_length(c3d) -> float | None:
-    """The mean of the left and right leg lengths (m) a C3D states (PROCESSING's LLegLength /
-    RLegLength in mm, or SUBJECT's L_legLength / R_legLength in m), None without both."""
-    for params, keys, scale in (
-        (c3d["parameters"].get("PROCESSING", {}), ("LLegLength", "RLegLength"), 1e-3),
-        (_subject_values(c3d), ("L_legLength", "R_legLength"), 1.0),
+#: Plausible leg lengths (m, hip to floor); a stated one outside is not taken as the model's H.
+LEG_LENGTH_RANGE = (0.2, 1.5)
+#: Length units a C3D parameter may state, in m.
+LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+
+
+def _c3d_leg_length(c3d) -> tuple[float, str]:
+    """The mean of the left and right leg lengths (m) a C3D states, and the note saying which
+    parameters gave it: PROCESSING's LLegLength / RLegLength (Vicon Plug-in Gait, mm) or
+    SUBJECT's L_legLength / R_legLength (in the group's UNITS, m when it has none), rounded to
+    the mm (so that ``--height`` as the note shows it is the same H); NaN and "" without both,
+    in another unit, or with one outside LEG_LENGTH_RANGE."""
+    for group, params, keys in (
+        ("PROCESSING", c3d["parameters"].get("PROCESSING", {}), ("LLegLength", "RLegLength")),
+        ("SUBJECT", _subject_values(c3d), ("L_legLength", "R_legLength")),
     ):
         try:
-            legs = [scale * float(np.ravel(params[k]["value"])[0]) for k in keys]
+            stated = [float(np.ravel(params[k]["value"])[0]) for k in keys]
         except (KeyError, IndexError, TypeError, ValueError):
             continue
-        if all(0.2 < leg < 1.5 for leg in legs):
-            return float(np.mean(legs))
-    return None
+        unit = params[keys[0]].get("unit") or ("mm" if group == "PROCESSING" else "m")
+        if unit not in LENGTH_UNITS:
+            continue
+        legs = [v * LENGTH_UNITS[unit] for v in stated]
+        if all(LEG_LENGTH_RANGE[0] < leg < LEG_LENGTH_RANGE[1] for leg in legs):
+            leg = round(float(np.mean(legs)), 3)
+            shown = " and ".join(f"{k} {v:.4g} {unit}" for k, v in zip(keys, stated))
+            return leg, (
+                f"leg length {leg:.3f} m, the mean of {group}:{shown} to the mm: the model's H "
+                "(--height overrides)"
+            )
+    return math.nan, ""
 
 
 def _c3d_body_mass(c3d, path) -> float | None:

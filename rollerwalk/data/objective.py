@@ -32,6 +32,10 @@ ZERO_SD_SHARE = 1e-4
 #: K H / (M g) and radius R / H (8-40 kN/m and 0-0.4 m for M = 80 kg, H = 1 m, g = 9.81:
 #: the paper's adult range), impact angle in degrees, retraction rate in rad/s.
 STIFFNESS_RANGE_DIMENSIONLESS = (8000.0 / (80.0 * 9.81), 40000.0 / (80.0 * 9.81))
+#: R <= 0.4 H is the range the paper studied (R = 0.0-0.4 m at H = 1 m; its 0.3 m is Hansen's
+#: roll-over radius of 30 % of leg length), not a physical bound: the model only needs R < H,
+#: but as R -> H the spring's slack length L0 = H - R goes to 0 (a leg that is all roller and
+#: no spring).  A fit on this edge is flagged; a fixed R outside it is noted (data/subject.py).
 RADIUS_RANGE_OF_HEIGHT = (0.0, 0.4)
 ANGLE_RANGE = (12.0, 34.0)  # deg
 RETRACTION_RANGE = (0.0, 4.0)  # rad/s, with fit_retraction

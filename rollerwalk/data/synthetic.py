@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .human import G
+from .objective import model_curves
 
 #: Fine % grid on which the model's stance is tabulated before it is stretched to each stance.
 FINE_PERCENT = np.linspace(0.0, 100.0, 4001)
@@ -68,8 +69,6 @@ def trial(
 ) -> Trial:
     """``stances`` steps of ``gait`` (converged) with ``noise`` (module docstring), sampled at
     ``rate`` after ``lead`` seconds of quiet plates."""
-    from .objective import model_curves
-
     if stances < 1 or plates not in (1, 2):
         raise ValueError(f"stances must be >= 1 and plates 1 or 2, got {stances}, {plates}")
     rng = np.random.default_rng(seed)

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..solve.processes import forked_map
 from .objective import (
     SHOWN,
     FitError,
@@ -172,8 +173,6 @@ def _profile_bound(objective: Objective, x, j, side, threshold) -> tuple[float, 
 def _bootstrap(
     objective: Objective, x, replicates, seed, progress, workers
 ) -> tuple[dict, str, list]:
-    from ..solve.processes import forked_map
-
     data, search = objective.data, objective.search
     rng = np.random.default_rng(seed)
     samples = [data.resampled(rng) for _ in range(replicates)]  # drawn in order: reproducible

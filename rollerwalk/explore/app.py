@@ -636,7 +636,7 @@ class Explorer:
         return buffer
 
     def _json(self):
-        from ..cli.common import strict_json
+        from ..solve.json_output import strict_json
 
         return io.StringIO(strict_json(self.view.result) + "\n")
 

@@ -20,6 +20,8 @@ import numpy as np
 
 from ..generated import layout as lay
 from ..model.parameters import ModelParameters
+from ..solve.gait import solve
+from .plotting import plt
 from .studies import PREFERRED, SPEED, stance_rows, write_csv
 
 #: Damping ratio of the study, and the actuators it solves in turn.
@@ -64,8 +66,6 @@ def stance_features(gait) -> dict[str, float]:
 
 
 def _solve(damping: float, channel: str | None):
-    from ..solve.gait import solve
-
     params = replace(ModelParameters(**PREFERRED), damping=damping)
     return solve(params, SPEED, solve_for=channel)
 
@@ -118,8 +118,6 @@ def actuation_study(out: Path) -> dict:
 
 def actuation_figure(study: dict, out: Path) -> None:
     """Fx, Fy over % stance for each channel, and the damping series' stability."""
-    from .plotting import plt
-
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
     for row in study["rows"]:
         g = row["gait"]

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..data.fit import fit_figure
 from .plotting import plt
 from .studies import GAIT_MAP_ANGLE, GAIT_MAP_STIFFNESS, PREFERRED, SPEED, TABLE1
 
@@ -154,8 +155,6 @@ def table1_figure(study: dict, out: Path) -> None:
 
 
 def fit_figures(fits: list[dict], out: Path) -> None:
-    from ..data.fit import fit_figure
-
     for f in fits:
         if "result" in f:
             fit_figure(f["result"]).savefig(out / f"fit_{f['trial']}.png", dpi=110)

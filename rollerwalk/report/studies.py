@@ -14,8 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..data.fit import FitError, fit
+from ..data.human import DataError, load
 from ..model import paper
 from ..model.parameters import ModelParameters
+from ..solve.gait import continuation, solve
+from ..solve.sweep import Grid, run
 
 PREFERRED = dict(
     radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness, angle=paper.PREFERRED.angle
@@ -43,8 +47,6 @@ STANCE_COLUMNS = ["percent_stance", "fx_bw", "fy_bw", "cop"]
 
 def solve_preferred(**changes):
     """The Table 1 preferred gait with ``changes`` (any ModelParameters field, or speed)."""
-    from ..solve.gait import solve
-
     speed = changes.pop("speed", SPEED)
     return solve(ModelParameters(**{**PREFERRED, **changes}), speed)
 
@@ -123,8 +125,6 @@ def map_study(out: Path, workers=None) -> dict:
     """Fig. 5 and the stability map: a sweep of the (K, Theta) plane at R = 0.3 m, 1.35 m/s,
     stored in grid order as fig5_map.csv."""
 
-    from ..solve.sweep import Grid
-
     grid = Grid(
         (PREFERRED["radius"],),
         tuple(np.linspace(*MAP_STIFFNESS)),
@@ -192,9 +192,6 @@ def table1_study(out: Path) -> dict:
 def human_fit_study() -> list[dict]:
     """Fits of R = 0.3 m models to the shipped real trials (each a dict; ``result`` is the
     FitResult to draw, absent when the fit failed and ``error`` says why)."""
-    from ..data.fit import FitError, fit
-    from ..data.human import DataError, load
-
     results = []
     for path, mass, speed in HUMAN_TRIALS:
         name = Path(path).parent.name
@@ -210,8 +207,6 @@ def human_fit_study() -> list[dict]:
 def shooter_grid() -> dict:
     """Default-guess convergence on the 75-point grid around Table 1; misses re-checked by
     continuation from the Table 1 gait (the same check as tests/test_shooter_grid.py)."""
-    from ..solve.gait import continuation, solve
-
     total = converged = confirmed_absent = 0
     for row in TABLE1:
         for dK in GRID_K_OFFSETS:
@@ -242,10 +237,6 @@ def retraction_family_study(out: Path) -> dict:
     """For each Table 1 row, the retracting gaits that keep the fixed-leg gait's orbit:
     Theta = Theta_td + omega t_td (Theta_td, t_td of the fixed-angle gait), omega from 0 until
     Theta reaches 90 deg, with their non-trivial multipliers (fig_retraction_family.csv)."""
-    import math
-
-    from ..solve.gait import solve
-
     rows, families = [], []
     for row in TABLE1:
         fixed = solve_preferred(stiffness=row.stiffness, angle=row.angle, speed=row.speed)
@@ -295,8 +286,6 @@ def retraction_map_study(out: Path, workers=None) -> dict:
     """For each Table 1 row: a sweep of (Theta, omega) at the row's R, K and speed
     (fig_retraction_map_<speed>.csv): where limit cycles exist and where they are stable."""
 
-    from ..solve.sweep import Grid
-
     maps = []
     for row in TABLE1:
         grid = Grid(
@@ -323,9 +312,6 @@ def retraction_map_study(out: Path, workers=None) -> dict:
 
 def retraction_fit_study() -> list[dict]:
     """The shipped trials refitted with the retraction rate free (--fit-retraction)."""
-    from ..data.fit import FitError, fit
-    from ..data.human import DataError, load
-
     results = []
     for path, mass, speed in HUMAN_TRIALS:
         name = Path(path).parent.name
@@ -362,8 +348,6 @@ def sweep_table(path: Path, grid, workers, progress=False):
     completion order), as a DataFrame."""
     import pandas as pd
 
-    from ..solve.sweep import run
-
     if path.exists():
         path.unlink()
     run(grid, path, workers=workers, progress=progress)
@@ -376,8 +360,6 @@ def gait_map_study(out: Path, workers=None) -> dict:
     """Where walking and running limit cycles exist, both at once, and are stable, over speed
     x impact angle (K = GAIT_MAP_STIFFNESS) and speed x stiffness (Theta = GAIT_MAP_ANGLE) at
     each radius: one sweep per gait kind (fig_gait_map_<panel>_R<r>_<kind>.csv)."""
-    from ..solve.sweep import Grid
-
     speeds = tuple(np.linspace(*GAIT_MAP_SPEEDS))
     panels = []
     for radius in GAIT_MAP_RADII:
@@ -400,8 +382,6 @@ def gait_map_study(out: Path, workers=None) -> dict:
 def running_stance_study(out: Path) -> dict:
     """The Table 1 preferred walk and RUN_EXAMPLE's run, one stance each
     (fig_running_stance.csv)."""
-    from ..solve.gait import solve
-
     walk = solve_preferred()
     example = {k: v for k, v in RUN_EXAMPLE.items() if k != "speed"}
     run = solve(ModelParameters(**example), RUN_EXAMPLE["speed"], gait="run")

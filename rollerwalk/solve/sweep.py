@@ -33,10 +33,8 @@ import numpy as np
 from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from .processes import POLL_S, forked_map, interrupts
-from .sweep_file import SweepFile, describe, lock_path, meta_path
+from .sweep_file import AXES, SweepFile, describe, lock_path, meta_path
 
-#: Grid axes, in index order (the last one varies fastest).
-AXES = ("radius", "stiffness", "angle", "speed", "retraction")
 #: Columns of a result row (one per grid point), in file order.
 COLUMNS = (
     "index",

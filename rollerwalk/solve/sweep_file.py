@@ -9,9 +9,12 @@ from pathlib import Path
 
 from .output_table import OutputTable, meta_path
 
-__all__ = ["FORMAT_VERSION", "SweepFile", "describe", "lock_path", "meta_path"]
+__all__ = ["AXES", "FORMAT_VERSION", "SweepFile", "describe", "lock_path", "meta_path"]
 
 FORMAT_VERSION = 2
+#: Grid axes, in index order (the last one varies fastest): the table's axis columns and its
+#: record's ``axes``.
+AXES = ("radius", "stiffness", "angle", "speed", "retraction")
 
 
 def lock_path(out: Path) -> Path:
@@ -22,8 +25,6 @@ def lock_path(out: Path) -> Path:
 
 def describe(grid, columns) -> dict:
     """The record a resume must match: format, columns, axes and parameters."""
-    from .sweep import AXES
-
     return dict(
         format="rollerwalk sweep",
         version=FORMAT_VERSION,
