@@ -155,7 +155,8 @@ def test_cli_fit_says_what_it_assumed(tmp_path):
         command += ["--speed", str(SPEED), *more]
         return subprocess.run(command, capture_output=True, text=True)
 
-    out = fit_c3d("--grid", "3", "--refinement", "nelder-mead", "--plot", str(tmp_path / "f.png"))
+    plot = str(tmp_path / "f.png")
+    out = fit_c3d("--grid", "3", "--refinement", "nelder-mead", "--height", "1", "--plot", plot)
     assert out.returncode == 1  # no 3 x 3 grid gait in the band: what was read is still said
     assert "input: frame: up = +z, forward = -y (detected)" in out.stderr
     bad = fit_c3d("--forward", "+y")
