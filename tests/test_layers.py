@@ -17,29 +17,29 @@ OURS = ("rollerwalk", "derive")
 #: Imports inside a function or class (importer, imported: fnmatch patterns of module names)
 #: and why each may wait.
 LAZY = {
-    ("rollerwalk.cli.*", "*"): "a command imports its work when it runs, after cli.process "
-    "handles signals and stdout: --help and a refused option load no numpy or numba",
+    ("rollerwalk.cli.*", "*"): "a command loads its heavy work (the compiled core, "
+    "matplotlib, Panel) once cli.process handles signals and stdout and its options are "
+    "checked",
     ("rollerwalk.shoot", "rollerwalk.cli.process"): "the rollerwalk-shoot script's entry: "
     "the process handling first, as the rollerwalk command's",
     ("derive.__main__", "*"): "a derive subcommand loads only what it runs (SymPy derivations "
     "take seconds)",
     ("rollerwalk.core.cache", "*"): "importing rollerwalk loads no numba: the cache's "
     "self-healing is installed when numba's caching module is imported",
-    ("rollerwalk.explore.view", "rollerwalk.solve.*"): "the page's process reads the inputs "
-    "and bounds from view.py; the solver (numba) loads only in the worker processes",
+    ("rollerwalk.explore.view", "rollerwalk.solve.*"): "the page's process starts without "
+    "the compiled core (view.py's inputs and bounds need none); the solves run in the worker "
+    "processes of explore/work.py",
     ("rollerwalk.explore.work", "rollerwalk.explore.view"): "as above: a worker imports the "
-    "solver, the page's process does not",
+    "solver when it starts",
     ("rollerwalk.explore.app", "rollerwalk.solve.json_output"): "explore/ is another "
     "helper's work in progress (issue 26 moved strict_json, changing one line there)",
-    ("rollerwalk.solve.sweep", "rollerwalk.solve.gait"): "a sweep's grid and options are "
-    "checked (rollerwalk sweep, the fit's search box) before numba loads",
     ("rollerwalk.data.objective", "rollerwalk.data.gradient"): "the objective <-> gradient "
     "circle (issue 26): being removed by the lead's rewrite of objective.py",
     ("rollerwalk.data.objective", "rollerwalk.solve.*"): "left to the lead's rewrite of "
     "objective.py (issue 31) under way",
     ("rollerwalk.data.fit", "rollerwalk.*"): "left to the lead's rewrite of fit.py (issue 31) "
     "under way; fit_figure's report.plotting moves to report/ with it",
-    ("*", "pandas"): "pandas (a second to import on a loaded machine) where a table is made",
+    ("*", "pandas"): "pandas where a table is made: importing solve/ or data/ does not load it",
     ("*", "matplotlib*"): "matplotlib where a figure is drawn",
     ("*", "rollerwalk.report.plotting"): "matplotlib where a figure is drawn",
     ("*", "scipy.*"): "SciPy where a statistic, optimiser, LAPACK call or reference tableau "

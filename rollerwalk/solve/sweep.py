@@ -32,6 +32,7 @@ import numpy as np
 
 from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from .gait import solve
 from .processes import POLL_S, forked_map, interrupts
 from .sweep_file import AXES, SweepFile, describe, lock_path, meta_path
 
@@ -203,8 +204,6 @@ def _carry(grid: Grid, converged: bool, L, theta_dot, kind: str):
 def line_rows(grid: Grid, line: list[int], start=None):
     """Solve one continuation line, yielding one row per index, in order.  ``start`` is what
     the point before ``line[0]`` carries (:func:`_carry`; None: the line's beginning)."""
-    from .gait import solve
-
     guess, kind = start or (None, grid.gait)
     for index in line:
         point = grid.point(index)
