@@ -18,7 +18,11 @@ from pathlib import Path
 
 import numpy as np
 
+from ..data.fit import FitError, fit
+from ..data.human import load
 from ..model.parameters import ModelParameters
+from ..solve.gait import solve
+from .plotting import plt
 from .studies import HUMAN_TRIALS, PREFERRED, SPEED, stance_rows, write_csv
 
 #: Damping ratio of the study, and the actuators it solves in turn.
@@ -63,8 +67,6 @@ def stance_features(gait) -> dict[str, float]:
 
 
 def _solve(damping: float, channel: str | None):
-    from ..solve.gait import solve
-
     params = replace(ModelParameters(**PREFERRED), damping=damping)
     return solve(params, SPEED, solve_for=channel)
 
@@ -142,9 +144,6 @@ FIT_COLUMNS = (
 def fit_study() -> list[dict]:
     """The shipped trials fitted with the damped, actuated leg beside the paper's model, each
     actuator solved in turn (``rollerwalk fit --variant damped_actuated``, no intervals)."""
-    from ..data.fit import FitError, fit
-    from ..data.human import load
-
     fits = []
     for path, mass, speed in HUMAN_TRIALS:
         data = load(path, mass, speed)
@@ -224,8 +223,6 @@ def _fit_lines(fits: list[dict]) -> list[str]:
 
 def actuation_figure(study: dict, out: Path) -> None:
     """Fx, Fy over % stance for each channel, and the damping series' stability."""
-    from .plotting import plt
-
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), constrained_layout=True)
     for row in study["rows"]:
         g = row["gait"]
