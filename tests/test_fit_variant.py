@@ -112,3 +112,16 @@ def test_fit_json_reports_the_variant_and_the_comparison(tmp_path):
     assert result["damping"] == pytest.approx(DAMPING, rel=0.1)
     assert set(result["model_comparison"]) >= {"paper", "damped_actuated", "delta_aic"}
     assert (tmp_path / "f.png").stat().st_size > 0
+
+
+@pytest.mark.slow
+def test_a_damping_pinned_at_zero_gets_the_profile_interval_not_a_bootstrap_point(tmp_path):
+    """On a trial of the paper's gait every bootstrap replicate puts b on the box edge (0):
+    their SD is 0, and a 0-0 interval would claim b is known exactly; the profile's interval
+    leaves the edge instead, and the note says so."""
+    data, _ = _trial(tmp_path, PREFERRED)
+    result = fit(data, variant="damped_actuated", solve_for="push-off", bootstrap=20)
+    low, high = result.intervals["damping"]
+    assert result.interval_method.startswith("bootstrap")
+    assert low == 0.0 and high > 0.0
+    assert any("interval is the profile" in note for note in result.notes)

@@ -81,6 +81,7 @@ def intervals(
             found, method, more = _bootstrap(
                 objective, x, bootstrap or BOOTSTRAP_REPLICATES, seed, progress, workers
             )
+            more += _profile_where_collapsed(objective, x, threshold, found)
             return Uncertainty(found, method, notes + more, *(weak or (None, None)))
         except FitError as error:
             notes.append(f"no bootstrap ({error}): the profile instead")
@@ -112,10 +113,13 @@ def correlation_factor(e: np.ndarray) -> float:
     return (1 + rho) / (1 - rho)
 
 
-def _profile(objective: Objective, x, threshold) -> tuple[dict, str, list[str]]:
+def _profile(objective: Objective, x, threshold, only=None) -> tuple[dict, str, list[str]]:
+    """The profile intervals of every parameter (or of the indices ``only``)."""
     search = objective.search
     found, notes = {}, []
     for j, name in enumerate(search.names):
+        if only is not None and j not in only:
+            continue
         bounds = []
         for side in (-1, 1):
             bound, edge = _profile_bound(objective, x, j, side, threshold)
@@ -127,6 +131,23 @@ def _profile(objective: Objective, x, threshold) -> tuple[dict, str, list[str]]:
                 )
         found[name] = tuple(bounds)
     return found, "profile of the objective", notes
+
+
+def _profile_where_collapsed(objective: Objective, x, threshold, found: dict) -> list[str]:
+    """Replace, in ``found``, the bootstrap intervals of zero width (every replicate at the
+    optimum: a parameter pinned on the search box edge, e.g. a leg damping b = 0 the data do
+    not want) by the profile's, which can leave the edge; the note says so."""
+    names = objective.search.names
+    collapsed = [j for j, name in enumerate(names) if found[name][0] == found[name][1]]
+    if not collapsed:
+        return []
+    profiled, _, notes = _profile(objective, x, threshold, collapsed)
+    found.update(profiled)
+    shown = ", ".join(names[j] for j in collapsed)
+    return notes + [
+        f"every bootstrap replicate put {shown} at the optimum (on the search box edge): its "
+        "interval is the profile of the objective"
+    ]
 
 
 def _profile_bound(objective: Objective, x, j, side, threshold) -> tuple[float, str]:
