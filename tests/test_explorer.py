@@ -58,15 +58,18 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
-    """The explorer on a free port; yields (url, process, log path: its stdout + stderr)."""
+    """The explorer on a free port; yields (url, process, log path: its stdout + stderr).
+    Its temporary files go to ``log.parent / "tmp"``."""
     port = _free_port()
     log = tmp_path_factory.mktemp("explorer") / "server.log"
+    (log.parent / "tmp").mkdir()
     with open(log, "w") as out:
         process = subprocess.Popen(
             [sys.executable, "-m", "rollerwalk.explore", "--port", str(port)],
             stdout=out,
             stderr=subprocess.STDOUT,
             text=True,
+            env={**os.environ, "TMPDIR": str(log.parent / "tmp")},
         )
     want = f"rollerwalk explorer at http://127.0.0.1:{port}/"
     wait_for(lambda: want in log.read_text() or process.poll() is not None, what="the server")
@@ -105,6 +108,7 @@ def _chrome():
     options.binary_location = CHROMIUM
     for flag in BROWSER_FLAGS:
         options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"performance": "ALL"})  # websocket frames
     return webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
 
 
@@ -705,3 +709,177 @@ def test_a_map_estimated_over_its_cap_is_not_started():
     explorer._request_map({**explorer.accepted, "mass": 123.0}, "walk", 2 * MAP_WALL_S)
     assert explorer._map_running is None
     assert f"it would take about {2 * MAP_WALL_S:.0f} s" in explorer.map_note.object
+
+
+# ----- your own trial: upload, fit, download (issue 27 item 5) -----
+
+
+@pytest.fixture(scope="module")
+def averaged_trial(tmp_path_factory):
+    """The repository's GATK trial as a rollerwalk averaged CSV (what fit --export-csv
+    writes), and what ``rollerwalk fit FILE --json`` prints for it (run in the background
+    while the page fits it; collected by ``fit_json()``)."""
+    from rollerwalk.cli.explore import DEFAULT_DATA
+    from rollerwalk.data.human import load
+
+    path, mass, speed = DEFAULT_DATA
+    if not path.is_file():
+        pytest.skip("the repository's GATK trial is not here")
+    folder = tmp_path_factory.mktemp("trial")
+    trial = folder / "gatk_averaged.csv"
+    load(path, mass, speed).to_csv(trial)
+    command = subprocess.Popen(
+        [sys.executable, "-m", "rollerwalk.fit", trial.name, "--json", "--plot", "fit.png"],
+        cwd=folder,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+    def fit_json() -> str:
+        out, err = command.communicate(timeout=600)
+        assert command.returncode == 0, err
+        return out
+
+    yield trial, fit_json
+    command.kill()
+    command.wait()
+
+
+def _upload(driver, path, **fields):
+    """Choose ``path`` in the upload box, type the ``fields`` (upload.FIELDS names) and wait
+    for the page to have the file."""
+    find(driver, ".upload-file", "input[type=file]").send_keys(str(path))
+    for key, value in fields.items():
+        _type(driver, f"upload-{key}", value)
+    wait_for(lambda: f"ready: {path.name}" in (shown(driver, "fit_status") or ""), 20, "upload")
+
+
+#: Clicks the page's button whose text is arguments[0] (through the shadow roots; a
+#: FileDownload listens on the link inside its button).
+CLICK = """
+const label = arguments[0];
+function walk(root) {
+  for (const n of root.querySelectorAll('*')) {
+    if (n.tagName === 'BUTTON' && n.textContent.trim() === label) return n;
+    if (n.shadowRoot) { const found = walk(n.shadowRoot); if (found) return found; }
+  }
+  return null;
+}
+const button = walk(document);
+if (button) (button.querySelector('a') ?? button).click();  // a download: its link
+return button !== null;
+"""
+
+
+def test_a_bad_file_is_refused_in_one_line(server, browser, tmp_path):
+    url, _process, log = server
+    _open(browser, url)
+    want = _expected(solve(ModelParameters(), 1.35))
+    wait_for(lambda: _page_numbers(browser) == want, what="the default gait")
+    bad = tmp_path / "bad.csv"
+    bad.write_text("hello\nworld\n")
+    _upload(browser, bad)
+    assert browser.execute_script(CLICK, "fit this trial")
+    wait_for(lambda: "refused" in (shown(browser, "message") or ""), what="the refusal")
+    message = shown(browser, "message")
+    assert message.startswith("refused: bad.csv: no column TimeStamp") and "\n" not in message
+    assert "Still shown: the walk at radius 0.3 m" in message
+    assert str(log.parent) not in message  # the upload's name, not its temporary file
+    assert _page_numbers(browser) == want
+    assert not list((log.parent / "tmp").glob("rollerwalk-upload-*"))  # removed
+
+
+def test_an_uploaded_trial_is_fitted_as_fit_json(server, browser, averaged_trial, tmp_path):
+    """Issue 27 item 5: the page fits an uploaded trial as ``rollerwalk fit FILE --json``
+    does: the same K, Theta and rms errors shown, the same JSON downloaded, the temporary
+    file removed; a fit in work is cancelled within a few seconds.  Takes the README's
+    screenshot of the fit (figures/explorer_fit.png is a copy of tmp_path / "explorer_fit.png")."""
+    url, _process, log = server
+    trial, fit_json = averaged_trial
+    _open(browser, url)
+    wait_for(lambda: shown(browser, "step_length"), what="a gait")
+    _upload(browser, trial)
+    assert browser.execute_script(CLICK, "fit this trial")
+    wait_for(lambda: "fitting" in (shown(browser, "fit_status") or ""), 10, "the progress")
+    wait_for(lambda: shown(browser, "fit_stiffness"), what="the fit")
+    text = fit_json()
+    result = json.loads(text)
+    for name in ("stiffness", "angle", "radius"):
+        assert shown(browser, f"fit_{name}") == f"{result[name]:.6g}", name
+    for comp in ("fx", "fy"):
+        assert shown(browser, f"fit_rms_{comp}") == f"{result[f'rms_{comp}_percent_bw']:.6g}"
+    low, high = result["intervals"]["stiffness"]
+    assert shown(browser, "fit_stiffness_interval") == f"{low:.6g} - {high:.6g}"
+    assert "rollerwalk fit gatk_averaged.csv" in shown(browser, "fit_status")
+    notes = shown(browser, "fit_notes")
+    assert all(note in notes for note in result["notes"] + result["input_notes"])
+    assert not list((log.parent / "tmp").glob("rollerwalk-upload-*"))
+    # the download is what the command prints
+    browser.execute_cdp_cmd(
+        "Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(tmp_path)}
+    )
+    assert browser.execute_script(CLICK, "fit JSON")
+    saved = tmp_path / "gatk_averaged_fit.json"
+    wait_for(saved.is_file, 20, "the download")
+    wait_for(lambda: saved.read_text() == text, 5, "the downloaded JSON to equal fit --json")
+    time.sleep(1.0)
+    (tmp_path / "explorer_fit.png").write_bytes(browser.get_screenshot_as_png())
+    # another fit (another H: not the grid the worker holds), cancelled while in work
+    _type(browser, "upload-height", "0.95")
+    assert browser.execute_script(CLICK, "fit this trial")
+    wait_for(lambda: "fitting: " in (shown(browser, "fit_status") or ""), 20, "the fit in work")
+    start = time.time()
+    assert browser.execute_script(CLICK, "cancel")
+    wait_for(lambda: "was cancelled" in (shown(browser, "fit_status") or ""), 10, "the cancel")
+    assert time.time() - start < 5.0
+    assert shown(browser, "fit_stiffness") == f"{result['stiffness']:.6g}"  # the last fit stays
+
+
+#: The stride player's state in the browser: [frame index, frames held, the drawn mass x and
+#: the held frame's x at that index].
+PLAYER = """
+const doc = Bokeh.documents[0];
+const frames = doc.get_model_by_name('stride_frames');
+const stick = doc.get_model_by_name('stride_stick');
+const player = frames.rollerwalk_player;
+if (!player || !stick.data.x.length) return null;
+return [player.frame, frames.get_length(), stick.data.x[0], frames.data.x[player.frame]];
+"""
+
+
+def _websocket_frames(driver) -> int:
+    """WebSocket frames the page sent or received since the last call (Chrome's log)."""
+    return sum(
+        json.loads(entry["message"])["message"]["method"]
+        in ("Network.webSocketFrameSent", "Network.webSocketFrameReceived")
+        for entry in driver.get_log("performance")
+    )
+
+
+def test_the_stride_plays_in_the_browser_from_frames_sent_once(server, browser):
+    """Issue 27 item 6: the stride's frames are sent once and a JavaScript timer plays them:
+    the frame index advances with no WebSocket message either way, and pause stops it."""
+    url, *_ = server
+    _open(browser, url)
+    wait_for(lambda: shown(browser, "step_length"), what="a gait")
+    wait_for(lambda: "limit cycles of" in (shown(browser, "map_note") or ""), what="the map")
+    frames = gait_view({}).frames
+    wait_for(lambda: browser.execute_script(PLAYER), 10, "the player")
+    _websocket_frames(browser)
+    time.sleep(0.1)
+    first = browser.execute_script(PLAYER)
+    time.sleep(1.0)
+    second = browser.execute_script(PLAYER)
+    assert _websocket_frames(browser) == 0  # no server round trip per frame
+    assert first[1] == second[1] == len(frames["x"])
+    assert second[0] != first[0]  # it moved: 1 s is about 20 frames of 50 ms
+    for state in (first, second):
+        k, _, x, held = state
+        assert x == held == pytest.approx(frames["x"][k], abs=1e-12)
+    assert browser.execute_script(CLICK, "play / pause")
+    time.sleep(0.3)
+    paused = browser.execute_script(PLAYER)
+    time.sleep(0.5)
+    assert browser.execute_script(PLAYER) == paused
+    assert browser.execute_script(CLICK, "play / pause")

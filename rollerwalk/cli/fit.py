@@ -24,7 +24,8 @@ from ..model.parameters import ParameterError
 from .common import FIGURE_FORMATS, Parser, exit_cli, strict_json, writable_output
 
 
-def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
+def build_parser(prog: str = "python -m rollerwalk.fit") -> argparse.ArgumentParser:
+    """The fit command's options (also what the explorer's upload is fitted with)."""
     parser = Parser(
         prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
@@ -98,6 +99,11 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
     add("--json", action="store_true", help="print the fit as JSON")
+    return parser
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
+    parser = build_parser(prog)
     args = parser.parse_args(argv)
     try:
         check_options(args)
@@ -136,16 +142,17 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
             f"{parser.prog}: error: cannot write {plot}: {error.strerror}; the fit:",
             file=sys.stderr,
         )
-    print(
-        strict_json({**result.to_dict(), "input_notes": list(data.notes)})
-        if args.json
-        else format_report(result)
-    )
+    print(fit_json(result) if args.json else format_report(result))
     if not args.json:
         for note in data.notes:
             print(f"  input: {note}")
         print(f"  figure: {plot}")
     return 0
+
+
+def fit_json(result) -> str:
+    """What ``--json`` prints of one fit: the result and its loader's notes (strict JSON)."""
+    return strict_json({**result.to_dict(), "input_notes": list(result.data.notes)})
 
 
 #: The speed (m/s) at which the fit's grid is checked when the files give theirs.

@@ -15,6 +15,7 @@ cached across sessions.
 
 from __future__ import annotations
 
+import html
 import io
 import threading
 from functools import partial
@@ -24,18 +25,18 @@ from urllib.parse import urlencode
 import numpy as np
 import panel as pn
 from bokeh.events import Tap
-from bokeh.models import ColumnDataSource, Range1d
+from bokeh.models import ColumnDataSource
 from bokeh.plotting import figure
 
 from ..model.parameters import ParameterError
+from .fit_page import FitSection
 from .map_figure import MapFigure
+from .stride import StrideFigure
 from .view import INPUTS, NUMBERS, check_inputs, describe_stability, gait_view, stability_map
 from .work import Lane, WorkerLost, WorkTimeout
 
 #: A change is solved this long after the last one (ms): a burst of moves solves only the last.
 DEBOUNCE_MS = 60
-#: Stick-figure animation period (ms).
-ANIMATION_MS = 50
 #: Wall-time caps (s) of one gait solve and of one (K, Theta) map (713 solves).  Inside the
 #: inputs' bounds the slowest solve measured took 1.5 s (of 256 corners, a loaded machine) and
 #: the slowest map 16 s.
@@ -44,30 +45,30 @@ MAP_WALL_S = 240.0
 #: A map costs at most this many times its page's gait solve (measured 51-139): a map whose
 #: estimate is over MAP_WALL_S is not started.
 MAP_COST_PER_SOLVE = 150.0
-#: Worker processes: gait solves (two, so one session's slow solve does not queue another's)
-#: and maps (one: a map waits for the one before it, a gait never waits for a map).
-GAIT_WORKERS, MAP_WORKERS = 2, 1
+#: Worker processes: gait solves (two, so one session's slow solve does not queue another's),
+#: maps (one: a map waits for the one before it, a gait never waits for a map) and uploaded
+#: trials' fits (one, started by the first fit: a fit waits for the one before it).
+GAIT_WORKERS, MAP_WORKERS, FIT_WORKERS = 2, 1, 1
 #: (K, Theta) maps kept across sessions, keyed by the other inputs and the gait kind.
 MAP_CACHE: dict[tuple, dict] = {}
 MAP_CACHE_SIZE = 32
 _MAP_LOCK = threading.Lock()
 PLOT = dict(height=260, sizing_mode="stretch_width", toolbar_location="above")
-#: The stick figure's width / height: its ranges keep this proportion (1 m across = 1 m up).
-STICK_ASPECT = 3.0
 _LANES: dict[str, Lane] = {}
 
 
 def lanes() -> dict[str, Lane]:
-    """The server's worker lanes ("gait", "map"), created on first use."""
+    """The server's worker lanes ("gait", "map", "fit"), created on first use."""
     if not _LANES:
-        _LANES.update(gait=Lane(GAIT_WORKERS), map=Lane(MAP_WORKERS))
+        _LANES.update(gait=Lane(GAIT_WORKERS), map=Lane(MAP_WORKERS), fit=Lane(FIT_WORKERS))
     return _LANES
 
 
 def start_workers():
-    """Start every worker in the background (the first page then finds them warm)."""
-    for lane in lanes().values():
-        lane.warm()
+    """Start the gait and map workers in the background (the first page then finds them
+    warm); the fit worker starts with the first fit."""
+    for name in ("gait", "map"):
+        lanes()[name].warm()
 
 
 def stop_workers():
@@ -104,7 +105,6 @@ class Explorer:
         self._map_shown = None
         self._map_running = None
         self._map_failed = None
-        self._frame = 0
         self.view = None
         self.accepted = {name: spec.default for name, spec in INPUTS.items()}
         self.accepted_kind = "walk"
@@ -143,6 +143,7 @@ class Explorer:
         self.map_note = pn.pane.HTML("")
         self._sources()
         self._figures()
+        self.fit = FitSection(lanes()["fit"], self._refuse, self._accept, self._next_tick)
         self.download_note = pn.pane.HTML("")
         self.download_buttons = [
             pn.widgets.FileDownload(
@@ -169,9 +170,6 @@ class Explorer:
             dict(t=[], kinetic=[], spring=[], gravitational=[], total=[])
         )
         self.multiplier_source = ColumnDataSource(dict(re=[], im=[]))
-        self.stick_source = ColumnDataSource(
-            dict(x=[], y=[], limb1_x=[], limb1_y=[], limb2_x=[], limb2_y=[], r=[])
-        )
 
     def _human_data(self) -> dict:
         h = self.human
@@ -250,35 +248,7 @@ class Explorer:
         self.floquet_figure.scatter("re", "im", source=self.multiplier_source, size=9)
         self.floquet_figure.xaxis.axis_label = "Re"
         self.floquet_figure.yaxis.axis_label = "Im"
-        # scales with the page's width, keeping its proportions (and the ranges' 1 m = 1 m)
-        self.stick_figure = figure(
-            title="one stride",
-            sizing_mode="scale_width",
-            aspect_ratio=STICK_ASPECT,
-            x_range=Range1d(-1.0, 1.0),
-            y_range=Range1d(-0.1, 1.3),
-            css_classes=["stick-figure"],
-        )
-        self.stick_figure.line([-5, 10], [0, 0], color="black")
-        for limb, colour in (("limb1", "royalblue"), ("limb2", "darkorange")):
-            self.stick_figure.segment(
-                f"{limb}_x",
-                f"{limb}_y",
-                "x",
-                "y",
-                source=self.stick_source,
-                color=colour,
-                line_width=3,
-            )
-            self.stick_figure.circle(
-                f"{limb}_x",
-                f"{limb}_y",
-                radius="r",
-                source=self.stick_source,
-                fill_alpha=0.2,
-                color=colour,
-            )
-        self.stick_figure.scatter("x", "y", source=self.stick_source, size=16, color="black")
+        self.stride = StrideFigure()
         self.map = MapFigure()
         self.map.figure.on_event(Tap, self._on_map_tap)
 
@@ -294,6 +264,7 @@ class Explorer:
             *rows,
             pn.Row(*self.download_buttons),
             self.download_note,
+            self.fit.controls(),
             sizing_mode="stretch_width",
         )
         results = pn.Column(
@@ -319,7 +290,7 @@ class Explorer:
             pn.pane.Bokeh(self.map.figure, sizing_mode="stretch_width"),
             sizing_mode="stretch_width",
         )
-        self._animation = self.doc.add_periodic_callback(self._animate, ANIMATION_MS)
+        self.stride.start_on_load(self.doc)
         self.doc.on_session_destroyed(self._on_closed)
         pn.state.onload(self._write_url)  # the browser's URL: only the accepted values
         self._schedule()
@@ -328,7 +299,8 @@ class Explorer:
             sidebar=[controls],
             main=[
                 results,
-                pn.pane.Bokeh(self.stick_figure, sizing_mode="stretch_width"),
+                self.fit.results,
+                pn.pane.Bokeh(self.stride.layout, sizing_mode="stretch_width"),
                 plots,
                 map_column,
             ],
@@ -394,7 +366,7 @@ class Explorer:
         except ParameterError as error:
             self._refuse(error)
             return
-        self.message.visible = False
+        self._accept()
         self.accepted = {
             **{name: getattr(params, name) for name in INPUTS if name != "speed"},
             "speed": speed,
@@ -417,12 +389,17 @@ class Explorer:
                 slider.value = value
 
     def _refuse(self, error):
+        """The one refusal line at the top of the main area (``error``: what and why)."""
         still = "nothing yet" if self.shown is None else _describe(*self.shown)
         self.message.object = (
             '<div id="message" style="color:#900;background:#fdd;padding:6px;'
-            f'border:1px solid #c66">refused: {error}. Still shown: {still}.</div>'
+            f'border:1px solid #c66">refused: {html.escape(str(error))}. Still shown: '
+            f"{still}.</div>"
         )
         self.message.visible = True
+
+    def _accept(self):
+        self.message.visible = False
 
     def _schedule(self):
         self._generation += 1
@@ -475,7 +452,7 @@ class Explorer:
             self.verdict.object = ""
             for source in (self.stance_source, self.energy_source, self.multiplier_source):
                 source.data = {key: [] for key in source.data}
-            self.stick_source.data = {key: [] for key in self.stick_source.data}
+            self.stride.clear()
         else:
             self._draw(view, kind)
         for button in self.download_buttons:
@@ -510,27 +487,7 @@ class Explorer:
         self.multiplier_source.data = dict(
             re=view.multipliers.real.tolist(), im=view.multipliers.imag.tolist()
         )
-        frames = view.frames
-        top = float(np.max(frames["y"])) + 0.25
-        self.stick_figure.y_range.start, self.stick_figure.y_range.end = -0.1, top
-        span = (top + 0.1) * STICK_ASPECT
-        centre = 0.5 * (float(np.min(frames["limb1_x"])) + float(np.max(frames["limb2_x"])))
-        self.stick_figure.x_range.start = centre - span / 2
-        self.stick_figure.x_range.end = centre + span / 2
-        self._frame = 0
-        self._animate()
-
-    def _animate(self):
-        view = self.view
-        if self._closed or view is None or not view.converged:
-            return
-        frames = view.frames
-        k = self._frame % len(frames["x"])
-        self._frame += 1
-        self.stick_source.data = {
-            **{key: [float(frames[key][k])] for key in frames if key != "radius"},
-            "r": [frames["radius"]],
-        }
+        self.stride.show(view.frames)
 
     # ----- the (K, Theta) map -----
     def _request_map(self, values, kind, estimate):

@@ -7,7 +7,8 @@ server would stall every session, and a running kernel cannot be stopped; a proc
 :class:`Lane` is a few long-lived workers (spawned once, kernels loaded once by a warm-up
 solve); :meth:`Lane.call` hands a job to an idle worker and waits on its pipe, so only the
 calling thread waits.  A job that outlives its cap has its worker killed and replaced and
-raises :class:`WorkTimeout`.
+raises :class:`WorkTimeout`; a job whose caller sets its ``cancel`` event is stopped the same
+way within POLL_S and raises :class:`WorkCancelled`.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ import time
 #: Wall-time cap of the warm-up solve a new worker runs before its first job (s): the first
 #: run after a change of the sources compiles the kernels (under a minute on 2 cores).
 WARM_UP_S = 300.0
+#: How often a cancellable job's caller looks at its cancel event (s).
+POLL_S = 0.1
 
 
 class WorkTimeout(Exception):
@@ -28,6 +31,13 @@ class WorkTimeout(Exception):
     def __init__(self, seconds: float):
         self.seconds = seconds
         super().__init__(f"stopped after {seconds:g} s (the wall-time cap)")
+
+
+class WorkCancelled(Exception):
+    """A job was cancelled by its caller; its worker was killed (or it never started)."""
+
+    def __init__(self):
+        super().__init__("cancelled")
 
 
 class WorkerLost(Exception):
@@ -70,7 +80,7 @@ class _Worker:
         self._process = None
         self._connection = None
 
-    def _start(self):
+    def _start(self, cancel=None):
         context = multiprocessing.get_context("spawn")
         ours, theirs = context.Pipe()
         self._process = context.Process(
@@ -79,27 +89,32 @@ class _Worker:
         self._process.start()
         theirs.close()
         self._connection = ours
-        self._exchange(_warm_up, (), WARM_UP_S, None)
+        self._exchange(_warm_up, (), WARM_UP_S, None, cancel)
 
-    def ready(self):
+    def ready(self, cancel=None):
         """Start (and warm up) the process unless it is running."""
         if self._process is None or not self._process.is_alive():
             self.stop()
-            self._start()
+            self._start(cancel)
 
-    def run(self, function, args, seconds, progress):
-        self.ready()
-        return self._exchange(function, args, seconds, progress)
+    def run(self, function, args, seconds, progress, cancel):
+        self.ready(cancel)
+        return self._exchange(function, args, seconds, progress, cancel)
 
-    def _exchange(self, function, args, seconds, progress):
+    def _exchange(self, function, args, seconds, progress, cancel):
         deadline = time.monotonic() + seconds
         try:
             self._connection.send((function, args, progress is not None))
             while True:
+                if cancel is not None and cancel.is_set():
+                    self.stop()
+                    raise WorkCancelled()
                 remaining = deadline - time.monotonic()
-                if remaining <= 0 or not self._connection.poll(remaining):
+                if remaining <= 0:
                     self.stop()
                     raise WorkTimeout(seconds)
+                if not self._connection.poll(remaining if cancel is None else POLL_S):
+                    continue
                 kind, value = self._connection.recv()
                 if kind == "progress":
                     progress(*value)
@@ -128,14 +143,20 @@ class Lane:
         for worker in self._workers:
             self._idle.put(worker)
 
-    def call(self, function, *args, seconds: float, progress=None):
+    def call(self, function, *args, seconds: float, progress=None, cancel=None):
         """``function(*args)`` in a worker (``progress=`` passed on when given, called here
-        with what the worker reports); raises what it raised, or WorkTimeout past ``seconds``
+        with what the worker reports); raises what it raised, WorkTimeout past ``seconds``
         of its own run (the wait for an idle worker is not counted: each job before it is
-        capped too)."""
-        worker = self._idle.get()
+        capped too), or WorkCancelled once the ``cancel`` event (threading.Event) is set."""
+        while True:
+            try:
+                worker = self._idle.get(timeout=None if cancel is None else POLL_S)
+                break
+            except queue.Empty:
+                if cancel.is_set():
+                    raise WorkCancelled() from None
         try:
-            return worker.run(function, args, seconds, progress)
+            return worker.run(function, args, seconds, progress, cancel)
         finally:
             self._idle.put(worker)
 
