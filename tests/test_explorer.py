@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, solve
+from rollerwalk.explore.upload import page_words
 from rollerwalk.explore.view import NUMBERS, gait_view, stability_map
 
 CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
@@ -813,7 +814,8 @@ def test_an_uploaded_trial_is_fitted_as_fit_json(server, browser, averaged_trial
     assert shown(browser, "fit_stiffness_interval") == f"{low:.6g} - {high:.6g}"
     assert "rollerwalk fit gatk_averaged.csv" in shown(browser, "fit_status")
     notes = shown(browser, "fit_notes")
-    assert all(note in notes for note in result["notes"] + result["input_notes"])
+    assert all(note in notes for note in result["notes"])
+    assert all(page_words(note) in notes for note in result["input_notes"])
     assert not list((log.parent / "tmp").glob("rollerwalk-upload-*"))
     # the download is what the command prints
     browser.execute_cdp_cmd(
@@ -883,3 +885,86 @@ def test_the_stride_plays_in_the_browser_from_frames_sent_once(server, browser):
     time.sleep(0.5)
     assert browser.execute_script(PLAYER) == paused
     assert browser.execute_script(CLICK, "play / pause")
+
+
+# ----- the upload and the player without a browser -----
+
+
+@pytest.mark.parametrize(
+    "texts, message",
+    [
+        ({"mass": "67,2"}, "body mass: write '67,2' with a decimal point, not a comma"),
+        ({"mass": "-3"}, "body mass must be a number > 0 kg, got '-3'"),
+        ({"speed": "inf"}, "speed must be a number > 0 m/s, got 'inf'"),
+        ({"height": ""}, "leg length H is empty (give it in m)"),
+        ({"height": "0.2"}, "leg length H"),  # the command's own check, in the page's words
+    ],
+)
+def test_upload_inputs_are_refused_naming_the_field(texts, message):
+    from rollerwalk.explore.upload import fit_arguments
+    from rollerwalk.model.parameters import ParameterError
+
+    with pytest.raises(ParameterError) as caught:
+        fit_arguments("trial.c3d", {"height": "1", **texts})
+    assert message in str(caught.value) and "--" not in str(caught.value)
+
+
+def test_upload_arguments_are_the_commands_and_the_name_is_only_a_name():
+    from rollerwalk.explore.upload import fit_arguments, upload_name
+    from rollerwalk.model.parameters import ParameterError
+
+    texts = {"mass": " 67.2 ", "speed": "", "height": "0.9"}
+    assert fit_arguments("t.c3d", texts) == ["t.c3d", "--mass", "67.2", "--height", "0.9"]
+    assert upload_name("C:\\lab\\trial 3.c3d") == "trial 3.c3d"
+    assert upload_name("../../etc/passwd") == "passwd"
+    for bad in ("", None, "-rf.csv", ".bashrc"):
+        with pytest.raises(ParameterError):
+            upload_name(bad)
+
+
+def test_uploaded_bytes_are_private_and_removed():
+    from rollerwalk.explore.upload import private_copy
+
+    with pytest.raises(RuntimeError):
+        with private_copy("trial.csv", b"bytes") as path:
+            folder = os.path.dirname(path)
+            assert open(path, "rb").read() == b"bytes"
+            assert os.stat(folder).st_mode & 0o777 == 0o700
+            assert os.stat(path).st_mode & 0o777 == 0o600
+            raise RuntimeError("a failed fit")
+    assert not os.path.exists(folder)
+
+
+def test_a_cancelled_job_stops_its_worker_and_the_lane_recovers():
+    import math
+    import threading
+
+    from rollerwalk.explore.work import Lane, WorkCancelled
+
+    lane = Lane(1)
+    try:
+        lane.call(math.sqrt, 4.0, seconds=300)  # started and warm
+        cancel = threading.Event()
+        threading.Timer(0.5, cancel.set).start()
+        start = time.monotonic()
+        with pytest.raises(WorkCancelled):
+            lane.call(time.sleep, 60, seconds=300, cancel=cancel)
+        assert time.monotonic() - start < 3.0
+        assert lane.call(math.sqrt, 9.0, seconds=300, cancel=threading.Event()) == 3.0
+    finally:
+        lane.close()
+
+
+def test_the_player_is_fed_the_gaits_frames():
+    """The browser's frames are the view's (x, y, roller centres) with the roller radius."""
+    from rollerwalk.explore.stride import COLUMNS, StrideFigure
+
+    view = gait_view({})
+    stride = StrideFigure()
+    stride.show(view.frames)
+    assert set(stride.frames.data) == set(COLUMNS)
+    for key in COLUMNS[:-1]:
+        np.testing.assert_array_equal(stride.frames.data[key], view.frames[key])
+    assert set(stride.frames.data["r"]) == {0.3}
+    stride.clear()
+    assert all(len(v) == 0 for v in stride.frames.data.values())

@@ -21,7 +21,15 @@ from bokeh.models import ColumnDataSource
 from bokeh.plotting import figure
 
 from ..model.parameters import ParameterError
-from .upload import ACCEPT, FIELDS, fit_arguments, fit_upload, private_copy, upload_name
+from .upload import (
+    ACCEPT,
+    FIELDS,
+    fit_arguments,
+    fit_upload,
+    page_words,
+    private_copy,
+    upload_name,
+)
 from .work import WorkCancelled, WorkerLost, WorkTimeout
 
 #: Wall-time cap of one fit (s): the default options on one core take about a minute for a
@@ -57,7 +65,7 @@ class FitSection:
                 label=f"{label} ({unit})",
                 value=default,
                 placeholder="from the file" if not default else "",
-                width=115,
+                width=105,
                 css_classes=[f"upload-{key}"],
             )
             for key, (label, unit, default) in FIELDS.items()
@@ -196,7 +204,7 @@ class FitSection:
     def _progress(self, kind, *values):
         if kind == "notes":
             self.loader_notes.object = "".join(
-                f'<p class="loader-note"><small>loader: {html.escape(n)}</small></p>'
+                f'<p class="loader-note"><small>loader: {html.escape(page_words(n))}</small></p>'
                 for n in values[0]
             )
             self._say("fitting: the file is read, solving the grid...")
@@ -262,7 +270,9 @@ class FitSection:
             )
         items = [f'<li class="fit-flag"><b>flag:</b> {html.escape(f)}</li>' for f in flags]
         items += [f"<li><b>fit:</b> {html.escape(n)}</li>" for n in result["notes"]]
-        items += [f"<li><b>loader:</b> {html.escape(n)}</li>" for n in result["input_notes"]]
+        items += [
+            f"<li><b>loader:</b> {html.escape(page_words(n))}</li>" for n in result["input_notes"]
+        ]
         self.notes.object = f'<ul id="fit_notes">{"".join(items)}</ul>'
 
     def _json(self):

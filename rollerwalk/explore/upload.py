@@ -38,6 +38,13 @@ FIELDS = {
 }
 #: A fit's progress bar: "desc: NN%" (tqdm's, on the worker's stderr).
 _BAR = re.compile(r"([A-Za-z][A-Za-z ]*?):\s*(\d+)%")
+_OPTION = re.compile(r"--(mass|speed|height)\b")
+
+
+def page_words(text: str) -> str:
+    """A loader's or the command's message with its options named as the page's fields
+    ("give --mass (kg)" -> "give body mass (kg)")."""
+    return _OPTION.sub(lambda match: FIELDS[match[1]][0], text)
 
 
 def fit_arguments(name: str, texts: dict) -> list[str]:
@@ -56,7 +63,11 @@ def fit_arguments(name: str, texts: dict) -> list[str]:
         if not (0 < value < math.inf):
             raise ParameterError(f"{label} must be a number > 0 {unit}, got {text!r}")
         argv += [f"--{key}", text]
-    check_options(build_parser().parse_args(argv))
+    try:
+        check_options(build_parser().parse_args(argv))
+    except ParameterError as error:  # the grid's check: only H is the page's to set
+        text = str(error).replace("--radius/--height/--grid:", f"{FIELDS['height'][0]}:")
+        raise ParameterError(page_words(text)) from None
     return argv
 
 
@@ -125,7 +136,7 @@ def fit_upload(path: str, argv: list[str], progress=None) -> FitView:
     try:
         data = load(path, args.mass, args.speed, args.forward)
     except DataError as error:
-        raise DataError(str(error).replace(path, args.file)) from None
+        raise DataError(page_words(str(error).replace(path, args.file))) from None
     data = dataclasses.replace(
         data,
         source=args.file,
