@@ -308,8 +308,10 @@ class Explorer:
         )
 
     def _on_closed(self, _context):
-        """The browser is gone: stop drawing (work in flight finishes and is dropped)."""
+        """The browser is gone: stop drawing (a gait or map in work finishes and is dropped, a
+        fit is cancelled)."""
         self._closed = True
+        self.fit.cancel()
 
     # ----- inputs -----
     def _read_url(self):

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import html
 import io
+import shlex
 import threading
 import time
 from functools import partial
@@ -32,8 +33,9 @@ from .upload import (
 )
 from .work import WorkCancelled, WorkerLost, WorkTimeout
 
-#: Wall-time cap of one fit (s): the default options on one core take about a minute for a
-#: trial with its stances (the bootstrap) and seconds for averaged curves.
+#: Wall-time cap of one fit (s): the default options on one core took 38 s of CPU (4.4 min
+#: of wall time on a machine loaded 13-fold) for the 5-stance C3D in data/ with its bootstrap,
+#: seconds for averaged curves.
 FIT_WALL_S = 600.0
 #: The fitted parameters shown: result key -> (label, unit).
 PARAMETERS = {
@@ -130,7 +132,7 @@ class FitSection:
         )
         self.file.param.watch(self._on_file, "value")
         self.fit_button.on_click(self._on_fit)
-        self.cancel_button.on_click(self._on_cancel)
+        self.cancel_button.on_click(self.cancel)
 
     def controls(self):
         """The sidebar's part: the upload, its inputs, the buttons, progress and download."""
@@ -181,7 +183,8 @@ class FitSection:
             target=self._run, args=(name, content, argv, self._cancel), daemon=True
         ).start()
 
-    def _on_cancel(self, _event=None):
+    def cancel(self, _event=None):
+        """Stop the fit in work (its worker is killed and replaced), if any."""
         if self._cancel is not None:
             self._cancel.set()
             self._say("cancelling...")
@@ -236,7 +239,7 @@ class FitSection:
         result, curves = view.result, view.curves
         self._say(
             f"fitted {result['source']} in {time.monotonic() - self._started:.0f} s; the same "
-            f"as: rollerwalk fit {' '.join(argv)}"
+            f"as: rollerwalk fit {shlex.join(argv)}"
         )
         self.download.disabled = False
         self.download.filename = f"{result['source'].rsplit('.', 1)[0]}_fit.json"

@@ -152,16 +152,7 @@ def fit_upload(path: str, argv: list[str], progress=None) -> FitView:
     finally:
         sys.stderr = stderr
     text = fit_json(result)
-    return FitView(
-        text + "\n",
-        json.loads(text),
-        dict(
-            percent=data.percent,
-            fx_mean=data.fx_mean,
-            fx_sd=data.fx_sd,
-            fy_mean=data.fy_mean,
-            fy_sd=data.fy_sd,
-            fx_model=result.fx_model,
-            fy_model=result.fy_model,
-        ),
-    )
+    measured = ("percent", "fx_mean", "fx_sd", "fy_mean", "fy_sd")
+    curves = {key: getattr(data, key) for key in measured}
+    curves |= {key: getattr(result, key) for key in ("fx_model", "fy_model")}
+    return FitView(text + "\n", json.loads(text), curves)
