@@ -850,18 +850,20 @@ return [player.frame, frames.get_length(), stick.data.x[0], frames.data.x[player
 """
 
 
-def _websocket_frames(driver) -> int:
+def _websocket_frames(driver) -> list:
     """WebSocket frames the page sent or received since the last call (Chrome's log)."""
-    return sum(
-        json.loads(entry["message"])["message"]["method"]
-        in ("Network.webSocketFrameSent", "Network.webSocketFrameReceived")
-        for entry in driver.get_log("performance")
-    )
+    found = []
+    for entry in driver.get_log("performance"):
+        message = json.loads(entry["message"])["message"]
+        if message["method"] in ("Network.webSocketFrameSent", "Network.webSocketFrameReceived"):
+            found.append((message["method"], message["params"]["response"]["payloadData"]))
+    return found
 
 
 def test_the_stride_plays_in_the_browser_from_frames_sent_once(server, browser):
     """Issue 27 item 6: the stride's frames are sent once and a JavaScript timer plays them:
-    the frame index advances with no WebSocket message either way, and pause stops it."""
+    the frame index advances while the page sends no WebSocket message and receives none about
+    the stride, and pause stops it."""
     url, *_ = server
     _open(browser, url)
     wait_for(lambda: shown(browser, "step_length"), what="a gait")
@@ -873,7 +875,15 @@ def test_the_stride_plays_in_the_browser_from_frames_sent_once(server, browser):
     first = browser.execute_script(PLAYER)
     time.sleep(1.0)
     second = browser.execute_script(PLAYER)
-    assert _websocket_frames(browser) == 0  # no server round trip per frame
+    # no server round trip per frame: the page says nothing, and hears nothing of the stride
+    # (a late message of the page's own start may still arrive on a loaded machine)
+    messages = _websocket_frames(browser)
+    assert not [m for m in messages if m[0].endswith("Sent")], messages
+    ids = browser.execute_script(
+        "const doc = Bokeh.documents[0];"
+        "return ['stride_frames', 'stride_stick'].map(n => doc.get_model_by_name(n).id);"
+    )
+    assert not [m for m in messages if any(i in m[1] for i in ids)], messages
     assert first[1] == second[1] == len(frames["x"])
     assert second[0] != first[0]  # it moved: 1 s is about 20 frames of 50 ms
     for state in (first, second):

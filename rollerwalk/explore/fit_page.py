@@ -73,10 +73,10 @@ class FitSection:
             for key, (label, unit, default) in FIELDS.items()
         }
         self.fit_button = pn.widgets.Button(
-            name="fit this trial", button_type="primary", css_classes=["fit-button"]
+            label="fit this trial", color="primary", css_classes=["fit-button"]
         )
         self.cancel_button = pn.widgets.Button(
-            name="cancel", disabled=True, css_classes=["cancel-button"]
+            label="cancel", disabled=True, css_classes=["cancel-button"]
         )
         self.progress = pn.indicators.Progress(value=0, max=100, visible=False, width=300)
         self.status = pn.pane.HTML("", sizing_mode="stretch_width")
