@@ -31,6 +31,10 @@ LAZY = {
     "processes of explore/work.py",
     ("rollerwalk.explore.work", "rollerwalk.explore.view"): "as above: a worker imports the "
     "solver when it starts",
+    ("rollerwalk.explore.upload", "rollerwalk.*"): "as above: an uploaded trial's loader, "
+    "fit and the command's parser load in the fit worker (explore/work.py), not the page",
+    ("rollerwalk.explore.fit_page", "rollerwalk.data.fit"): "as above: the page names a "
+    "FitError without loading the fit",
     ("rollerwalk.explore.app", "rollerwalk.solve.json_output"): "explore/ is another "
     "helper's work in progress (issue 26 moved strict_json, changing one line there)",
     ("rollerwalk.data.objective", "rollerwalk.data.gradient"): "the objective <-> gradient "
