@@ -19,11 +19,10 @@ from pathlib import Path
 import numpy as np
 
 from ..data.fit import FitError, fit
-from ..data.human import load
 from ..model.parameters import ModelParameters
 from ..solve.gait import solve
 from .plotting import plt
-from .studies import HUMAN_TRIALS, PREFERRED, SPEED, stance_rows, write_csv
+from .studies import HUMAN_TRIALS, PREFERRED, SPEED, shipped_trial, stance_rows, write_csv
 
 #: Damping ratio of the study, and the actuators it solves in turn.
 ZETA = 0.1
@@ -146,7 +145,7 @@ def fit_study() -> list[dict]:
     actuator solved in turn (``rollerwalk fit --variant damped_actuated``, no intervals)."""
     fits = []
     for path, mass, speed in HUMAN_TRIALS:
-        data = load(path, mass, speed)
+        data, height = shipped_trial(path, mass, speed)
         for channel in CHANNELS:
             row = dict(
                 trial=Path(path).parent.name,
@@ -154,7 +153,13 @@ def fit_study() -> list[dict]:
                 data_peak_ratio=peak_ratio(data.percent, data.fy_mean),
             )
             try:
-                result = fit(data, variant="damped_actuated", solve_for=channel, intervals=False)
+                result = fit(
+                    data,
+                    height=height,
+                    variant="damped_actuated",
+                    solve_for=channel,
+                    intervals=False,
+                )
             except FitError as error:
                 fits.append({**row, "error": str(error)})
                 continue

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..data.fit import FitError, fit
 from ..data.human import DataError, load
+from ..data.subject import sized
 from ..model import paper
 from ..model.parameters import ModelParameters
 from ..solve.gait import continuation, solve
@@ -189,6 +190,12 @@ def table1_study(out: Path) -> dict:
     return dict(gaits=gaits, table=table)
 
 
+def shipped_trial(path: str, mass: float, speed: float):
+    """A shipped trial's data and the H it is fitted at, as ``rollerwalk fit`` does: the leg
+    length the file states, else 1 m (data/subject.py)."""
+    return sized(load(path, mass, speed), None, ModelParameters().radius, False)
+
+
 def human_fit_study() -> list[dict]:
     """Fits of R = 0.3 m models to the shipped real trials (each a dict; ``result`` is the
     FitResult to draw, absent when the fit failed and ``error`` says why)."""
@@ -196,7 +203,8 @@ def human_fit_study() -> list[dict]:
     for path, mass, speed in HUMAN_TRIALS:
         name = Path(path).parent.name
         try:
-            result = fit(load(path, mass, speed))
+            data, height = shipped_trial(path, mass, speed)
+            result = fit(data, height=height)
         except (DataError, FitError) as error:
             results.append(dict(trial=name, error=str(error)))
             continue
@@ -316,7 +324,8 @@ def retraction_fit_study() -> list[dict]:
     for path, mass, speed in HUMAN_TRIALS:
         name = Path(path).parent.name
         try:
-            result = fit(load(path, mass, speed), fit_retraction=True)
+            data, height = shipped_trial(path, mass, speed)
+            result = fit(data, height=height, fit_retraction=True)
         except (DataError, FitError) as error:
             results.append(dict(trial=name, error=str(error)))
             continue
