@@ -29,7 +29,13 @@ from scipy.optimize import root
 from derive.reference import lambdified_half_cycle
 from rollerwalk import ModelParameters, simulate, solve
 from rollerwalk.core.hybrid import half_cycle
-from rollerwalk.core.shooting import GUESS_COMPRESSION, GUESS_INTERVAL, GUESS_RATE, default_guesses
+from rollerwalk.core.shooting import (
+    GUESS_COMPRESSION,
+    GUESS_INTERVAL,
+    GUESS_RATE,
+    MAX_SOLVE_RHS,
+    default_guesses,
+)
 from rollerwalk.generated import layout as lay
 from rollerwalk.model import paper
 from rollerwalk.solve.gait import T_MAX
@@ -160,7 +166,14 @@ def bench_limit_cycles():
         params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
         p = params.to_array()
         starts, _, _ = default_guesses(
-            p, lay.GAIT_WALK, speed, T_MAX, GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL
+            p,
+            lay.GAIT_WALK,
+            speed,
+            T_MAX,
+            GUESS_COMPRESSION,
+            GUESS_RATE,
+            GUESS_INTERVAL,
+            np.full(1, MAX_SOLVE_RHS),
         )
         start = tuple(starts[0])
         ours = solve(params, speed, guess=start, dt_out=0)

@@ -247,6 +247,11 @@ OUTCOMES: tuple[Named, ...] = (
         "not_converged",
         "no periodic gait: the shooter's residual stalled above tolerance from every start",
     ),
+    Named(
+        "step_limit",
+        "work limit: the integration took more steps than any gait needs (per phase or per "
+        "solve); the input is far outside walking and running",
+    ),
 )
 
 #: Margins of a valid upright start (the ``ss_start_margins`` kernel): all must be > 0.

@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 862d7d5494a3e3ea
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 cc2ac38953067e1e
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -133,8 +133,9 @@ OUT_TIME_LIMIT = 5
 OUT_INTEGRATION_FAILURE = 6
 OUT_INVALID_START = 7
 OUT_NOT_CONVERGED = 8
-N_OUTCOMES = 9
-OUTCOME_NAMES = ("ok", "takeoff", "falling_backward", "bottom_out", "leading_unload", "time_limit", "integration_failure", "invalid_start", "not_converged", )
+OUT_STEP_LIMIT = 9
+N_OUTCOMES = 10
+OUTCOME_NAMES = ("ok", "takeoff", "falling_backward", "bottom_out", "leading_unload", "time_limit", "integration_failure", "invalid_start", "not_converged", "step_limit", )
 OUTCOME_MESSAGES = (
     "half cycle completed",
     "take-off in single support: the stance spring reached its slack length before the step was done",
@@ -145,6 +146,7 @@ OUTCOME_MESSAGES = (
     "integration failed (step size underflow or non-finite state)",
     "invalid start: the stance spring must be compressed (0 < L < L0) and the swing roller above the ground (L cos(theta) > L0 cos(Theta))",
     "no periodic gait: the shooter's residual stalled above tolerance from every start",
+    "work limit: the integration took more steps than any gait needs (per phase or per solve); the input is far outside walking and running",
 )
 
 # start margins out[...] (ss_start_margins)

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from rollerwalk import ModelParameters, ParameterError, simulate, solve
+from rollerwalk import ModelParameters, ParameterError, simulate, solve, solve_stride
 from rollerwalk.model.parameters import MAX_FROUDE
 from rollerwalk.solve.gait import NoGaitError, continuation
 
@@ -37,6 +37,21 @@ PREFERRED = ModelParameters()
         (lambda: simulate(PREFERRED, 0.9, 1.3, dt_out=1e-12), "raise dt_out"),
         (lambda: simulate("not params", 0.9, 1.3), "params must be a ModelParameters"),
         (lambda: ModelParameters(stiffness=1e12), "above 100000: a leg that stiff is rigid"),
+        (lambda: simulate(PREFERRED, "abc", 1.3), "L must be a number (m), got 'abc'"),
+        (lambda: simulate(PREFERRED, 0.9, None), "theta_dot must be a number (rad/s), got None"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, math.nan), "L_dot must be finite (m/s)"),
+        (lambda: simulate(PREFERRED, 0.9, [1.3]), "theta_dot must be a number"),
+        (lambda: simulate(PREFERRED, 0.9, 1.3, gait=3), "gait must be one of walk, run"),
+        (lambda: solve(PREFERRED, "1.35"), "speed must be a number, got '1.35'"),
+        (lambda: solve(PREFERRED, 1.35, rtol="tight"), "rtol must be a number"),
+        (lambda: solve(PREFERRED, 1.35, guess="ab"), "guess must be (L1(0) in m"),
+        (lambda: solve(PREFERRED, 1.35, dt_out="fine"), "dt_out must be a number of seconds"),
+        (lambda: continuation(PREFERRED, PREFERRED, "fast"), "speed must be a number"),
+        (lambda: continuation(PREFERRED, PREFERRED, 1.35, rtol=None), "rtol must be a number"),
+        (lambda: solve_stride("params", 1.35, (0.9, 1.3, 0.0)), "params must be a ModelParam"),
+        (lambda: solve_stride(PREFERRED, 1e300, (0.9, 1.3, 0.0)), "speed must be at most 31.3"),
+        (lambda: solve_stride(PREFERRED, 1.35, "abc"), "guess must be 3 finite numbers"),
+        (lambda: solve_stride(PREFERRED, 1.35, (0.9, 1.3, 0.0), rtol="x"), "rtol must be a"),
     ],
 )
 def test_a_bad_argument_is_refused_by_name(call, fragment):

@@ -10,6 +10,7 @@ gait it was made from.
 """
 
 import fcntl
+import json
 import os
 import subprocess
 import sys
@@ -303,11 +304,9 @@ def test_a_manifest_speed_sd_is_the_trials_and_is_recorded(trials, tmp_path, mon
     """Issue 31 item 4: a manifest's ``speed_sd`` column goes to that trial's fit (as
     ``fit(speed_sd=)``), the command line's (or none) to the others, and every row records the
     SD it was fitted with; a negative one is refused before any fit."""
-    given = {}
 
-    def recording(data, **options):
-        given[Path(data.source).name] = options
-        raise batch.FitError("recorded")
+    def recording(data, **options):  # in the trial's process: the options go in its row
+        raise batch.FitError(json.dumps(options))
 
     monkeypatch.setattr(batch, "fit", recording)
     folder = tmp_path / "trials"
@@ -317,6 +316,8 @@ def test_a_manifest_speed_sd_is_the_trials_and_is_recorded(trials, tmp_path, mon
     (folder / "trials.csv").write_text("file,speed_sd,height\na.csv,,\nb.csv,0.04,0.9\n")
     out = tmp_path / "fits.csv"
     batch.run_batch(folder, out, progress=False, workers=1, height=1.0, intervals=False)
+    reasons = pd.read_csv(out).set_index("file")["reason"]
+    given = {Path(f).name: json.loads(reason) for f, reason in reasons.items()}
     assert "speed_sd" not in given["a.csv"] and given["a.csv"]["height"] == 1.0
     assert given["b.csv"]["speed_sd"] == 0.04 and given["b.csv"]["height"] == 0.9
     rows = pd.read_csv(out).set_index(pd.read_csv(out)["file"].map(lambda f: Path(f).name))

@@ -434,3 +434,66 @@ def test_a_full_disk_under_the_cache_runs_uncached_with_one_notice(tmp_path):
     assert len(notices) == 1 and "No space left on device" in notices[0], out.stderr
     assert "Traceback" not in out.stderr
     assert not list((tmp_path / "cache").rglob("*.nbc"))
+
+
+UNCREATABLE_PROBE = """
+import errno, os, sys
+import rollerwalk  # installs the cache handling (numba not imported yet)
+
+make_folders = os.makedirs
+
+
+def full_disk(path, *args, **kwargs):  # no folder can be created under the test's tmp_path
+    if os.path.abspath(path).startswith(sys.argv[2]):
+        raise OSError(errno.ENOSPC, "No space left on device", str(path))
+    return make_folders(path, *args, **kwargs)
+
+
+os.makedirs = full_disk
+sys.path.insert(0, sys.argv[1])
+import kernels
+print(kernels.twice(21), kernels.halve(3.0))
+"""
+
+
+def test_a_cache_folder_that_cannot_be_created_runs_uncached_with_one_notice(tmp_path):
+    """Case 11, the folder itself: creating the cache folder fails with ENOSPC.  numba then
+    tried its other folders (beside the sources, the user's cache: either would miss edits to
+    called files) and, when none could be created, raised RuntimeError at the first jitted
+    function's definition; now the run goes on uncached and says so once."""
+    (tmp_path / "kernels.py").write_text(
+        "from numba import njit\n\n\n@njit(cache=True)\ndef twice(x):\n    return 2 * x\n\n\n"
+        "@njit(cache=True)\ndef halve(x):\n    return x / 2\n"
+    )
+    env = {
+        **os.environ,
+        "NUMBA_CACHE_DIR": str(tmp_path / "cache"),
+        "XDG_CACHE_HOME": str(tmp_path / "home-cache"),
+    }
+    for _ in range(2):  # and again: nothing was cached anywhere
+        out = _python(UNCREATABLE_PROBE, tmp_path, tmp_path, env=env, cwd=ROOT)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.split() == ["42", "1.5"]
+        notices = [n for n in out.stderr.splitlines() if "compiling the numerical" not in n]
+        assert len(notices) == 1 and "Traceback" not in out.stderr, out.stderr
+        assert "cannot save compiled kernels" in notices[0]
+        assert "No space left on device" in notices[0]
+    assert not list(tmp_path.rglob("*.nbi"))
+
+
+def test_no_writable_cache_folder_at_all_is_not_a_traceback(
+    fake_package, clean_cache_env, capsys, tmp_path
+):
+    """Neither the package, the user's cache nor the temporary folder can hold the cache (a
+    full disk): configure() no longer raises; numba's caches then run uncached (above)."""
+    package, generated = fake_package
+    clean_cache_env.setattr(cache, "_writable", lambda d: False)
+    clean_cache_env.setenv("XDG_CACHE_HOME", str(tmp_path / "home-cache"))
+
+    def full_disk(self, *args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    clean_cache_env.setattr(Path, "mkdir", full_disk)
+    chosen = cache.configure(package, generated)
+    assert chosen.startswith(str(tmp_path / "home-cache"))
+    assert "not writable" not in capsys.readouterr().err

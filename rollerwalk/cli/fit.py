@@ -15,6 +15,7 @@ import signal
 import sys
 from pathlib import Path
 
+from ..data.batch import TRIAL_TIME_LIMIT_S
 from ..data.fit import GRID_POINTS, FitError, FitInterrupted, fit, fit_figure, format_report
 from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
@@ -94,6 +95,14 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
         default=None,
         help="processes (default: all cores): the grid's, or in a batch one trial each",
     )
+    add(
+        "--trial-time-limit",
+        type=float,
+        default=None,
+        metavar="S",
+        help="batch: wall-time seconds one trial may take (default "
+        f"{TRIAL_TIME_LIMIT_S:g}); past it the trial's row says so and the batch goes on",
+    )
     add("--no-intervals", action="store_true", help="skip the 95 %% intervals (faster)")
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
@@ -152,7 +161,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.fit") -> int:
 NOMINAL_SPEED = 1.0
 #: Options that apply to one trial only, or to a batch only.
 SINGLE_ONLY = ("json", "export_csv")
-BATCH_ONLY = ("trials",)
+BATCH_ONLY = ("trials", "trial_time_limit")
 
 
 def check_options(args) -> None:
@@ -173,6 +182,10 @@ def check_options(args) -> None:
             raise ParameterError(f"--{name} must be > 0 {unit} and finite, got {value}")
     if not 0 <= args.speed_sd < math.inf:
         raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
+    if args.trial_time_limit is not None and not 0 < args.trial_time_limit < math.inf:
+        raise ParameterError(
+            f"--trial-time-limit must be > 0 s and finite, got {args.trial_time_limit}"
+        )
     if args.grid < 3:
         raise ParameterError(f"--grid must be >= 3, got {args.grid}")
     if args.workers is not None and args.workers < 1:
@@ -232,6 +245,7 @@ def _batch(args, parser) -> int:
             speed=args.speed,
             forward=args.forward,
             progress=not args.no_progress,
+            trial_time_limit=args.trial_time_limit or TRIAL_TIME_LIMIT_S,
             **_fit_options(args),
         )
     except (BatchError, ParameterError, OSError) as error:

@@ -115,7 +115,10 @@ def _usable(directory: Path) -> str:
     except OSError:
         pass
     fallback = Path(tempfile.gettempdir()) / f"rollerwalk-numba-{os.getuid()}" / directory.name
-    fallback.mkdir(parents=True, exist_ok=True)
+    try:
+        fallback.mkdir(parents=True, exist_ok=True)
+    except OSError:  # neither can be created (a full disk): numba's caches run uncached
+        return str(directory)
     print(
         f"rollerwalk: {directory.parent} is not writable; caching compiled kernels in "
         f"{fallback.parent} instead",
@@ -171,25 +174,63 @@ def _when_imported(name: str, callback) -> None:
     sys.meta_path.insert(0, AfterImport())
 
 
-#: Set when saving a compiled kernel failed (a full disk, a cache folder gone read-only): the
-#: rest of the run compiles without saving, said once.
+#: Set when the cache folder cannot be created or a compiled kernel cannot be saved in it (a
+#: full disk, a folder gone read-only): the rest of the run compiles without saving, said once.
 _uncached = False
+
+
+def _run_uncached(folder, reason) -> None:
+    """From now on compile without saving; say so once per process."""
+    global _uncached
+    if not _uncached:
+        _uncached = True
+        print(
+            f"rollerwalk: cannot save compiled kernels in {folder} ({reason}); running "
+            "uncached (compiled again next run)",
+            file=sys.stderr,
+        )
+
+
+def _folder_problem(folder: str) -> str:
+    """Why numba cannot cache in ``folder`` (as its locators test it: create it, write a
+    file in it)."""
+    try:
+        os.makedirs(folder, exist_ok=True)
+        tempfile.TemporaryFile(dir=folder).close()
+    except OSError as error:
+        return error.strerror or str(error)
+    return "not usable"
 
 
 def install_self_healing() -> None:
     """Make numba treat a damaged cache entry as a cache miss (discarded, then recompiled and
     saved anew) instead of raising UnpicklingError / EOFError on every later run, and a cache
-    that cannot be written (ENOSPC, EACCES, EROFS) as no cache: the run goes on uncached with
-    one notice instead of an OSError traceback."""
+    that cannot be created or written (ENOSPC, EACCES, EROFS) as no cache: the run goes on
+    uncached with one notice instead of an OSError traceback, or (a ``NUMBA_CACHE_DIR`` that
+    cannot be created) instead of numba's RuntimeError or its silent fallback to a cache beside
+    the sources, which would miss edits to called files (module docstring)."""
     try:
-        from numba.core import caching
+        from numba.core import caching, config
     except ImportError:  # pragma: no cover - numba is a hard dependency
         return
     files, cache = caching.IndexDataCacheFile, caching.Cache
     if getattr(files, "_rollerwalk_heals", False):
         return
     load_index, load_data, load_overload = files._load_index, files._load_data, cache._load_overload
-    save_overload = cache._save_overload
+    save_overload, init = cache._save_overload, cache.__init__
+
+    def __init__(self, py_func):
+        try:
+            init(self, py_func)
+            if not config.CACHE_DIR or Path(self._cache_path).is_relative_to(config.CACHE_DIR):
+                return
+        except RuntimeError:  # numba found no folder it can create and write
+            pass
+        folder = config.CACHE_DIR
+        _run_uncached(
+            folder or "any folder", _folder_problem(folder) if folder else "none writable"
+        )
+        self.__class__ = caching.NullCache  # loads nothing, saves nothing
 
     def _load_index(self):
         try:
@@ -215,21 +256,16 @@ def install_self_healing() -> None:
             return None
 
     def _save_overload(self, sig, data):
-        global _uncached
         if _uncached:
             return
         try:
             save_overload(self, sig, data)
         except OSError as error:
-            _uncached = True
-            print(
-                f"rollerwalk: cannot save compiled kernels in {self._cache_path} "
-                f"({error.strerror or error}); running uncached (compiled again next run)",
-                file=sys.stderr,
-            )
+            _run_uncached(self._cache_path, error.strerror or error)
 
     files._load_index, files._load_data = _load_index, _load_data
     cache._load_overload, cache._save_overload = _load_overload, _save_overload
+    cache.__init__ = __init__
     files._rollerwalk_heals = True
 
 

@@ -69,6 +69,7 @@ from ..generated.transitions import (
 )
 from .actuation import add_rates, is_actuated
 from .integrator import (
+    HIT_STEP_LIMIT,
     HIT_TIME_LIMIT,
     PHASE_SPECIALISED,
     REACHED_EVENT,
@@ -389,7 +390,11 @@ def _run_phase(
     # DS of the double-support call site, kept for the step loop, would compile a second one)
     phase = np.int64(phase)
     if status != REACHED_EVENT:
-        code = lay.OUT_TIME_LIMIT if status == HIT_TIME_LIMIT else lay.OUT_INTEGRATION_FAILURE
+        code = lay.OUT_INTEGRATION_FAILURE
+        if status == HIT_TIME_LIMIT:
+            code = lay.OUT_TIME_LIMIT
+        elif status == HIT_STEP_LIMIT:
+            code = lay.OUT_STEP_LIMIT
         return code, (t, y, h, nfev), NOT_A_TRANSITION
     following = EVENT_NEXT[gait, phase, event]
     if following == NOT_A_TRANSITION:

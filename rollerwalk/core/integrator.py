@@ -31,6 +31,8 @@ INTERPOLATOR_POWER = _coef.INTERPOLATOR_POWER
 SAFETY, MIN_FACTOR, MAX_FACTOR = 0.9, 0.2, 10.0
 ERROR_EXPONENT = -1.0 / 8.0  # -1 / (error estimator order 7 + 1)
 EVENT_TIME_TOL = 1e-13  # s
+#: Steps (accepted or rejected) one phase may take: a gait takes ~10^2 (10^3 at rtol 1e-14 or
+#: the stiffest leg allowed); more ends the half cycle with the STEP_LIMIT outcome.
 MAX_STEPS = 100_000
 
 #: The step loop (integrate_phase) is inlined into its caller at numba-IR level, so each call
@@ -45,7 +47,7 @@ PHASE_SPECIALISED = "always"
 REFCOUNT_FREE = dict(cache=True, error_model="numpy", _nrt=False)
 
 # status of integrate_phase
-REACHED_EVENT, HIT_TIME_LIMIT, STEP_FAILED = 0, 1, 2
+REACHED_EVENT, HIT_TIME_LIMIT, STEP_FAILED, HIT_STEP_LIMIT = 0, 1, 2, 3
 
 
 @njit(cache=True, error_model="numpy")
@@ -315,7 +317,7 @@ def integrate_phase(
         for e in range(N_EVENTS_MAX):
             g_old[e] = g_new[e]
         h *= factor
-    return HIT_TIME_LIMIT, no_event, t, y, h, nfev
+    return HIT_STEP_LIMIT, no_event, t, y, h, nfev
 
 
 @njit(**REFCOUNT_FREE)

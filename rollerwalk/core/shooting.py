@@ -22,7 +22,10 @@ model make them consistent, so a limit cycle is a zero of r.  The one strategy
    answer decides.
 
 The first start that converges wins, else the closest attempt is reported.  Every search
-returns a :data:`Search` record; the solve a :data:`Solution`.
+returns a :data:`Search` record; the solve a :data:`Solution`.  Work is bounded whatever the
+input: each phase by the integrator's MAX_STEPS, each solve by MAX_SOLVE_RHS right-hand-side
+evaluations (``work``, the budget left, is handed down to every half cycle); either ends with
+the STEP_LIMIT outcome.
 
 Compile time (issue 13): calls pass ``np.int64(0)`` sensitivity columns and
 ``np.bool_(True)``, never the literals 0 and True: numba compiles a callee once more for every
@@ -63,9 +66,19 @@ Outputs = namedtuple(
 #: (N_RESIDUALS, N_UNKNOWNS; NaN without sensitivities), and that half cycle's summary, final
 #: state and sensitivities.
 Residual = namedtuple("Residual", ["outcome", "r", "jac", "summary", "x_final", "phi_final"])
+#: ``rhs_evaluations``: the whole solve's, every half cycle it ran.
 Solution = namedtuple(
     "Solution",
-    ["converged", "u", "r_norm", "iterations", "failure", "final_outcome", "final_phase"],
+    [
+        "converged",
+        "u",
+        "r_norm",
+        "iterations",
+        "failure",
+        "final_outcome",
+        "final_phase",
+        "rhs_evaluations",
+    ],
 )
 
 #: Options of the shooter's stages: inlined into their caller (module docstring), so only
@@ -108,6 +121,11 @@ ATOL_PER_RTOL = 1e-2
 #: several digits; one step is enough for every gait of the test suite and figures).
 CHORD_ITERATIONS = 4
 CHORD_CONTRACTION = 0.1
+#: Work bound of one solve: right-hand-side evaluations over all its half cycles (~2 s on one
+#: core).  A gait of Table 1 takes ~10^4-10^5, a point without a gait searched from all 420
+#: starts ~10^6; past it the solve stops with the STEP_LIMIT outcome (an absurd input such as
+#: a speed of 1e300 m/s took 30 s and more: every start ran each phase to MAX_STEPS).
+MAX_SOLVE_RHS = 20_000_000
 
 
 @njit(**FOLDED)
@@ -153,6 +171,33 @@ def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
         summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], min(ncol, lay.N_UNKNOWNS), jac
     )
     return Residual(outcome, r, jac, summary, x_final, phi_final)
+
+
+@njit(**FOLDED)
+def _spend(work, summary):
+    """Take a half cycle's RHS evaluations off the solve's budget ``work`` (RHS evaluations
+    left, (1,)); a half cycle refused at its start did none (NaN)."""
+    used = summary[lay.SUM_RHS_EVALUATIONS]
+    if np.isfinite(used):
+        work[0] -= np.int64(used)
+
+
+@njit(**FOLDED)
+def _budgeted_residual(work, u, p, gait, speed, rtol, atol, t_max, ncol):
+    """:func:`residual` while the solve's budget ``work`` lasts, else the STEP_LIMIT outcome."""
+    if work[0] <= 0:
+        summary = np.full(lay.N_SUMMARY, np.nan)
+        return Residual(
+            lay.OUT_STEP_LIMIT,
+            np.full(lay.N_RESIDUALS, np.nan),
+            np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan),
+            summary,
+            np.full(lay.N_SS, np.nan),
+            np.full((lay.N_SS, ncol), np.nan),
+        )
+    run = residual(u, p, gait, speed, rtol, atol, t_max, ncol)
+    _spend(work, run.summary)
+    return run
 
 
 @njit(cache=True, error_model="numpy")
@@ -224,10 +269,13 @@ def _stalled(history, iteration, r_norm, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol):
-    """Levenberg-Marquardt from u0 with the exact residual Jacobian; returns a Search."""
+def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol, work):
+    """Levenberg-Marquardt from u0 with the exact residual Jacobian, within the solve's
+    budget ``work``; returns a Search."""
     u = u0.copy()
-    outcome, r, jac, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS)
+    outcome, r, jac, _, _, _ = _budgeted_residual(
+        work, u, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
+    )
     if outcome != lay.OUT_OK:
         return Search(False, u, np.inf, 0, outcome, jac)
     r_norm = _norm(r)
@@ -253,8 +301,8 @@ def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol):
                 if abs(step[k]) > MAX_STEP[k]:
                     scale = min(scale, MAX_STEP[k] / abs(step[k]))
             trial = u + scale * step
-            t_outcome, t_r, t_jac, _, _, _ = residual(
-                trial, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
+            t_outcome, t_r, t_jac, _, _, _ = _budgeted_residual(
+                work, trial, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
             )
             if t_outcome == lay.OUT_OK and _norm(t_r) < r_norm:
                 u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
@@ -285,7 +333,7 @@ RANKING_RTOL = 1e-6
 
 
 @njit(**FOLDED)
-def default_guesses(p, gait, speed, t_max, compression, rates, interval):
+def default_guesses(p, gait, speed, t_max, compression, rates, interval, work):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
     Lengths L = L0 - compression * M g / K and L0 cos(Theta) + interval * (L0 - L0 cos(Theta)),
@@ -305,8 +353,16 @@ def default_guesses(p, gait, speed, t_max, compression, rates, interval):
             u = guesses[k]
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
-            outcome, r, _, _, _, _ = residual(
-                u, p, gait, speed, RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max, np.int64(0)
+            outcome, r, _, _, _, _ = _budgeted_residual(
+                work,
+                u,
+                p,
+                gait,
+                speed,
+                RANKING_RTOL,
+                RANKING_RTOL * ATOL_PER_RTOL,
+                t_max,
+                np.int64(0),
             )
             outcomes[k] = outcome
             norms[k] = _norm(r) if outcome == lay.OUT_OK else np.inf
@@ -349,13 +405,15 @@ def typical_failure(outcomes):
 
 
 @njit(**FOLDED)
-def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts):
+def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts, work):
     """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
     of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
     when none of them simulates: then n = 0)."""
     if np.isfinite(guess[0]):
         return guess.reshape(1, lay.N_UNKNOWNS).copy(), lay.OUT_OK
-    ranked, norms, outcomes = default_guesses(p, gait, speed, t_max, compression, rates, interval)
+    ranked, norms, outcomes = default_guesses(
+        p, gait, speed, t_max, compression, rates, interval, work
+    )
     n_finite = 0
     for norm in norms:
         n_finite += np.isfinite(norm)
@@ -365,14 +423,17 @@ def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_star
 
 
 @njit(**FOLDED)
-def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
+def _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work):
     """The gait's half cycle with sensitivities (``out.phi_final``'s columns) and samples
-    (every ``out.dt_out`` s), written into ``out``; returns (outcome, phase)."""
+    (every ``out.dt_out`` s), written into ``out`` while the solve's budget ``work`` lasts;
+    returns (outcome, phase)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
     out.rec_count[0] = 0
     ncol = out.phi_final.shape[1]
-    return half_cycle(
+    if work[0] <= 0:
+        return lay.OUT_STEP_LIMIT, np.int64(0)
+    outcome, phase = half_cycle(
         x0,
         p,
         gait,
@@ -393,10 +454,12 @@ def _final_half_cycle(u, p, gait, rtol, atol, t_max, out):
         np.empty(ncol),
         np.empty((N_EVENT_TIMES, ncol)),
     )
+    _spend(work, out.summary)
+    return outcome, phase
 
 
 @njit(**FOLDED)
-def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
+def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol, work):
     """Chord steps from u0 (whose residual is r0) with the fixed Jacobian ``jac``, each checked
     by a residual-only half cycle.  Returns (converged, u, |r|, steps taken)."""
     u = u0.copy()
@@ -404,7 +467,9 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
     previous = np.inf
     for steps in range(CHORD_ITERATIONS + 1):
         if steps > 0:
-            outcome, r, _, _, _, _ = residual(u, p, gait, speed, rtol, atol, t_max, np.int64(0))
+            outcome, r, _, _, _, _ = _budgeted_residual(
+                work, u, p, gait, speed, rtol, atol, t_max, np.int64(0)
+            )
             if outcome != lay.OUT_OK:
                 return False, u, np.inf, steps
         r_norm = _norm(r)
@@ -420,7 +485,7 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol):
 
 
 @njit(**FOLDED)
-def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
+def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work):
     """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
     residual is the one reported: a search converged on residual-only runs may miss ``tol``
     on the final run (it steps differently), so chord steps with the search's Jacobian refine
@@ -428,7 +493,7 @@ def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
     u = search.u
     steps = 0
     while True:
-        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out)
+        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work)
         if final != lay.OUT_OK:
             return search, final, phase
         r = residual_of_run(u, speed, out.summary, out.x_final)
@@ -446,17 +511,19 @@ def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out):
 
 
 @njit(**FOLDED)
-def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
+def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
     for nearly every gait); when that check fails, the chord steps are redone with each one
     checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
     are refined that way from the outset.  Returns (Search, final outcome, final phase,
     optimistic for the next start)."""
-    outcome, r0, _, _, _, _ = residual(coarse.u, p, gait, speed, rtol, atol, t_max, np.int64(0))
+    outcome, r0, _, _, _, _ = _budgeted_residual(
+        work, coarse.u, p, gait, speed, rtol, atol, t_max, np.int64(0)
+    )
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
-        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out)
+        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work)
         if final == lay.OUT_OK:
             r_norm = _norm(residual_of_run(u, speed, out.summary, out.x_final))
             if r_norm < tol:
@@ -469,13 +536,13 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
     if outcome != lay.OUT_OK:
         r0 = np.full(lay.N_RESIDUALS, np.inf)
     converged, u, r_norm, steps = _chord_steps(
-        coarse.u, r0, coarse.jac, p, gait, speed, rtol, atol, t_max, tol
+        coarse.u, r0, coarse.jac, p, gait, speed, rtol, atol, t_max, tol, work
     )
     iterations = coarse.iterations + steps
     if converged:
         search = Search(True, u, r_norm, iterations, lay.OUT_OK, coarse.jac)
     else:
-        full = levenberg_marquardt(coarse.u, p, gait, speed, rtol, atol, t_max, tol)
+        full = levenberg_marquardt(coarse.u, p, gait, speed, rtol, atol, t_max, tol, work)
         search = Search(
             full.converged,
             full.u,
@@ -486,24 +553,32 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
         )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out)
+    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work)
     return search, final, phase, False
 
 
 @njit(**FOLDED)
-def _search(start, optimistic, p, gait, speed, rtol, atol, t_max, tol, out):
+def _search(start, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if rtol < COARSE_RTOL and tol < COARSE_TOL:
         coarse = levenberg_marquardt(
-            start, p, gait, speed, COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, t_max, COARSE_TOL
+            start,
+            p,
+            gait,
+            speed,
+            COARSE_RTOL,
+            COARSE_RTOL * ATOL_PER_RTOL,
+            t_max,
+            COARSE_TOL,
+            work,
         )
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
-        return _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out)
-    search = levenberg_marquardt(start, p, gait, speed, rtol, atol, t_max, tol)
+        return _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work)
+    search = levenberg_marquardt(start, p, gait, speed, rtol, atol, t_max, tol, work)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out)
+    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work)
     return search, final, phase, optimistic
 
 
@@ -516,14 +591,26 @@ def solve_periodic(
     cycle (sensitivity columns: out.phi_final's, samples every ``out.dt_out`` s) is written
     into ``out`` (an :data:`Outputs` record) as by :func:`hybrid.half_cycle`.
 
-    Returns a Solution.  ``failure``: OK; the starts' typical outcome when no start simulates;
-    the closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
+    Returns a Solution.  ``failure``: OK; STEP_LIMIT when the solve used up its budget
+    (MAX_SOLVE_RHS) without a gait; the starts' typical outcome when no start simulates; the
+    closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
+    work = np.full(1, MAX_SOLVE_RHS, dtype=np.int64)
     starts, failure = _starts(
-        p, gait, speed, t_max, guess, compression, rates, interval, max_starts
+        p, gait, speed, t_max, guess, compression, rates, interval, max_starts, work
     )
     if failure != lay.OUT_OK:
-        return Solution(False, np.full(lay.N_UNKNOWNS, np.nan), np.inf, 0, failure, lay.OUT_OK, 0)
+        failure = lay.OUT_STEP_LIMIT if work[0] <= 0 else failure
+        return Solution(
+            False,
+            np.full(lay.N_UNKNOWNS, np.nan),
+            np.inf,
+            0,
+            failure,
+            lay.OUT_OK,
+            0,
+            MAX_SOLVE_RHS - work[0],
+        )
     closest = Search(
         False,
         starts[0].copy(),
@@ -535,13 +622,32 @@ def solve_periodic(
     optimistic = np.bool_(True)  # not the literal True (module docstring)
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
-            starts[k], optimistic, p, gait, speed, rtol, atol, t_max, tol, out
+            starts[k], optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work
         )
         if search.converged:
             return Solution(
-                True, search.u, search.r_norm, search.iterations, lay.OUT_OK, outcome, phase
+                True,
+                search.u,
+                search.r_norm,
+                search.iterations,
+                lay.OUT_OK,
+                outcome,
+                phase,
+                MAX_SOLVE_RHS - work[0],
             )
         if k == 0 or search.r_norm < closest.r_norm:
             closest = search
+        if work[0] <= 0:
+            break
     failure = closest.failure if not np.isfinite(closest.r_norm) else lay.OUT_NOT_CONVERGED
-    return Solution(False, closest.u, closest.r_norm, closest.iterations, failure, lay.OUT_OK, 0)
+    failure = lay.OUT_STEP_LIMIT if work[0] <= 0 else failure
+    return Solution(
+        False,
+        closest.u,
+        closest.r_norm,
+        closest.iterations,
+        failure,
+        lay.OUT_OK,
+        0,
+        MAX_SOLVE_RHS - work[0],
+    )

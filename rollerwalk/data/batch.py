@@ -10,7 +10,9 @@ untouched.  Rows are keyed by the trial's resolved path, so the same folder reac
 (absolute, relative, ``.``) is the same batch.  Every trial gets its row: one that cannot be
 fitted, for any reason (an unreadable entry such as a FIFO or a folder named ``x.csv``, a file
 the loader refuses, an unexpected error), gets its status and the reason, and the batch goes
-on.  Trials are fitted one per core (forked processes, :mod:`rollerwalk.solve.processes`).
+on, also when its process is killed (``kill -9``, the kernel's OOM killer) or runs past
+``--trial-time-limit`` (default TRIAL_TIME_LIMIT_S): its row says so.  Trials are fitted one
+per core, each in a forked process (:mod:`rollerwalk.solve.processes`).
 
 Per-trial facts go in a manifest, ``trials.csv`` in the folder (or ``--trials FILE``): a
 ``file`` column (names relative to the manifest's folder), optional ``mass`` (kg), ``speed``
@@ -82,6 +84,9 @@ MANIFEST_FIELDS = ("file", *NUMBERS, "forward")
 STATUSES = ("fitted", "no_fit", "bad_input", "error")
 #: Options of the fit that do not change a row (not in the table's record).
 UNRECORDED = ("workers",)
+#: Wall time (s) one trial may take before its process is stopped and its row says so (a fit
+#: with its bootstrap intervals takes ~2 s on 2 cores, docs/fitting.md).
+TRIAL_TIME_LIMIT_S = 600.0
 FORMAT_VERSION = 1
 
 
@@ -171,8 +176,7 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     """The row of one trial, fitted with ``options`` (those of :func:`rollerwalk.data.fit.fit`,
     ``height`` included, ``speed_sd`` when given); never raises for a trial that cannot be
     fitted, whatever the reason (only a signal stops it: FitInterrupted)."""
-    row = dict.fromkeys(COLUMNS, "")
-    row.update(file=str(path), height=options["height"], speed_sd=options.get("speed_sd", 0.0))
+    row = _blank_row(path, options)
     try:
         data = load(path, mass, speed, forward)
         row.update(
@@ -216,6 +220,13 @@ def fit_trial(path: Path, mass, speed, forward, options: dict) -> dict:
     }
 
 
+def _blank_row(path: Path, options: dict) -> dict:
+    """A trial's row before its fit: its file and the fit's height and speed SD."""
+    row = dict.fromkeys(COLUMNS, "")
+    row.update(file=str(path), height=options["height"], speed_sd=options.get("speed_sd", 0.0))
+    return row
+
+
 def _unexpected(error: Exception) -> str:
     return f"unexpected {type(error).__name__}: {error} (a bug in rollerwalk: please report it)"
 
@@ -241,16 +252,18 @@ def run_batch(
     forward=None,
     progress=True,
     workers=None,
+    trial_time_limit=TRIAL_TIME_LIMIT_S,
     **options,
 ):
     """Fit every trial of ``target`` into the table ``out``, ``workers`` trials at a time
     (default: one per core, each fit's grid then on one core); returns (rows written now,
     trials skipped because ``out`` already had them).  ``manifest``: per-trial mass, speed,
     height, forward and subject fields (default: ``trials.csv`` in a ``target`` folder, when
-    there).  Rows are written as trials finish (in that order); SIGINT / SIGTERM stop the batch
-    with every finished row kept (:class:`BatchInterrupted`).  The options (those of
-    :func:`rollerwalk.data.fit.fit`) are checked by the caller (``rollerwalk fit`` checks them
-    as for one trial)."""
+    there).  ``trial_time_limit``: seconds of wall time a trial may take, then its process is
+    stopped and its row says so.  Rows are written as trials finish (in that order); SIGINT /
+    SIGTERM stop the batch with every finished row kept (:class:`BatchInterrupted`).  The
+    options (those of :func:`rollerwalk.data.fit.fit`) are checked by the caller
+    (``rollerwalk fit`` checks them as for one trial)."""
     out = Path(out)
     if manifest is None and Path(target).is_dir() and (Path(target) / MANIFEST).is_file():
         manifest = Path(target) / MANIFEST
@@ -282,10 +295,15 @@ def run_batch(
         if workers > 1:
             options = {**options, "workers": 1}  # the trials share the cores, not each grid
 
-        def one(path):
+        def facts_of(path):
+            """The trial's manifest row and its fit options."""
             given = facts.get(str(path), {})
             trial = {"height": ModelParameters().height, **options}
             trial.update({n: given[n] for n in FIT_OPTIONS if given.get(n) is not None})
+            return given, trial
+
+        def one(path):
+            given, trial = facts_of(path)
             row = fit_trial(
                 path,
                 given.get("mass") or mass,
@@ -295,6 +313,11 @@ def run_batch(
             )
             return {**row, **{name: given.get(name, "") for name in extra}}
 
+        def lost(path, reason):  # its process died, or ran past the time limit
+            given, trial = facts_of(path)
+            row = {**_blank_row(path, trial), "status": "error", "reason": f"not fitted: {reason}"}
+            return {**row, **{name: given.get(name, "") for name in extra}}
+
         bar = None
         if progress:
             from tqdm import tqdm
@@ -302,15 +325,15 @@ def run_batch(
             bar = tqdm(total=len(paths), initial=len(paths) - len(todo), unit="trial")
         written = 0
         try:
-            for row in forked_map(one, todo, workers, caught, "batch"):
+            for row in forked_map(
+                one, todo, workers, caught, "batch", lost=lost, time_limit=trial_time_limit
+            ):
                 table.write(_line(row, table.columns))  # a killed batch keeps every finished trial
                 written += 1
                 if bar is not None:
                     bar.update()
                 if caught:
                     break
-        except (FitInterrupted, KeyboardInterrupt) as stop:  # a trial fitted in this process
-            caught.append(getattr(stop, "signum", signal.SIGINT))
         finally:
             if bar is not None:
                 bar.close()

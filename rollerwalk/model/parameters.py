@@ -159,6 +159,15 @@ def check_speed(speed, params: ModelParameters | None = None) -> float:
     return float(speed)
 
 
+def check_number(value, name: str, unit: str) -> float:
+    """A finite real number given in ``unit`` (a start state's L, theta_dot, L_dot ...)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise ParameterError(f"{name} must be a number ({unit}), got {value!r}")
+    if not math.isfinite(value):
+        raise ParameterError(f"{name} must be finite ({unit}), got {value!r}")
+    return float(value)
+
+
 def check_count(value, name: str, low: int, high: int) -> int:
     """An integer option (a count) in [low, high]."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):

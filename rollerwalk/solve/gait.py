@@ -34,6 +34,7 @@ from ..model.parameters import (
     ModelParameters,
     ParameterError,
     check_count,
+    check_number,
     check_params,
     check_rtol,
     check_sampling,
@@ -105,7 +106,9 @@ def simulate(
     t_max, dt_out = check_sampling(t_max, dt_out)
     p = check_params(params).to_array()
     x0 = np.zeros(lay.N_SS)  # upright: theta = 0
-    x0[lay.SS_L], x0[lay.SS_THETA_DOT], x0[lay.SS_L_DOT] = float(L), float(theta_dot), float(L_dot)
+    x0[lay.SS_L] = check_number(L, "L", "m")
+    x0[lay.SS_THETA_DOT] = check_number(theta_dot, "theta_dot", "rad/s")
+    x0[lay.SS_L_DOT] = check_number(L_dot, "L_dot", "m/s")
     ncol = NCOL_FULL if variational else 0
     out = _Outputs(dt_out, t_max, ncol)
     outcome, phase = half_cycle(

@@ -20,7 +20,13 @@ import numpy as np
 
 from ..core.outcomes import Outcome
 from ..generated import layout as lay
-from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
+from ..model.parameters import (
+    ModelParameters,
+    ParameterError,
+    check_params,
+    check_rtol,
+    check_speed,
+)
 from .actuated import MAX_STEP, ReturnMap, actuator_to_solve, newton
 from .gait import HalfCycle, gait_code, simulate
 from .stability import floquet_multipliers, is_stable
@@ -85,7 +91,8 @@ def solve_stride(
     (L m, theta_dot rad/s, L_dot m/s[, the actuator]) at limb 1's upright.  ``solve_for``
     ("hip-torque" or "push-off") as in :func:`rollerwalk.solve` (needed with damping, hip
     torque or push-off set).  Never raises for a missing limit cycle: see ``converged``."""
-    speed, rtol, code = check_speed(speed), check_rtol(rtol), gait_code(gait)
+    speed, rtol = check_speed(speed, check_params(params)), check_rtol(rtol)
+    code = gait_code(gait)
     field = actuator_to_solve(params, solve_for)
     n = 3 if field is None else 4
     try:
