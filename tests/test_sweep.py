@@ -172,6 +172,7 @@ def _cli(*args, timeout=120):
         (["--rtol", "nan"], "rtol must be a number in [1e-14, 1e-3]"),
         (["--stiffness", "20000,nan,22000"], "every stiffness value must be finite"),
         (["--speed", "1.2,nan,1.4"], "every speed value must be finite"),
+        (["--speed", "1.2,1e300"], "speed must be at most 31.3 m/s, got 1e+300"),
         (["--scheduler", ""], "--scheduler '' is not a Dask scheduler address"),
         (["--out", ""], "--out: empty path"),
         (["--out", "{tmp}"], "is a folder"),

@@ -121,11 +121,12 @@ ATOL_PER_RTOL = 1e-2
 #: several digits; one step is enough for every gait of the test suite and figures).
 CHORD_ITERATIONS = 4
 CHORD_CONTRACTION = 0.1
-#: Work bound of one solve: right-hand-side evaluations over all its half cycles (~2 s on one
-#: core).  A gait of Table 1 takes ~10^4-10^5, a point without a gait searched from all 420
-#: starts ~10^6; past it the solve stops with the STEP_LIMIT outcome (an absurd input such as
-#: a speed of 1e300 m/s took 30 s and more: every start ran each phase to MAX_STEPS).
-MAX_SOLVE_RHS = 20_000_000
+#: Work bound of one solve: right-hand-side evaluations over all its half cycles.  A gait of
+#: Table 1 takes ~2 x 10^4, a search from all 420 starts without a gait 6 x 10^4 (2.5 x 10^5
+#: for the stiffest leg allowed), at rtol 1e-10 or 1e-14 alike; past it the solve stops with
+#: the STEP_LIMIT outcome.  An absurd input such as a speed of 1e300 m/s took 30 s and more:
+#: every start ran each phase to MAX_STEPS at ~1 us per evaluation (sines of huge angles).
+MAX_SOLVE_RHS = 5_000_000
 
 
 @njit(**FOLDED)

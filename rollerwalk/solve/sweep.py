@@ -123,8 +123,8 @@ class Grid:
         check_rtol(self.rtol)
         object.__setattr__(self, "axes_values", values)
         for r, k, a, v, w in itertools.product(*({min(x), max(x)} for x in values)):
-            self.params(r, k, a, w)  # validates the corners (the domain is a box)
-            check_speed(v)
+            # validates the corners (the domain is a box), the speed's Froude bound too
+            check_speed(v, self.params(r, k, a, w))
 
     @property
     def shape(self) -> tuple[int, ...]:
