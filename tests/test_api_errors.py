@@ -52,6 +52,8 @@ PREFERRED = ModelParameters()
         (lambda: solve_stride(PREFERRED, 1e300, (0.9, 1.3, 0.0)), "speed must be at most 31.3"),
         (lambda: solve_stride(PREFERRED, 1.35, "abc"), "guess must be 3 finite numbers"),
         (lambda: solve_stride(PREFERRED, 1.35, (0.9, 1.3, 0.0), rtol="x"), "rtol must be a"),
+        (lambda: solve_stride(PREFERRED, 1.35, (0.9, 1.3, 0.0), dt_out="x"), "dt_out must be"),
+        (lambda: simulate(PREFERRED, 0.66, 1.3, variational="yes"), "variational must be True"),
     ],
 )
 def test_a_bad_argument_is_refused_by_name(call, fragment):

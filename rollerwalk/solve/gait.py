@@ -109,6 +109,8 @@ def simulate(
     x0[lay.SS_L] = check_number(L, "L", "m")
     x0[lay.SS_THETA_DOT] = check_number(theta_dot, "theta_dot", "rad/s")
     x0[lay.SS_L_DOT] = check_number(L_dot, "L_dot", "m/s")
+    if not isinstance(variational, (bool, np.bool_)):
+        raise ParameterError(f"variational must be True or False, got {variational!r}")
     ncol = NCOL_FULL if variational else 0
     out = _Outputs(dt_out, t_max, ncol)
     outcome, phase = half_cycle(

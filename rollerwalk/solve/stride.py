@@ -25,10 +25,11 @@ from ..model.parameters import (
     ParameterError,
     check_params,
     check_rtol,
+    check_sampling,
     check_speed,
 )
 from .actuated import MAX_STEP, ReturnMap, actuator_to_solve, newton
-from .gait import HalfCycle, gait_code, simulate
+from .gait import T_MAX, HalfCycle, gait_code, simulate
 from .stability import floquet_multipliers, is_stable
 
 #: |P(z) - z| below this (mixed SI units, as the residual) is the symmetric gait.
@@ -93,6 +94,7 @@ def solve_stride(
     torque or push-off set).  Never raises for a missing limit cycle: see ``converged``."""
     speed, rtol = check_speed(speed, check_params(params)), check_rtol(rtol)
     code = gait_code(gait)
+    check_sampling(T_MAX, dt_out)
     field = actuator_to_solve(params, solve_for)
     n = 3 if field is None else 4
     try:
