@@ -82,6 +82,8 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
     args = parser.parse_args(argv)
     if not 0 < args.port < 65536:
         parser.error(f"--port must be in 1-65535, got {args.port}")
+    if not args.address.strip():
+        parser.error("--address is empty (give a host name or IP address, e.g. 127.0.0.1)")
     human = _human(args, parser)
     try:
         import panel as pn

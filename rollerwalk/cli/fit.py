@@ -21,7 +21,7 @@ from ..data.frames import FrameError, parse_direction
 from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS, search_grid
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
-from ..model.parameters import ParameterError
+from ..model.parameters import ModelParameters, ParameterError, check_speed
 from .common import FIGURE_FORMATS, Parser, exit_cli, strict_json, writable_output
 
 
@@ -197,6 +197,12 @@ def check_options(args) -> None:
             parse_direction(args.forward)
         except FrameError as error:
             raise ParameterError(f"--forward: {error}") from None
+    if args.speed is not None and 0 < args.height < math.inf:
+        try:  # the Froude bound at the model's H (the grid's own check would name the grid)
+            check_speed(args.speed, ModelParameters(radius=0.0, height=args.height))
+        except ParameterError as error:
+            if str(error).startswith("speed"):
+                raise ParameterError(f"--{error}") from None
     try:  # the fit's own grid for the given (or a default) subject: sizes, R, H and the box
         search_grid(
             args.mass,

@@ -40,7 +40,7 @@ def usage() -> str:
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     if not argv or argv[0] in ("-h", "--help"):
-        print(usage())
+        print(usage(), file=sys.stdout if argv else sys.stderr)  # no command: a usage error
         return 0 if argv else EXIT_USAGE
     if argv[0] == "--version":
         print(f"rollerwalk {__version__}")
