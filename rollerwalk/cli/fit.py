@@ -15,6 +15,7 @@ import signal
 import sys
 from pathlib import Path
 
+from ..data.batch import TRIAL_TIME_LIMIT_S
 from ..data.fit import (
     GRID_POINTS,
     VARIANTS,
@@ -29,7 +30,7 @@ from ..data.human import DataError, load
 from ..data.objective import REFINEMENTS, search_grid
 from ..data.subject import DEFAULT_HEIGHT, sized
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
-from ..model.parameters import ParameterError
+from ..model.parameters import ModelParameters, ParameterError, check_speed
 from ..solve.actuated import SOLVABLE
 from ..solve.json_output import strict_json
 from .common import FIGURE_FORMATS, Parser, exit_cli, writable_output
@@ -125,6 +126,14 @@ def build_parser(prog: str = "python -m rollerwalk.fit") -> argparse.ArgumentPar
         default=None,
         help="processes (default: all cores): the grid's, or in a batch one trial each",
     )
+    add(
+        "--trial-time-limit",
+        type=float,
+        default=None,
+        metavar="S",
+        help="batch: wall-time seconds one trial may take (default "
+        f"{TRIAL_TIME_LIMIT_S:g}); past it the trial's row says so and the batch goes on",
+    )
     add("--no-intervals", action="store_true", help="skip the 95 %% intervals (faster)")
     add("--plot", default=None, help="figure path (default: <file>_fit.png here)")
     add("--export-csv", default=None, help="also write the averaged data in rollerwalk CSV form")
@@ -190,7 +199,7 @@ def fit_json(result) -> str:
 NOMINAL_SPEED = 1.0
 #: Options that apply to one trial only, or to a batch only.
 SINGLE_ONLY = ("json", "export_csv")
-BATCH_ONLY = ("trials",)
+BATCH_ONLY = ("trials", "trial_time_limit")
 
 
 def check_options(args) -> None:
@@ -213,6 +222,10 @@ def check_options(args) -> None:
         raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
     if args.solve_for is not None and args.variant is None:
         raise ParameterError("--solve-for needs --variant damped_actuated")
+    if args.trial_time_limit is not None and not 0 < args.trial_time_limit < math.inf:
+        raise ParameterError(
+            f"--trial-time-limit must be > 0 s and finite, got {args.trial_time_limit}"
+        )
     if args.grid < 3:
         raise ParameterError(f"--grid must be >= 3, got {args.grid}")
     if args.workers is not None and args.workers < 1:
@@ -224,6 +237,12 @@ def check_options(args) -> None:
             parse_direction(args.forward)
         except FrameError as error:
             raise ParameterError(f"--forward: {error}") from None
+    if args.speed is not None and 0 < args.height < math.inf:
+        try:  # the Froude bound at the model's H (the grid's own check would name the grid)
+            check_speed(args.speed, ModelParameters(radius=0.0, height=args.height))
+        except ParameterError as error:
+            if str(error).startswith("speed"):
+                raise ParameterError(f"--{error}") from None
     try:  # the fit's own grid for the given (or a default) subject: sizes, R, H and the box
         search_grid(
             args.mass,
@@ -279,6 +298,7 @@ def _batch(args, parser) -> int:
             speed=args.speed,
             forward=args.forward,
             progress=not args.no_progress,
+            trial_time_limit=args.trial_time_limit or TRIAL_TIME_LIMIT_S,
             **_fit_options(args),
         )
     except (BatchError, ParameterError, OSError) as error:
