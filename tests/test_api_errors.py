@@ -8,6 +8,7 @@ import math
 import pytest
 
 from rollerwalk import ModelParameters, ParameterError, simulate, solve, solve_stride
+from rollerwalk.data.fit import fit
 from rollerwalk.model.parameters import MAX_FROUDE
 from rollerwalk.solve.gait import NoGaitError, continuation
 
@@ -54,6 +55,8 @@ PREFERRED = ModelParameters()
         (lambda: solve_stride(PREFERRED, 1.35, (0.9, 1.3, 0.0), rtol="x"), "rtol must be a"),
         (lambda: solve_stride(PREFERRED, 1.35, (0.9, 1.3, 0.0), dt_out="x"), "dt_out must be"),
         (lambda: simulate(PREFERRED, 0.66, 1.3, variational="yes"), "variational must be True"),
+        (lambda: fit("x"), "data must be measured walking"),
+        (lambda: solve(PREFERRED, 1.35, solve_for="hip-torque", guess=(1, 2, 3)), "guess must be"),
     ],
 )
 def test_a_bad_argument_is_refused_by_name(call, fragment):

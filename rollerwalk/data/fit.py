@@ -185,6 +185,10 @@ def fit(
     the ``solve_for`` actuator ("hip-torque" or "push-off") solved for the speed, refined by
     Gauss-Newton on the exact gradient from the paper's fit (b = 0, where the two models are
     the same gait); ``comparison`` sets the two models side by side."""
+    if not isinstance(data, GaitData):
+        raise ParameterError(
+            f"data must be measured walking (rollerwalk.data.human.load), got {type(data).__name__}"
+        )
     if not (math.isfinite(speed_sd) and speed_sd >= 0):
         raise ValueError(f"speed_sd must be a finite number >= 0 m/s, got {speed_sd}")
     if variant not in VARIANTS:
