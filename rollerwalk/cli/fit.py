@@ -237,9 +237,10 @@ def check_options(args) -> None:
             parse_direction(args.forward)
         except FrameError as error:
             raise ParameterError(f"--forward: {error}") from None
-    if args.speed is not None and 0 < args.height < math.inf:
+    height = DEFAULT_HEIGHT if args.height is None else args.height  # a file's H comes later
+    if args.speed is not None and 0 < height < math.inf:
         try:  # the Froude bound at the model's H (the grid's own check would name the grid)
-            check_speed(args.speed, ModelParameters(radius=0.0, height=args.height))
+            check_speed(args.speed, ModelParameters(radius=0.0, height=height))
         except ParameterError as error:
             if str(error).startswith("speed"):
                 raise ParameterError(f"--{error}") from None
@@ -250,7 +251,7 @@ def check_options(args) -> None:
             radius=args.radius,
             fit_radius=args.fit_radius,
             fit_retraction=args.fit_retraction,
-            height=DEFAULT_HEIGHT if args.height is None else args.height,
+            height=height,
             grid_points=args.grid,
         )
     except ParameterError as error:

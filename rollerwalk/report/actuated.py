@@ -17,6 +17,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from ..data.fit import FitError, fit
 from ..model.parameters import ModelParameters
@@ -114,10 +115,8 @@ def actuation_study(out: Path) -> dict:
         series,
     )
     fits = fit_study()
-    write_csv(
-        out / "actuation_fits.csv",
-        list(FIT_COLUMNS),
-        [[f.get(c, math.nan) for c in FIT_COLUMNS] for f in fits],
+    pd.DataFrame(fits, columns=list(FIT_COLUMNS)).to_csv(
+        out / "actuation_fits.csv", index=False, float_format="%.8g"
     )
     return dict(rows=rows, series=series, fits=fits)
 
