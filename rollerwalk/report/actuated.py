@@ -221,6 +221,7 @@ def _fit_lines(fits: list[dict]) -> list[str]:
         f"{ratios}; the hip torque channel raises the first peak (table above), so it can only "
         "help where people's first peak is the higher, as in fast walking (docs/fitting.md: "
         "the adult fast-speed set).",
+        "",
     ]
     return lines
 

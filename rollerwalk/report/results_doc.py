@@ -63,15 +63,17 @@ def _fit_lines(fits) -> list[str]:
         "",
         "The paper's rms errors (Table 1, ensemble of 20 subjects): Fx 2.8 / 4.1 / 5.5 % BW "
         "and Fy 6.7 / 10.8 / 19.3 % BW at slow / preferred / fast speed. Our trials are single "
-        "subjects with few clean stances (a narrow SD band), H = 1 m and M = the subject's "
-        "mass; figures `figures/fit_*.png`. The 95 % intervals: "
+        "subjects with few clean stances (a narrow SD band), M = the subject's mass and H = "
+        "the leg length the file states, else 1 m (as `rollerwalk fit` does: "
+        + ", ".join(f"{f['trial']} {f['height']:g} m" for f in fits if "error" not in f)
+        + "); figures `figures/fit_*.png`. The 95 % intervals: "
         + "; ".join(f"{f['trial']}: {f['interval_method']}" for f in fits if "error" not in f)
         + " (docs/fitting.md). The model's stance is cut where its own vertical force "
         "crosses the data's contact threshold (5 % BW for force plates), as the data's is, so "
         "the curves are compared over the same span: this removed a bias in K of about +1.4 % "
         "on noise-free synthetic plate trials, and it raises the rms Fy against the earlier "
         "fits, which stretched the model's full contact over the data's cut stance (the "
-        "shipped trials: 9.9 -> 11.4 and 9.1 -> 11.2 % BW, K within 0.3 %; "
+        "shipped trials at H = 1 m: 9.9 -> 11.4 and 9.1 -> 11.2 % BW, K within 0.3 %; "
         "docs/fitting.md). Notes of the fits: "
         + " ".join(f"{f['trial']}: {'; '.join(f['notes'])}." for f in fits if "error" not in f),
         "",
