@@ -355,10 +355,11 @@ def _render_step(env) -> str:
     )
 
 
-def stale_files(directory: Path = GENERATED) -> list[str]:
-    """Names of generated files in ``directory`` that differ from a fresh rendering (or are
-    missing or extra).  Empty when the directory matches the symbolic model byte for byte."""
-    files = render_all()
+def stale_files(directory: Path = GENERATED, files: dict[str, str] | None = None) -> list[str]:
+    """Names of generated files in ``directory`` that differ from a fresh rendering (or from
+    ``files``, one made before: render_all()), missing or extra.  Empty when the directory
+    matches the symbolic model byte for byte."""
+    files = render_all() if files is None else files
     present = {p.name for p in Path(directory).glob("*.py")}
     stale = sorted(present ^ set(files))
     stale += sorted(

@@ -1,6 +1,13 @@
-"""Shared fixtures: the paper's Table 1 rows (docs/conventions.md) solved once per session."""
+"""Shared fixtures: the paper's Table 1 rows (docs/conventions.md) solved once per session, the
+derivation's audit and rendering done once, and the long independent subprocess runs of several
+modules run side by side (``run_together``)."""
 
 from __future__ import annotations
+
+import subprocess
+from concurrent.futures import ThreadPoolExecutor, wait
+from dataclasses import dataclass, field
+from pathlib import Path
 
 import pytest
 
@@ -52,3 +59,69 @@ def residual_jacobians(gait, speed):
         ]
     )
     return exact, fd
+
+
+@pytest.fixture(scope="session")
+def audit_findings():
+    """derive.audit.run_audit(), once: equation -> finding (several modules read them)."""
+    from derive.audit import run_audit
+
+    return {f.equation: f for f in run_audit()}
+
+
+#: Long subprocess runs that share nothing (own cache, own output folder): name -> factory.
+TOGETHER = {}
+
+
+def run_together(name: str):
+    """Register ``factory(folder) -> dict(args=[...], **subprocess.run keywords, context=...)``
+    (or None when it cannot run here) under ``name``.  A test marked
+    ``@pytest.mark.together(name)`` gets its finished run from the ``together`` fixture.
+
+    The suite is one process, so one of the two cores idles while a test waits on a cold
+    compile or a pipeline; the first test that asks starts every selected run at once and
+    waits for all of them (no other test runs meanwhile, so timed tests see no extra load)."""
+
+    def register(factory):
+        TOGETHER[name] = factory
+        return factory
+
+    return register
+
+
+@dataclass
+class TogetherRun:
+    """A finished run: its CompletedProcess, its folder, the factory's context."""
+
+    done: subprocess.CompletedProcess
+    folder: Path
+    context: dict = field(default_factory=dict)
+
+
+@pytest.fixture(scope="session")
+def _together_runs(request, tmp_path_factory):
+    names = sorted(
+        {m.args[0] for item in request.session.items for m in item.iter_markers("together")}
+    )
+    calls = {}
+    for name in names:
+        folder = tmp_path_factory.mktemp(name)
+        call = TOGETHER[name](folder)
+        if call is not None:
+            calls[name] = (folder, call)
+
+    def run(folder, call):
+        call = dict(call)
+        context = call.pop("context", {})
+        return TogetherRun(subprocess.run(call.pop("args"), **call), folder, context)
+
+    with ThreadPoolExecutor(max(len(calls), 1)) as pool:
+        futures = {name: pool.submit(run, *folder_call) for name, folder_call in calls.items()}
+        wait(futures.values())
+    return futures
+
+
+@pytest.fixture
+def together(request, _together_runs) -> TogetherRun:
+    """The finished run of this test's ``together`` marker (its error, if it raised)."""
+    return _together_runs[request.node.get_closest_marker("together").args[0]].result()

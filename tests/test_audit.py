@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from derive import printed as P
-from derive.audit import PROSE_ERRORS, audit_markdown, run_audit
+from derive.audit import PROSE_ERRORS, audit_markdown
 from derive.dimensions import DimensionMismatch, consistent, dimension
 from derive.kinematics import lagrangian, potential_energy
 from derive.symbols import M, R, g
@@ -42,8 +42,8 @@ MATCH_REASONS = {
 
 
 @pytest.fixture(scope="module")
-def findings():
-    return {f.equation: f for f in run_audit()}
+def findings(audit_findings):
+    return audit_findings
 
 
 def test_every_numbered_equation_is_audited(findings):

@@ -5,60 +5,77 @@
 
 import os
 import shutil
-import subprocess
 import sys
 
 import pytest
+from conftest import run_together
 
-from derive.audit import audit_markdown, run_audit
+from derive.audit import audit_markdown
 from derive.codegen import GENERATED, ROOT, clear_numba_caches, render_all, stale_diff, stale_files
 
 
-def test_generated_matches_symbolic_model():
-    assert stale_files(GENERATED) == [], "generated/ is stale: run `make derive`\n" + stale_diff(
-        GENERATED
+@pytest.fixture(scope="module")
+def rendered():
+    """render_all() once for the module (each call re-prints every kernel)."""
+    return render_all()
+
+
+def test_generated_matches_symbolic_model(rendered):
+    assert stale_files(GENERATED, rendered) == [], (
+        "generated/ is stale: run `make derive`\n" + stale_diff(GENERATED, rendered)
     )
 
 
-def test_audit_report_is_fresh():
-    assert (ROOT / "docs" / "audit.md").read_text() == audit_markdown(run_audit()), (
-        "docs/audit.md is stale: run `make derive`"
-    )
+def test_audit_report_is_fresh(audit_findings):
+    assert (ROOT / "docs" / "audit.md").read_text() == audit_markdown(
+        list(audit_findings.values())
+    ), "docs/audit.md is stale: run `make derive`"
 
 
-def test_hand_edit_is_caught(tmp_path):
+def test_hand_edit_is_caught(tmp_path, rendered):
     copy = tmp_path / "generated"
     shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("__pycache__"))
     target = copy / "single_support.py"
     target.write_text(target.read_text().replace("out[0] = theta_dot", "out[0] = 1.01*theta_dot"))
-    assert stale_files(copy) == ["single_support.py"]
-    diff = stale_diff(copy)
+    assert stale_files(copy, rendered) == ["single_support.py"]
+    diff = stale_diff(copy, rendered)
     assert "-    out[0] = 1.01*theta_dot" in diff and "+    out[0] = theta_dot" in diff
     (copy / "extra.py").write_text("# not generated\n")
-    assert "extra.py" in stale_files(copy)
+    assert "extra.py" in stale_files(copy, rendered)
 
 
-def test_every_file_has_provenance_header():
-    for name, text in render_all().items():
+def test_every_file_has_provenance_header(rendered):
+    for name, text in rendered.items():
         head = text.splitlines()[:3]
         assert head[0].startswith("# Generated from templates/"), name
         assert "Do NOT edit by hand" in head[1], name
         assert "sympy" in head[2] and "sha256" in head[2], name
 
 
+SEEDS = ["1", "4242"]
+
+
+def _generate(seed):
+    def generate(folder):
+        env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(ROOT))
+        args = [sys.executable, "-m", "derive", "generate", "--out", str(folder)]
+        return dict(args=args, env=env, cwd=ROOT, capture_output=True)
+
+    return generate
+
+
+for _seed in SEEDS:
+    run_together(f"generate-seed-{_seed}")(_generate(_seed))
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", ["1", "4242"])
-def test_generation_is_independent_of_hash_seed(tmp_path, seed):
-    env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(ROOT))
-    subprocess.run(
-        [sys.executable, "-m", "derive", "generate", "--out", str(tmp_path)],
-        check=True,
-        env=env,
-        cwd=ROOT,
-        capture_output=True,
-    )
+@pytest.mark.parametrize(
+    "seed", [pytest.param(s, marks=pytest.mark.together(f"generate-seed-{s}")) for s in SEEDS]
+)
+def test_generation_is_independent_of_hash_seed(together, seed):
+    together.done.check_returncode()
     for path in GENERATED.glob("*.py"):
-        assert (tmp_path / path.name).read_bytes() == path.read_bytes(), path.name
+        assert (together.folder / path.name).read_bytes() == path.read_bytes(), path.name
 
 
 def test_clear_numba_caches_removes_index_and_data(tmp_path):

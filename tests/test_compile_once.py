@@ -9,8 +9,10 @@ cache, where each dispatcher lists the signatures it compiled.
 
 import json
 import os
-import subprocess
 import sys
+
+import pytest
+from conftest import run_together
 
 #: Helpers with a copy per phase kind on purpose: the step, specialised to double support, and
 #: the phase dispatchers it calls: the parameter rates and the damped, actuated leg's terms
@@ -39,11 +41,18 @@ print(json.dumps(copies))
 """
 
 
-def test_every_helper_but_the_step_is_compiled_once(tmp_path):
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
-    done = subprocess.run(
-        [sys.executable, "-c", PROBE], capture_output=True, text=True, env=env, timeout=900
+@run_together("compile-once")
+def _probe(folder):
+    """The probe in a fresh interpreter with an empty cache (``folder``)."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(folder))
+    return dict(
+        args=[sys.executable, "-c", PROBE], capture_output=True, text=True, env=env, timeout=900
     )
+
+
+@pytest.mark.together("compile-once")
+def test_every_helper_but_the_step_is_compiled_once(together):
+    done = together.done
     assert done.returncode == 0, done.stderr
     copies = json.loads(done.stdout)
     assert copies["half_cycle"] == 1 and copies["solve_periodic"] == 1  # the probe compiled

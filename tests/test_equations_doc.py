@@ -7,8 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from derive.audit import run_audit
-
 ROOT = Path(__file__).resolve().parent.parent
 DOC = (ROOT / "docs" / "equations.md").read_text()
 NAME = re.compile(r"`((?:derive|generated|rollerwalk)\.[\w.]+|tests/\w+\.py::\w+)`")
@@ -48,13 +46,13 @@ def test_every_name_exists(name):
         _resolve(name)
 
 
-def test_every_printed_equation_has_a_row_with_the_audit_verdict():
+def test_every_printed_equation_has_a_row_with_the_audit_verdict(audit_findings):
     rows = {
         m.group(1): line
         for m in NUMBERED.finditer(DOC)
         for line in [DOC[m.start() : DOC.index("\n", m.start())]]
     }
-    verdicts = {f.equation: f.verdict for f in run_audit()}
+    verdicts = {equation: f.verdict for equation, f in audit_findings.items()}
     assert sorted(rows) == sorted(verdicts)
     for equation, line in rows.items():
         assert line.rstrip().endswith(f"| {verdicts[equation]} |"), equation

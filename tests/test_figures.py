@@ -1,12 +1,12 @@
 """`make figures` end to end: every figure, its data, table1.md and the results summary."""
 
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import run_together
 
 EXPECTED = [
     "fig3_energy",
@@ -28,15 +28,26 @@ MEASURE_TOL, MULTIPLIER_TOL = 1e-6, 1e-3
 NOT_COMPARED = ["residual_norm", "iterations"]
 
 
+@run_together("figures")
+def _figures(folder):
+    out, results = folder / "figures", folder / "results.md"
+    args = [
+        sys.executable,
+        "-m",
+        "rollerwalk.figures",
+        "--out",
+        str(out),
+        "--results",
+        str(results),
+    ]
+    return dict(args=args, capture_output=True, timeout=900)
+
+
 @pytest.mark.slow
-def test_figures_pipeline(tmp_path):
-    out, results = tmp_path / "figures", tmp_path / "results.md"
-    subprocess.run(
-        [sys.executable, "-m", "rollerwalk.figures", "--out", str(out), "--results", str(results)],
-        check=True,
-        capture_output=True,
-        timeout=900,
-    )
+@pytest.mark.together("figures")
+def test_figures_pipeline(together):
+    together.done.check_returncode()
+    out, results = together.folder / "figures", together.folder / "results.md"
     for name in EXPECTED:
         assert (out / f"{name}.png").stat().st_size > 20_000, name
     table = pd.read_csv(out / "fig5_map.csv")

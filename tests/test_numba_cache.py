@@ -15,6 +15,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
+from conftest import run_together
 from numba.core import config
 
 import rollerwalk
@@ -314,17 +315,16 @@ def test_unwritable_cache_home_falls_back_to_a_temporary_folder(
 
 
 DEBIAN_PYTHON = Path("/usr/bin/python3.11")
+AS_SERVICE = os.geteuid() == 0 and DEBIAN_PYTHON.exists()
+SERVICE_SCRATCH = Path(tempfile.gettempdir()) / "rollerwalk-numba-65534"
 
 
-@pytest.mark.slow
-@pytest.mark.skipif(
-    os.geteuid() != 0 or not DEBIAN_PYTHON.exists(),
-    reason="needs root (to switch to uid 65534) and a system Python 3.11",
-)
-def test_read_only_install_as_a_service_account_without_home():
-    """The package installed read-only (as a wheel lays it out: rollerwalk/ with generated/
-    inside), run as uid 65534 with HOME=/nonexistent: the gait is printed; the compiled
-    kernels go to a per-user temporary folder, said in one line."""
+@run_together("service-account")
+def _as_service_account(folder):
+    """``rollerwalk.shoot --json`` of a read-only copy of the package (as a wheel lays it out:
+    rollerwalk/ with generated/ inside) as uid 65534 with HOME=/nonexistent."""
+    if not AS_SERVICE:
+        return None
     import site
 
     # pytest's tmp_path lies under a root-only folder: the service account needs its own
@@ -340,37 +340,41 @@ def test_read_only_install_as_a_service_account_without_home():
     for path in [site_dir, *site_dir.rglob("*")]:
         path.chmod(0o555 if path.is_dir() else 0o444)
     dependencies = next(p for p in site.getsitepackages() if p.endswith("site-packages"))
-    scratch = Path(tempfile.gettempdir()) / "rollerwalk-numba-65534"
-    shutil.rmtree(scratch, ignore_errors=True)
+    shutil.rmtree(SERVICE_SCRATCH, ignore_errors=True)
     env = {
         "HOME": "/nonexistent",
         "PATH": "/usr/bin:/bin",
         "PYTHONPATH": f"{site_dir}:{dependencies}",
     }
-    out = subprocess.run(
-        [
-            "setpriv",
-            "--reuid=65534",
-            "--regid=65534",
-            "--clear-groups",
-            str(DEBIAN_PYTHON),
-            "-m",
-            "rollerwalk.shoot",
-            "--json",
-        ],
+    args = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", str(DEBIAN_PYTHON)]
+    args += ["-m", "rollerwalk.shoot", "--json"]
+    return dict(
+        args=args,
         capture_output=True,
         text=True,
         timeout=900,
         env=env,
         cwd="/",
+        context=dict(top=top),
     )
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(
+    not AS_SERVICE, reason="needs root (to switch to uid 65534) and a system Python 3.11"
+)
+@pytest.mark.together("service-account")
+def test_read_only_install_as_a_service_account_without_home(together):
+    """The package installed read-only, run as a service account without a home: the gait is
+    printed; the compiled kernels go to a per-user temporary folder, said in one line."""
+    out, top = together.done, together.context["top"]
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["converged"] is True
     # one line for the fallback folder, one announcing the first compile
     assert out.stderr.count("\n") == 2 and "not writable" in out.stderr, out.stderr
     assert "compiling the numerical kernels" in out.stderr
-    assert list(scratch.rglob("*.nbi"))
-    shutil.rmtree(scratch, ignore_errors=True)
+    assert list(SERVICE_SCRATCH.rglob("*.nbi"))
+    shutil.rmtree(SERVICE_SCRATCH, ignore_errors=True)
     for path in [top, *top.rglob("*")]:
         path.chmod(0o755)
     shutil.rmtree(top, ignore_errors=True)
