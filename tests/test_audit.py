@@ -1,11 +1,11 @@
 """Each verdict of the audit (docs/audit.md), asserted with the reason it holds."""
 
 import json
-import subprocess
 import sys
 
 import pytest
 import sympy as sp
+from conftest import run_together
 
 from derive import printed as P
 from derive.audit import PROSE_ERRORS, audit_markdown
@@ -84,14 +84,16 @@ def test_dimension_checker_rejects_and_accepts():
 
 
 @pytest.mark.slow
-def test_json_command_output():
-    out = subprocess.run(
-        [sys.executable, "-m", "derive", "audit", "--json"],
-        capture_output=True,
-        text=True,
-        check=True,
-        timeout=300,
-    )
+@run_together("audit-json")
+def _audit_json(folder):
+    args = [sys.executable, "-m", "derive", "audit", "--json"]
+    return dict(args=args, capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.together("audit-json")
+def test_json_command_output(together):
+    out = together.done
+    out.check_returncode()
     records = json.loads(out.stdout)
     assert [r["equation"] for r in records] == EQUATIONS
     for r in records:
