@@ -75,8 +75,9 @@ TOGETHER = {}
 
 def run_together(name: str):
     """Register ``factory(folder) -> dict(args=[...], **subprocess.run keywords, context=...)``
-    (or None when it cannot run here) under ``name``.  A test marked
-    ``@pytest.mark.together(name)`` gets its finished run from the ``together`` fixture.
+    (or None when it cannot run here) under ``name``; a test marked
+    ``@pytest.mark.together(name)`` gets its finished run from the ``together`` fixture (or
+    the factory's or the run's error).
 
     The suite is one process, so one of the two cores idles while a test waits on a cold
     compile or a pipeline; the first test that asks starts every selected run at once and
@@ -103,20 +104,16 @@ def _together_runs(request, tmp_path_factory):
     names = sorted(
         {m.args[0] for item in request.session.items for m in item.iter_markers("together")}
     )
-    calls = {}
-    for name in names:
-        folder = tmp_path_factory.mktemp(name)
-        call = TOGETHER[name](folder)
-        if call is not None:
-            calls[name] = (folder, call)
 
-    def run(folder, call):
-        call = dict(call)
+    def run(name, folder):
+        call = TOGETHER[name](folder)
+        if call is None:
+            return None
         context = call.pop("context", {})
         return TogetherRun(subprocess.run(call.pop("args"), **call), folder, context)
 
-    with ThreadPoolExecutor(max(len(calls), 1)) as pool:
-        futures = {name: pool.submit(run, *folder_call) for name, folder_call in calls.items()}
+    with ThreadPoolExecutor(max(len(names), 1)) as pool:
+        futures = {name: pool.submit(run, name, tmp_path_factory.mktemp(name)) for name in names}
         wait(futures.values())
     return futures
 
