@@ -15,6 +15,7 @@ from rollerwalk import ModelParameters, solve
 from rollerwalk.data.fit import fit
 from rollerwalk.data.human import PERCENT, GaitData, load
 from rollerwalk.data.objective import FIT_DT_OUT, cost, model_curves
+from rollerwalk.solve.processes import forked_map
 
 TRUTH = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
 SPEED = 1.35
@@ -61,14 +62,19 @@ def test_intervals_cover_the_truth_in_95_percent_of_noisy_replicates(truth_gait,
     intervals hold the true K and Theta in ~38 of 40 (at least 35 asserted: a calibrated
     interval misses that often with probability 1.4 %), and say something (median K
     half-width under 10 % of K, where the search box is 145 % of K wide)."""
+
+    def replicate(seed):
+        result = fit(noisy(truth_gait, seed, SD_FX, SD_FY), workers=1)
+        return result.interval_method, result.intervals["stiffness"], result.intervals["angle"]
+
     hits = dict(stiffness=0, angle=0)
     widths = []
-    for seed in range(REPLICATES):
-        result = fit(noisy(truth_gait, seed, SD_FX, SD_FY), workers=1)
-        assert result.interval_method.startswith("profile of the objective")
-        low, high = result.intervals["stiffness"]
+    # the replicates are independent: fitted on every core (forked processes, in any order)
+    for method, (low, high), (low_angle, high_angle) in forked_map(
+        replicate, list(range(REPLICATES)), None, [], "coverage"
+    ):
+        assert method.startswith("profile of the objective")
         hits["stiffness"] += low <= TRUTH.stiffness <= high
-        low_angle, high_angle = result.intervals["angle"]
         hits["angle"] += low_angle <= TRUTH.angle <= high_angle
         widths.append((high - low) / 2)
     with capsys.disabled():  # the coverage is reported in the test log, pass or fail
