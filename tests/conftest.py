@@ -4,6 +4,7 @@ modules run side by side (``run_together``)."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -80,7 +81,8 @@ def run_together(name: str):
     the factory's or the run's error).
 
     The suite is one process, so one of the two cores idles while a test waits on a cold
-    compile or a pipeline; the first test that asks starts every selected run at once and
+    compile or a pipeline; the first test that asks runs every selected one, as many at a time
+    as there are cores (so none waits on another and its timeout means what it did alone), and
     waits for all of them (no other test runs meanwhile, so timed tests see no extra load)."""
 
     def register(factory):
@@ -112,7 +114,7 @@ def _together_runs(request, tmp_path_factory):
         context = call.pop("context", {})
         return TogetherRun(subprocess.run(call.pop("args"), **call), folder, context)
 
-    with ThreadPoolExecutor(max(len(names), 1)) as pool:
+    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
         futures = {name: pool.submit(run, name, tmp_path_factory.mktemp(name)) for name in names}
         wait(futures.values())
     return futures
