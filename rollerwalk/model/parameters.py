@@ -12,7 +12,6 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..generated import layout as lay
-from ..generated.limb import slack_length
 
 
 class ParameterError(ValueError):
@@ -105,6 +104,8 @@ class ModelParameters:
     @property
     def slack_length(self) -> float:
         """L0 in m (the generated ``slack_length`` kernel, evaluated in Python)."""
+        from ..generated.limb import slack_length  # imports numba: not needed to validate
+
         return float(slack_length.py_func(self.to_array()))
 
     @property
