@@ -24,6 +24,8 @@ LAZY = {
     "the process handling first, as the rollerwalk command's",
     ("derive.__main__", "*"): "a derive subcommand loads only what it runs (SymPy derivations "
     "take seconds)",
+    ("rollerwalk.model.parameters", "rollerwalk.generated.limb"): "validating parameters "
+    "loads no numba: a refused command stays light",
     ("rollerwalk.core.cache", "*"): "importing rollerwalk loads no numba: the cache's "
     "self-healing is installed when numba's caching module is imported",
     ("rollerwalk.explore.view", "rollerwalk.solve.*"): "the page's process starts without "
