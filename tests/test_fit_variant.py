@@ -11,7 +11,7 @@ import json
 from dataclasses import replace
 
 import pytest
-from test_fit import _cli
+from test_fit import C3D, _cli
 
 from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
@@ -115,13 +115,15 @@ def test_fit_json_reports_the_variant_and_the_comparison(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_damping_pinned_at_zero_gets_the_profile_interval_not_a_bootstrap_point(tmp_path):
-    """On a trial of the paper's gait every bootstrap replicate puts b on the box edge (0):
-    their SD is 0, and a 0-0 interval would claim b is known exactly; the profile's interval
-    leaves the edge instead, and the note says so."""
-    data, _ = _trial(tmp_path, PREFERRED)
+def test_a_damping_pinned_at_zero_gets_an_interval_not_a_point():
+    """The shipped C3D trial (5 stances, bootstrap) with the push-off channel: b stays at 0 and
+    every replicate puts it there, to rounding; a 0-0 interval would claim b is known exactly.
+    The profile's interval leaves the edge instead, and the note says so."""
+    pytest.importorskip("ezc3d")
+    data = load(C3D, 55.3, 1.08, None)
     result = fit(data, variant="damped_actuated", solve_for="push-off", bootstrap=20)
     low, high = result.intervals["damping"]
+    assert result.params.damping < 1.0
     assert result.interval_method.startswith("bootstrap")
-    assert low == 0.0 and high > 0.0
+    assert low == 0.0 and high > 100.0
     assert any("interval is the profile" in note for note in result.notes)

@@ -48,6 +48,9 @@ PROFILE_MAX_STEPS = 8
 PROFILE_BISECTIONS = 5
 #: A direction along which the 95 % region spans more than this share of the box is "flat".
 FLAT_SHARE = 0.25
+#: A bootstrap interval narrower than this share of the box has collapsed (every replicate at
+#: the optimum, to the refinement's rounding): the profile's replaces it.
+COLLAPSED_SHARE = 1e-6
 #: Central-difference step for the curvature (share of the box).
 CURVATURE_STEP = 1e-3
 
@@ -134,11 +137,20 @@ def _profile(objective: Objective, x, threshold, only=None) -> tuple[dict, str, 
 
 
 def _profile_where_collapsed(objective: Objective, x, threshold, found: dict) -> list[str]:
-    """Replace, in ``found``, the bootstrap intervals of zero width (every replicate at the
-    optimum: a parameter pinned on the search box edge, e.g. a leg damping b = 0 the data do
-    not want) by the profile's, which can leave the edge; the note says so."""
-    names = objective.search.names
-    collapsed = [j for j, name in enumerate(names) if found[name][0] == found[name][1]]
+    """Replace, in ``found``, the bootstrap intervals of no width (COLLAPSED_SHARE: every
+    replicate at the optimum, a parameter pinned on the search box edge, e.g. a leg damping
+    b = 0 the data do not want) by the profile's, which can leave the edge; the note says so."""
+    search = objective.search
+    names = search.names
+    box = {
+        name: search.physical(name, search.upper[j] - search.lower[j])
+        for j, name in enumerate(names)
+    }
+    collapsed = [
+        j
+        for j, name in enumerate(names)
+        if found[name][1] - found[name][0] <= COLLAPSED_SHARE * box[name]
+    ]
     if not collapsed:
         return []
     profiled, _, notes = _profile(objective, x, threshold, collapsed)

@@ -121,6 +121,9 @@ def actuation_study(out: Path) -> dict:
     return dict(rows=rows, series=series, fits=fits)
 
 
+#: Decimals the fit study keeps of each solved actuator (N m, m): a micro-newton-metre, a
+#: nanometre.
+SOLVED_DIGITS = {"hip-torque": 6, "push-off": 9}
 #: The fit study's columns (actuation_fits.csv).
 FIT_COLUMNS = (
     "trial",
@@ -166,9 +169,11 @@ def fit_study() -> list[dict]:
             fits.append(
                 {
                     **row,
-                    "damping": p.damping,
-                    "damping_ratio": c["damping_ratio"],
-                    "solved": getattr(p, result.gait.solved_for),
+                    # to a resolution: at b = 0 these are the shooters' rounding (1e-9 N m,
+                    # 1e-13 m), which would differ from one machine to the next
+                    "damping": round(p.damping, 3),
+                    "damping_ratio": round(c["damping_ratio"], 6),
+                    "solved": round(getattr(p, result.gait.solved_for), SOLVED_DIGITS[channel]),
                     "stiffness": p.stiffness,
                     "angle": p.angle,
                     "paper_rms_fx": c["paper"].get("rms_fx_percent_bw", math.nan),
