@@ -16,7 +16,7 @@ import pandas as pd
 import pytest
 
 from rollerwalk.data import batch
-from rollerwalk.solve.processes import forked_map
+from rollerwalk.solve.processes import forked_map, interrupts
 
 
 def _kill_or_hang(item):
@@ -102,3 +102,23 @@ def test_a_bad_time_limit_is_one_line(tmp_path, args, fragment):
     assert done.returncode == 2 and done.stderr.count("\n") == 1, done.stderr
     assert fragment in done.stderr
     assert not (tmp_path / "fits.csv").exists()
+
+
+def test_a_worker_that_ignores_the_signals_keeps_ignoring_them_in_nested_work():
+    """A batch worker leaves SIGINT / SIGTERM to the main process (die_with_parent); the grid
+    sweep inside its fit used to install its own handlers, so a terminal's Ctrl-C made the
+    worker stop itself with a traceback.  With both ignored, interrupts() records nothing and
+    leaves them ignored."""
+    previous = {s: signal.signal(s, signal.SIG_IGN) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        with interrupts() as caught:
+            assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+            os.kill(os.getpid(), signal.SIGINT)
+        assert caught == []
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+    with interrupts() as caught:  # the main process: recorded, not raised
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)
+    assert caught == [signal.SIGINT]

@@ -28,9 +28,13 @@ POLL_S = 0.25
 @contextlib.contextmanager
 def interrupts():
     """Record SIGINT / SIGTERM in the yielded list instead of raising (main thread only), so
-    the loop can stop the workers and keep what was written; the old handlers come back after."""
+    the loop can stop the workers and keep what was written; the old handlers come back after.
+    Where both are ignored (a worker process), they stay ignored and nothing is recorded."""
     caught: list[int] = []
-    if threading.current_thread() is not threading.main_thread():
+    ignored = all(signal.getsignal(s) is signal.SIG_IGN for s in (signal.SIGINT, signal.SIGTERM))
+    if threading.current_thread() is not threading.main_thread() or ignored:
+        # a worker that leaves the signals to its main process (die_with_parent) keeps doing
+        # so in nested work: a batch trial's grid sweep must not turn Ctrl-C into its own stop
         yield caught
         return
 
