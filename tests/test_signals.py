@@ -22,7 +22,14 @@ def _interrupt(command, after, env=None, wait_for: bytes | None = None, timeout=
     """Run ``command``, send SIGINT ``after`` s after it started (or after ``wait_for`` has
     appeared on its stderr), and return (status, stderr)."""
     process = subprocess.Popen(
-        command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=cwd
+        command,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        env=env,
+        cwd=cwd,
+        # a terminal's Ctrl-C: SIGINT at its default (a background job inherits it ignored,
+        # and the command would then rightly keep ignoring it)
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     try:
         err = b""
