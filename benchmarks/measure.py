@@ -29,6 +29,14 @@ from scipy.optimize import root
 from derive.reference import lambdified_half_cycle
 from rollerwalk import ModelParameters, simulate, solve
 from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.core.records import (
+    columns,
+    half_cycle_outputs,
+    problem,
+    samples_every,
+    start_grid,
+    tolerances,
+)
 from rollerwalk.core.shooting import (
     GUESS_COMPRESSION,
     GUESS_INTERVAL,
@@ -166,13 +174,9 @@ def bench_limit_cycles():
         params = ModelParameters(radius=0.3, stiffness=stiffness, angle=angle)
         p = params.to_array()
         starts, _, _ = default_guesses(
-            p,
-            lay.GAIT_WALK,
-            speed,
+            problem(p, lay.GAIT_WALK, speed),
             T_MAX,
-            GUESS_COMPRESSION,
-            GUESS_RATE,
-            GUESS_INTERVAL,
+            start_grid(GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL),
             np.full(1, MAX_SOLVE_RHS),
         )
         start = tuple(starts[0])
@@ -276,31 +280,15 @@ def _half_cycle_call(params, speed):
     p = params.to_array()
     x0 = np.zeros(lay.N_SS)
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
-    buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
-    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-    empty = (np.empty((lay.N_SS, 0)), np.empty(0), np.empty((3, 0)))
-    no_parameters, no_times = np.empty(0, np.int64), np.empty(0)  # made once: not timed
+    # the records are made once: not timed
+    limits, no_columns = tolerances(RTOL, RTOL * 1e-2, T_MAX), columns(0)
+    no_samples, out = samples_every(0.0, 0), half_cycle_outputs(0)
 
     def call():
-        half_cycle(
-            x0,
-            p,
-            lay.GAIT_WALK,
-            RTOL,
-            RTOL * 1e-2,
-            T_MAX,
-            0,
-            no_parameters,
-            0.0,
-            no_times,
-            *buffers,
-            summary,
-            x_final,
-            *empty,
-        )
+        half_cycle(x0, p, lay.GAIT_WALK, limits, no_columns, no_samples, out)
 
     call()
-    return call, int(summary[lay.SUM_RHS_EVALUATIONS])
+    return call, int(out.summary[lay.SUM_RHS_EVALUATIONS])
 
 
 def bench_retraction(repeats=3):

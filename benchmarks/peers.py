@@ -48,37 +48,19 @@ def problem():
 def _rollerwalk(x0, p, t_end):
     from rollerwalk.core.integrator import HIT_TIME_LIMIT, integrate_phase
     from rollerwalk.core.phases import SS1
-
-    none = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
+    from rollerwalk.core.records import columns, samples_every, tolerances
 
     @numba.njit
-    def loop(n, x0, p, t_end, rec_t, rec_y, rec_phase, rec_count):
-        no_parameters = np.empty(0, dtype=np.int64)
-        no_times = np.empty(0)
+    def loop(n, x0, p, no_columns, limits, no_samples):
         for _ in range(n):
             status, _, t, y, _, nfev = integrate_phase(
-                SS1,
-                lay.GAIT_WALK,
-                0.0,
-                x0,
-                p,
-                0,
-                no_parameters,
-                RTOL,
-                ATOL,
-                t_end,
-                -1.0,
-                0.0,
-                no_times,
-                rec_t,
-                rec_y,
-                rec_phase,
-                rec_count,
+                SS1, lay.GAIT_WALK, 0.0, x0, p, no_columns, limits, -1.0, no_samples
             )
-        return status == HIT_TIME_LIMIT and t == t_end, y, nfev
+        return status == HIT_TIME_LIMIT and t == limits.t_max, y, nfev
 
     def run(n):
-        ok, y, nfev = loop(n, x0, p, t_end, *none)
+        limits = tolerances(RTOL, ATOL, t_end)
+        ok, y, nfev = loop(n, x0, p, columns(0), limits, samples_every(0.0, 0))
         assert ok
         return y, nfev
 

@@ -41,20 +41,18 @@ def residual_jacobians(gait, speed):
     at tighter tolerance."""
     import numpy as np
 
+    from rollerwalk.core.records import problem, tolerances
     from rollerwalk.core.shooting import residual
     from rollerwalk.solve.records import gait_code
 
-    kind = gait_code(gait.kind)
-    p = gait.params.to_array()
+    shot = problem(gait.params.to_array(), gait_code(gait.kind), speed)
     u = np.array([gait.initial_L, gait.initial_theta_dot]) * (1 + 1e-3)
-    exact = residual(u, p, kind, speed, 1e-12, 1e-14, 10.0, 2).jac
+    exact = residual(u, shot, tolerances(1e-12, 1e-14, 10.0), 2).jac
+    tight = tolerances(1e-13, 1e-15, 10.0)
     h = 1e-6
     fd = np.column_stack(
         [
-            (
-                residual(u + h * e, p, kind, speed, 1e-13, 1e-15, 10.0, 0).r
-                - residual(u - h * e, p, kind, speed, 1e-13, 1e-15, 10.0, 0).r
-            )
+            (residual(u + h * e, shot, tight, 0).r - residual(u - h * e, shot, tight, 0).r)
             / (2 * h)
             for e in np.eye(2)
         ]

@@ -74,26 +74,21 @@ def test_time_limit_is_not_overshot():
 
     from rollerwalk.core.integrator import HIT_TIME_LIMIT, integrate_phase
     from rollerwalk.core.phases import SS1
+    from rollerwalk.core.records import columns, samples_every, tolerances
     from rollerwalk.generated.layout import GAIT_WALK
 
     p = ModelParameters().to_array()
     x0 = np.array([0.0, 0.6789, 1.283, 0.0])
-    no_recording = (np.empty(0), np.empty((0, 6)), np.empty(0, np.int64), np.zeros(1, np.int64))
     status, _, t, _, _, _ = integrate_phase(
         SS1,
         GAIT_WALK,
         0.0,
         x0,
         p,
-        0,
-        np.empty(0, np.int64),
-        1e-10,
-        1e-12,
-        0.01,
+        columns(0),
+        tolerances(1e-10, 1e-12, 0.01),
         0.05,
-        0.0,
-        np.empty(0),
-        *no_recording,
+        samples_every(0.0, 0),
     )
     assert status == HIT_TIME_LIMIT and t == pytest.approx(0.01, abs=1e-15)
 

@@ -6,6 +6,7 @@ from conftest import residual_jacobians
 
 from derive.reference import lambdified_half_cycle
 from rollerwalk import simulate
+from rollerwalk.core.records import problem, tolerances
 from rollerwalk.core.shooting import residual
 from rollerwalk.generated.layout import GAIT_WALK
 
@@ -66,7 +67,7 @@ def test_map_jacobian_matches_finite_differences(preferred_gait):
     params = preferred_gait.params
     p = params.to_array()
     u = np.array([preferred_gait.initial_L, preferred_gait.initial_theta_dot])
-    phi = residual(u, p, GAIT_WALK, 1.35, 1e-12, 1e-14, 10.0, 3).phi_final
+    phi = residual(u, problem(p, GAIT_WALK, 1.35), tolerances(1e-12, 1e-14, 10.0), 3).phi_final
 
     def final(z):
         return simulate(params, *z, rtol=1e-13, dt_out=0).final_state[1:]

@@ -8,6 +8,7 @@ import pytest
 
 from rollerwalk import ModelParameters, simulate, solve
 from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.core.records import columns, half_cycle_outputs, samples_every, tolerances
 from rollerwalk.data.gait_data import PERCENT
 from rollerwalk.generated import layout as lay
 from rollerwalk.solve.sensitivity import FIELDS, stance_curves
@@ -50,28 +51,18 @@ def _half_cycle_sensitivities(params, u, kind):
     upright start u with respect to every SENS_* parameter (the start held fixed)."""
     x0 = np.array([0.0, u[0], u[1], 0.0])
     ncol = lay.N_UNKNOWNS + lay.N_SENS
-    buffers = (np.empty(0), np.empty((0, lay.N_DS)), np.empty(0, np.int64), np.zeros(1, np.int64))
-    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-    phi, step_grad, t_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol), np.empty((3, ncol))
+    out = half_cycle_outputs(ncol)
     outcome, _ = half_cycle(
         x0,
         params.to_array(),
         lay.GAIT_NAMES.index(kind),
-        RTOL,
-        RTOL * 1e-2,
-        10.0,
-        ncol,
-        np.arange(lay.N_SENS, dtype=np.int64),
-        0.0,
-        np.empty(0),
-        *buffers,
-        summary,
-        x_final,
-        phi,
-        step_grad,
-        t_grad,
+        tolerances(RTOL, RTOL * 1e-2, 10.0),
+        columns(ncol, np.arange(lay.N_SENS)),
+        samples_every(0.0, 0),
+        out,
     )
     assert outcome == lay.OUT_OK
+    phi, step_grad, t_grad = out.phi_final, out.step_grad, out.time_grad
     first = lay.N_UNKNOWNS
     return phi[:, first:], t_grad[lay.SUM_T_FINAL, first:], step_grad[first:]
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, Outcome, simulate
-from rollerwalk.core import shooting
+from rollerwalk.core import records, shooting
 from rollerwalk.core.hybrid import NCOL_FULL
 from rollerwalk.core.integrator import MAX_STEPS, N_STAGES
 from rollerwalk.solve import periodic as g
@@ -25,21 +25,17 @@ TABLE1 = [(1.07, 21000, 23.5), (1.35, 22000, 25.25), (1.59, 24000, 27.5)]
 
 def _shoot(params, speed, max_starts=g.MAX_STARTS):
     """The compiled shooter as ``rollerwalk.solve`` calls it, without the argument checks."""
-    out = g._Outputs(0.0, g.T_MAX, NCOL_FULL)
     return shooting.solve_periodic(
-        params.to_array(),
-        g.gait_code("walk"),
-        speed,
-        1e-10,
-        1e-12,
-        g.T_MAX,
+        records.problem(params.to_array(), g.gait_code("walk"), speed),
+        records.tolerances(1e-10, 1e-12, g.T_MAX),
         g.RESIDUAL_TOL,
         np.full(2, np.nan),
-        shooting.GUESS_COMPRESSION,
-        shooting.GUESS_RATE,
-        shooting.GUESS_INTERVAL,
+        records.start_grid(
+            shooting.GUESS_COMPRESSION, shooting.GUESS_RATE, shooting.GUESS_INTERVAL
+        ),
         max_starts,
-        shooting.Outputs(0.0, *out.arrays()),
+        records.samples_every(0.0, 0),
+        records.half_cycle_outputs(NCOL_FULL),
     )
 
 

@@ -90,9 +90,6 @@ from .phases import (
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
 NCOL_FULL = lay.N_SS - lay.SS_L
-#: Rows of ``time_grad``: the summary's event times, touchdown, lift-off and the final time.
-N_EVENT_TIMES = 3
-assert (lay.SUM_T_TOUCHDOWN, lay.SUM_T_LIFTOFF, lay.SUM_T_FINAL) == (0, 1, 2)
 
 
 @njit(cache=True, error_model="numpy")
@@ -155,14 +152,15 @@ def _saltation(phi_minus, f_minus, dt, reset_jac, reset_t, f_plus):
 
 
 @njit(cache=True, error_model="numpy")
-def _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x):
-    i = rec_count[0]
-    if i < rec_t.size:
-        rec_t[i] = t
-        rec_phase[i] = phase
+def _append(samples, t, phase, x):
+    """An event row of ``samples`` (a :data:`records.Samples`): time, phase and state x."""
+    i = samples.count[0]
+    if i < samples.t.size:
+        samples.t[i] = t
+        samples.phase[i] = phase
         for j in range(x.size):
-            rec_y[i, j] = x[j]
-        rec_count[0] += 1
+            samples.y[i, j] = x[j]
+        samples.count[0] += 1
 
 
 @njit(cache=True, error_model="numpy")
@@ -226,104 +224,42 @@ def start_is_valid(x0, p, gait):
 
 
 @njit(cache=True, error_model="numpy")
-def half_cycle(
-    x0,
-    p,
-    gait,
-    rtol,
-    atol,
-    t_max,
-    ncol,
-    pcols,
-    dt_out,
-    sample_times,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-    step_grad,
-    time_grad,
-):
+def half_cycle(x0, p, gait, tolerances, columns, samples, out):
     """Run one half cycle of ``gait`` (GAIT_WALK or GAIT_RUN) from the upright state ``x0``
-    of limb 1.
+    of limb 1, integrated to ``tolerances`` (a :data:`records.Tolerances`), with the
+    sensitivity ``columns`` (:data:`records.Columns`: the initial (L, theta_dot, L_dot), then
+    parameters), sampled into ``samples`` (:data:`records.Samples`).
 
-    Writes ``summary`` (layout ``SUM_*``: limb 2's touchdown, limb 1's lift-off or take-off
-    and the final time in s, step length in m, RHS evaluations, theta1 when limb 1 leaves the
-    ground in rad), the final limb-2 state ``x_final`` (4,), and, for ncol > 0, the
-    sensitivities ``phi_final`` (4, ncol), ``step_grad`` (ncol,) and ``time_grad``
-    (N_EVENT_TIMES, ncol: touchdown, lift-off, final time) with respect to the initial (L,
-    theta_dot, L_dot) (the first ncol - pcols.size of them) and the parameters of the SENS_*
-    columns ``pcols``.  Samples: every ``dt_out`` s with the event rows, or (dt_out = 0) at
-    the sorted ``sample_times`` alone, one row each.  Returns (Outcome code, phase reached).
-
-    Its length is the positional argument lists the compiled core passes (its own and the two
-    calls of :func:`_run_phase`, one specialised to double support); the body is the start's
-    checks and the phase sequence.
+    Writes ``out`` (:data:`records.HalfCycleOutputs`): the summary (layout ``SUM_*``: limb 2's
+    touchdown, limb 1's lift-off or take-off and the final time in s, step length in m, RHS
+    evaluations, theta1 when limb 1 leaves the ground in rad), the final limb-2 state and,
+    with sensitivity columns, its sensitivities and those of the step length and the event
+    times.  Returns (Outcome code, phase reached).
     """
-    summary[:] = np.nan
+    out.summary[:] = np.nan
     if not start_is_valid(x0, p, gait):
         return lay.OUT_INVALID_START, SS1
     if x0[lay.SS_THETA_DOT] <= 0.0:
         return lay.OUT_FALLING_BACKWARD, SS1
+    ncol = columns.ncol
     phi = np.zeros((lay.N_SS, ncol))
-    for c in range(ncol - pcols.size):
+    for c in range(ncol - columns.pcols.size):
         phi[lay.SS_L + c, c] = 1.0
     y = _pack(x0, phi, ncol)
     phase = np.int64(SS1)  # not the literal SS1, for which numba compiled the helpers a third time
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, 0.0, phase, x0)
+    if samples.dt_out > 0.0:
+        _append(samples, 0.0, phase, x0)
     state = (0.0, y, -1.0, 0)
     while True:
         # two call sites, so two compiled copies of the phase loop: one specialised to double
         # support, one shared by the 4-state phases (phase != DS is known in it)
         if phase == DS:
             code, state, following = _run_phase(
-                DS,
-                gait,
-                state,
-                p,
-                rtol,
-                atol,
-                t_max,
-                ncol,
-                pcols,
-                dt_out,
-                sample_times,
-                rec_t,
-                rec_y,
-                rec_phase,
-                rec_count,
-                summary,
-                x_final,
-                phi_final,
-                step_grad,
-                time_grad,
+                DS, gait, state, p, tolerances, columns, samples, out
             )
         else:
             code, state, following = _run_phase(
-                phase,
-                gait,
-                state,
-                p,
-                rtol,
-                atol,
-                t_max,
-                ncol,
-                pcols,
-                dt_out,
-                sample_times,
-                rec_t,
-                rec_y,
-                rec_phase,
-                rec_count,
-                summary,
-                x_final,
-                phi_final,
-                step_grad,
-                time_grad,
+                phase, gait, state, p, tolerances, columns, samples, out
             )
         if code != lay.OUT_OK or following == END_OF_HALF_CYCLE:
             return code, phase
@@ -342,55 +278,17 @@ def _step_length_sensitivity(gradient, step_t, phi, f_minus, dt, step_grad):
 
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
-def _run_phase(
-    phase,
-    gait,
-    state,
-    p,
-    rtol,
-    atol,
-    t_max,
-    ncol,
-    pcols,
-    dt_out,
-    sample_times,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-    summary,
-    x_final,
-    phi_final,
-    step_grad,
-    time_grad,
-):
+def _run_phase(phase, gait, state, p, tolerances, columns, samples, out):
     """Integrate ``phase`` from ``state`` = (t, augmented y, next step size, RHS evaluations)
     to the first armed guard and carry state and sensitivities across the transition it
     starts (or, at the end of the half cycle, write the outputs).  Returns (Outcome code,
-    state at the start of the next phase, next phase or END_OF_HALF_CYCLE).  Its length is
-    mostly the argument lists it hands on to integrate_phase and the transition helpers."""
+    state at the start of the next phase, next phase or END_OF_HALF_CYCLE)."""
     t, y, h, nfev = state
     status, event, t, y, h, n_calls = integrate_phase(
-        phase,
-        gait,
-        t,
-        y,
-        p,
-        ncol,
-        pcols,
-        rtol,
-        atol,
-        t_max,
-        h,
-        dt_out,
-        sample_times,
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
+        phase, gait, t, y, p, columns, tolerances, h, samples
     )
     nfev += n_calls
-    summary[lay.SUM_RHS_EVALUATIONS] = nfev
+    out.summary[lay.SUM_RHS_EVALUATIONS] = nfev
     # the helpers below run once per phase: one compiled copy serves every phase (the literal
     # DS of the double-support call site, kept for the step loop, would compile a second one)
     phase = np.int64(phase)
@@ -405,25 +303,22 @@ def _run_phase(
     if following == NOT_A_TRANSITION:
         return EVENT_OUTCOME[phase, event], (t, y, h, nfev), following
     n = STATE_SIZE[phase]
+    ncol = columns.ncol
     x, phi = _unpack(y, n, ncol)
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, phase, x)
+    if samples.dt_out > 0.0:
+        _append(samples, t, phase, x)
     if following == END_OF_HALF_CYCLE:
-        summary[lay.SUM_T_FINAL] = t
+        out.summary[lay.SUM_T_FINAL] = t
         for k in range(x.size):
-            x_final[k] = x[k]
+            out.x_final[k] = x[k]
         if ncol > 0:
-            _carry_sensitivities(
-                phase, event, following, x, x, p, t, phi, pcols, phi_final, step_grad, time_grad
-            )
+            _carry_sensitivities(phase, event, following, x, x, p, t, phi, columns.pcols, out)
         return lay.OUT_OK, (t, y, h, nfev), following
-    x_new = _transition(phase, following, x, p, t, summary)
+    x_new = _transition(phase, following, x, p, t, out.summary)
     if ncol > 0:
-        phi = _carry_sensitivities(
-            phase, event, following, x, x_new, p, t, phi, pcols, phi_final, step_grad, time_grad
-        )
-    if dt_out > 0.0:
-        _append(rec_t, rec_y, rec_phase, rec_count, t, following, x_new)
+        phi = _carry_sensitivities(phase, event, following, x, x_new, p, t, phi, columns.pcols, out)
+    if samples.dt_out > 0.0:
+        _append(samples, t, following, x_new)
     return lay.OUT_OK, (t, _pack(x_new, phi, ncol), h, nfev), following
 
 
@@ -455,13 +350,12 @@ def _transition(phase, following, x, p, t, summary):
 
 
 @njit(cache=True, error_model="numpy")
-def _carry_sensitivities(
-    phase, event, following, x, x_new, p, t, phi, pcols, phi_final, step_grad, time_grad
-):
+def _carry_sensitivities(phase, event, following, x, x_new, p, t, phi, pcols, out):
     """Carry the sensitivities Phi (N_state x ncol) across guard ``event`` of ``phase``, which
-    starts ``following`` in state ``x_new``: the event time's sensitivity into ``time_grad``;
-    at the end of the half cycle Phi(tf) into ``phi_final``, else the step length's
-    sensitivity (at a touchdown) and Phi through the saltation of the reset.  Returns Phi after
+    starts ``following`` in state ``x_new``: the event time's sensitivity into
+    ``out.time_grad``; at the end of the half cycle Phi(tf) into ``out.phi_final``, else the
+    step length's sensitivity (at a touchdown, ``out.step_grad``) and Phi through the
+    saltation of the reset.  Returns Phi after
     the event.  Only runs with sensitivity columns: a plain half cycle does none of this."""
     ncol = phi.shape[1]
     n = x.size
@@ -495,13 +389,13 @@ def _carry_sensitivities(
         _add_event_parameter_terms(dt, _event_parameter_gradient(phase, event, x, p, t), gf, pcols)
     if following == END_OF_HALF_CYCLE:
         for c in range(ncol):
-            time_grad[lay.SUM_T_FINAL, c] = dt[c]
+            out.time_grad[lay.SUM_T_FINAL, c] = dt[c]
             for k in range(lay.N_SS):
-                phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
+                out.phi_final[k, c] = phi[k, c] + f_minus[k] * dt[c]
         return phi
     event_time = lay.SUM_T_TOUCHDOWN if following == DS or phase == FL else lay.SUM_T_LIFTOFF
     for c in range(ncol):  # limb 2 touches down, or limb 1 leaves the ground
-        time_grad[event_time, c] = dt[c]
+        out.time_grad[event_time, c] = dt[c]
     n_new = x_new.size
     reset_jac = np.empty((n_new, n))
     reset_t = np.zeros(n_new)  # zero for the resets that do not depend on time
@@ -510,7 +404,7 @@ def _carry_sensitivities(
         step_gradient = np.empty(lay.N_SS)
         touchdown_step_length_gradient(x, p, t, step_gradient)
         step_t = touchdown_step_length_time_derivative(x, p, t)
-        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
+        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, out.step_grad)
         touchdown_reset_jacobian(x, p, t, reset_jac)
         touchdown_reset_time_derivative(x, p, t, reset_t)
         ds_rhs(x_new, p, f_plus)
@@ -524,7 +418,7 @@ def _carry_sensitivities(
         step_gradient = np.empty(lay.N_FL)
         landing_step_length_gradient(x, p, t, step_gradient)
         step_t = landing_step_length_time_derivative(x, p, t)
-        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, step_grad)
+        _step_length_sensitivity(step_gradient, step_t, phi, f_minus, dt, out.step_grad)
         landing_reset_jacobian(x, p, t, reset_jac)
         landing_reset_time_derivative(x, p, t, reset_t)
         ss_rhs(x_new, p, f_plus)
@@ -532,5 +426,5 @@ def _carry_sensitivities(
         add_rates(following, x_new, p, f_plus)
     phi = _saltation(phi, f_minus, dt, reset_jac, reset_t, f_plus)
     if pcols.size > 0:
-        _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, step_grad)
+        _add_reset_parameter_terms(phase, following, x, p, t, pcols, phi, out.step_grad)
     return phi

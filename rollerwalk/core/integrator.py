@@ -23,6 +23,7 @@ from ..generated import dop853_tableau as _coef
 from ..generated import layout as lay
 from ..generated.dop853_step import dense_row, error_estimates, solution, stage_state
 from .phases import EVENT_ARMED, EVENT_DIRECTION, N_EVENTS_MAX, STATE_SIZE, phase_events, phase_rhs
+from .records import Scratch
 
 N_STAGES = _coef.N_STAGES  # 12 stages of the 8th-order step
 N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  # + 3 stages for the dense output
@@ -59,14 +60,17 @@ def _scaled_rms(v, scale):
 
 
 @njit(cache=True, error_model="numpy")
-def initial_step(phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac):
+def initial_step(phase, y, f, p, columns, tolerances, scratch):
     """Hairer's starting step estimate (as SciPy's ``select_initial_step``)."""
+    ncol, pcols = columns
+    rtol, atol = tolerances.rtol, tolerances.atol
+    work = scratch.work
     scale = atol + np.abs(y) * rtol
     d0 = _scaled_rms(y, scale)
     d1 = _scaled_rms(f, scale)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     y1 = y + h0 * f
-    phase_rhs(phase, y1, p, ncol, npar, work, jac, pcols, pjac)
+    phase_rhs(phase, y1, p, ncol, pcols.size, work, scratch.jac, pcols, scratch.pjac)
     d2 = _scaled_rms(work - f, scale) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
@@ -76,7 +80,12 @@ def initial_step(phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac)
 
 
 @njit(**REFCOUNT_FREE)
-def _rk_step(phase, y, f, h, p, ncol, npar, K, y_new, f_new, work, jac, pcols, pjac):
+def _rk_step(phase, y, f, h, p, columns, scratch, y_new, f_new):
+    """One DOP853 step of size h from (y, f = y'): the stages into ``scratch.K``, the 8th-order
+    solution into ``y_new`` and its derivative into ``f_new``."""
+    ncol, pcols = columns
+    npar = pcols.size
+    K, work, jac, pjac = scratch.K, scratch.work, scratch.jac, scratch.pjac
     n = y.size
     for i in range(n):
         K[0, i] = f[i]
@@ -105,14 +114,14 @@ def _error_norm(K, h, y, y_new, rtol, atol):
 
 
 @njit(**REFCOUNT_FREE)
-def _dense_coefficients(
-    phase, y_old, y_new, f_old, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m
-):
-    """Fill F[:, :m] (7 x m): coefficients of the 7th-order interpolant of the first m state
-    components on the last step.  m = nx (the state without sensitivities, whose derivative
-    does not depend on them) needs only the plain RHS for the three extra stages."""
+def _dense_coefficients(phase, y_old, y_new, f_old, f_new, h, p, columns, scratch, m):
+    """Fill scratch.F[:, :m] (7 x m): coefficients of the 7th-order interpolant of the first m
+    state components on the last step.  m = nx (the state without sensitivities, whose
+    derivative does not depend on them) needs only the plain RHS for the three extra stages."""
+    ncol, pcols = columns
+    K, F, work, jac, pjac = scratch
     ncol_stages = ncol if m == y_old.size else 0
-    npar_stages = npar if m == y_old.size else 0
+    npar_stages = pcols.size if m == y_old.size else 0
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
         stage_state(s, y_old, h, K, work, m)
         phase_rhs(phase, work, p, ncol_stages, npar_stages, K[s], jac, pcols, pjac)
@@ -178,49 +187,37 @@ def _locate(phase, event, F, y_old, nx, t, h, p, g_old, g_new, work, g_work):
 
 
 @njit(cache=True, error_model="numpy", inline=PHASE_SPECIALISED)
-def integrate_phase(
-    phase,
-    gait,
-    t0,
-    y0,
-    p,
-    ncol,
-    pcols,
-    rtol,
-    atol,
-    t_max,
-    h_start,
-    dt_out,
-    sample_times,
-    rec_t,
-    rec_y,
-    rec_phase,
-    rec_count,
-):
-    """Integrate ``phase`` from (t0, y0) to the first event armed in it for ``gait``.
+def integrate_phase(phase, gait, t0, y0, p, columns, tolerances, h_start, samples):
+    """Integrate ``phase`` from (t0, y0) to the first event armed in it for ``gait``, with the
+    sensitivity ``columns`` (a :data:`records.Columns`) and ``tolerances``
+    (:data:`records.Tolerances`), from the step size ``h_start`` (<= 0: Hairer's estimate).
 
     Returns (status, event index, t_event, y_event, next step size, RHS evaluations).  When
-    ``dt_out > 0`` the state is sampled on the grid k * dt_out into the ``rec_*`` arrays,
-    else at the sorted ``sample_times`` (row i at sample_times[i]).
+    ``samples.dt_out > 0`` the state is sampled on the grid k * dt_out into ``samples``
+    (:data:`records.Samples`), else at its sorted ``times`` (row i at times[i]).
 
     Over 80 lines on purpose: this is the step loop, inlined into each phase's caller, and its
     live state (t, y, h, the stages, the guards' old and new values, the sampling cursor) would
     have to pass through a helper call on every step; what a step does is already apart
     (``generated/dop853_step.py``, the event and sampling helpers above).
     """
+    ncol, pcols = columns
+    rtol, atol, t_max = tolerances
+    dt_out, sample_times, rec_count = samples.dt_out, samples.times, samples.count
     n = y0.size
     nx = STATE_SIZE[phase]
     # the phase as an int64 for the helpers called once per phase, event or sample: one
     # compiled copy of each serves both call sites (the step itself keeps the literal DS)
     any_phase = np.int64(phase)
     # a run whose rec_y is as wide as the augmented state records the sensitivities too
-    m_rec = n if rec_y.shape[1] >= n else nx
+    m_rec = n if samples.y.shape[1] >= n else nx
     npar = pcols.size
     jac = np.empty((nx, nx))
     pjac = np.empty((nx, lay.N_SENS)) if npar > 0 else jac  # no allocation without parameters
-    K = np.empty((N_STAGES_EXTENDED, n))
-    F = np.empty((INTERPOLATOR_POWER, n))
-    work = np.empty(n)
+    scratch = Scratch(
+        np.empty((N_STAGES_EXTENDED, n)), np.empty((INTERPOLATOR_POWER, n)), np.empty(n), jac, pjac
+    )
+    F, work = scratch.F, scratch.work
     y = y0.copy()
     y_new = np.empty(n)
     f = np.empty(n)
@@ -233,7 +230,7 @@ def integrate_phase(
     phase_events(phase, y, p, t0, g_old)
     h = h_start
     if h <= 0.0:
-        h = initial_step(any_phase, y, f, p, ncol, npar, rtol, atol, work, jac, pcols, pjac)
+        h = initial_step(any_phase, y, f, p, columns, tolerances, scratch)
         nfev += 1
     t = t0
     rejected = False
@@ -247,9 +244,9 @@ def integrate_phase(
         min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < min_step:
             return STEP_FAILED, no_event, t, y, h, nfev
-        _rk_step(phase, y, f, h, p, ncol, npar, K, y_new, f_new, work, jac, pcols, pjac)
+        _rk_step(phase, y, f, h, p, columns, scratch, y_new, f_new)
         nfev += N_STAGES
-        err = _error_norm(K, h, y, y_new, rtol, atol)
+        err = _error_norm(scratch.K, h, y, y_new, rtol, atol)
         if not np.isfinite(err):
             h *= MIN_FACTOR
             rejected = True
@@ -276,9 +273,7 @@ def integrate_phase(
             # the interpolant: of the whole augmented state on an event step (the state at
             # the event), else of what the samples record
             m = n if crossing else m_rec
-            _dense_coefficients(
-                any_phase, y, y_new, f, f_new, h, p, ncol, npar, K, F, work, jac, pcols, pjac, m
-            )
+            _dense_coefficients(any_phase, y, y_new, f, f_new, h, p, columns, scratch, m)
             nfev += 3
         first_event = -1
         x_event = 2.0
@@ -295,22 +290,7 @@ def integrate_phase(
         if dt_out > 0.0 or (
             rec_count[0] < sample_times.size and sample_times[rec_count[0]] <= t + x_end * h
         ):
-            _record(
-                any_phase,
-                t,
-                h,
-                x_end,
-                dt_out,
-                sample_times,
-                F,
-                y,
-                m_rec,
-                rec_t,
-                rec_y,
-                rec_phase,
-                rec_count,
-                work,
-            )
+            _record(any_phase, t, h, x_end, samples, F, y, m_rec, work)
         if first_event >= 0:
             y_event = np.empty(n)
             dense_eval(F, y, x_event, y_event, n)
@@ -326,13 +306,12 @@ def integrate_phase(
 
 
 @njit(**REFCOUNT_FREE)
-def _record(
-    phase, t, h, x_end, dt_out, times, F, y_old, m, rec_t, rec_y, rec_phase, rec_count, work
-):
-    """Append dense samples inside (t, t + x_end h]: at multiples of dt_out > 0, or else at
-    the next of the sorted ``times`` (row i holds times[i]; a time before t, e.g. 0 at the
-    start, is taken on the first step).  A row holds the first m components of the augmented
-    state."""
+def _record(phase, t, h, x_end, samples, F, y_old, m, work):
+    """Append dense samples inside (t, t + x_end h] to ``samples`` (:data:`records.Samples`):
+    at multiples of its dt_out > 0, or else at the next of its sorted ``times`` (row i holds
+    times[i]; a time before t, e.g. 0 at the start, is taken on the first step).  A row holds
+    the first m components of the augmented state."""
+    dt_out, times, rec_t, rec_y, rec_phase, rec_count = samples
     on_grid = dt_out > 0.0
     k = np.floor(t / dt_out) + 1.0 if on_grid else 0.0
     while rec_count[0] < rec_t.size:

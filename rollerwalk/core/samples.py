@@ -36,6 +36,7 @@ from .actuation import (
     rest_offset,
 )
 from .phases import DS, FL, SS1
+from .records import FORCE_FX1, FORCE_FX2, FORCE_FY1, FORCE_FY2, N_FORCES, GroundReactions
 
 #: Columns of :attr:`Trajectory.data` and their units (derive/layout.py TRAJECTORY_COLUMNS).
 COLUMNS = lay.COLUMN_NAMES
@@ -73,10 +74,12 @@ def _put(row, start, values, count):
 
 
 @njit(cache=True, error_model="numpy")
-def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
-    """Table (count, N_COLUMNS) of every recorded sample: one loop, each column group (time and
-    phase, limb outputs, energies, the swing limb) written from the kernels of its phase in
-    place, so no per-sample buffers pass between helpers."""
+def evaluate_samples(samples, p, step_length):
+    """Table (rows, N_COLUMNS) of every sample recorded in ``samples`` (a
+    :data:`records.Samples`) of a half cycle of step length ``step_length`` (m): one loop, each
+    column group (time and phase, limb outputs, energies, the swing limb) written from the
+    kernels of its phase in place, so no per-sample buffers pass between helpers."""
+    rec_t, rec_y, rec_phase, count = samples.t, samples.y, samples.phase, samples.count[0]
     out = np.full((count, lay.N_COLUMNS), np.nan)
     swing = np.empty(lay.N_SS)
     waiting = np.empty(lay.N_SS)  # limb 1 after lift-off, shown at its next upright start
@@ -160,16 +163,18 @@ def evaluate_samples(rec_t, rec_y, rec_phase, count, p, step_length):
 
 #: Limb 1's and limb 2's first column (Fx; Fy follows) in force_sensitivities' tables: int64
 #: values, not literals, so that _limb_force is compiled once for both.
-_LIMB1_FORCES, _LIMB2_FORCES = np.int64(0), np.int64(2)
+_LIMB1_FORCES, _LIMB2_FORCES = np.int64(FORCE_FX1), np.int64(FORCE_FX2)
+assert (FORCE_FY1, FORCE_FY2) == (FORCE_FX1 + 1, FORCE_FX2 + 1)
 
 
 @njit(cache=True, error_model="numpy")
-def _limb_force(limb, d_limb, limb_rate, p, trailing, pcols, row, column, forces, d_forces, rates):
+def _limb_force(limb, d_limb, limb_rate, p, trailing, pcols, row, column, table):
     """Fx, Fy of a limb in contact (state ``limb``, its total derivative ``d_limb`` (4, npar)
     and time derivative ``limb_rate``; ``trailing``: the trailing limb in double support, rest
-    length L0 + push-off) into forces[row, column :
-    column + 2], their parameter derivatives into d_forces[row, column : column + 2] and their
-    rates (N/s) into rates[row, column : column + 2]."""
+    length L0 + push-off) into row ``row``, columns ``column``, ``column + 1`` of the
+    :data:`records.GroundReactions` ``table``: the forces, their rates (N/s) and their
+    parameter derivatives."""
+    forces, rates, d_forces = table
     values = np.empty(lay.N_LIMB_OUTPUTS)
     jac = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SS))
     jac_p = np.empty((lay.N_LIMB_OUTPUTS, lay.N_SENS))
@@ -192,22 +197,26 @@ def _limb_force(limb, d_limb, limb_rate, p, trailing, pcols, row, column, forces
 
 
 @njit(cache=True, error_model="numpy")
-def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
+def force_sensitivities(samples, p, columns, du):
     """Ground reactions of a sensitivity run's samples, their rates and their exact
     parameter derivatives.
 
-    Rows of ``rec_y`` are the augmented state [x, dx/dq] at fixed sample times, for the ncol
-    columns q = (the n_u unknowns, then the parameters ``pcols``); ``du`` (n_u, npar) is the
-    gait's d(unknowns)/dp, through which the unknowns' columns are chained.  Returns forces
-    (count, 4): fx1, fy1, fx2, fy2 (N, zero off the ground), their time derivatives along the
-    trajectory (count, 4; N/s), and their total parameter derivatives at the sample's time
-    (count, 4, npar).  One loop over the samples with the phase's kernels called in place:
-    the chain rule through d(unknowns)/dp needs every buffer of the sample at once."""
+    Rows of ``samples.y`` are the augmented state [x, dx/dq] at fixed sample times, for the
+    sensitivity ``columns`` q (:data:`records.Columns`: the n_u unknowns, then the parameters
+    ``pcols``); ``du`` (n_u, npar) is the gait's d(unknowns)/dp, through which the unknowns'
+    columns are chained.  Returns a :data:`records.GroundReactions`: forces (rows, 4) in the
+    FORCE_COLUMNS order (N, zero off the ground), their time derivatives along the trajectory
+    (rows, 4; N/s), and their total parameter derivatives at the sample's time (rows, 4,
+    npar).  One loop over the samples with the phase's kernels called in place: the chain
+    rule through d(unknowns)/dp needs every buffer of the sample at once."""
+    ncol, pcols = columns
+    rec_y, rec_phase, count = samples.y, samples.phase, samples.count[0]
     npar = pcols.size
     n_u = ncol - npar
-    forces = np.zeros((count, 4))
-    rates = np.zeros((count, 4))
-    d_forces = np.zeros((count, 4, npar))
+    n_forces = N_FORCES
+    table = GroundReactions(
+        np.zeros((count, n_forces)), np.zeros((count, n_forces)), np.zeros((count, n_forces, npar))
+    )
     limb2 = np.empty(lay.N_SS)
     limb2_rate = np.empty(lay.N_SS)
     rate = np.empty(lay.N_DS)
@@ -234,19 +243,7 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
             add_rates(phase, x, p, rate)
         if phase == SS1 or phase == DS:
             limb1, d_limb1 = x[: lay.N_SS], d_x[: lay.N_SS]
-            _limb_force(
-                limb1,
-                d_limb1,
-                rate,
-                p,
-                phase == DS,
-                pcols,
-                i,
-                _LIMB1_FORCES,
-                forces,
-                d_forces,
-                rates,
-            )
+            _limb_force(limb1, d_limb1, rate, p, phase == DS, pcols, i, _LIMB1_FORCES, table)
         if phase == DS:
             liftoff_reset(x, p, limb2)
             liftoff_reset_jacobian(x, p, reset_jac)
@@ -262,19 +259,7 @@ def force_sensitivities(rec_t, rec_y, rec_phase, count, p, ncol, pcols, du):
                     for m in range(n):
                         acc += reset_jac[k, m] * d_x[m, j]
                     d_limb2[k, j] = acc
-            _limb_force(
-                limb2,
-                d_limb2,
-                limb2_rate,
-                p,
-                False,
-                pcols,
-                i,
-                _LIMB2_FORCES,
-                forces,
-                d_forces,
-                rates,
-            )
+            _limb_force(limb2, d_limb2, limb2_rate, p, False, pcols, i, _LIMB2_FORCES, table)
         elif phase != SS1:
-            _limb_force(x, d_x, rate, p, False, pcols, i, _LIMB2_FORCES, forces, d_forces, rates)
-    return forces, rates, d_forces
+            _limb_force(x, d_x, rate, p, False, pcols, i, _LIMB2_FORCES, table)
+    return table

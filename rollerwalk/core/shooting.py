@@ -27,7 +27,7 @@ input: each phase by the integrator's MAX_STEPS, each solve by MAX_SOLVE_RHS rig
 evaluations (``work``, the budget left, is handed down to every half cycle); either ends with
 the STEP_LIMIT outcome.
 
-Compile time (issue 13): calls pass ``np.int64(0)`` sensitivity columns and
+Compile time: calls pass ``np.int64(0)`` sensitivity columns and
 ``np.bool_(True)``, never the literals 0 and True: numba compiles a callee once more for every
 literal argument it meets, which compiled the whole half cycle twice on a first run.  And the
 shooter's stages are inlined (numba IR, :data:`FOLDED`) into the one entry point
@@ -48,25 +48,19 @@ from numba import njit
 from ..generated import layout as lay
 from ..generated.limb import slack_length
 from ..generated.transitions import upright_start
-from .hybrid import N_EVENT_TIMES, half_cycle
+from .hybrid import half_cycle
+from .records import N_EVENT_TIMES, Columns, HalfCycleOutputs, Samples, Tolerances
 
 #: One search from one start: converged, u (N_UNKNOWNS,), |r|, iterations, failure (OK or the
 #: outcome code of the last failed trial) and dr/du (N_RESIDUALS, N_UNKNOWNS) at u.
 Search = namedtuple("Search", ["converged", "u", "r_norm", "iterations", "failure", "jac"])
-#: A whole solve: the winning (or closest) search, and the outcome and phase reached by the
-#: gait's final half cycle (whose outputs are written into the caller's arrays).
-#: Where a solve writes the gait's final half cycle (as :func:`hybrid.half_cycle` does): the
-#: sampling interval (s; 0 for no samples), the sample buffers, the summary, the final state
-#: and its sensitivities (their column count is the number of sensitivity columns).
-Outputs = namedtuple(
-    "Outputs",
-    ["dt_out", "rec_t", "rec_y", "rec_phase", "rec_count", "summary", "x_final", "phi_final"],
-)
 #: One residual evaluation: the half cycle's outcome code, r (N_RESIDUALS,), dr/du
 #: (N_RESIDUALS, N_UNKNOWNS; NaN without sensitivities), and that half cycle's summary, final
 #: state and sensitivities.
 Residual = namedtuple("Residual", ["outcome", "r", "jac", "summary", "x_final", "phi_final"])
-#: ``rhs_evaluations``: the whole solve's, every half cycle it ran.
+#: A whole solve: the winning (or closest) search, the outcome and phase reached by the gait's
+#: final half cycle (whose outputs are written into the caller's records) and
+#: ``rhs_evaluations``, the whole solve's, every half cycle it ran.
 Solution = namedtuple(
     "Solution",
     [
@@ -130,44 +124,40 @@ MAX_SOLVE_RHS = 5_000_000
 
 
 @njit(**FOLDED)
-def residual(u, p, gait, speed, rtol, atol, t_max, ncol):
-    """The Residual record for unknowns u; ``ncol`` sensitivity columns (0: no Jacobian)."""
+def residual(u, problem, tolerances, ncol):
+    """The Residual record for unknowns u of ``problem`` (a :data:`records.Problem`);
+    ``ncol`` sensitivity columns (0: no Jacobian)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
-    rec_t = np.empty(0)
-    rec_y = np.empty((0, lay.N_DS))
-    rec_phase = np.empty(0, dtype=np.int64)
-    rec_count = np.zeros(1, dtype=np.int64)
-    summary = np.empty(lay.N_SUMMARY)
-    x_final = np.empty(lay.N_SS)
-    phi_final = np.empty((lay.N_SS, ncol))
-    step_grad = np.empty(ncol)
-    time_grad = np.empty((N_EVENT_TIMES, ncol))
-    outcome, _ = half_cycle(
-        x0,
-        p,
-        gait,
-        rtol,
-        atol,
-        t_max,
-        ncol,
-        np.empty(0, dtype=np.int64),
+    no_samples = Samples(
         0.0,
         np.empty(0),
-        rec_t,
-        rec_y,
-        rec_phase,
-        rec_count,
-        summary,
-        x_final,
-        phi_final,
-        step_grad,
-        time_grad,
+        np.empty(0),
+        np.empty((0, lay.N_DS)),
+        np.empty(0, dtype=np.int64),
+        np.zeros(1, dtype=np.int64),
     )
+    out = HalfCycleOutputs(
+        np.empty(lay.N_SUMMARY),
+        np.empty(lay.N_SS),
+        np.empty((lay.N_SS, ncol)),
+        np.empty(ncol),
+        np.empty((N_EVENT_TIMES, ncol)),
+    )
+    outcome, _ = half_cycle(
+        x0,
+        problem.p,
+        problem.gait,
+        tolerances,
+        Columns(np.int64(ncol), np.empty(0, dtype=np.int64)),
+        no_samples,
+        out,
+    )
+    summary, x_final, phi_final, step_grad, time_grad = out
     jac = np.full((lay.N_RESIDUALS, lay.N_UNKNOWNS), np.nan)
     if outcome != lay.OUT_OK:
         return Residual(outcome, np.full(lay.N_RESIDUALS, np.nan), jac, summary, x_final, phi_final)
-    r = residual_of_run(u, speed, summary, x_final)
+    r = residual_of_run(u, problem.speed, summary, x_final)
     residual_jacobian(
         summary, phi_final, step_grad, time_grad[lay.SUM_T_FINAL], min(ncol, lay.N_UNKNOWNS), jac
     )
@@ -184,7 +174,7 @@ def _spend(work, summary):
 
 
 @njit(**FOLDED)
-def _budgeted_residual(work, u, p, gait, speed, rtol, atol, t_max, ncol):
+def _budgeted_residual(work, u, problem, tolerances, ncol):
     """:func:`residual` while the solve's budget ``work`` lasts, else the STEP_LIMIT outcome."""
     if work[0] <= 0:
         summary = np.full(lay.N_SUMMARY, np.nan)
@@ -196,7 +186,7 @@ def _budgeted_residual(work, u, p, gait, speed, rtol, atol, t_max, ncol):
             np.full(lay.N_SS, np.nan),
             np.full((lay.N_SS, ncol), np.nan),
         )
-    run = residual(u, p, gait, speed, rtol, atol, t_max, ncol)
+    run = residual(u, problem, tolerances, ncol)
     _spend(work, run.summary)
     return run
 
@@ -270,13 +260,11 @@ def _stalled(history, iteration, r_norm, tol):
 
 
 @njit(cache=True, error_model="numpy")
-def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol, work):
+def levenberg_marquardt(u0, problem, tolerances, tol, work):
     """Levenberg-Marquardt from u0 with the exact residual Jacobian, within the solve's
     budget ``work``; returns a Search."""
     u = u0.copy()
-    outcome, r, jac, _, _, _ = _budgeted_residual(
-        work, u, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
-    )
+    outcome, r, jac, _, _, _ = _budgeted_residual(work, u, problem, tolerances, lay.N_UNKNOWNS)
     if outcome != lay.OUT_OK:
         return Search(False, u, np.inf, 0, outcome, jac)
     r_norm = _norm(r)
@@ -303,7 +291,7 @@ def levenberg_marquardt(u0, p, gait, speed, rtol, atol, t_max, tol, work):
                     scale = min(scale, MAX_STEP[k] / abs(step[k]))
             trial = u + scale * step
             t_outcome, t_r, t_jac, _, _, _ = _budgeted_residual(
-                work, trial, p, gait, speed, rtol, atol, t_max, lay.N_UNKNOWNS
+                work, trial, problem, tolerances, lay.N_UNKNOWNS
             )
             if t_outcome == lay.OUT_OK and _norm(t_r) < r_norm:
                 u, r, jac, r_norm = trial, t_r, t_jac, _norm(t_r)
@@ -334,12 +322,16 @@ RANKING_RTOL = 1e-6
 
 
 @njit(**FOLDED)
-def default_guesses(p, gait, speed, t_max, compression, rates, interval, work):
+def default_guesses(problem, t_max, grid, work):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
-    Lengths L = L0 - compression * M g / K and L0 cos(Theta) + interval * (L0 - L0 cos(Theta)),
-    rates theta_dot = rates * v / (L + R).  Returns (guesses (n, 2), norms (n,), outcomes (n,)).
+    From the :data:`records.StartGrid` ``grid``: lengths L = L0 - compression * M g / K and
+    L0 cos(Theta) + interval * (L0 - L0 cos(Theta)), rates theta_dot = rates * v / (L + R).
+    Returns (guesses (n, 2), norms (n,), outcomes (n,)).
     """
+    p, speed = problem.p, problem.speed
+    compression, rates, interval = grid
+    ranking = Tolerances(RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max)
     L0 = slack_length(p)
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
     lowest = L0 * np.cos(p[lay.P_THETA])
@@ -354,17 +346,7 @@ def default_guesses(p, gait, speed, t_max, compression, rates, interval, work):
             u = guesses[k]
             u[lay.U_L] = L
             u[lay.U_THETA_DOT] = rate * speed / (L + p[lay.P_R])
-            outcome, r, _, _, _, _ = _budgeted_residual(
-                work,
-                u,
-                p,
-                gait,
-                speed,
-                RANKING_RTOL,
-                RANKING_RTOL * ATOL_PER_RTOL,
-                t_max,
-                np.int64(0),
-            )
+            outcome, r, _, _, _, _ = _budgeted_residual(work, u, problem, ranking, np.int64(0))
             outcomes[k] = outcome
             norms[k] = _norm(r) if outcome == lay.OUT_OK else np.inf
             k += 1
@@ -406,15 +388,13 @@ def typical_failure(outcomes):
 
 
 @njit(**FOLDED)
-def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_starts, work):
+def _starts(problem, t_max, guess, grid, max_starts, work):
     """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
-    of the ranked default starts.  Returns (starts (n, 2), OK, or the starts' typical outcome
-    when none of them simulates: then n = 0)."""
+    of the ranked default starts of ``grid``.  Returns (starts (n, 2), OK, or the starts'
+    typical outcome when none of them simulates: then n = 0)."""
     if np.isfinite(guess[0]):
         return guess.reshape(1, lay.N_UNKNOWNS).copy(), lay.OUT_OK
-    ranked, norms, outcomes = default_guesses(
-        p, gait, speed, t_max, compression, rates, interval, work
-    )
+    ranked, norms, outcomes = default_guesses(problem, t_max, grid, work)
     n_finite = 0
     for norm in norms:
         n_finite += np.isfinite(norm)
@@ -424,43 +404,23 @@ def _starts(p, gait, speed, t_max, guess, compression, rates, interval, max_star
 
 
 @njit(**FOLDED)
-def _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work):
+def _final_half_cycle(u, problem, tolerances, samples, out, work):
     """The gait's half cycle with sensitivities (``out.phi_final``'s columns) and samples
-    (every ``out.dt_out`` s), written into ``out`` while the solve's budget ``work`` lasts;
-    returns (outcome, phase)."""
+    (every ``samples.dt_out`` s), written into ``samples`` and ``out`` while the solve's
+    budget ``work`` lasts; returns (outcome, phase)."""
     x0 = np.empty(lay.N_SS)
     upright_start(u, x0)
-    out.rec_count[0] = 0
-    ncol = out.phi_final.shape[1]
+    samples.count[0] = 0
     if work[0] <= 0:
         return lay.OUT_STEP_LIMIT, np.int64(0)
-    outcome, phase = half_cycle(
-        x0,
-        p,
-        gait,
-        rtol,
-        atol,
-        t_max,
-        ncol,
-        np.empty(0, dtype=np.int64),
-        out.dt_out,
-        np.empty(0),
-        out.rec_t,
-        out.rec_y,
-        out.rec_phase,
-        out.rec_count,
-        out.summary,
-        out.x_final,
-        out.phi_final,
-        np.empty(ncol),
-        np.empty((N_EVENT_TIMES, ncol)),
-    )
+    columns = Columns(np.int64(out.phi_final.shape[1]), np.empty(0, dtype=np.int64))
+    outcome, phase = half_cycle(x0, problem.p, problem.gait, tolerances, columns, samples, out)
     _spend(work, out.summary)
     return outcome, phase
 
 
 @njit(**FOLDED)
-def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol, work):
+def _chord_steps(u0, r0, jac, problem, tolerances, tol, work):
     """Chord steps from u0 (whose residual is r0) with the fixed Jacobian ``jac``, each checked
     by a residual-only half cycle.  Returns (converged, u, |r|, steps taken)."""
     u = u0.copy()
@@ -468,9 +428,7 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol, work):
     previous = np.inf
     for steps in range(CHORD_ITERATIONS + 1):
         if steps > 0:
-            outcome, r, _, _, _, _ = _budgeted_residual(
-                work, u, p, gait, speed, rtol, atol, t_max, np.int64(0)
-            )
+            outcome, r, _, _, _, _ = _budgeted_residual(work, u, problem, tolerances, np.int64(0))
             if outcome != lay.OUT_OK:
                 return False, u, np.inf, steps
         r_norm = _norm(r)
@@ -486,7 +444,7 @@ def _chord_steps(u0, r0, jac, p, gait, speed, rtol, atol, t_max, tol, work):
 
 
 @njit(**FOLDED)
-def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work):
+def _final_checked(search, problem, tolerances, tol, samples, out, work):
     """The gait's final half cycle (sensitivities, samples) at a search's answer, whose own
     residual is the one reported: a search converged on residual-only runs may miss ``tol``
     on the final run (it steps differently), so chord steps with the search's Jacobian refine
@@ -494,10 +452,10 @@ def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work):
     u = search.u
     steps = 0
     while True:
-        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work)
+        final, phase = _final_half_cycle(u, problem, tolerances, samples, out, work)
         if final != lay.OUT_OK:
             return search, final, phase
-        r = residual_of_run(u, speed, out.summary, out.x_final)
+        r = residual_of_run(u, problem.speed, out.summary, out.x_final)
         r_norm = _norm(r)
         if r_norm < tol or steps == CHORD_ITERATIONS:
             converged = r_norm < tol
@@ -512,21 +470,19 @@ def _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work):
 
 
 @njit(**FOLDED)
-def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work):
+def _refine(coarse, optimistic, problem, tolerances, tol, samples, out, work):
     """Stages 2 and 3 from a converged coarse Search.  ``optimistic``: the first chord step is
     checked by the gait's final half cycle itself (no extra run when it converges, as it does
     for nearly every gait); when that check fails, the chord steps are redone with each one
     checked by a residual-only run, then a full search at ``rtol`` decides, and later starts
     are refined that way from the outset.  Returns (Search, final outcome, final phase,
     optimistic for the next start)."""
-    outcome, r0, _, _, _, _ = _budgeted_residual(
-        work, coarse.u, p, gait, speed, rtol, atol, t_max, np.int64(0)
-    )
+    outcome, r0, _, _, _, _ = _budgeted_residual(work, coarse.u, problem, tolerances, np.int64(0))
     if optimistic and outcome == lay.OUT_OK:
         u = coarse.u - _gauss_newton_step(coarse.jac, r0)
-        final, phase = _final_half_cycle(u, p, gait, rtol, atol, t_max, out, work)
+        final, phase = _final_half_cycle(u, problem, tolerances, samples, out, work)
         if final == lay.OUT_OK:
-            r_norm = _norm(residual_of_run(u, speed, out.summary, out.x_final))
+            r_norm = _norm(residual_of_run(u, problem.speed, out.summary, out.x_final))
             if r_norm < tol:
                 return (
                     Search(True, u, r_norm, coarse.iterations + 1, lay.OUT_OK, coarse.jac),
@@ -537,13 +493,13 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, wor
     if outcome != lay.OUT_OK:
         r0 = np.full(lay.N_RESIDUALS, np.inf)
     converged, u, r_norm, steps = _chord_steps(
-        coarse.u, r0, coarse.jac, p, gait, speed, rtol, atol, t_max, tol, work
+        coarse.u, r0, coarse.jac, problem, tolerances, tol, work
     )
     iterations = coarse.iterations + steps
     if converged:
         search = Search(True, u, r_norm, iterations, lay.OUT_OK, coarse.jac)
     else:
-        full = levenberg_marquardt(coarse.u, p, gait, speed, rtol, atol, t_max, tol, work)
+        full = levenberg_marquardt(coarse.u, problem, tolerances, tol, work)
         search = Search(
             full.converged,
             full.u,
@@ -554,52 +510,41 @@ def _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, wor
         )
         if not search.converged:
             return search, lay.OUT_OK, 0, False
-    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work)
+    search, final, phase = _final_checked(search, problem, tolerances, tol, samples, out, work)
     return search, final, phase, False
 
 
 @njit(**FOLDED)
-def _search(start, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work):
+def _search(start, optimistic, problem, tolerances, tol, samples, out, work):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
-    if rtol < COARSE_RTOL and tol < COARSE_TOL:
-        coarse = levenberg_marquardt(
-            start,
-            p,
-            gait,
-            speed,
-            COARSE_RTOL,
-            COARSE_RTOL * ATOL_PER_RTOL,
-            t_max,
-            COARSE_TOL,
-            work,
-        )
+    if tolerances.rtol < COARSE_RTOL and tol < COARSE_TOL:
+        coarse_tolerances = Tolerances(COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, tolerances.t_max)
+        coarse = levenberg_marquardt(start, problem, coarse_tolerances, COARSE_TOL, work)
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
-        return _refine(coarse, optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work)
-    search = levenberg_marquardt(start, p, gait, speed, rtol, atol, t_max, tol, work)
+        return _refine(coarse, optimistic, problem, tolerances, tol, samples, out, work)
+    search = levenberg_marquardt(start, problem, tolerances, tol, work)
     if not search.converged:
         return search, lay.OUT_OK, 0, optimistic
-    search, final, phase = _final_checked(search, p, gait, speed, rtol, atol, t_max, tol, out, work)
+    search, final, phase = _final_checked(search, problem, tolerances, tol, samples, out, work)
     return search, final, phase, optimistic
 
 
 @njit(cache=True, error_model="numpy")
-def solve_periodic(
-    p, gait, speed, rtol, atol, t_max, tol, guess, compression, rates, interval, max_starts, out
-):
-    """The shooter (module docstring) in one compiled call: from ``guess`` (L, theta_dot), or
-    when it is NaN from the ``max_starts`` best ranked default starts; the gait's final half
-    cycle (sensitivity columns: out.phi_final's, samples every ``out.dt_out`` s) is written
-    into ``out`` (an :data:`Outputs` record) as by :func:`hybrid.half_cycle`.
+def solve_periodic(problem, tolerances, tol, guess, grid, max_starts, samples, out):
+    """The shooter (module docstring) in one compiled call: the gait of ``problem`` (a
+    :data:`records.Problem`) to |r| < ``tol`` with its half cycles integrated to
+    ``tolerances``, from ``guess`` (L, theta_dot), or when it is NaN from the ``max_starts``
+    best ranked starts of ``grid`` (:data:`records.StartGrid`); the gait's final half cycle
+    (sensitivity columns: out.phi_final's, samples every ``samples.dt_out`` s) is written into
+    ``samples`` and ``out`` (:data:`records.HalfCycleOutputs`) as by :func:`hybrid.half_cycle`.
 
     Returns a Solution.  ``failure``: OK; STEP_LIMIT when the solve used up its budget
     (MAX_SOLVE_RHS) without a gait; the starts' typical outcome when no start simulates; the
     closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
     work = np.full(1, MAX_SOLVE_RHS, dtype=np.int64)
-    starts, failure = _starts(
-        p, gait, speed, t_max, guess, compression, rates, interval, max_starts, work
-    )
+    starts, failure = _starts(problem, tolerances.t_max, guess, grid, max_starts, work)
     if failure != lay.OUT_OK:
         failure = lay.OUT_STEP_LIMIT if work[0] <= 0 else failure
         return Solution(
@@ -623,7 +568,7 @@ def solve_periodic(
     optimistic = np.bool_(True)  # not the literal True (module docstring)
     for k in range(starts.shape[0]):
         search, outcome, phase, optimistic = _search(
-            starts[k], optimistic, p, gait, speed, rtol, atol, t_max, tol, out, work
+            starts[k], optimistic, problem, tolerances, tol, samples, out, work
         )
         if search.converged:
             return Solution(

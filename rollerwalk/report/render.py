@@ -75,14 +75,14 @@ def radius_figure(study: dict, out: Path) -> None:
 def _field(table, grid, column):
     values = table[column].to_numpy(dtype=float, copy=True)
     values[~table["converged"].to_numpy(dtype=bool)] = np.nan
-    return values.reshape(len(grid.axes_values[2]), len(grid.axes_values[1]))  # (angle, K)
+    return values.reshape(len(grid.values("angle")), len(grid.values("stiffness")))
 
 
 def map_figures(study: dict, out: Path) -> None:
     """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane."""
     grid, table = study["grid"], study["table"]
-    K = np.array(grid.axes_values[1]) / 1000
-    angle = np.array(grid.axes_values[2])
+    K = np.array(grid.values("stiffness")) / 1000
+    angle = np.array(grid.values("angle"))
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
     panels = (
         ("converged", "limit cycle exists", "Greys"),
@@ -188,8 +188,8 @@ def retraction_map_figure(study: dict, out: Path) -> None:
     fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.6), constrained_layout=True)
     for ax, entry in zip(np.atleast_1d(axes), maps):
         grid, table, row = entry["grid"], entry["table"], entry["row"]
-        angle = np.array(grid.axes_values[2])
-        omega = np.array(grid.axes_values[4])
+        angle = np.array(grid.values("angle"))
+        omega = np.array(grid.values("retraction"))
         largest = table["max_nontrivial_multiplier"].to_numpy(dtype=float, copy=True)
         largest[~table["converged"].to_numpy(dtype=bool)] = np.nan
         largest = largest.reshape(len(angle), len(omega))  # (Theta, omega), omega fastest

@@ -7,6 +7,7 @@ from pathlib import Path
 import jinja2
 import numpy as np
 
+from ..solve.stability import nontrivial
 from . import actuated
 from .studies import TABLE1
 
@@ -22,7 +23,7 @@ def table1_markdown(gaits) -> str:
 
 
 def _describe_multipliers(multipliers) -> str:
-    rest = multipliers[1:]
+    rest = nontrivial(multipliers)
     if np.all(np.abs(rest.imag) > 1e-9):
         return f"a complex pair of modulus {abs(rest[0]):.2f}"
     worst = rest[np.argmax(np.abs(rest))]
@@ -55,7 +56,7 @@ def _families(families) -> list[dict]:
         rows.append(
             dict(
                 row=family["row"],
-                fixed=abs(family["fixed"].multipliers[1:]).max(),
+                fixed=family["fixed"].largest_multiplier,
                 smallest=modulus[best],
                 smallest_omega=family["omega"][best],
                 smallest_angle=family["angle"][best],

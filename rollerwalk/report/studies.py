@@ -444,14 +444,14 @@ def _gait_panel(radius, panel, grid, tables) -> dict:
     """Existence and stability of each kind on one plane, shaped (other axis, speed)."""
     import pandas as pd
 
-    axis = 1 if panel == "stiffness" else 2
-    shape = (len(grid.axes_values[axis]), len(grid.axes_values[3]))
+    other, fixed = ("stiffness", "angle") if panel == "stiffness" else ("angle", "stiffness")
+    speeds = np.array(grid.values("speed"))
+    shape = (len(grid.values(other)), speeds.size)
     found = {}
     stable = {}
     for kind, table in tables.items():
         found[kind] = table["converged"].to_numpy(dtype=bool).reshape(shape)
         stable[kind] = (table["stable"].astype(str) == "True").to_numpy().reshape(shape)
-    speeds = np.array(grid.axes_values[3])
     table = tables["walk"]
     human_like = found["walk"] & (
         pd.to_numeric(table["duty_factor"], errors="coerce").to_numpy() < HUMAN_DUTY_FACTOR
@@ -463,14 +463,14 @@ def _gait_panel(radius, panel, grid, tables) -> dict:
     return dict(
         radius=radius,
         panel=panel,
-        other=np.array(grid.axes_values[axis]),
+        other=np.array(grid.values(other)),
         speeds=speeds,
         found=found,
         stable=stable,
         both=int((found["walk"] & found["run"]).sum()),
         counts={k: int(v.sum()) for k, v in found.items()},
         stable_counts={k: int(v.sum()) for k, v in stable.items()},
-        fixed=float(grid.axes_values[2 if panel == "stiffness" else 1][0]),
+        fixed=float(grid.values(fixed)[0]),
         fastest_walk=float(walk_speeds.max()) if walk_speeds.size else math.nan,
         fastest_human_walk=float(human_walk_speeds.max()) if human_walk_speeds.size else math.nan,
         slowest_run=float(run_speeds.min()) if run_speeds.size else math.nan,

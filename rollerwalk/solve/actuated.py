@@ -27,7 +27,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..core.hybrid import N_EVENT_TIMES, half_cycle
+from ..core.hybrid import half_cycle
+from ..core.records import columns, half_cycle_outputs, samples_every, tolerances
 from ..core.shooting import ATOL_PER_RTOL
 from ..generated import layout as lay
 from ..model.parameters import ModelParameters, ParameterError
@@ -73,32 +74,17 @@ def sensitivity_run(p, x0, pcols, ncol, gait, rtol):
     initial L, theta_dot, L_dot, then the parameters of the SENS_* columns ``pcols``), no
     samples: (outcome, final state, summary, d final / d columns (4, ncol), d step length,
     d half period)."""
-    summary = np.empty(lay.N_SUMMARY)
-    x_final = np.empty(lay.N_SS)
-    phi = np.empty((lay.N_SS, ncol))
-    step_grad = np.empty(ncol)
-    time_grad = np.empty((N_EVENT_TIMES, ncol))
+    out = half_cycle_outputs(ncol)
     outcome, _ = half_cycle(
         x0,
         p,
         gait,
-        rtol,
-        rtol * ATOL_PER_RTOL,
-        10.0,
-        ncol,
-        pcols,
-        0.0,
-        np.empty(0),
-        np.empty(0),
-        np.empty((0, lay.N_DS)),
-        np.empty(0, dtype=np.int64),
-        np.zeros(1, dtype=np.int64),
-        summary,
-        x_final,
-        phi,
-        step_grad,
-        time_grad,
+        tolerances(rtol, rtol * ATOL_PER_RTOL, 10.0),
+        columns(ncol, pcols),
+        samples_every(0.0, 0),
+        out,
     )
+    summary, x_final, phi, step_grad, time_grad = out
     return outcome, x_final, summary, phi, step_grad, time_grad[lay.SUM_T_FINAL]
 
 

@@ -13,9 +13,17 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..core.hybrid import N_EVENT_TIMES, NCOL_FULL, half_cycle
+from ..core.hybrid import NCOL_FULL, half_cycle
 from ..core.outcomes import Outcome
 from ..core.phases import PHASE_NAMES
+from ..core.records import (
+    columns,
+    half_cycle_outputs,
+    problem,
+    samples_every,
+    start_grid,
+    tolerances,
+)
 from ..core.samples import evaluate_samples
 from ..core.shooting import (
     ATOL_PER_RTOL,
@@ -25,7 +33,6 @@ from ..core.shooting import (
     GUESS_COMPRESSION,
     GUESS_INTERVAL,
     GUESS_RATE,
-    Outputs,
     solve_periodic,
 )
 from ..generated import layout as lay
@@ -82,62 +89,36 @@ def simulate(
     if not isinstance(variational, (bool, np.bool_)):
         raise ParameterError(f"variational must be True or False, got {variational!r}")
     ncol = NCOL_FULL if variational else 0
-    out = _Outputs(dt_out, t_max, ncol)
+    run = _Buffers(dt_out, t_max, ncol)
     outcome, phase = half_cycle(
         x0,
         p,
         code,
-        rtol,
-        rtol * ATOL_PER_RTOL,
-        t_max,
-        ncol,
-        np.empty(0, dtype=np.int64),
-        dt_out,
-        np.empty(0),
-        *out.arrays(),
-        np.empty(ncol),
-        np.empty((N_EVENT_TIMES, ncol)),
+        tolerances(rtol, rtol * ATOL_PER_RTOL, t_max),
+        columns(ncol),
+        run.samples,
+        run.out,
     )
-    return out.half_cycle(params, p, x0[lay.SS_L :], gait, outcome, phase, dt_out)
+    return run.half_cycle(params, p, x0[lay.SS_L :], gait, outcome, phase)
 
 
-class _Outputs:
-    """Arrays a compiled half cycle writes into (samples, summary, final state and
-    sensitivities), and the :class:`HalfCycle` they describe."""
+class _Buffers:
+    """The records a compiled half cycle writes into (its samples every ``dt_out`` s up to
+    ``t_max``, and its outputs with ``ncol`` sensitivity columns), and the
+    :class:`HalfCycle` they describe."""
 
     def __init__(self, dt_out: float, t_max: float, ncol: int):
         capacity = int(t_max / dt_out) + 16 if dt_out > 0 else 0
-        self.rec_t = np.empty(capacity)
-        self.rec_y = np.empty((capacity, lay.N_DS))
-        self.rec_phase = np.empty(capacity, dtype=np.int64)
-        self.rec_count = np.zeros(1, dtype=np.int64)
-        self.summary = np.empty(lay.N_SUMMARY)
-        self.x_final = np.full(lay.N_SS, np.nan)
-        self.phi_final = np.full((lay.N_SS, ncol), np.nan)
+        self.samples = samples_every(dt_out, capacity)
+        self.out = half_cycle_outputs(ncol)
 
-    def arrays(self):
-        return (
-            self.rec_t,
-            self.rec_y,
-            self.rec_phase,
-            self.rec_count,
-            self.summary,
-            self.x_final,
-            self.phi_final,
-        )
-
-    def half_cycle(self, params, p, initial_state, kind, outcome, phase, dt_out) -> HalfCycle:
-        summary = self.summary
+    def half_cycle(self, params, p, initial_state, kind, outcome, phase) -> HalfCycle:
+        summary = self.out.summary
         trajectory = None
-        if dt_out > 0:
+        if self.samples.dt_out > 0:
             step = summary[lay.SUM_STEP_LENGTH]
             step = step if np.isfinite(step) else 0.0
-            trajectory = Trajectory(
-                evaluate_samples(
-                    self.rec_t, self.rec_y, self.rec_phase, int(self.rec_count[0]), p, step
-                ),
-                params.body_weight,
-            )
+            trajectory = Trajectory(evaluate_samples(self.samples, p, step), params.body_weight)
         evaluations = summary[lay.SUM_RHS_EVALUATIONS]
         return HalfCycle(
             params,
@@ -150,10 +131,10 @@ class _Outputs:
             float(summary[lay.SUM_T_FINAL]),
             float(summary[lay.SUM_STEP_LENGTH]),
             float(summary[lay.SUM_THETA1_LIFTOFF]),
-            self.x_final,
+            self.out.x_final,
             int(evaluations) if np.isfinite(evaluations) else 0,
             trajectory,
-            self.phi_final if self.phi_final.shape[1] else None,
+            self.out.phi_final if self.out.phi_final.shape[1] else None,
         )
 
 
@@ -216,19 +197,16 @@ def _solve_passive(params, speed, gait, rtol, guess, dt_out, max_starts, grid) -
     code = gait_code(gait)
     p = params.to_array()
     start = np.full(2, np.nan) if guess is None else _check_guess(guess)
-    out = _Outputs(dt_out, T_MAX, NCOL_FULL)
+    run = _Buffers(dt_out, T_MAX, NCOL_FULL)
     solution = solve_periodic(
-        p,
-        code,
-        speed,
-        rtol,
-        rtol * ATOL_PER_RTOL,
-        T_MAX,
+        problem(p, code, speed),
+        tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
         RESIDUAL_TOL,
         start,
-        *grid,
+        start_grid(*grid),
         max_starts,
-        Outputs(dt_out, *out.arrays()),
+        run.samples,
+        run.out,
     )
     u = solution.u
     converged, failure = solution.converged, solution.failure
@@ -248,14 +226,13 @@ def _solve_passive(params, speed, gait, rtol, guess, dt_out, max_starts, grid) -
             int(solution.iterations),
             kind=gait,
         )
-    half = out.half_cycle(
+    half = run.half_cycle(
         params,
         p,
         (u[lay.U_L], u[lay.U_THETA_DOT], 0.0),
         gait,
         solution.final_outcome,
         solution.final_phase,
-        dt_out,
     )
     return Gait(
         params,

@@ -35,8 +35,17 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..core.hybrid import N_EVENT_TIMES, half_cycle
+from ..core.hybrid import half_cycle
 from ..core.outcomes import Outcome
+from ..core.records import (
+    N_EVENT_TIMES,
+    HalfCycleOutputs,
+    Samples,
+    columns,
+    half_cycle_outputs,
+    samples_at,
+    tolerances,
+)
 from ..core.samples import force_sensitivities
 from ..core.shooting import ATOL_PER_RTOL, residual_jacobian
 from ..generated import layout as lay
@@ -142,20 +151,16 @@ def _gait_derivatives(gait, summary, phi_final, step_grad, time_grad, n_state, n
 
 
 class _Samples(NamedTuple):
-    """A half cycle re-run with sensitivities, sampled at stance-clock times: the samples in
-    time order (t s, augmented state rows, phase), ``order`` and ``on_limb2`` as
-    :func:`_limb_times` gives them, and the run's summary, final-state sensitivities (N_SS,
-    ncol), step-length gradient (ncol,) and event-time gradients (N_EVENT_TIMES, ncol)."""
+    """A half cycle re-run with sensitivities, sampled at stance-clock times: the
+    :data:`records.Samples` in time order (augmented state rows), ``order`` and ``on_limb2``
+    as :func:`_limb_times` gives them, and the run's :data:`records.HalfCycleOutputs`
+    (summary, final-state sensitivities (N_SS, ncol), step-length gradient (ncol,) and
+    event-time gradients (N_EVENT_TIMES, ncol))."""
 
-    t: np.ndarray
-    y: np.ndarray
-    phase: np.ndarray
+    samples: Samples
     order: np.ndarray
     on_limb2: np.ndarray
-    summary: np.ndarray
-    phi_final: np.ndarray
-    step_grad: np.ndarray
-    time_grad: np.ndarray
+    out: HalfCycleOutputs
 
 
 def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
@@ -171,15 +176,19 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
     du = np.zeros((n_z, npar))
     if npar:
         du = _gait_derivatives(
-            gait, run.summary, run.phi_final, run.step_grad, run.time_grad, n_state, n_z
+            gait,
+            run.out.summary,
+            run.out.phi_final,
+            run.out.step_grad,
+            run.out.time_grad,
+            n_state,
+            n_z,
         )
     # the solved actuator is a parameter column of the run: its forces' derivative at fixed
     # initial rates, chained through d actuator / dp below
     chained = np.zeros((n_state, pcols.size))
     chained[:, solved.size :] = du[:n_state]
-    forces, rates, d_forces = force_sensitivities(
-        run.t, run.y, run.phase, count, p, ncol, pcols, chained
-    )
+    forces, rates, d_forces = force_sensitivities(run.samples, p, columns(ncol, pcols), chained)
     if solved.size:
         d_forces = d_forces[:, :, 1:] + d_forces[:, :, :1] * du[n_state]
     back = np.empty_like(run.order)
@@ -200,7 +209,7 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
     def total(grad):
         return grad[n_z:] + grad[:n_z] @ du
 
-    d_td, d_lo, d_end = (total(run.time_grad[k]) for k in range(N_EVENT_TIMES))
+    d_td, d_lo, d_end = (total(run.out.time_grad[k]) for k in range(N_EVENT_TIMES))
     # the half-cycle time of a fixed stance-clock time moves with t_td (and, on limb 1, -T)
     d_time = np.where(run.on_limb2[:, None], d_td, d_td - d_end)
     d_fixed = np.stack(
@@ -213,9 +222,9 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
         d_fixed,
         du,
         (d_td, d_lo, d_end),
-        float(run.summary[lay.SUM_T_FINAL]),
-        float(run.summary[lay.SUM_STEP_LENGTH]),
-        total(run.step_grad),
+        float(run.out.summary[lay.SUM_T_FINAL]),
+        float(run.out.summary[lay.SUM_STEP_LENGTH]),
+        total(run.out.step_grad),
     )
 
 
@@ -229,50 +238,32 @@ def _sampled(
     x0[lay.SS_L_DOT] = gait.initial_L_dot
     count = tau.size
     width = lay.N_DS * (1 + ncol)  # the widest augmented state: rows carry the sensitivities
-    rec_t, rec_y = np.empty(count), np.empty((count, width))
-    rec_phase, rec_count = np.empty(count, dtype=np.int64), np.zeros(1, dtype=np.int64)
-    summary, x_final = np.empty(lay.N_SUMMARY), np.empty(lay.N_SS)
-    phi_final, step_grad = np.empty((lay.N_SS, ncol)), np.empty(ncol)
-    time_grad = np.empty((N_EVENT_TIMES, ncol))
+    out = half_cycle_outputs(ncol)
     # the seam between limb 2's end and limb 1's start is placed at the gait's event times;
     # this run's own differ by ~rtol, and a point within that of the end would fall after the
     # end and never be sampled: then the run is repeated with the seam at its own times
     seam = (gait.half.touchdown_time, gait.half.half_period)
     for _ in range(2):
         times, order, on_limb2 = _limb_times(*seam, tau)
-        rec_count[0] = 0
+        samples = samples_at(times, width)
         outcome, _ = half_cycle(
             x0,
             p,
             gait_code(gait.kind),
-            rtol,
-            rtol * ATOL_PER_RTOL,
-            T_MAX,
-            ncol,
-            pcols,
-            0.0,
-            times,
-            rec_t,
-            rec_y,
-            rec_phase,
-            rec_count,
-            summary,
-            x_final,
-            phi_final,
-            step_grad,
-            time_grad,
+            tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
+            columns(ncol, pcols),
+            samples,
+            out,
         )
-        if outcome != lay.OUT_OK or rec_count[0] == count:
+        if outcome != lay.OUT_OK or samples.count[0] == count:
             break
-        seam = (float(summary[lay.SUM_T_TOUCHDOWN]), float(summary[lay.SUM_T_FINAL]))
-    if outcome != lay.OUT_OK or rec_count[0] != count:
+        seam = (float(out.summary[lay.SUM_T_TOUCHDOWN]), float(out.summary[lay.SUM_T_FINAL]))
+    if outcome != lay.OUT_OK or samples.count[0] != count:
         raise ValueError(
             f"the gait's half cycle could not be re-run: {Outcome(outcome).name}, "
-            f"{rec_count[0]} of {count} samples"
+            f"{samples.count[0]} of {count} samples"
         )
-    return _Samples(
-        rec_t, rec_y, rec_phase, order, on_limb2, summary, phi_final, step_grad, time_grad
-    )
+    return _Samples(samples, order, on_limb2, out)
 
 
 def _crossings(gait: Gait, threshold: float, rtol: float) -> list[float | None]:

@@ -208,6 +208,10 @@ class Grid:
         values = dict(zip(self.axes, point))
         return values.pop("speed"), self.params(**values)
 
+    def values(self, axis: str) -> tuple[float, ...]:
+        """The values of the axis named ``axis`` (one of ``axes``)."""
+        return self.axes_values[self.axes.index(axis)]
+
     def point(self, index: int) -> tuple[float, ...]:
         """The axis values of grid point ``index``, in ``axes`` order."""
         multi = np.unravel_index(index, self.shape)
