@@ -25,10 +25,11 @@ CFLAGS = ("-O3", "-march=native", "-ffp-contract=off", "-fPIC", "-shared", "-std
 
 
 def _rhs_lines() -> list[str]:
-    terms = kernel_terms(all_kernels()["ss_rhs"])
+    kernels = all_kernels()
+    terms = kernel_terms(kernels["ss_rhs"])
     lines = [f"const double {name} = {array}[{index}];" for name, array, index in terms.inputs]
-    if terms.uses_L0:
-        lines.append("const double L0 = H - R;")
+    if terms.uses_L0:  # the generated slack_length kernel's expression, in C
+        lines.append(f"const double L0 = {sp.ccode(kernels['slack_length'].in_parameters())};")
     lines += [f"const double {name} = {sp.ccode(e)};" for name, e in terms.atoms]
     lines += [f"const double {name} = {sp.ccode(e)};" for name, e in terms.intermediates]
     lines += [f"out[{i}] = {sp.ccode(e)};" for i, e in enumerate(terms.outputs)]

@@ -22,8 +22,8 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import layout
 from .kernels import Kernel, modules
-from .symbols import L0, H, R, Theta, omega
-from .variants import VARIANTS, Theta_td
+from .symbols import L0, slack_length_definition
+from .variants import VARIANTS, Theta_td, swing_angle
 
 ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
@@ -98,8 +98,8 @@ def kernel_terms(kernel: Kernel) -> KernelTerms:
             rows.append(f"{index}: {quantity.name} ({quantity.unit})")
             needed = (
                 symbol in used
-                or (symbol in (H, R) and L0 in used)
-                or (symbol in (Theta, omega) and Theta_td in used)
+                or (symbol in slack_length_definition().free_symbols and L0 in used)
+                or (symbol in swing_angle().free_symbols and Theta_td in used)
             )
             if needed:
                 inputs.append((symbol.name, argument.name, index))
@@ -140,9 +140,11 @@ def _render_kernel(kernel: Kernel, printer: KernelPrinter) -> RenderedKernel:
     )
     input_lines = list(inputs)
     if any(t.uses_L0 for _, t, _, _ in parts):
-        input_lines.append("L0 = H - R  # spring slack length (m)")
+        slack = printer.doprint(slack_length_definition())
+        input_lines.append(f"L0 = {slack}  # spring slack length (m)")
     if any(t.uses_swing_angle for _, t, _, _ in parts):
-        input_lines.append("Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)")
+        angle = printer.doprint(swing_angle())
+        input_lines.append(f"Theta_td = {angle}  # swing-limb angle at time t (rad)")
     atoms = {name: atom for _, t, _, _ in parts for name, atom in t.atoms}
     intermediate_lines = [f"{name} = {printer.doprint(a)}" for name, a in atoms.items()]
     output_lines = []

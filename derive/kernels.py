@@ -26,12 +26,24 @@ from .kinematics import (
     kinetic_energy,
     mass_position,
     mass_velocity,
+    roller_centre,
     spring_energy,
     total_energy,
 )
 from .lagrange import double_support_accelerations, single_support_accelerations
 from .reactions import ground_reaction
-from .symbols import L0, LEADING, PARAMS, STANCE, TRAILING, H, R, Theta, push_off, t
+from .symbols import (
+    L0,
+    LEADING,
+    PARAMS,
+    STANCE,
+    TRAILING,
+    R,
+    Theta,
+    push_off,
+    slack_length_definition,
+    t,
+)
 from .variants import Theta_td, time_derivative
 
 
@@ -78,7 +90,7 @@ class Kernel:
     def in_parameters(self):
         """The output with L0 = H - R and Theta_td = Theta - omega t: a function of the
         arguments alone."""
-        return variants.in_parameters(self.output).subs(L0, H - R)
+        return variants.in_parameters(self.output).subs(L0, slack_length_definition())
 
 
 SS_STATE = Argument(
@@ -98,6 +110,18 @@ REST_OFFSET = Argument(
             "rest_offset", "m", 0.0, "the limb's rest length less L0 (push-off in double support)"
         ),
     ),
+    scalar=True,
+)
+TOUCHDOWN_TIME = Argument(
+    "t",
+    (t,),
+    (layout.Quantity("t", "s", 0.0, "touchdown time, from the upright start of the half cycle"),),
+    scalar=True,
+)
+LIFTOFF_ANGLE = Argument(
+    "theta",
+    (STANCE.theta,),
+    (layout.Quantity("theta", "rad", 0.0, "the stance limb's angle at its lift-off"),),
     scalar=True,
 )
 PARAMETERS = Argument("p", PARAMS, layout.PARAMETERS)
@@ -132,7 +156,11 @@ def parameter_jacobian(expr) -> sp.Matrix:
     with L0 = H - R and Theta_td = Theta - omega t substituted first, so that d/dR moves L0 and
     d/dTheta, d/domega move the swing angle."""
     matrix = expr if isinstance(expr, sp.MatrixBase) else sp.Matrix([expr])
-    return variants.in_parameters(matrix).subs(L0, H - R).jacobian(sp.Matrix(SENSITIVITY_SYMBOLS))
+    return (
+        variants.in_parameters(matrix)
+        .subs(L0, slack_length_definition())
+        .jacobian(sp.Matrix(SENSITIVITY_SYMBOLS))
+    )
 
 
 @dataclass(frozen=True)
@@ -320,6 +348,22 @@ def touchdown_step_length() -> sp.Expr:
     return mass_position(STANCE)[0] + R * Theta_td + L0 * sp.sin(Theta_td)
 
 
+def touchdown_angle() -> sp.Expr:
+    """The landing limb's angle from the vertical at a touchdown at time t (rad): the touchdown
+    reset puts it at -Theta_td."""
+    return -touchdown_reset()[len(SS_STATE.symbols)]
+
+
+def cop_excursion() -> sp.Expr:
+    """Distance one stance's contact point rolls (m): its COP at lift-off, the limb at theta,
+    less its COP at touchdown, the limb at the touchdown reset's angle -Theta_td; the roller's
+    ground origin c cancels: R (theta + Theta_td)."""
+    c = sp.Symbol("c", real=True)
+    liftoff = centre_of_pressure(STANCE, c)
+    landing = liftoff.subs(STANCE.theta, -touchdown_angle())
+    return sp.factor_terms(liftoff - landing)
+
+
 def liftoff_reset() -> sp.Matrix:
     """Double-support state at trailing lift-off -> single-support state of limb 2."""
     l2_dot, theta2_dot = leading_rates()
@@ -346,6 +390,15 @@ def start_margins() -> sp.Matrix:
     the ground, L cos(theta) > L0 cos(Theta)."""
     th, L = STANCE.theta, STANCE.L
     return _column(L, L0 - L, L * sp.cos(th) - L0 * sp.cos(Theta))
+
+
+def start_min_length() -> sp.Expr:
+    """The shortest spring length L of a valid upright start (m): where the swing_clearance
+    margin of :func:`start_margins` is zero at theta = 0, the swing roller on the ground."""
+    names = [q.name for q in layout.START_MARGINS]
+    clearance = start_margins()[names.index("swing_clearance")].subs(STANCE.theta, 0)
+    (length,) = sp.solve(clearance, STANCE.L)
+    return length
 
 
 def swing_limb_state() -> sp.Matrix:
@@ -381,6 +434,14 @@ _SS_T = (SS_STATE, PARAMETERS, TIME)
 _DS = (DS_STATE, PARAMETERS)
 _FL = (FL_STATE, PARAMETERS)
 _FL_T = (FL_STATE, PARAMETERS, TIME)
+
+
+def roller_centre_offset() -> sp.Matrix:
+    """A limb's roller centre less the mass position (m): the centre of a limb in contact
+    (:func:`~derive.kinematics.roller_centre`) less the mass through it, -L (sin theta,
+    cos theta).  The limb is a rigid link from mass to centre, so it holds off the ground too
+    (the swing limb)."""
+    return roller_centre(STANCE) - mass_position(STANCE)
 
 
 def _push_off_column(column: sp.Matrix) -> sp.Matrix:
@@ -503,6 +564,15 @@ DECLARED = {
                 start_margins,
                 "out: shape (3,): " + _quantities_doc(layout.START_MARGINS),
             ),
+            Declaration(
+                "ss_start_min_length",
+                "Shortest spring length of a valid upright start, the swing roller on the "
+                "ground.",
+                f"{_HALF_CYCLE_START} (swing_clearance = 0 at theta = 0)",
+                (PARAMETERS,),
+                start_min_length,
+                "returns: L0 cos(Theta) (m)",
+            ),
             *_phase_actuation(
                 "ss",
                 "single support",
@@ -620,7 +690,8 @@ DECLARED = {
         ),
     ),
     "transitions": (
-        "Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.",
+        "Reset maps at touchdown, lift-off and take-off, their Jacobians, the step length, "
+        "the touchdown angle and the COP excursion.",
         (
             Declaration(
                 "touchdown_reset",
@@ -643,6 +714,23 @@ DECLARED = {
                 state="touchdown_step_length_gradient",
                 parameters="touchdown_step_length_parameter_gradient",
                 time="touchdown_step_length_time_derivative",
+            ),
+            Declaration(
+                "touchdown_angle",
+                "The landing limb's angle from the vertical at a touchdown at time t.",
+                "Fig. 2, touchdown (theta2 = -(Theta - omega t))",
+                (PARAMETERS, TOUCHDOWN_TIME),
+                touchdown_angle,
+                "returns: Theta - omega t (rad)",
+            ),
+            Declaration(
+                "cop_excursion",
+                "COP excursion of one stance: the distance its contact point rolls from a "
+                "touchdown at time t to its lift-off at angle theta.",
+                "docs/conventions.md geometry and gait measures (x_cop = c + R theta)",
+                (PARAMETERS, LIFTOFF_ANGLE, TOUCHDOWN_TIME),
+                cop_excursion,
+                "returns: R (theta + Theta - omega t) (m)",
             ),
             Declaration(
                 "liftoff_reset",
@@ -698,7 +786,8 @@ DECLARED = {
         ),
     ),
     "limb": (
-        "Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.",
+        "Per-limb outputs: mass position and velocity, ground reaction, centre of pressure, "
+        "roller centre.",
         (
             Declaration(
                 "limb_outputs",
@@ -732,6 +821,14 @@ DECLARED = {
                 limb_trailing_offset_parameter_jacobian,
                 "out: shape (7, 7), column = layout SENS_*, added to",
                 accumulate=True,
+            ),
+            Declaration(
+                "limb_roller_centre",
+                "A limb's roller centre less the mass position, on the ground or off it.",
+                "A.2 (mass = roller centre + L (sin theta, cos theta), docs/conventions.md)",
+                (SS_STATE,),
+                roller_centre_offset,
+                "out: shape (2,): x, y of the roller centre less the mass's (m)",
             ),
             Declaration(
                 "swing_limb_state",

@@ -15,16 +15,21 @@ import sympy as sp
 from .symbols import L0, LEADING, TRAILING, K, Limb, M, R, g, t
 
 
-def mass_position(limb: Limb, c=0) -> sp.Matrix:
-    """Mass position (x, y) in m through ``limb``, roller origin at ground x = ``c``."""
-    return sp.Matrix(
-        [c + R * limb.theta + limb.L * sp.sin(limb.theta), R + limb.L * sp.cos(limb.theta)]
-    )
-
-
 def centre_of_pressure(limb: Limb, c=0) -> sp.Expr:
-    """Ground x of the limb's contact point, in m."""
+    """Ground x of the limb's contact point, in m: it has rolled R theta from ``c``."""
     return c + R * limb.theta
+
+
+def roller_centre(limb: Limb, c=0) -> sp.Matrix:
+    """Centre (x, y) in m of the roller of a limb in contact: R above its contact point, along
+    the ground's normal."""
+    return sp.Matrix([centre_of_pressure(limb, c), R])
+
+
+def mass_position(limb: Limb, c=0) -> sp.Matrix:
+    """Mass position (x, y) in m through ``limb``, roller origin at ground x = ``c``: the
+    roller centre plus L along the limb, L e_L."""
+    return roller_centre(limb, c) + limb.L * limb_frame(limb)[1]
 
 
 def mass_velocity(limb: Limb) -> sp.Matrix:

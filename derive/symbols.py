@@ -29,8 +29,14 @@ PARAMS: tuple[sp.Symbol, ...] = tuple(
 )
 M, g, H, R, K, Theta, omega, damping, hip_torque, push_off = PARAMS
 
-#: Spring slack length; L0 = H - R (docs/conventions.md).  Kept as its own symbol, as in the paper.
+#: Spring slack length, :func:`slack_length_definition`.  Kept as its own symbol, as in the paper.
 L0 = sp.Symbol("L0", positive=True)
+
+
+def slack_length_definition() -> sp.Expr:
+    """Definition of L0 (m): H - R, the upright unstretched height less the roller radius
+    (docs/conventions.md).  The generated kernels compute it once from p in these terms."""
+    return H - R
 
 
 @dataclass(frozen=True)

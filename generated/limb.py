@@ -1,7 +1,7 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 4bbbeba416937022
-"""Per-limb outputs: mass position and velocity, ground reaction, centre of pressure.
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 bf6dd418da4bf421
+"""Per-limb outputs: mass position and velocity, ground reaction, centre of pressure, roller centre.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
 constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
@@ -368,6 +368,27 @@ def limb_trailing_offset_parameter_jacobian(x, p, rest_offset, out):
     # outputs
     out[4, 6] += w0*(K*w1 - w1*w2)
     out[5, 6] += w0*(K - w2)*(L*cos_theta + R)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def limb_roller_centre(x, out):
+    """A limb's roller centre less the mass position, on the ground or off it.
+
+    Implements: A.2 (mass = roller centre + L (sin theta, cos theta), docs/conventions.md).
+    Derived by: derive.kernels.roller_centre_offset (docs/equations.md).
+    x: 0: theta (rad), 1: L (m), 2: theta_dot (rad/s), 3: L_dot (m/s)
+    out: shape (2,): x, y of the roller centre less the mass's (m)
+    Total ops: 6
+    """
+    # inputs
+    theta = x[0]
+    L = x[1]
+    # intermediate terms
+    sin_theta = sin(theta)
+    cos_theta = cos(theta)
+    # outputs
+    out[0] = -L*sin_theta
+    out[1] = -L*cos_theta
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

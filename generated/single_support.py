@@ -1,6 +1,6 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 131404c5aa6a61c3
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 6bb75058a9b4ddb6
 """Single support: one stance limb, the swing spring slack (L2 = L0).
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
@@ -490,6 +490,27 @@ def ss_start_margins(x, p, out):
     out[0] = L
     out[1] = -L + L0
     out[2] = L*cos_theta - L0*cos_Theta
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_start_min_length(p):
+    """Shortest spring length of a valid upright start, the swing roller on the ground.
+
+    Implements: docs/conventions.md, half cycle step 1 (swing_clearance = 0 at theta = 0).
+    Derived by: derive.kernels.start_min_length (docs/equations.md).
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    returns: L0 cos(Theta) (m)
+    Total ops: 2
+    """
+    # inputs
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    L0 = H - R  # spring slack length (m)
+    # intermediate terms
+    cos_Theta = cos(Theta)
+    # outputs
+    return L0*cos_Theta
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

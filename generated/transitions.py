@@ -1,7 +1,7 @@
 # Generated from templates/kernels.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 d86938d880540efa
-"""Reset maps at touchdown, lift-off and take-off, their Jacobians, and the step length.
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 5ed36b2909fa7dab
+"""Reset maps at touchdown, lift-off and take-off, their Jacobians, the step length, the touchdown angle and the COP excursion.
 
 Each kernel reads flat float64 arrays (state ``x``, parameters ``p``, unknowns ``u``; index
 constants in ``layout``; symbols and signs in docs/conventions.md) and either writes its
@@ -278,6 +278,46 @@ def touchdown_step_length_time_derivative(x, p, t):
     cos_Theta_td = cos(Theta_td)
     # outputs
     return -omega*(L0*cos_Theta_td + R)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def touchdown_angle(p, t):
+    """The landing limb's angle from the vertical at a touchdown at time t.
+
+    Implements: Fig. 2, touchdown (theta2 = -(Theta - omega t)).
+    Derived by: derive.kernels.touchdown_angle (docs/equations.md).
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    t: touchdown time, from the upright start of the half cycle (s)
+    returns: Theta - omega t (rad)
+    Total ops: 0
+    """
+    # inputs
+    Theta = p[5]
+    omega = p[6]
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # outputs
+    return Theta_td
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def cop_excursion(p, theta, t):
+    """COP excursion of one stance: the distance its contact point rolls from a touchdown at time t to its lift-off at angle theta.
+
+    Implements: docs/conventions.md geometry and gait measures (x_cop = c + R theta).
+    Derived by: derive.kernels.cop_excursion (docs/equations.md).
+    p: 0: M (kg), 1: g (m/s^2), 2: H (m), 3: R (m), 4: K (N/m), 5: Theta (rad), 6: omega (rad/s), 7: damping (N s/m^2), 8: hip_torque (N m), 9: push_off (m)
+    theta: the stance limb's angle at its lift-off (rad)
+    t: touchdown time, from the upright start of the half cycle (s)
+    returns: R (theta + Theta - omega t) (m)
+    Total ops: 2
+    """
+    # inputs
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    Theta_td = Theta - omega*t  # swing-limb angle at time t (rad)
+    # outputs
+    return R*(Theta_td + theta)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)

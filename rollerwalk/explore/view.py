@@ -156,16 +156,12 @@ def gait_view(values: dict, gait: str = "walk") -> GaitView:
 
 def _stick_frames(gait) -> dict:
     """Stick-figure frames of one stride (two half cycles, the second mirrored: limbs swapped,
-    shifted one step): per frame the mass (x, y) and each limb's roller centre (x, y), m.  A
-    roller centre is the mass position less L (sin theta, cos theta) of its limb."""
-    data = gait.half.trajectory.data
-    frame = gait.half.trajectory.to_dataframe()
-    rows = np.linspace(0, len(data) - 1, FRAMES_PER_HALF).round().astype(int)
-    x, y = frame["x"].to_numpy()[rows], frame["y"].to_numpy()[rows]
-    centres = []
-    for limb in ("1", "2"):
-        theta, L = frame[f"theta{limb}"].to_numpy()[rows], frame[f"L{limb}"].to_numpy()[rows]
-        centres.append((x - L * np.sin(theta), y - L * np.cos(theta)))
+    shifted one step): per frame the mass (x, y) and each limb's roller centre (x, y), m
+    (Trajectory.roller_centres)."""
+    trajectory = gait.half.trajectory
+    rows = np.linspace(0, len(trajectory.data) - 1, FRAMES_PER_HALF).round().astype(int)
+    x, y = trajectory["x"][rows], trajectory["y"][rows]
+    centres = [trajectory.roller_centres(limb, rows).T for limb in (1, 2)]
     step = gait.step_length
     return dict(
         x=np.concatenate([x, x + step]),

@@ -13,6 +13,8 @@ import numpy as np
 
 from ..generated import layout as lay
 from ..generated.single_support import ss_energy
+from ..generated.transitions import cop_excursion as _cop_excursion
+from ..generated.transitions import touchdown_angle
 from ..model.parameters import ModelParameters
 
 
@@ -49,13 +51,15 @@ def duty_factor(half) -> float:
 
 
 def touchdown_angle_rad(params: ModelParameters, half) -> float:
-    """The swing limb's angle from the vertical at touchdown, Theta - omega t_td (rad)."""
-    return math.radians(params.angle) - params.retraction * half.touchdown_time
+    """The swing limb's angle from the vertical at touchdown, Theta - omega t_td (rad; the
+    generated touchdown_angle)."""
+    return touchdown_angle(params.to_array(), half.touchdown_time)
 
 
 def cop_excursion(params: ModelParameters, half) -> float:
-    """Distance the contact point rolls in one stance, R (theta_liftoff + Theta_td), m."""
-    return params.radius * (half.theta1_liftoff + touchdown_angle_rad(params, half))
+    """Distance the contact point rolls in one stance, R (theta_liftoff + Theta_td), m (the
+    generated cop_excursion)."""
+    return _cop_excursion(params.to_array(), half.theta1_liftoff, half.touchdown_time)
 
 
 def peak_compression(params: ModelParameters, trajectory) -> float:
