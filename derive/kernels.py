@@ -566,8 +566,7 @@ DECLARED = {
             ),
             Declaration(
                 "ss_start_min_length",
-                "Shortest spring length of a valid upright start, the swing roller on the "
-                "ground.",
+                "Shortest spring length of a valid upright start, the swing roller on the ground.",
                 f"{_HALF_CYCLE_START} (swing_clearance = 0 at theta = 0)",
                 (PARAMETERS,),
                 start_min_length,
