@@ -47,6 +47,7 @@ from numba import njit
 
 from ..generated import layout as lay
 from ..generated.limb import slack_length
+from ..generated.single_support import ss_start_min_length
 from ..generated.transitions import upright_start
 from .hybrid import half_cycle
 from .records import N_EVENT_TIMES, Columns, HalfCycleOutputs, Samples, Tolerances
@@ -334,7 +335,7 @@ def default_guesses(problem, t_max, grid, work):
     ranking = Tolerances(RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max)
     L0 = slack_length(p)
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
-    lowest = L0 * np.cos(p[lay.P_THETA])
+    lowest = ss_start_min_length(p)
     lengths = np.concatenate((L0 - compression * static, lowest + interval * (L0 - lowest)))
     n = lengths.size * rates.size
     guesses = np.empty((n, lay.N_UNKNOWNS))
