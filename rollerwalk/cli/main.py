@@ -16,6 +16,7 @@ from .process import EXIT_USAGE, run_command
 COMMANDS = {
     "shoot": ("shoot", "solve one periodic gait and print its measures and stability"),
     "sweep": ("sweep", "map limit cycles over a grid of parameters (parallel, resumable)"),
+    "atlas": ("atlas", "an atlas: a grid's gaits as Parquet (K, Theta) planes (resumable)"),
     "continue": ("branch", "follow a gait family in one parameter, with its folds and flips"),
     "boundary": (
         "boundary",

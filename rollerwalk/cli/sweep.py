@@ -43,11 +43,8 @@ def parse_axis(text: str) -> tuple[float, ...]:
         ) from None
 
 
-def build_parser(prog: str = "python -m rollerwalk.sweep"):
-    defaults = ModelParameters()
-    parser = Parser(
-        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
+def add_axes(parser) -> None:
+    """The grid's axes R, K, Theta, omega, v: what ``sweep`` and ``atlas`` both take."""
     add = parser.add_argument
     add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
     add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
@@ -59,6 +56,53 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
         help="swing-leg retraction rate omega (rad/s, >= 0)",
     )
     add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
+
+
+def add_model_and_work(parser) -> None:
+    """The model's other parameters, the gait kind and tolerance, and where the work runs."""
+    defaults = ModelParameters()
+    add = parser.add_argument
+    add("--mass", type=float, default=defaults.mass)
+    add("--height", type=float, default=defaults.height)
+    add("--gravity", type=float, default=defaults.gravity)
+    add(
+        "--gait",
+        choices=("walk", "run", "any"),
+        default="walk",
+        help="gait kind to map: walk (the paper's), run (flight), any (either, per point)",
+    )
+    add("--rtol", type=float, default=1e-10)
+    add("--workers", type=int, default=None, help="processes (default: all cores)")
+    add("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
+    add("--no-progress", action="store_true", help="no progress bar")
+
+
+def grid_of(args, **variant) -> Grid:
+    """The Grid of parsed ``args`` (of :func:`add_axes` and :func:`add_model_and_work`), with
+    the damped, actuated leg's ``variant`` options; the workers checked too."""
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError("--workers must be >= 1")
+    return Grid(
+        args.radius,
+        args.stiffness,
+        args.angle,
+        args.speed,
+        retraction=args.retraction,
+        mass=args.mass,
+        height=args.height,
+        gravity=args.gravity,
+        rtol=args.rtol,
+        gait=args.gait,
+        **variant,
+    )
+
+
+def build_parser(prog: str = "python -m rollerwalk.sweep"):
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    add_axes(parser)
+    add = parser.add_argument
     add(
         "--damping",
         type=parse_axis,
@@ -72,20 +116,8 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
         choices=("hip-torque", "push-off"),
         help="the actuator solved for the speed at every point (the damped, actuated leg)",
     )
-    add("--mass", type=float, default=defaults.mass)
-    add("--height", type=float, default=defaults.height)
-    add("--gravity", type=float, default=defaults.gravity)
-    add(
-        "--gait",
-        choices=("walk", "run", "any"),
-        default="walk",
-        help="gait kind to map: walk (the paper's), run (flight), any (either, per point)",
-    )
-    add("--rtol", type=float, default=1e-10)
+    add_model_and_work(parser)
     add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
-    add("--workers", type=int, default=None, help="processes (default: all cores)")
-    add("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
-    add("--no-progress", action="store_true", help="no progress bar")
     return parser
 
 
@@ -93,24 +125,13 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
     try:
-        grid = Grid(
-            args.radius,
-            args.stiffness,
-            args.angle,
-            args.speed,
-            retraction=args.retraction,
+        grid = grid_of(
+            args,
             damping=args.damping,
             hip_torque=args.hip_torque,
             push_off=args.push_off,
             solve_for=args.solve_for,
-            mass=args.mass,
-            height=args.height,
-            gravity=args.gravity,
-            rtol=args.rtol,
-            gait=args.gait,
         )
-        if args.workers is not None and args.workers < 1:
-            raise ParameterError("--workers must be >= 1")
         run(
             grid,
             writable_output(args.out, (".csv", ".parquet"), "--out"),

@@ -78,6 +78,17 @@ def _field(table, grid, column):
     return values.reshape(len(grid.axes_values[2]), len(grid.axes_values[1]))  # (angle, K)
 
 
+def stability_mesh(fig, ax, K, angle, largest) -> None:
+    """log10 of the largest non-trivial |multiplier| (shape (angle, K); NaN: no limit cycle)
+    over K (kN/m) and Theta (deg), blue below 0 (stable), with the |multiplier| = 1 line."""
+    mesh = ax.pcolormesh(
+        K, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
+    )
+    fig.colorbar(mesh, ax=ax, label="log10 largest |Floquet multiplier| (non-trivial)")
+    if np.isfinite(largest).any() and np.nanmin(largest) < 1 < np.nanmax(largest):
+        ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
+
+
 def map_figures(study: dict, out: Path) -> None:
     """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane."""
     grid, table = study["grid"], study["table"]
@@ -106,12 +117,7 @@ def map_figures(study: dict, out: Path) -> None:
 
     largest = _field(table, grid, "max_nontrivial_multiplier")
     fig, ax = plt.subplots(figsize=(7.5, 5.5), constrained_layout=True)
-    mesh = ax.pcolormesh(
-        K, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
-    )
-    fig.colorbar(mesh, ax=ax, label="log10 largest |Floquet multiplier| (non-trivial)")
-    if np.nanmin(largest) < 1 < np.nanmax(largest):
-        ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
+    stability_mesh(fig, ax, K, angle, largest)
     for row in TABLE1:
         if row.speed == SPEED:
             ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label="Table 1 (1.35 m/s)")

@@ -55,12 +55,12 @@ def _shown(value):
     return f"{len(value)} values" if isinstance(value, list) and len(value) > 3 else value
 
 
-def _differences(old: dict, new: dict, prefix="") -> list[str]:
+def record_differences(old: dict, new: dict, prefix="") -> list[str]:
     out = []
     for key in sorted(set(old) | set(new)):
         a, b = old.get(key), new.get(key)
         if isinstance(a, dict) and isinstance(b, dict):
-            out += _differences(a, b, f"{prefix}{key}.")
+            out += record_differences(a, b, f"{prefix}{key}.")
         elif a != b:
             out.append(f"{prefix}{key} {_shown(a)} -> {_shown(b)}")
     return out
@@ -141,7 +141,7 @@ class OutputTable:
             self._refuse(f"has no readable record ({meta.name} is not a JSON object)")
         if old.get("format") != self.record["format"]:
             self._refuse(f"holds a {old.get('format')!r} table, not a {self.record['format']!r}")
-        differences = _differences(old, self.record)
+        differences = record_differences(old, self.record)
         if differences:
             self._refuse(
                 f"holds a {self.what} made with other options ({'; '.join(differences[:3])})",

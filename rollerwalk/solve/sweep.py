@@ -15,8 +15,8 @@ CSV converted (pyarrow, the ``parquet`` extra) and carries the same record.
 
 from __future__ import annotations
 
+import contextlib
 import csv
-import functools
 import io
 import itertools
 import json
@@ -328,14 +328,22 @@ def solve_line_csv(grid: Grid, task) -> Iterator[tuple[int, str]]:
         yield count, text.getvalue()
 
 
-def _solve_line_remote(args):
-    """On a Dask worker: the whole of a task's line as one (count, text)."""
-    grid, task = args
-    chunks = list(solve_line_csv(grid, task))
-    return sum(count for count, _ in chunks), "".join(text for _, text in chunks)
+def _solve_item(item) -> Iterator[tuple[object, int, str]]:
+    """(tag, row count, CSV text) for each chunk of ``item`` = (tag, grid, task): the work of
+    :func:`drive`, whose ``tag`` says where its rows go (a sweep has one table, an atlas one
+    per plane)."""
+    tag, grid, task = item
+    for count, text in solve_line_csv(grid, task):
+        yield tag, count, text
 
 
-def _tasks(grid: Grid, out: Path, done: set[int]) -> list[tuple[list[int], tuple]]:
+def _solve_item_remote(item) -> tuple[object, int, str]:
+    """On a Dask worker: the whole of an item's line as one (tag, count, text)."""
+    chunks = list(_solve_item(item))
+    return item[0], sum(c[1] for c in chunks), "".join(c[2] for c in chunks)
+
+
+def line_tasks(grid: Grid, out: Path, done: set[int]) -> list[tuple[list[int], tuple]]:
     """The runs of unsolved points of every line, each with what its line carries into it
     from the row before it in ``out`` (so a resumed line continues as an uninterrupted one
     would, to the bit)."""
@@ -407,54 +415,90 @@ def run(
     (:class:`SweepInterrupted`).
     """
     out = Path(out)
+    check_workers(workers)
+    parquet = out.suffix.lower() == ".parquet"
+    if parquet and parquet_is_done(out, grid):
+        return out
+    table = out.with_suffix(".partial.csv") if parquet else out
+    with cluster(scheduler) as client, SweepFile(table, grid, grid.columns) as target:
+        tasks = line_tasks(grid, table, target.done)
+        drive(
+            [(None, grid, task) for task in tasks],
+            lambda _tag, _count, text: target.write(text),
+            workers=workers,
+            client=client,
+            total=grid.size,
+            written=len(target.done),
+            progress=progress,
+            out=table,
+        )
+        if parquet:  # still under the lock: no other sweep writes the table meanwhile
+            write_parquet(table, out, grid)
+    return out
+
+
+def check_workers(workers) -> None:
+    """``workers`` is None (all cores) or an integer >= 1; a ParameterError otherwise."""
     if workers is not None and (
         isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1
     ):
         raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
-    parquet = out.suffix.lower() == ".parquet"
-    if parquet and _parquet_is_done(out, grid):
-        return out
-    table = out.with_suffix(".partial.csv") if parquet else out
+
+
+@contextlib.contextmanager
+def cluster(scheduler: str | None):
+    """The Dask client of ``scheduler`` (checked before anything is written), closed after;
+    None without a scheduler (forked processes)."""
     client = _connect(scheduler) if scheduler is not None else None
     try:
-        with SweepFile(table, grid, grid.columns) as target:
-            tasks = _tasks(grid, table, target.done)
-            written = len(target.done)
-            bar = _progress(grid.size, written, progress)
-            try:
-                with interrupts() as caught:
-                    for count, text in _execute(grid, tasks, workers, client, caught):
-                        target.write(text)
-                        written += count
-                        bar.update(count)
-                        if caught:
-                            break
-            finally:
-                bar.close()
-            if caught:
-                raise SweepInterrupted(caught[0], written, grid.size, table)
-            if parquet:  # still under the lock: no other sweep writes the table meanwhile
-                _write_parquet(table, out, grid)
+        yield client
     finally:
         if client is not None:
             client.close()
-    return out
+
+
+def drive(items, write, *, workers, client, total: int, written: int, progress: bool, out):
+    """Solve ``items`` (tag, grid, task) on the ``client``'s cluster or on ``workers`` forked
+    processes, handing each chunk to ``write(tag, count, text)`` as it arrives, with a
+    progress bar of ``total`` gaits (``written`` already done).  A SIGINT / SIGTERM stops the
+    work within a second or two, every chunk written, as :class:`SweepInterrupted` (naming
+    ``out``)."""
+    bar = _progress(total, written, progress)
+    try:
+        with interrupts() as caught:
+            for tag, count, text in _execute(items, workers, client, caught):
+                write(tag, count, text)
+                written += count
+                bar.update(count)
+                if caught:
+                    break
+    finally:
+        bar.close()
+    if caught:
+        raise SweepInterrupted(caught[0], written, total, out)
 
 
 #: The key of a Parquet sweep's record (sweep_file.describe) in the file's schema metadata.
 PARQUET_RECORD = b"rollerwalk sweep"
 
 
-def _parquet_is_done(out: Path, grid: Grid) -> bool:
-    """Before any work: pyarrow is there, and ``out`` is absent (False) or a finished sweep of
-    this grid (True); anything else is refused untouched."""
+def pyarrow_or_refuse():
+    """pyarrow (its ``parquet`` module), or a ParameterError saying how to install it."""
     try:
-        import pyarrow as pa
         import pyarrow.parquet as pq
     except ImportError:
         raise ParameterError(
             "writing Parquet needs pyarrow: pip install 'rollerwalk[parquet]' (or write a .csv)"
         ) from None
+    return pq
+
+
+def parquet_is_done(out: Path, grid: Grid) -> bool:
+    """Before any work: pyarrow is there, and ``out`` is absent (False) or a finished sweep of
+    this grid (True); anything else is refused untouched."""
+    pq = pyarrow_or_refuse()
+    import pyarrow as pa
+
     if not out.exists():
         return False
     if not out.is_file():
@@ -477,17 +521,47 @@ def _parquet_is_done(out: Path, grid: Grid) -> bool:
     return True
 
 
-def _write_parquet(table: Path, out: Path, grid: Grid) -> None:
-    """The finished CSV as ``out`` in grid order, with the sweep's record; then the CSV, its
-    record and its lock go."""
-    import pandas as pd
+#: Column types of a Parquet table that are not float64 (every other column is), so that
+#: every table of the same columns has one schema whatever its rows hold (an atlas's planes
+#: are read as one dataset).
+PARQUET_TYPES = {
+    "index": "int64",
+    "iterations": "int64",
+    "converged": "bool",
+    "stable": "bool",
+    "failure": "string",
+    "gait": "string",
+}
+
+
+def parquet_schema(columns):
+    """The pyarrow schema of a Parquet table of ``columns``."""
     import pyarrow as pa
+
+    return pa.schema([(c, pa.type_for_alias(PARQUET_TYPES.get(c, "float64"))) for c in columns])
+
+
+def write_parquet(table: Path, out: Path, grid: Grid, index=None) -> None:
+    """The finished CSV ``table`` as ``out`` in grid order, typed by :func:`parquet_schema`,
+    with the sweep's record; then the CSV, its record and its lock go.  ``index`` (an array)
+    maps each row's index to the one written (an atlas plane's rows get their atlas index)."""
+    import pyarrow as pa
+    import pyarrow.csv as pv
     import pyarrow.parquet as pq
 
-    frame = pd.read_csv(table).sort_values("index", ignore_index=True)
-    arrow = pa.Table.from_pandas(frame, preserve_index=False)
+    schema = parquet_schema(grid.columns)
+    options = pv.ConvertOptions(
+        column_types=schema,
+        strings_can_be_null=True,
+        true_values=["True"],
+        false_values=["False"],
+    )
+    arrow = pv.read_csv(table, convert_options=options).sort_by("index")
+    if index is not None:
+        stored = pa.array(np.asarray(index)[arrow["index"].to_numpy()], pa.int64())
+        arrow = arrow.set_column(0, "index", stored)
     record = json.dumps(describe(grid, grid.columns)).encode()
-    arrow = arrow.replace_schema_metadata({**arrow.schema.metadata, PARQUET_RECORD: record})
+    arrow = arrow.replace_schema_metadata({PARQUET_RECORD: record})
     temporary = out.with_name(out.name + ".tmp")
     try:
         pq.write_table(arrow, temporary)
@@ -526,15 +600,15 @@ SCHEDULER_TIMEOUT_S = 5.0
 WORKERLESS_TIMEOUT_S = 30.0
 
 
-def _execute(grid, tasks, workers, client, caught):
-    """Yield (row count, CSV text) chunks as they are solved: on the Dask ``client`` if there
-    is one, else on forked processes (:func:`rollerwalk.solve.processes.forked_map`).  Stops
-    at once when ``caught`` (signals) is non-empty."""
+def _execute(items, workers, client, caught):
+    """Yield (tag, row count, CSV text) chunks of ``items`` as they are solved: on the Dask
+    ``client`` if there is one, else on forked processes
+    (:func:`rollerwalk.solve.processes.forked_map`).  Stops at once when ``caught``
+    (signals) is non-empty."""
     if client is not None:
-        yield from _run_on_cluster(grid, tasks, client, caught)
+        yield from _run_on_cluster(items, client, caught)
         return
-    work = functools.partial(solve_line_csv, grid)
-    yield from forked_map(work, tasks, workers, caught, "sweep", streams=True)
+    yield from forked_map(_solve_item, items, workers, caught, "sweep", streams=True)
 
 
 def _connect(scheduler: str):
@@ -564,9 +638,9 @@ def _connect(scheduler: str):
         raise ParameterError(f"no Dask scheduler answers at {scheduler}: {error}") from None
 
 
-def _run_on_cluster(grid, tasks, client, caught):
+def _run_on_cluster(items, client, caught):
     scheduler = client.scheduler.address
-    pending = list(client.map(_solve_line_remote, [(grid, task) for task in tasks], pure=False))
+    pending = list(client.map(_solve_item_remote, items, pure=False))
     workerless_since = None
     while pending:
         if caught:
