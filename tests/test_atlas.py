@@ -242,6 +242,8 @@ def _wait_rows(out: Path, count: int, timeout: float):
 
 @pytest.mark.slow
 def test_a_killed_atlas_resumes_with_every_gait_once(tmp_path):
+    """kill -9 mid-run, then SIGTERM mid-resume (143, one line), then a resume to the end:
+    every gait once, the rows of an uninterrupted run."""
     out = tmp_path / "atlas"
     command = [sys.executable, "-m", "rollerwalk", "atlas", "--no-progress", *KILLED_ARGS]
     command += ["--workers", "1", "--out", str(out)]
@@ -251,8 +253,16 @@ def test_a_killed_atlas_resumes_with_every_gait_once(tmp_path):
     _wait_rows(out, 20, timeout=180)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
-    assert 0 < _rows_written(out) < KILLED_SIZE, "the kill must land mid-run"
+    killed = _rows_written(out)
+    assert 0 < killed < KILLED_SIZE, "the kill must land mid-run"
     assert list(out.glob("planes/*.partial.csv")), "a plane was in progress"
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _wait_rows(out, killed + 20, timeout=180)
+    process.send_signal(signal.SIGTERM)
+    stderr = process.communicate(timeout=60)[1].decode()
+    assert process.returncode == 143 and stderr.count("\n") == 1, stderr
+    assert f"of {KILLED_SIZE} points are in {out}; run the same command again" in stderr
+    assert _rows_written(out) < KILLED_SIZE, "the signal must land mid-run"
     resumed = subprocess.run(command, capture_output=True, text=True, timeout=300)
     assert resumed.returncode == 0, resumed.stderr
     table = open(out).select()

@@ -16,6 +16,7 @@ HELP_FORMS = [
     [str(ROLLERWALK), "--help"],
     [str(ROLLERWALK), "shoot", "--help"],
     [str(ROLLERWALK), "sweep", "--help"],
+    [str(ROLLERWALK), "atlas", "--help"],
     [str(ROLLERWALK), "fit", "--help"],
     [str(ROLLERWALK), "figures", "--help"],
     [str(ROLLERWALK), "compile", "--help"],

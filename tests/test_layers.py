@@ -42,7 +42,7 @@ LAZY = {
     "is used",
     ("*", "tqdm"): "a progress bar only when one is shown",
     ("*", "ezc3d"): "the optional c3d extra: only a C3D file needs it",
-    ("*", "pyarrow*"): "the optional parquet extra: only a .parquet sweep needs it",
+    ("*", "pyarrow*"): "the optional parquet extra: only a .parquet sweep and an atlas need it",
     ("*", "dask.*"): "the optional dask extra: only a sweep on a cluster needs it",
     ("rollerwalk.solve.processes", "ctypes"): "Linux's prctl in a forked worker only",
 }
