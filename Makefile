@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 # derivation output must not depend on Python's hash seed
 DERIVE := PYTHONHASHSEED=0 $(PY) -m derive
 
-.PHONY: run test test-fast derive check lint bench figures clean-cache
+.PHONY: run test test-fast derive check lint bench atlas-bench figures clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -43,6 +43,10 @@ check: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks.run
+
+## time a 10^6-gait atlas on all cores and draw one plane (minutes; docs/atlas.md)
+atlas-bench: $(STAMP)
+	$(PY) -m benchmarks.atlas_million
 
 figures: $(STAMP)
 	$(PY) -m rollerwalk.figures --out figures

@@ -15,16 +15,14 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
 from ..model.parameters import ParameterError
 from ..solve.atlas import run
 from ..solve.atlas_reader import open_atlas
 from ..solve.json_output import strict_json
-from ..solve.sweep import SweepInterrupted
 from .common import Parser, exit_cli
-from .sweep import add_axes, add_model_and_work, grid_of
+from .sweep import add_axes, add_model_and_work, run_grid
 
 
 def build_parser(prog: str = "rollerwalk atlas"):
@@ -73,23 +71,10 @@ def summary(out: Path) -> dict:
 def main(argv=None, prog: str = "rollerwalk atlas") -> int:
     parser = build_parser(prog)
     args = parser.parse_args(argv)
-    try:
-        grid = grid_of(args)
-        out = run(
-            grid,
-            writable_folder(args.out, "--out"),
-            workers=args.workers,
-            scheduler=args.scheduler,
-            progress=not args.no_progress,
-        )
-    except SweepInterrupted as stop:
-        print(f"{parser.prog}: {stop}", file=sys.stderr)
-        return stop.exit_status
-    except (ParameterError, OSError) as error:
-        parser.error(str(error))
-    if args.json:
-        print(strict_json(summary(out)))
-    return 0
+    status = run_grid(parser, args, run, lambda path: writable_folder(path, "--out"))
+    if status == 0 and args.json:
+        print(strict_json(summary(Path(args.out))))
+    return status
 
 
 if __name__ == "__main__":

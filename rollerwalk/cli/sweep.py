@@ -121,20 +121,15 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
     return parser
 
 
-def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
-    parser = build_parser(prog)
-    args = parser.parse_args(argv)
+def run_grid(parser, args, work, output, **variant) -> int:
+    """Build the grid of ``args`` (with ``variant``), check ``output(args.out)`` and run
+    ``work`` (a sweep's or an atlas's ``run``) on it: 0 when done, the status of a stop by a
+    signal (its one line printed), bad input one line with exit 2 (``parser.error``)."""
     try:
-        grid = grid_of(
-            args,
-            damping=args.damping,
-            hip_torque=args.hip_torque,
-            push_off=args.push_off,
-            solve_for=args.solve_for,
-        )
-        run(
+        grid = grid_of(args, **variant)
+        work(
             grid,
-            writable_output(args.out, (".csv", ".parquet"), "--out"),
+            output(args.out),
             workers=args.workers,
             scheduler=args.scheduler,
             progress=not args.no_progress,
@@ -145,6 +140,21 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     except (ParameterError, OSError) as error:
         parser.error(str(error))
     return 0
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
+    parser = build_parser(prog)
+    args = parser.parse_args(argv)
+    return run_grid(
+        parser,
+        args,
+        run,
+        lambda path: writable_output(path, (".csv", ".parquet"), "--out"),
+        damping=args.damping,
+        hip_torque=args.hip_torque,
+        push_off=args.push_off,
+        solve_for=args.solve_for,
+    )
 
 
 if __name__ == "__main__":

@@ -24,8 +24,8 @@ def plane_figure(atlas, radius: float, speed: float, retraction: float = 0.0, pa
     ax.set(
         xlabel="limb stiffness K (kN/m)",
         ylabel="impact angle Theta (deg)",
-        title=f"atlas plane R = {radius:g} m, v = {speed:g} m/s, omega = {retraction:g} rad/s: "
-        f"{cycles} limit cycles of {largest.size}, {stable} stable",
+        title=f"atlas plane R = {radius:g} m, v = {speed:g} m/s, omega = {retraction:g} rad/s\n"
+        f"{cycles} limit cycles of {largest.size}, {stable} stable (black line: |multiplier| = 1)",
     )
     if path is not None:
         fig.savefig(Path(path), dpi=110)

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ParameterError
-from .output_table import record_differences
+from .output_table import check_record
 from .sweep import (
     Grid,
     check_workers,
@@ -160,18 +160,7 @@ class AtlasFolder:
             temporary.write_text(json.dumps(self.record, indent=1) + "\n")
             os.replace(temporary, path)
             return
-        try:
-            old = json.loads(path.read_text())
-        except (OSError, UnicodeDecodeError, ValueError):
-            old = None
-        if not isinstance(old, dict) or old.get("format") != FORMAT:
-            self._refuse(f"has a {RECORD_NAME} that is not a rollerwalk atlas record")
-        differences = record_differences(old, self.record)
-        if differences:
-            self._refuse(
-                f"holds an atlas made with other options ({'; '.join(differences[:3])})",
-                "resume with the same options or choose another --out",
-            )
+        check_record(path, self.record, "atlas", self._refuse)
 
     def __exit__(self, *exc):
         if self._descriptor is not None:

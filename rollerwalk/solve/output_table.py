@@ -55,15 +55,35 @@ def _shown(value):
     return f"{len(value)} values" if isinstance(value, list) and len(value) > 3 else value
 
 
-def record_differences(old: dict, new: dict, prefix="") -> list[str]:
+def _differences(old: dict, new: dict, prefix="") -> list[str]:
     out = []
     for key in sorted(set(old) | set(new)):
         a, b = old.get(key), new.get(key)
         if isinstance(a, dict) and isinstance(b, dict):
-            out += record_differences(a, b, f"{prefix}{key}.")
+            out += _differences(a, b, f"{prefix}{key}.")
         elif a != b:
             out.append(f"{prefix}{key} {_shown(a)} -> {_shown(b)}")
     return out
+
+
+def check_record(path: Path, record: dict, what: str, refuse) -> None:
+    """Call ``refuse(why[, advice])`` (it raises) unless ``path`` holds a JSON object of
+    ``record``'s format made with the same options; ``what`` names the run ("sweep")."""
+    try:
+        old = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, ValueError):
+        old = None
+    if not isinstance(old, dict):
+        refuse(f"has no readable record ({path.name} is not a JSON object)")
+    if old.get("format") != record["format"]:
+        refuse(f"holds a {old.get('format')!r} table, not a {record['format']!r}")
+    differences = _differences(old, record)
+    if differences:
+        article = "an" if what[0] in "aeiou" else "a"
+        refuse(
+            f"holds {article} {what} made with other options ({'; '.join(differences[:3])})",
+            "resume with the same options or choose another --out",
+        )
 
 
 class OutputTable:
@@ -133,20 +153,7 @@ class OutputTable:
         meta = meta_path(self.out)
         if not meta.exists():
             self._refuse(f"exists and is not a rollerwalk {self.what} table (no {meta.name})")
-        try:
-            old = json.loads(meta.read_text())
-        except (OSError, UnicodeDecodeError, ValueError):
-            old = None
-        if not isinstance(old, dict):
-            self._refuse(f"has no readable record ({meta.name} is not a JSON object)")
-        if old.get("format") != self.record["format"]:
-            self._refuse(f"holds a {old.get('format')!r} table, not a {self.record['format']!r}")
-        differences = record_differences(old, self.record)
-        if differences:
-            self._refuse(
-                f"holds a {self.what} made with other options ({'; '.join(differences[:3])})",
-                "resume with the same options or choose another --out",
-            )
+        check_record(meta, self.record, self.what, self._refuse)
 
     def _rows(self) -> tuple[set, int]:
         """(the keys of the complete rows, their length in bytes with the header's); a torn
