@@ -67,10 +67,15 @@ class Plane:
     grid: Grid
 
     def file(self, root: Path) -> Path:
-        return Path(root) / PLANES_FOLDER / f"{self.number:05d}.parquet"
+        return plane_file(root, self.number)
 
     def partial(self, root: Path) -> Path:
-        return Path(root) / PLANES_FOLDER / f"{self.number:05d}.partial.csv"
+        return plane_file(root, self.number).with_suffix(".partial.csv")
+
+
+def plane_file(root: Path, number: int) -> Path:
+    """The Parquet file of plane ``number`` of the atlas in ``root``."""
+    return Path(root) / PLANES_FOLDER / f"{number:05d}.parquet"
 
 
 def _axis(grid: Grid, name: str) -> tuple[float, ...]:

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ParameterError
-from .atlas import FORMAT, PARTITION_AXES, PLANE_AXES, PLANES_FOLDER, RECORD_NAME
+from .atlas import FORMAT, PARTITION_AXES, PLANE_AXES, RECORD_NAME, plane_file
 
 
 class Atlas:
@@ -64,33 +64,36 @@ class Atlas:
         return bool(self.planes["finished"].all())
 
     def _file(self, number: int) -> Path:
-        return self.path / PLANES_FOLDER / f"{number:05d}.parquet"
+        return plane_file(self.path, number)
 
-    def value(self, axis: str, value: float) -> float:
-        """The value of ``axis`` nearest ``value``; a ParameterError if none is within a
-        millionth of the axis's span (or of the value, for a one-value axis)."""
+    def position(self, axis: str, value: float) -> int:
+        """Where on ``axis`` the value nearest ``value`` is; a ParameterError if none is
+        within a millionth of the axis's span (or of the value, for a one-value axis)."""
         if axis not in self.axes:
             raise ParameterError(
                 f"the atlas has no axis {axis!r} (its axes: {', '.join(self.axes)})"
             )
         values = self.axes[axis]
-        nearest = values[np.argmin(np.abs(values - value))]
+        nearest = int(np.argmin(np.abs(values - value)))
         span = float(np.ptp(values)) or max(abs(float(value)), 1.0)
-        if not abs(nearest - value) <= 1e-6 * span:
+        if not abs(values[nearest] - value) <= 1e-6 * span:
             shown = ", ".join(f"{v:g}" for v in values[:6]) + (", ..." if len(values) > 6 else "")
             raise ParameterError(f"the atlas has no {axis} {value:g} (its values: {shown})")
-        return float(nearest)
+        return nearest
+
+    def value(self, axis: str, value: float) -> float:
+        """The value of ``axis`` nearest ``value`` (:meth:`position`)."""
+        position = self.position(axis, value)
+        return float(self.axes[axis][position])
 
     def plane(self, radius: float, speed: float, retraction: float = 0.0, columns=None):
         """The (K, Theta) plane at (radius, speed, retraction) from its own file, in grid
         order (K slowest), as a pandas DataFrame."""
         import pyarrow.parquet as pq
 
-        picked = [self.value(a, v) for a, v in zip(PARTITION_AXES, (radius, speed, retraction))]
+        wanted = (radius, speed, retraction)
+        positions = [self.position(a, v) for a, v in zip(PARTITION_AXES, wanted)]
         sizes = [len(self.axes[a]) for a in PARTITION_AXES]
-        positions = [
-            int(np.flatnonzero(self.axes[a] == v)[0]) for a, v in zip(PARTITION_AXES, picked)
-        ]
         file = self._file(int(np.ravel_multi_index(positions, sizes)))
         if not file.exists():
             raise ParameterError(
