@@ -134,22 +134,60 @@ def test_selections_and_their_refusals(atlas_dir):
         open(atlas_dir / "planes")
 
 
-def test_the_explorer_map_reads_an_atlas_plane(tmp_path, monkeypatch):
+#: The explorer's map axes, shrunk to 5 x 4 (K, Theta) for a test.
+MAP_AXES = dict(MAP_STIFFNESS=(18000.0, 26000.0, 5), MAP_ANGLES=(23.0, 27.0, 4))
+
+
+@pytest.fixture(scope="module")
+def map_atlas(tmp_path_factory):
+    """An atlas of one plane on MAP_AXES at the explorer's default R 0.3 m, v 1.35 m/s."""
+    axes = [tuple(np.linspace(*MAP_AXES[name])) for name in ("MAP_STIFFNESS", "MAP_ANGLES")]
+    grid = Grid((0.3,), *axes, (1.35,))
+    return open(run(grid, tmp_path_factory.mktemp("map") / "atlas", workers=1, progress=False))
+
+
+def test_the_explorer_map_reads_an_atlas_plane(map_atlas, monkeypatch):
     """A plane of an atlas on the explorer's map axes is what the explorer computes."""
     from rollerwalk.explore import view
-    from rollerwalk.explore.map_figure import MapFigure
 
-    monkeypatch.setattr(view, "MAP_STIFFNESS", (18000.0, 26000.0, 5))
-    monkeypatch.setattr(view, "MAP_ANGLES", (23.0, 27.0, 4))
+    for name, value in MAP_AXES.items():
+        monkeypatch.setattr(view, name, value)
     expected = view.stability_map({"speed": 1.35})
-    grid = Grid((0.3,), tuple(np.linspace(18000, 26000, 5)), tuple(np.linspace(23, 27, 4)), (1.35,))
-    result = open(run(grid, tmp_path / "atlas", workers=1, progress=False)).stability_map(0.3, 1.35)
+    result = map_atlas.stability_map(0.3, 1.35)
     for key in ("stiffness", "angle", "largest"):
         np.testing.assert_array_equal(result[key], expected[key])
     assert np.isfinite(result["largest"]).any() and np.isnan(result["largest"]).any()
-    figure = MapFigure()
-    figure.show(result)
-    np.testing.assert_array_equal(figure.cells.data["largest"], expected["largest"].ravel())
+
+
+def test_the_explorer_page_shows_an_atlas_plane_without_computing_it(map_atlas, monkeypatch):
+    pytest.importorskip("panel")
+    from rollerwalk.explore import app
+
+    started = []
+    monkeypatch.setattr(app.Explorer, "_compute_map", lambda self, *args: started.append(args))
+    explorer = app.Explorer(atlas=map_atlas)
+    assert (explorer.accepted["radius"], explorer.accepted["speed"]) == (0.3, 1.35)
+    explorer._request_map(dict(explorer.accepted), "walk", 0.0)
+    assert not started and explorer._map_running is None
+    largest = map_atlas.stability_map(0.3, 1.35)["largest"]
+    np.testing.assert_array_equal(explorer.map.cells.data["largest"], largest.ravel())
+    assert f"of 20 points (from the atlas {map_atlas.path})" in explorer.map_note.object
+    for other in (dict(speed=1.2), dict(mass=70.0)):  # no such plane: computed as before
+        page = app.Explorer(atlas=map_atlas)
+        page._request_map({**page.accepted, **other}, "walk", 0.0)
+        assert page._map_running is not None
+    assert len(started) == 2
+
+
+def test_explore_refuses_a_folder_that_is_not_an_atlas_in_one_line(tmp_path):
+    out = subprocess.run(
+        [sys.executable, "-m", "rollerwalk", "explore", "--no-data", "--atlas", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
+    assert "--atlas: " in out.stderr and "is not a rollerwalk atlas" in out.stderr
 
 
 def test_the_plane_figure_draws_the_plane(atlas_dir, tmp_path):

@@ -7,7 +7,9 @@ unless ``--open``.  Inputs outside their bounds are refused on the page, and eve
 in a worker process under a wall-time cap (rollerwalk.explore.work), so no request can stall
 the others.  ``--data`` shows a measured data set (C3D, force table or averaged CSV, as
 ``fit`` reads them) beside the model's walking forces; by default the repository's GATK
-trial when it is there.  Ctrl-C or SIGTERM stops the server.  Exit status: 0 stopped, 2 bad input.
+trial when it is there.  ``--atlas DIR`` shows the (K, Theta) map of the inputs from an atlas
+(``rollerwalk atlas``) when it holds that plane, instead of computing it.  Ctrl-C or SIGTERM
+stops the server.  Exit status: 0 stopped, 2 bad input.
 """
 
 from __future__ import annotations
@@ -41,6 +43,11 @@ def build_parser(prog: str = "python -m rollerwalk.explore") -> argparse.Argumen
     add("--data-mass", type=number, help="body mass of --data (kg), when the file lacks it")
     add("--data-speed", type=number, help="walking speed of --data (m/s), when the file lacks it")
     add("--no-data", action="store_true", help="show no measured data")
+    add(
+        "--atlas",
+        metavar="DIR",
+        help="an atlas (rollerwalk atlas --out DIR): the map of a plane it holds is read from it",
+    )
     return parser
 
 
@@ -65,6 +72,19 @@ def _human(args, parser):
         return None
 
 
+def _atlas(args, parser):
+    """The atlas of --atlas, opened (a bad folder: one line, exit 2), or None."""
+    if args.atlas is None:
+        return None
+    from ..model.parameters import ParameterError
+    from ..solve.atlas_reader import open_atlas
+
+    try:
+        return open_atlas(args.atlas)
+    except ParameterError as error:
+        parser.error(f"--atlas: {error}")
+
+
 def _quiet_closed_tabs(loop):
     """A tab closed with messages on their way: tornado reports each failed write as an
     unretrieved task exception; those are expected, every other error is still printed."""
@@ -86,6 +106,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
     if not args.address.strip():
         parser.error("--address is empty (give a host name or IP address, e.g. 127.0.0.1)")
     human = _human(args, parser)
+    atlas = _atlas(args, parser)
     try:
         import panel as pn
     except ImportError:
@@ -97,7 +118,7 @@ def main(argv=None, prog: str = "python -m rollerwalk.explore") -> int:
     from ..explore.app import build_page, start_workers, stop_workers
 
     def page():
-        return build_page(human)
+        return build_page(human, atlas)
 
     pn.config.global_loading_spinner = True  # not a blank page while the first one is built
     # a tab closed while its page updates: Bokeh logs each dropped message; nothing is wrong

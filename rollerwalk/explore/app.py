@@ -94,10 +94,10 @@ def _describe(values: dict, kind: str) -> str:
 
 class Explorer:
     """One session's page.  ``human``: a rollerwalk GaitData shown beside the model's
-    walking forces."""
+    walking forces; ``atlas``: an opened atlas whose planes the map shows where it has one."""
 
-    def __init__(self, human=None):
-        self.human = human
+    def __init__(self, human=None, atlas=None):
+        self.human, self.atlas = human, atlas
         self.doc = pn.state.curdoc
         self._generation = 0
         self._syncing = False
@@ -502,6 +502,12 @@ class Explorer:
         if cached is not None:
             self._show_map(key, cached)
             return
+        if self.atlas is not None:
+            params, speed = check_inputs(values, kind)
+            plane = self.atlas.stability_map_at(params, speed, kind)
+            if plane is not None:
+                self._show_map(key, plane, f" (from the atlas {self.atlas.path})")
+                return
         if self._map_running is not None or key == self._map_failed:
             return
         if estimate > MAP_WALL_S:
@@ -556,7 +562,7 @@ class Explorer:
         if self.shown is not None and _map_key(*self.shown) != key:
             self._request_map(*self.shown, MAP_COST_PER_SOLVE * self.view.seconds)
 
-    def _show_map(self, key, result):
+    def _show_map(self, key, result, source=""):
         if self._map_shown == key:
             return
         self._map_shown = key
@@ -566,7 +572,7 @@ class Explorer:
         largest = result["largest"]
         self.map_note.object = (
             f'<span id="map_note">{np.isfinite(largest).sum()} limit cycles of '
-            f"{largest.size} points</span>"
+            f"{largest.size} points{source}</span>"
         )
 
     def _on_map_tap(self, event):
@@ -609,6 +615,7 @@ class Explorer:
         return buffer
 
 
-def build_page(human=None):
-    """A new session's page (what the server calls per browser connection)."""
-    return Explorer(human).page()
+def build_page(human=None, atlas=None):
+    """A new session's page (what the server calls per browser connection); ``atlas`` (an
+    opened atlas, or None) gives the map of every plane it holds without computing it."""
+    return Explorer(human, atlas).page()

@@ -35,6 +35,14 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ParameterError
+from .atlas_reader import (
+    FORMAT,
+    PARTITION_AXES,
+    PLANE_AXES,
+    PLANES_FOLDER,
+    RECORD_NAME,
+    plane_file,
+)
 from .output_table import check_record
 from .sweep import (
     Grid,
@@ -48,14 +56,9 @@ from .sweep import (
 )
 from .sweep_file import AXES, SweepFile, describe
 
-FORMAT, VERSION = "rollerwalk atlas", 1
-#: The axes of one plane (one file), and those that number the planes (the first slowest).
-PLANE_AXES = ("stiffness", "angle")
-PARTITION_AXES = ("radius", "speed", "retraction")
+VERSION = 1
 #: Most planes one atlas holds (one file each): put the long axes on K and Theta.
 MAX_PLANES = 10_000
-RECORD_NAME = "atlas.json"
-PLANES_FOLDER = "planes"
 
 
 @dataclass(frozen=True)
@@ -71,11 +74,6 @@ class Plane:
 
     def partial(self, root: Path) -> Path:
         return plane_file(root, self.number).with_suffix(".partial.csv")
-
-
-def plane_file(root: Path, number: int) -> Path:
-    """The Parquet file of plane ``number`` of the atlas in ``root``."""
-    return Path(root) / PLANES_FOLDER / f"{number:05d}.parquet"
 
 
 def _axis(grid: Grid, name: str) -> tuple[float, ...]:

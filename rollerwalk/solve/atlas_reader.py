@@ -1,6 +1,6 @@
 """Reading an atlas (:mod:`rollerwalk.solve.atlas`) into pandas: a (K, Theta) plane from its
 own file, or any selection (another plane, a range) through pyarrow's dataset filters over
-the finished planes.
+the finished planes.  The folder's layout is declared here; reading loads no compiled code.
 
 >>> atlas = open_atlas("atlas")                          # doctest: +SKIP
 >>> atlas.plane(radius=0.3, speed=1.35)                  # one file: a (K, Theta) plane
@@ -20,7 +20,18 @@ from pathlib import Path
 import numpy as np
 
 from ..model.parameters import ParameterError
-from .atlas import FORMAT, PARTITION_AXES, PLANE_AXES, RECORD_NAME, plane_file
+
+FORMAT = "rollerwalk atlas"
+#: The axes of one plane (one file), and those that number the planes (the first slowest).
+PLANE_AXES = ("stiffness", "angle")
+PARTITION_AXES = ("radius", "speed", "retraction")
+RECORD_NAME = "atlas.json"
+PLANES_FOLDER = "planes"
+
+
+def plane_file(root, number: int) -> Path:
+    """The Parquet file of plane ``number`` of the atlas in ``root``."""
+    return Path(root) / PLANES_FOLDER / f"{number:05d}.parquet"
 
 
 class Atlas:
@@ -132,6 +143,21 @@ class Atlas:
         largest = np.where(frame["converged"].to_numpy(bool), largest, math.nan)
         K, theta = (self.axes[a] for a in PLANE_AXES)
         return dict(stiffness=K, angle=theta, largest=largest.reshape(len(K), len(theta)).T)
+
+    def stability_map_at(self, params, speed: float, gait: str) -> dict | None:
+        """:meth:`stability_map` of the finished plane at ``params``' radius and retraction
+        and ``speed`` when the atlas was made with ``params``' mass, height and gravity and
+        for the ``gait`` kind; None when it holds no such plane."""
+        made = self.parameters
+        if made["gait"] != gait or any(
+            not math.isclose(made[name], getattr(params, name), rel_tol=1e-12)
+            for name in ("mass", "height", "gravity")
+        ):
+            return None
+        try:
+            return self.stability_map(params.radius, speed, params.retraction)
+        except ParameterError:  # off the atlas's axes, or a plane not finished
+            return None
 
 
 def open_atlas(path) -> Atlas:
