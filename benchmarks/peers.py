@@ -181,8 +181,48 @@ def _c_floor(x0, p, t_end):
     return run
 
 
+def _taylor(tol):
+    """rollerwalk's generated Taylor integrator (core/taylor.py) at tolerance ``tol``: no
+    guards, and no RHS evaluations to count (its work is the coefficient recurrences)."""
+
+    def make(x0, p, t_end):
+        from rollerwalk.core.phases import SS1
+        from rollerwalk.core.taylor import taylor_integrate
+
+        @numba.njit
+        def loop(n, x0, p, t_end):
+            y = x0
+            for _ in range(n):
+                y, _ = taylor_integrate(SS1, x0, p, t_end, tol)
+            return y
+
+        def run(n):
+            return loop(n, x0, p, t_end), None
+
+        return run
+
+    return make
+
+
+def reference_end_state(x0, p, t_end) -> np.ndarray:
+    """The phase's end state from SciPy's DOP853 at rtol 1e-13, atol 1e-15: what every
+    peer's end-state error is measured against."""
+    from scipy.integrate import solve_ivp
+
+    out = np.empty(lay.N_SS)
+
+    def fun(_t, y):
+        ss_rhs(y, p, out)
+        return out.copy()
+
+    return solve_ivp(fun, (0.0, t_end), x0, method="DOP853", rtol=1e-13, atol=1e-15).y[:, -1]
+
+
 PEERS = {
     "rollerwalk": _rollerwalk,
+    "rollerwalk Taylor (tol 1e-8)": _taylor(1e-8),
+    "rollerwalk Taylor (tol 1e-10)": _taylor(1e-10),
+    "rollerwalk Taylor (tol 1e-12)": _taylor(1e-12),
     "scipy solve_ivp + generated @njit": _scipy,
     "CyRK nbsolve2_ivp": _cyrk,
     "numbalsoda dop853": _numbalsoda,
@@ -192,8 +232,10 @@ PEERS = {
 
 def bench_peers(repeats=REPEATS, inner=INNER) -> dict:
     """Per peer: median and minimum time of the phase (s), RHS evaluations where the peer
-    reports them, and the end state's largest difference from rollerwalk's."""
+    reports them, the end state's largest difference from rollerwalk's and its error against
+    a tight reference (:func:`reference_end_state`)."""
     x0, p, t_end = problem()
+    exact = reference_end_state(x0, p, t_end)
     runs, skipped = {}, {}
     for name, make in PEERS.items():
         try:
@@ -224,6 +266,7 @@ def bench_peers(repeats=REPEATS, inner=INNER) -> dict:
             rhs_evaluations=None if nfev is None else int(nfev),
             ns_per_rhs=None if nfev is None else 1e9 * best / nfev,
             end_state_difference=float(np.max(np.abs(np.asarray(y) - reference))),
+            end_state_error=float(np.max(np.abs(np.asarray(y) - exact))),
         )
     ours = out["rollerwalk"]["min_s"]
     for entry in out.values():

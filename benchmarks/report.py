@@ -290,6 +290,11 @@ def _fit_lines(r) -> list[str]:
     return lines
 
 
+def _optional(value, spec: str) -> str:
+    """``value`` formatted, or empty where an older results.json has no such entry."""
+    return "" if value is None else format(value, spec)
+
+
 def _peer_lines(r) -> list[str]:
     """The single-support phase beside the ODE libraries and the C floor (benchmarks/peers.py)."""
     if r is None:
@@ -301,18 +306,21 @@ def _peer_lines(r) -> list[str]:
         f"no event fires), DOP853 at rtol {r['rtol']:g}, atol {r['atol']:g}, every solver given "
         "the generated right-hand side; each side runs its batch in its own compiled loop, "
         "batches interleaved (benchmarks/peers.py). rollerwalk also evaluates the phase's five "
-        "guards after every step; the others do not.",
+        "guards after every step; the others do not. The Taylor rows are rollerwalk's generated "
+        "Taylor integrator (core/taylor.py, no guards yet) at its own tolerance; the error "
+        "column is the end state's largest difference from SciPy's DOP853 at rtol 1e-13.",
         "",
         "| | min | median | RHS evaluations | ns per RHS evaluation (min) | time / rollerwalk's "
-        "| end state vs rollerwalk |",
-        "|---|---|---|---|---|---|---|",
+        "| end state vs rollerwalk | end-state error |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for name, p in r["peers"].items():
         nfev = "" if p["rhs_evaluations"] is None else p["rhs_evaluations"]
         ns = "" if p["ns_per_rhs"] is None else f"{p['ns_per_rhs']:.0f}"
         lines.append(
             f"| {name} | {p['min_s'] * 1e6:.2f} us | {p['median_s'] * 1e6:.2f} us | {nfev} | "
-            f"{ns} | {p['ratio_to_rollerwalk']:.2f} | {p['end_state_difference']:.1e} |"
+            f"{ns} | {p['ratio_to_rollerwalk']:.2f} | {p['end_state_difference']:.1e} | "
+            f"{_optional(p.get('end_state_error'), '.1e')} |"
         )
     lines += [f"* {name}: skipped, {why}" for name, why in r["skipped"].items()]
     peers = r["peers"]

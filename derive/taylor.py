@@ -1,0 +1,189 @@
+"""Taylor-series coefficients of a phase's motion, as recurrences read off its right-hand side.
+
+The right-hand side f(x, p) of a phase (:mod:`derive.kernels`) is decomposed into a
+straight-line program of elementary operations on the state (sums, products, quotients,
+integer powers, sin/cos pairs; parameters are constants).  Each operation has the classical
+recurrence for the Taylor coefficients of its result from those of its operands (automatic
+differentiation of series: Jorba & Zou 2005, Exp. Math. 14, 99, Sect. 3):
+
+    c = a + b        c_k = a_k + b_k
+    c = a b          c_k = sum_{j=0}^{k} a_j b_{k-j}
+    c = a / b        c_k = (a_k - sum_{j=1}^{k} b_j c_{k-j}) / b_0
+    s = sin u        s_k = (1/k) sum_{j=1}^{k} j u_j c_{k-j}
+    c = cos u        c_k = -(1/k) sum_{j=1}^{k} j u_j s_{k-j}
+
+and the state's own coefficients follow from x' = f(x): x_{k+1} = f_k / (k + 1).  Evaluated
+for k = 0, 1, ..., order - 1 in program order, this gives the solution's Taylor polynomial
+to ``order`` about the current state.  :mod:`derive.codegen` renders each program into
+``generated/taylor.py`` (templates/taylor.py.jinja); ``rollerwalk/core/taylor.py`` steps with it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .flight import flight_rhs
+from .kernels import DS_STATE, FL_STATE, SS_STATE, double_support_rhs, single_support_rhs
+
+#: The phases given a Taylor program: (prefix of the generated function, its name, state
+#: argument, right-hand side).
+PHASES = (
+    ("ss", "single support", SS_STATE, single_support_rhs),
+    ("ds", "double support", DS_STATE, double_support_rhs),
+    ("fl", "flight", FL_STATE, flight_rhs),
+)
+
+
+@dataclass(frozen=True)
+class Operation:
+    """One step of a Taylor program: row ``target`` (and ``second``, the cosine of a sin/cos
+    pair) of the coefficient table from the rows ``operands`` and the named constants
+    ``constants`` (an Add's or a scaled row's parameter-only part)."""
+
+    kind: str  # "sum", "scale", "product", "quotient", "reciprocal", "sin_cos"
+    target: int
+    operands: tuple[int, ...]
+    constants: tuple[str, ...] = ()
+    second: int = -1
+    expression: str = ""
+
+
+@dataclass
+class TaylorProgram:
+    """A phase's right-hand side as a Taylor program: rows 0 .. n-1 are the state; ``rates``
+    gives per state component the row (or the constant) its derivative is."""
+
+    n_state: int
+    constants: list[tuple[str, sp.Expr]] = field(default_factory=list)
+    operations: list[Operation] = field(default_factory=list)
+    rates: list[tuple[str, object]] = field(default_factory=list)
+    n_rows: int = 0
+
+
+class _Builder:
+    """Decomposes expressions into a :class:`TaylorProgram` (each distinct subexpression
+    once)."""
+
+    def __init__(self, state: tuple[sp.Symbol, ...]):
+        self.rows: dict[sp.Expr, int] = {s: i for i, s in enumerate(state)}
+        self.state = set(state)
+        self.program = TaylorProgram(len(state), n_rows=len(state))
+        self.constant_names: dict[sp.Expr, str] = {}
+        self.emitted: dict[tuple, int] = {}
+
+    def _new_row(self) -> int:
+        self.program.n_rows += 1
+        return self.program.n_rows - 1
+
+    def constant(self, expr: sp.Expr) -> str:
+        """The name of a parameter-only expression, computed once before the recurrences (a
+        parameter or an integer is written as itself)."""
+        if isinstance(expr, (sp.Symbol, sp.Integer)):
+            return str(expr)
+        if expr not in self.constant_names:
+            name = f"c{len(self.constant_names)}"
+            self.constant_names[expr] = name
+            self.program.constants.append((name, expr))
+        return self.constant_names[expr]
+
+    def is_constant(self, expr: sp.Expr) -> bool:
+        return not (expr.free_symbols & self.state)
+
+    def _emit(self, kind, operands, constants=(), expr=None, pair=False) -> int:
+        """The row of a new operation, or of the same operation emitted before."""
+        key = (kind, tuple(operands), tuple(constants))
+        if key in self.emitted:
+            return self.emitted[key]
+        target = self._new_row()
+        self.emitted[key] = target
+        second = self._new_row() if pair else -1
+        text = "" if expr is None else sp.sstr(expr)
+        self.program.operations.append(
+            Operation(kind, target, tuple(operands), tuple(constants), second, text)
+        )
+        return target
+
+    def row(self, expr: sp.Expr) -> int:
+        """The row holding the Taylor coefficients of the state-dependent ``expr``."""
+        if expr in self.rows:
+            return self.rows[expr]
+        if isinstance(expr, sp.Add):
+            const = sp.Add(*(a for a in expr.args if self.is_constant(a)))
+            rows = [self.row(a) for a in expr.args if not self.is_constant(a)]
+            constants = () if const == 0 else (self.constant(const),)
+            result = rows[0] if len(rows) == 1 and not constants else None
+            if result is None:
+                result = self._emit("sum", rows, constants, expr)
+        elif isinstance(expr, sp.Mul):
+            result = self._product(expr)
+        elif isinstance(expr, sp.Pow):
+            result = self._power(expr)
+        elif isinstance(expr, (sp.sin, sp.cos)):
+            (argument,) = expr.args
+            target = self._emit("sin_cos", [self.row(argument)], (), expr, pair=True)
+            self.rows[sp.sin(argument)] = target
+            self.rows[sp.cos(argument)] = target + 1
+            result = self.rows[expr]
+        else:
+            raise NotImplementedError(f"no Taylor recurrence for {type(expr).__name__}: {expr}")
+        self.rows[expr] = result
+        return result
+
+    def _product(self, expr: sp.Mul) -> int:
+        const = sp.Mul(*(a for a in expr.args if self.is_constant(a)))
+        numerator, denominator = [], []
+        for factor in expr.args:
+            if self.is_constant(factor):
+                continue
+            base, exponent = factor.as_base_exp()
+            if exponent.is_Integer and exponent < 0:
+                denominator.append(base**-exponent)
+            else:
+                numerator.append(factor)
+        value = self._chain(numerator)
+        if denominator:
+            below = self._chain(denominator)
+            if value is None:
+                return self._emit("reciprocal", [below], (self.constant(const),), expr)
+            value = self._emit("quotient", [value, below], (), expr)
+        if const != 1:
+            value = self._emit("scale", [value], (self.constant(const),), expr)
+        return value
+
+    def _chain(self, factors) -> int | None:
+        """The row of the product of state-dependent ``factors`` (None for no factor)."""
+        value = None
+        for factor in factors:
+            row = self.row(factor)
+            value = row if value is None else self._emit("product", [value, row])
+        return value
+
+    def _power(self, expr: sp.Pow) -> int:
+        base, exponent = expr.args
+        if not exponent.is_Integer:
+            raise NotImplementedError(f"no Taylor recurrence for a non-integer power: {expr}")
+        if exponent < 0:
+            return self._emit("reciprocal", [self.row(base**-exponent)], (self.constant(1),), expr)
+        value = self.row(base)
+        for _ in range(int(exponent) - 1):
+            value = self._emit("product", [value, self.row(base)], (), expr)
+        return value
+
+
+def taylor_program(state: tuple[sp.Symbol, ...], rhs: sp.Matrix) -> TaylorProgram:
+    """The Taylor program of x' = ``rhs`` (trigonometric sums expanded, as the kernels are)."""
+    builder = _Builder(state)
+    for component in rhs:
+        component = sp.expand_trig(component)
+        if builder.is_constant(component):
+            builder.program.rates.append(("constant", builder.constant(component)))
+        else:
+            builder.program.rates.append(("row", builder.row(component)))
+    return builder.program
+
+
+def phase_programs() -> list[tuple[str, object, TaylorProgram]]:
+    """(prefix, state argument, program) of every phase in :data:`PHASES`."""
+    return [(prefix, arg, taylor_program(arg.symbols, rhs())) for prefix, _, arg, rhs in PHASES]

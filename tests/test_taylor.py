@@ -1,0 +1,118 @@
+"""The generated Taylor integrator (derive/taylor.py -> generated/taylor.py -> core/taylor.py).
+
+Its coefficients are checked against repeated symbolic differentiation of the right-hand
+side along the flow (Lie derivatives, a second route through SymPy), and its integration of
+each phase against SciPy's DOP853 at rtol 1e-13 (single and double support of the preferred
+gait) or the exact parabola (flight).
+"""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
+
+from derive.kernels import DS_STATE, PARAMETERS, SS_STATE, double_support_rhs, single_support_rhs
+from derive.symbols import L0, slack_length_definition
+from rollerwalk import ModelParameters, solve
+from rollerwalk.core.phases import DS, FL, SS1
+from rollerwalk.core.taylor import taylor_integrate, taylor_order
+from rollerwalk.generated import layout as lay
+from rollerwalk.generated.double_support import ds_rhs
+from rollerwalk.generated.single_support import ss_rhs
+from rollerwalk.generated.taylor import DS_TAYLOR_ROWS, SS_TAYLOR_ROWS, ds_taylor, ss_taylor
+from rollerwalk.generated.transitions import touchdown_reset
+
+PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)
+
+
+@pytest.fixture(scope="module")
+def preferred():
+    return solve(PREFERRED, 1.35, dt_out=0)
+
+
+def _lie_coefficients(state, rhs, x0, p, order):
+    """Taylor coefficients x^(k)(0) / k! of x' = rhs at x0, k = 0 .. order, from repeated
+    symbolic differentiation along the flow (parameters substituted first)."""
+    values = dict(zip(PARAMETERS.symbols, p))
+    f = sp.Matrix(rhs).subs(L0, slack_length_definition()).subs(values)
+    x = sp.Matrix(state)
+    derivative = x
+    point = dict(zip(state, x0))
+    out = []
+    for k in range(order + 1):
+        out.append([float(e.subs(point)) / math.factorial(k) for e in derivative])
+        if k < order:
+            derivative = derivative.jacobian(x) * f
+    return np.array(out).T
+
+
+@pytest.mark.parametrize(
+    "state, rhs, kernel, rows, order",
+    [
+        (SS_STATE.symbols, single_support_rhs, ss_taylor, SS_TAYLOR_ROWS, 4),
+        (DS_STATE.symbols, double_support_rhs, ds_taylor, DS_TAYLOR_ROWS, 3),
+    ],
+    ids=["single support", "double support"],
+)
+def test_coefficients_are_the_lie_derivatives(state, rhs, kernel, rows, order):
+    rng = np.random.default_rng(7)
+    p = ModelParameters(radius=0.25, stiffness=18000.0, angle=22.0, retraction=0.7).to_array()
+    x0 = np.array([0.21, 0.66, 1.3, -0.11, -0.3, 0.64][: len(state)]) + rng.normal(
+        0, 0.01, len(state)
+    )
+    w = np.zeros((rows, order + 1))
+    kernel(x0, p, order, w)
+    expected = _lie_coefficients(state, rhs(), x0, p, order)
+    np.testing.assert_allclose(w[: len(state)], expected, rtol=1e-12, atol=1e-12)
+
+
+def _scipy(rhs_kernel, x0, p, t_end):
+    out = np.empty(x0.size)
+
+    def fun(_t, y):
+        rhs_kernel(y, p, out)
+        return out.copy()
+
+    return solve_ivp(fun, (0.0, t_end), x0, method="DOP853", rtol=1e-13, atol=1e-15).y[:, -1]
+
+
+def test_single_support_matches_scipy(preferred):
+    """The benchmark's problem: upright start to 90 % of the touchdown time."""
+    p = PREFERRED.to_array()
+    x0 = np.array([0.0, preferred.initial_L, preferred.initial_theta_dot, 0.0])
+    t_end = 0.9 * preferred.half.touchdown_time
+    x, steps = taylor_integrate(SS1, x0, p, t_end, 1e-12)
+    assert steps > 0
+    np.testing.assert_allclose(x, _scipy(ss_rhs, x0, p, t_end), rtol=0, atol=1e-11)
+
+
+def test_double_support_matches_scipy(preferred):
+    """From the touchdown state over half the double-support time."""
+    p = PREFERRED.to_array()
+    x0 = np.array([0.0, preferred.initial_L, preferred.initial_theta_dot, 0.0])
+    t_touchdown = preferred.half.touchdown_time
+    at_touchdown = _scipy(ss_rhs, x0, p, t_touchdown)
+    start = np.empty(lay.N_DS)
+    touchdown_reset(at_touchdown, p, t_touchdown, start)
+    t_end = 0.5 * preferred.double_support_time
+    x, steps = taylor_integrate(DS, start, p, t_end, 1e-12)
+    assert steps > 0
+    np.testing.assert_allclose(x, _scipy(ds_rhs, start, p, t_end), rtol=0, atol=1e-11)
+
+
+def test_flight_is_the_parabola():
+    p = ModelParameters(radius=0.0, stiffness=20000.0, angle=22.0).to_array()
+    x0 = np.array([0.1, 1.0, 5.0, 0.4])
+    t = 0.09
+    x, _ = taylor_integrate(FL, x0, p, t, 1e-12)
+    g = p[lay.P_G]
+    exact = [x0[0] + x0[2] * t, x0[1] + x0[3] * t - g * t * t / 2, x0[2], x0[3] - g * t]
+    np.testing.assert_allclose(x, exact, rtol=0, atol=1e-14)
+
+
+def test_order_follows_the_tolerance():
+    """Jorba & Zou: ceil(-ln(tol) / 2) + 1."""
+    assert taylor_order(1e-12) == 15
+    assert taylor_order(1e-16) == 20
