@@ -19,13 +19,13 @@ run: $(STAMP)
 	$(PY) -m rollerwalk compile
 	$(PY) -m rollerwalk.shoot
 
-## the whole test suite (what CI runs)
+## the whole test suite (what CI runs), one pytest-xdist worker per core
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest -n auto
 
 ## the suite without the tests marked slow (pipelines, cold compiles, long symbolic checks)
 test-fast: $(STAMP)
-	$(PY) -m pytest -m "not slow"
+	$(PY) -m pytest -n auto -m "not slow"
 
 ## ruff lint and format check (what pre-commit runs, with make check)
 lint: $(STAMP)

@@ -1,11 +1,17 @@
 """Shared fixtures: the paper's Table 1 rows (docs/conventions.md) solved once per session, the
 derivation's audit and rendering done once, and the long independent subprocess runs of several
-modules run side by side (``run_together``)."""
+modules run side by side (``run_together``).
+
+``make test`` spreads the suite over one pytest-xdist worker per core (``-n auto``, with
+``--dist loadgroup`` from pyproject.toml): the ``together`` runs form one group, so one worker
+starts them all at once, and the controller compiles the numerical kernels before any worker
+starts, so the workers load them from the one cache instead of each compiling them."""
 
 from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +26,31 @@ TABLE1 = (
     (1.35, 22000.0, 25.25, 0.70, 1.94),
     (1.59, 24000.0, 27.5, 0.77, 2.06),
 )
+
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def pytest_sessionstart(session):
+    """Under xdist, the controller compiles (or loads) every kernel of the repository's cache
+    once before the workers start: each worker's first solve would otherwise compile the same
+    kernels at the same time (a minute of both cores on a fresh clone)."""
+    if getattr(session.config.option, "numprocesses", 0) and not hasattr(
+        session.config, "workerinput"
+    ):
+        subprocess.run(
+            [sys.executable, "-m", "rollerwalk", "compile"],
+            cwd=ROOT,
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
+
+
+def pytest_collection_modifyitems(items):
+    """Every ``together`` test in one xdist group: one worker starts all their runs at once."""
+    for item in items:
+        if item.get_closest_marker("together"):
+            item.add_marker(pytest.mark.xdist_group("together"))
 
 
 @pytest.fixture(scope="session")
