@@ -46,11 +46,26 @@ def pytest_sessionstart(session):
         )
 
 
+def _xdist_group(item) -> str | None:
+    """The worker group of ``item`` under xdist: every ``together`` test in one (one worker
+    starts all their runs at once), the users of the derivation's audit in one, and the tests
+    of a module that share a module-scoped fixture in the module's (so each is built once, as
+    in one process); None for a test that may run anywhere."""
+    if item.get_closest_marker("together"):
+        return "together"
+    definitions = item._fixtureinfo.name2fixturedefs
+    if "audit_findings" in definitions:
+        return "audit"
+    if any(d[-1].scope in ("module", "class") for d in definitions.values() if d):
+        return item.module.__name__
+    return None
+
+
 def pytest_collection_modifyitems(items):
-    """Every ``together`` test in one xdist group: one worker starts all their runs at once."""
     for item in items:
-        if item.get_closest_marker("together"):
-            item.add_marker(pytest.mark.xdist_group("together"))
+        group = _xdist_group(item)
+        if group:
+            item.add_marker(pytest.mark.xdist_group(group))
 
 
 @pytest.fixture(scope="session")
@@ -111,10 +126,11 @@ def run_together(name: str):
     ``@pytest.mark.together(name)`` gets its finished run from the ``together`` fixture (or
     the factory's or the run's error).
 
-    The suite is one process, so one of the two cores idles while a test waits on a cold
-    compile or a pipeline; the first test that asks runs every selected one, as many at a time
-    as there are cores (so none waits on another and its timeout means what it did alone), and
-    waits for all of them (no other test runs meanwhile, so timed tests see no extra load)."""
+    A test waiting on a cold compile or a pipeline leaves a core idle; the first test that
+    asks runs every selected one, as many at a time as there are cores (so none waits on
+    another and its timeout means what it did alone), and waits for all of them. In one
+    process no other test runs meanwhile; under xdist the ``together`` tests are one group
+    (``_xdist_group``), so only one worker runs them, while the others go on."""
 
     def register(factory):
         TOGETHER[name] = factory
