@@ -87,13 +87,15 @@ def test_clear_numba_caches_removes_index_and_data(tmp_path):
     assert [p.name for p in cache.iterdir()] == ["m.cpython-311.pyc"]
 
 
-def test_writing_clears_runtime_caches(tmp_path, monkeypatch):
+def test_writing_clears_runtime_caches(tmp_path, monkeypatch, rendered):
     """write_all into generated/ clears the numba caches of generated/ and rollerwalk/;
-    writing to a scratch directory leaves them alone."""
+    writing to a scratch directory leaves them alone.  (The files are the module's
+    render_all(): rendering is checked above, here only where they go.)"""
     import derive.codegen as codegen
 
     cleared = []
     monkeypatch.setattr(codegen, "clear_numba_caches", lambda: cleared.append(True))
+    monkeypatch.setattr(codegen, "render_all", lambda: dict(rendered))
     codegen.write_all(tmp_path)
     assert cleared == [] and (tmp_path / "layout.py").exists()
     monkeypatch.setattr(codegen, "GENERATED", tmp_path)
