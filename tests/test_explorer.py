@@ -13,6 +13,7 @@ import socket
 import subprocess
 import sys
 import time
+from urllib.parse import urlsplit
 
 import numpy as np
 import pytest
@@ -276,7 +277,7 @@ def test_out_of_range_input_is_refused_with_a_message(server, browser):
     assert "Still shown: the walk at radius 0.3 m, stiffness 22000 N/m, angle 25.25 deg" in message
     assert _page_numbers(browser) == want  # the last valid gait stays on the page
     assert "angle=25.25" in browser.current_url  # the URL keeps the accepted value
-    assert "95" not in browser.current_url
+    assert "95" not in urlsplit(browser.current_url).query  # (the port may hold a 95)
     assert _message_is_above_the_numbers(browser)
 
 
