@@ -1,11 +1,17 @@
 """Shared fixtures: the paper's Table 1 rows (docs/conventions.md) solved once per session, the
 derivation's audit and rendering done once, and the long independent subprocess runs of several
-modules run side by side (``run_together``)."""
+modules run side by side (``run_together``).
+
+``make test`` spreads the suite over one pytest-xdist worker per core (``-n auto``, with
+``--dist loadgroup`` from pyproject.toml): the ``together`` runs form one group, so one worker
+starts them all at once, and the controller compiles the numerical kernels before any worker
+starts, so the workers load them from the one cache instead of each compiling them."""
 
 from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +26,42 @@ TABLE1 = (
     (1.35, 22000.0, 25.25, 0.70, 1.94),
     (1.59, 24000.0, 27.5, 0.77, 2.06),
 )
+
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def pytest_sessionstart(session):
+    """Under xdist, the controller compiles (or loads) every kernel of the repository's cache
+    once before the workers start: each worker's first solve would otherwise compile the same
+    kernels at the same time (a minute of both cores on a fresh clone).  A compile that fails
+    is left to the tests to report."""
+    if getattr(session.config.option, "numprocesses", 0) and not hasattr(
+        session.config, "workerinput"
+    ):
+        subprocess.run([sys.executable, "-m", "rollerwalk", "compile"], cwd=ROOT)
+
+
+def _xdist_group(item) -> str | None:
+    """The worker group of ``item`` under xdist: every ``together`` test in one (one worker
+    starts all their runs at once), the users of the derivation's audit in one, and the tests
+    of a module that share a module-scoped fixture in the module's (so each is built once, as
+    in one process); None for a test that may run anywhere."""
+    if item.get_closest_marker("together"):
+        return "together"
+    definitions = item._fixtureinfo.name2fixturedefs
+    if "audit_findings" in definitions:
+        return "audit"
+    if any(d[-1].scope in ("module", "class") for d in definitions.values() if d):
+        return item.module.__name__
+    return None
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        group = _xdist_group(item)
+        if group:
+            item.add_marker(pytest.mark.xdist_group(group))
 
 
 @pytest.fixture(scope="session")
@@ -78,10 +120,11 @@ def run_together(name: str):
     ``@pytest.mark.together(name)`` gets its finished run from the ``together`` fixture (or
     the factory's or the run's error).
 
-    The suite is one process, so one of the two cores idles while a test waits on a cold
-    compile or a pipeline; the first test that asks runs every selected one, as many at a time
-    as there are cores (so none waits on another and its timeout means what it did alone), and
-    waits for all of them (no other test runs meanwhile, so timed tests see no extra load)."""
+    A test waiting on a cold compile or a pipeline leaves a core idle; the first test that
+    asks runs every selected one, as many at a time as there are cores (so none waits on
+    another and its timeout means what it did alone), and waits for all of them. In one
+    process no other test runs meanwhile; under xdist the ``together`` tests are one group
+    (``_xdist_group``), so only one worker runs them, while the others go on."""
 
     def register(factory):
         TOGETHER[name] = factory
