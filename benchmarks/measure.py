@@ -28,7 +28,7 @@ from scipy.optimize import root
 
 from derive.reference import lambdified_half_cycle
 from rollerwalk import ModelParameters, simulate, solve
-from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.core.hybrid import run_half_cycle
 from rollerwalk.core.records import (
     columns,
     half_cycle_outputs,
@@ -285,7 +285,7 @@ def _half_cycle_call(params, speed):
     no_samples, out = samples_every(0.0, 0), half_cycle_outputs(0)
 
     def call():
-        half_cycle(x0, p, lay.GAIT_WALK, limits, no_columns, no_samples, out)
+        run_half_cycle(x0, p, lay.GAIT_WALK, limits, no_columns, no_samples, out)
 
     call()
     return call, int(out.summary[lay.SUM_RHS_EVALUATIONS])

@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import hashlib
 import re
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,8 +22,9 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from . import layout
-from .kernels import Kernel, modules
+from .kernels import PARAMETERS, Kernel, modules
 from .symbols import L0, slack_length_definition
+from .taylor import PHASES, phase_programs
 from .variants import VARIANTS, Theta_td, swing_angle
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -388,11 +390,6 @@ def _taylor_line(op) -> str:
 
 def _render_taylor(env, printer) -> str:
     """Each phase's Taylor program (derive/taylor.py) as a numba function (templates/taylor)."""
-    from collections import Counter
-
-    from .kernels import PARAMETERS
-    from .taylor import PHASES, phase_programs
-
     phases = []
     for (prefix, name, state, rhs), (_, _, program) in zip(PHASES, phase_programs()):
         used = set().union(set(), *(e.free_symbols for _, e in program.constants))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, simulate, solve
-from rollerwalk.core.hybrid import half_cycle
+from rollerwalk.core.hybrid import run_half_cycle
 from rollerwalk.core.records import columns, half_cycle_outputs, samples_every, tolerances
 from rollerwalk.data.gait_data import PERCENT
 from rollerwalk.generated import layout as lay
@@ -52,7 +52,7 @@ def _half_cycle_sensitivities(params, u, kind):
     x0 = np.array([0.0, u[0], u[1], 0.0])
     ncol = lay.N_UNKNOWNS + lay.N_SENS
     out = half_cycle_outputs(ncol)
-    outcome, _ = half_cycle(
+    outcome, _ = run_half_cycle(
         x0,
         params.to_array(),
         lay.GAIT_NAMES.index(kind),

@@ -25,7 +25,7 @@ TABLE1 = [(1.07, 21000, 23.5), (1.35, 22000, 25.25), (1.59, 24000, 27.5)]
 
 def _shoot(params, speed, max_starts=g.MAX_STARTS):
     """The compiled shooter as ``rollerwalk.solve`` calls it, without the argument checks."""
-    return shooting.solve_periodic(
+    return shooting.run_solve_periodic(
         records.problem(params.to_array(), g.gait_code("walk"), speed),
         records.tolerances(1e-10, 1e-12, g.T_MAX),
         g.RESIDUAL_TOL,

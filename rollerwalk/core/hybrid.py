@@ -86,6 +86,7 @@ from .phases import (
     START_MARGIN_REQUIRED,
     STATE_SIZE,
 )
+from .records import Columns, HalfCycleOutputs, Samples, Tolerances
 
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
@@ -264,6 +265,29 @@ def half_cycle(x0, p, gait, tolerances, columns, samples, out):
         if code != lay.OUT_OK or following == END_OF_HALF_CYCLE:
             return code, phase
         phase = following
+
+
+@njit(cache=True, error_model="numpy")
+def _half_cycle_of_tuples(x0, p, gait, tolerances, columns, samples, out):
+    """:func:`half_cycle` with its records given as plain tuples (:func:`run_half_cycle`)."""
+    return half_cycle(
+        x0,
+        p,
+        gait,
+        Tolerances(*tolerances),
+        Columns(*columns),
+        Samples(*samples),
+        HalfCycleOutputs(*out),
+    )
+
+
+def run_half_cycle(x0, p, gait, tolerances, columns, samples, out):
+    """:func:`half_cycle` called from Python (its records passed on as plain tuples,
+    records.plain)."""
+    # tuple() one by one: this is the entry of every half cycle a Python caller runs
+    return _half_cycle_of_tuples(
+        x0, p, gait, tuple(tolerances), tuple(columns), tuple(samples), tuple(out)
+    )
 
 
 @njit(cache=True, error_model="numpy")

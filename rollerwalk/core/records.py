@@ -2,9 +2,11 @@
 
 Each is a namedtuple: numba types it as a tuple with named fields, and a call that takes one
 compiles as if its fields were passed one by one (they are unpacked where they are read), so
-a record costs nothing at run time.  Records built in Python come from the constructors below,
-which fix every field's type (float64 scalars, int64 counts, C-contiguous arrays): a field of
-another type would compile the core a second time for it (tests/test_compile_once.py).
+a record costs nothing inside compiled code.  From Python, the entry points (``run_*``) hand
+them over as plain tuples (:func:`plain`) and name them again on the compiled side.  Records
+built in Python come from the constructors below, which fix every field's type (float64
+scalars, int64 counts, C-contiguous arrays): a field of another type would compile the core
+a second time for it (tests/test_compile_once.py).
 
 - :data:`Tolerances`: how a phase is integrated (relative and absolute tolerance, time limit).
 - :data:`Columns`: the sensitivity columns the variational equations carry.
@@ -64,6 +66,14 @@ GroundReactions = namedtuple("GroundReactions", ["forces", "rates", "d_forces"])
 FORCE_COLUMNS = ("fx1", "fy1", "fx2", "fy2")
 FORCE_FX1, FORCE_FY1, FORCE_FX2, FORCE_FY2 = range(len(FORCE_COLUMNS))
 N_FORCES = len(FORCE_COLUMNS)
+
+
+def plain(*records) -> tuple:
+    """The records as plain tuples, as the core's entry points for callers in Python take them
+    (``run_half_cycle``, ``run_solve_periodic``, ...): numba types a plain tuple argument in its
+    C fast path, but a namedtuple in Python, ~15 us a call against ~3 (measured on this
+    machine), as much as a tenth of a half cycle."""
+    return tuple(map(tuple, records))
 
 
 def tolerances(rtol: float, atol: float, t_max: float) -> Tolerances:

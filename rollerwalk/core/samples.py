@@ -36,7 +36,17 @@ from .actuation import (
     rest_offset,
 )
 from .phases import DS, FL, SS1
-from .records import FORCE_FX1, FORCE_FX2, FORCE_FY1, FORCE_FY2, N_FORCES, GroundReactions
+from .records import (
+    FORCE_FX1,
+    FORCE_FX2,
+    FORCE_FY1,
+    FORCE_FY2,
+    N_FORCES,
+    Columns,
+    GroundReactions,
+    Samples,
+    plain,
+)
 
 #: Columns of :attr:`Trajectory.data` and their units (derive/layout.py TRAJECTORY_COLUMNS).
 COLUMNS = lay.COLUMN_NAMES
@@ -263,3 +273,27 @@ def force_sensitivities(samples, p, columns, du):
         elif phase != SS1:
             _limb_force(x, d_x, rate, p, False, pcols, i, _LIMB2_FORCES, table)
     return table
+
+
+@njit(cache=True, error_model="numpy")
+def _evaluate_samples_of_tuple(samples, p, step_length):
+    return evaluate_samples(Samples(*samples), p, step_length)
+
+
+def run_evaluate_samples(samples, p, step_length):
+    """:func:`evaluate_samples` called from Python (the record passed on as a plain tuple,
+    records.plain)."""
+    (samples,) = plain(samples)
+    return _evaluate_samples_of_tuple(samples, p, step_length)
+
+
+@njit(cache=True, error_model="numpy")
+def _force_sensitivities_of_tuples(samples, p, columns, du):
+    return force_sensitivities(Samples(*samples), p, Columns(*columns), du)
+
+
+def run_force_sensitivities(samples, p, columns, du):
+    """:func:`force_sensitivities` called from Python (the records passed on as plain tuples,
+    records.plain)."""
+    (samples,), (columns,) = plain(samples), plain(columns)
+    return _force_sensitivities_of_tuples(samples, p, columns, du)

@@ -50,7 +50,16 @@ from ..generated.limb import slack_length
 from ..generated.single_support import ss_start_min_length
 from ..generated.transitions import upright_start
 from .hybrid import half_cycle
-from .records import N_EVENT_TIMES, Columns, HalfCycleOutputs, Samples, Tolerances
+from .records import (
+    N_EVENT_TIMES,
+    Columns,
+    HalfCycleOutputs,
+    Problem,
+    Samples,
+    StartGrid,
+    Tolerances,
+    plain,
+)
 
 #: One search from one start: converged, u (N_UNKNOWNS,), |r|, iterations, failure (OK or the
 #: outcome code of the last failed trial) and dr/du (N_RESIDUALS, N_UNKNOWNS) at u.
@@ -597,4 +606,28 @@ def solve_periodic(problem, tolerances, tol, guess, grid, max_starts, samples, o
         lay.OUT_OK,
         0,
         MAX_SOLVE_RHS - work[0],
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _solve_periodic_of_tuples(problem, tolerances, tol, guess, grid, max_starts, samples, out):
+    """:func:`solve_periodic` with its records given as plain tuples (run_solve_periodic)."""
+    return solve_periodic(
+        Problem(*problem),
+        Tolerances(*tolerances),
+        tol,
+        guess,
+        StartGrid(*grid),
+        max_starts,
+        Samples(*samples),
+        HalfCycleOutputs(*out),
+    )
+
+
+def run_solve_periodic(problem, tolerances, tol, guess, grid, max_starts, samples, out):
+    """:func:`solve_periodic` called from Python (its records passed on as plain tuples,
+    records.plain)."""
+    problem, tolerances, grid, samples, out = plain(problem, tolerances, grid, samples, out)
+    return _solve_periodic_of_tuples(
+        problem, tolerances, tol, guess, grid, max_starts, samples, out
     )

@@ -27,7 +27,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..core.hybrid import half_cycle
+from ..core.hybrid import run_half_cycle
 from ..core.records import columns, half_cycle_outputs, samples_every, tolerances
 from ..core.shooting import ATOL_PER_RTOL
 from ..generated import layout as lay
@@ -75,7 +75,7 @@ def sensitivity_run(p, x0, pcols, ncol, gait, rtol):
     samples: (outcome, final state, summary, d final / d columns (4, ncol), d step length,
     d half period)."""
     out = half_cycle_outputs(ncol)
-    outcome, _ = half_cycle(
+    outcome, _ = run_half_cycle(
         x0,
         p,
         gait,

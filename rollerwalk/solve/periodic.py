@@ -13,7 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..core.hybrid import NCOL_FULL, half_cycle
+from ..core.hybrid import NCOL_FULL, run_half_cycle
 from ..core.outcomes import Outcome
 from ..core.phases import PHASE_NAMES
 from ..core.records import (
@@ -24,7 +24,7 @@ from ..core.records import (
     start_grid,
     tolerances,
 )
-from ..core.samples import evaluate_samples
+from ..core.samples import run_evaluate_samples
 from ..core.shooting import (
     ATOL_PER_RTOL,
     COARSE_COMPRESSION,
@@ -33,7 +33,7 @@ from ..core.shooting import (
     GUESS_COMPRESSION,
     GUESS_INTERVAL,
     GUESS_RATE,
-    solve_periodic,
+    run_solve_periodic,
 )
 from ..generated import layout as lay
 from ..model.parameters import (
@@ -90,7 +90,7 @@ def simulate(
         raise ParameterError(f"variational must be True or False, got {variational!r}")
     ncol = NCOL_FULL if variational else 0
     run = _Buffers(dt_out, t_max, ncol)
-    outcome, phase = half_cycle(
+    outcome, phase = run_half_cycle(
         x0,
         p,
         code,
@@ -118,7 +118,7 @@ class _Buffers:
         if self.samples.dt_out > 0:
             step = summary[lay.SUM_STEP_LENGTH]
             step = step if np.isfinite(step) else 0.0
-            trajectory = Trajectory(evaluate_samples(self.samples, p, step), params.body_weight)
+            trajectory = Trajectory(run_evaluate_samples(self.samples, p, step), params.body_weight)
         evaluations = summary[lay.SUM_RHS_EVALUATIONS]
         return HalfCycle(
             params,
@@ -198,7 +198,7 @@ def _solve_passive(params, speed, gait, rtol, guess, dt_out, max_starts, grid) -
     p = params.to_array()
     start = np.full(2, np.nan) if guess is None else _check_guess(guess)
     run = _Buffers(dt_out, T_MAX, NCOL_FULL)
-    solution = solve_periodic(
+    solution = run_solve_periodic(
         problem(p, code, speed),
         tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
         RESIDUAL_TOL,

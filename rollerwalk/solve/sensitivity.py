@@ -35,7 +35,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..core.hybrid import half_cycle
+from ..core.hybrid import run_half_cycle
 from ..core.outcomes import Outcome
 from ..core.records import (
     N_EVENT_TIMES,
@@ -46,7 +46,7 @@ from ..core.records import (
     samples_at,
     tolerances,
 )
-from ..core.samples import force_sensitivities
+from ..core.samples import run_force_sensitivities
 from ..core.shooting import ATOL_PER_RTOL, residual_jacobian
 from ..generated import layout as lay
 from .periodic import T_MAX
@@ -188,7 +188,7 @@ def _run(gait: Gait, tau: np.ndarray, pcols: np.ndarray, rtol: float) -> _Run:
     # initial rates, chained through d actuator / dp below
     chained = np.zeros((n_state, pcols.size))
     chained[:, solved.size :] = du[:n_state]
-    forces, rates, d_forces = force_sensitivities(run.samples, p, columns(ncol, pcols), chained)
+    forces, rates, d_forces = run_force_sensitivities(run.samples, p, columns(ncol, pcols), chained)
     if solved.size:
         d_forces = d_forces[:, :, 1:] + d_forces[:, :, :1] * du[n_state]
     back = np.empty_like(run.order)
@@ -246,7 +246,7 @@ def _sampled(
     for _ in range(2):
         times, order, on_limb2 = _limb_times(*seam, tau)
         samples = samples_at(times, width)
-        outcome, _ = half_cycle(
+        outcome, _ = run_half_cycle(
             x0,
             p,
             gait_code(gait.kind),
