@@ -19,43 +19,147 @@ class Quantity(NamedTuple):
     meaning: str
 
 
+class Parameter(NamedTuple):
+    """One model parameter: its name in code and in ``p``, the user-facing name (the
+    ModelParameters field, CLI option and explorer key), label and symbol, its SI unit and
+    default in ``p``, its meaning, and the model's domain as users give it: in ``shown_unit``
+    (degrees for Theta; "" for ``unit``), ``low`` / ``high`` None when unbounded, ``*_closed``
+    whether the bound itself is allowed.  Relations between parameters (R < H, |dL| < H - R,
+    K H / (M g) at most rollerwalk.model.parameters.MAX_RELATIVE_STIFFNESS) are checked where
+    they are stated, rollerwalk/model/parameters.py."""
+
+    name: str
+    field: str
+    label: str  # what users read before the symbol: "roller radius" R
+    symbol: str
+    unit: str
+    default: float
+    meaning: str
+    shown_unit: str = ""  # the unit users give it in when not ``unit``: deg for Theta
+    low: float | None = None
+    high: float | None = None
+    low_closed: bool = False
+    high_closed: bool = False
+
+    @property
+    def shown_default(self) -> float:
+        """The default in ``shown_unit``."""
+        return math.degrees(self.default) if self.shown_unit == "deg" else self.default
+
+
 #: Model parameters, in the order of the flat parameter array ``p``.
-PARAMETERS: tuple[Quantity, ...] = (
-    Quantity("M", "kg", 80.0, "point mass (whole-body centre of mass)"),
-    Quantity("g", "m/s^2", 9.81, "gravitational acceleration"),
-    Quantity("H", "m", 1.0, "height of the mass upright and unstretched; L0 = H - R"),
-    Quantity("R", "m", 0.3, "roller-foot radius"),
-    Quantity("K", "N/m", 22000.0, "limb stiffness"),
-    Quantity("Theta", "rad", math.radians(25.25), "limb impact angle (from vertical)"),
-    Quantity(
+PARAMETERS: tuple[Parameter, ...] = (
+    Parameter(
+        "M",
+        field="mass",
+        label="mass",
+        symbol="M",
+        unit="kg",
+        default=80.0,
+        meaning="point mass (whole-body centre of mass)",
+        low=0.0,
+    ),
+    Parameter(
+        "g",
+        field="gravity",
+        label="gravity",
+        symbol="g",
+        unit="m/s^2",
+        default=9.81,
+        meaning="gravitational acceleration",
+        low=0.0,
+    ),
+    Parameter(
+        "H",
+        field="height",
+        label="height",
+        symbol="H",
+        unit="m",
+        default=1.0,
+        meaning="height of the mass upright and unstretched; L0 = H - R",
+        low=0.0,
+    ),
+    Parameter(
+        "R",
+        field="radius",
+        label="roller radius",
+        symbol="R",
+        unit="m",
+        default=0.3,
+        meaning="roller-foot radius",
+        low=0.0,
+        low_closed=True,
+    ),
+    Parameter(
+        "K",
+        field="stiffness",
+        label="stiffness",
+        symbol="K",
+        unit="N/m",
+        default=22000.0,
+        meaning="limb stiffness",
+        low=0.0,
+    ),
+    Parameter(
+        "Theta",
+        field="angle",
+        label="impact angle",
+        symbol="Theta",
+        unit="rad",
+        default=math.radians(25.25),
+        meaning="limb impact angle (from vertical)",
+        shown_unit="deg",
+        low=0.0,
+        high=90.0,
+    ),
+    Parameter(
         "omega",
-        "rad/s",
-        0.0,
-        "swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)",
+        field="retraction",
+        label="retraction",
+        symbol="omega",
+        unit="rad/s",
+        default=0.0,
+        meaning="swing-leg retraction rate: the swing limb's angle is Theta - omega t "
+        "(variants.py)",
+        low=0.0,
+        low_closed=True,
     ),
-    Quantity(
+    Parameter(
         "damping",
-        "N s/m^2",
-        0.0,
-        "leg damping b: axial damper force -b (L0 - L) dL/dt on each stance limb (variants.py)",
+        field="damping",
+        label="leg damping",
+        symbol="b",
+        unit="N s/m^2",
+        default=0.0,
+        meaning="leg damping b: axial damper force -b (L0 - L) dL/dt on each stance "
+        "limb (variants.py)",
+        low=0.0,
+        low_closed=True,
     ),
-    Quantity(
+    Parameter(
         "hip_torque",
-        "N m",
-        0.0,
-        "constant torque tau on each stance limb's angle theta, + forward (variants.py)",
+        field="hip_torque",
+        label="hip torque",
+        symbol="tau",
+        unit="N m",
+        default=0.0,
+        meaning="constant torque tau on each stance limb's angle theta, + forward (variants.py)",
     ),
-    Quantity(
+    Parameter(
         "push_off",
-        "m",
-        0.0,
-        "push-off dL: the trailing limb's rest length is L0 + dL in double support (variants.py)",
+        field="push_off",
+        label="push-off",
+        symbol="dL",
+        unit="m",
+        default=0.0,
+        meaning="push-off dL: the trailing limb's rest length is L0 + dL in double "
+        "support (variants.py)",
     ),
 )
 
 #: The parameters whose sensitivities a half cycle can carry (the ones a fit varies), in the
 #: column order of the generated ``*_parameter_*`` kernels (d/dR at fixed H: L0 = H - R moves).
-SENSITIVITY_PARAMETERS: tuple[Quantity, ...] = tuple(
+SENSITIVITY_PARAMETERS: tuple[Parameter, ...] = tuple(
     q
     for q in PARAMETERS
     if q.name in ("R", "K", "Theta", "omega", "damping", "hip_torque", "push_off")

@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 cc2ac38953067e1e
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 b2e9a6bfa5a76407
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -19,6 +19,29 @@ N_PARAMS = 10
 PARAM_NAMES = ("M", "g", "H", "R", "K", "Theta", "omega", "damping", "hip_torque", "push_off", )
 PARAM_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "rad", "rad/s", "N s/m^2", "N m", "m", )
 PARAM_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 0.4406956361285682, 0.0, 0.0, 0.0, 0.0, )
+#: as users give them: ModelParameters field (CLI option, explorer key), label, symbol, unit, default
+PARAM_FIELDS = ("mass", "gravity", "height", "radius", "stiffness", "angle", "retraction", "damping", "hip_torque", "push_off", )
+PARAM_LABELS = ("mass", "gravity", "height", "roller radius", "stiffness", "impact angle", "retraction", "leg damping", "hip torque", "push-off", )
+PARAM_SYMBOLS = ("M", "g", "H", "R", "K", "Theta", "omega", "b", "tau", "dL", )
+PARAM_SHOWN_UNITS = ("kg", "m/s^2", "m", "m", "N/m", "deg", "rad/s", "N s/m^2", "N m", "m", )
+PARAM_SHOWN_DEFAULTS = (80.0, 9.81, 1.0, 0.3, 22000.0, 25.25, 0.0, 0.0, 0.0, 0.0, )
+PARAM_MEANINGS = (
+    "point mass (whole-body centre of mass)",
+    "gravitational acceleration",
+    "height of the mass upright and unstretched; L0 = H - R",
+    "roller-foot radius",
+    "limb stiffness",
+    "limb impact angle (from vertical)",
+    "swing-leg retraction rate: the swing limb's angle is Theta - omega t (variants.py)",
+    "leg damping b: axial damper force -b (L0 - L) dL/dt on each stance limb (variants.py)",
+    "constant torque tau on each stance limb's angle theta, + forward (variants.py)",
+    "push-off dL: the trailing limb's rest length is L0 + dL in double support (variants.py)",
+)
+#: the model's domain in the shown unit (None: unbounded) and whether each bound is allowed
+PARAM_LOW = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, None, None, )
+PARAM_HIGH = (None, None, None, None, None, 90.0, None, None, None, None, )
+PARAM_LOW_CLOSED = (False, False, False, True, False, False, True, True, False, False, )
+PARAM_HIGH_CLOSED = (False, False, False, False, False, False, False, False, False, False, )
 
 # parameter-sensitivity columns of the *_parameter_* kernels
 SENS_R = 0  # R (m): roller-foot radius

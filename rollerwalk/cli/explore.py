@@ -17,13 +17,13 @@ import logging
 import re
 import signal
 import sys
-from pathlib import Path
 
+from ..data.shipped import EXPLORER_DEFAULT
 from .common import EXIT_OK, EXIT_USAGE, Parser, number
 
-#: The measured trial shown by default (in a clone of the repository), with its subject's
-#: body mass (kg) and treadmill speed (m/s) as `make figures` uses them.
-DEFAULT_DATA = (Path(__file__).resolve().parents[2] / "data/gatk-subject7/rawdata.txt", 67.2, 0.98)
+#: The measured trial shown by default (in a clone of the repository): its file, its
+#: subject's body mass (kg) and treadmill speed (m/s), as `make figures` uses them.
+DEFAULT_DATA = (EXPLORER_DEFAULT.file, EXPLORER_DEFAULT.mass, EXPLORER_DEFAULT.speed)
 
 
 _OPTION = re.compile(r"--(mass|speed)\b")

@@ -27,9 +27,16 @@ from ..data.fit import (
 from ..data.frames import FrameError, parse_direction
 from ..data.inputs import DataError
 from ..data.loader import load
-from ..data.objective import REFINEMENTS, search_grid
+from ..data.objective import (
+    RADIUS_RANGE_OF_HEIGHT,
+    REFINEMENTS,
+    RETRACTION_RANGE,
+    search_grid,
+)
 from ..data.subject import DEFAULT_HEIGHT, sized
 from ..data.uncertainty import BOOTSTRAP_REPLICATES
+from ..model import paper
+from ..model.declarations import INPUTS as DECLARED
 from ..model.parameters import ModelParameters, ParameterError, check_speed
 from ..solve.actuated import SOLVABLE
 from ..solve.json_output import strict_json
@@ -88,12 +95,20 @@ def _input_options(add) -> None:
 
 def _model_options(add) -> None:
     """The model fitted: the roller, the free parameters, the height and the variant."""
-    add("--radius", type=float, default=0.3, help="roller radius R (m), fixed unless --fit-radius")
-    add("--fit-radius", action="store_true", help="fit R in 0-0.4 H too")
+    radius, retraction = DECLARED["radius"], DECLARED["retraction"]
+    add(
+        "--radius",
+        type=float,
+        default=paper.RADIUS,
+        help=f"{radius.help}: fixed unless --fit-radius (default: Table 1's {paper.RADIUS:g})",
+    )
+    low, high = RADIUS_RANGE_OF_HEIGHT
+    add("--fit-radius", action="store_true", help=f"fit R in {low:g}-{high:g} H too")
+    low, high = RETRACTION_RANGE
     add(
         "--fit-retraction",
         action="store_true",
-        help="fit the swing-leg retraction rate omega in 0-4 rad/s too",
+        help=f"fit the {retraction.title} in {low:g}-{high:g} {retraction.unit} too",
     )
     add(
         "--height",
@@ -234,10 +249,10 @@ def check_options(args) -> None:
     for name in wrong:
         if getattr(args, name) not in (None, False):
             raise ParameterError(f"--{name.replace('_', '-')} does not apply to {mode}")
-    for name, unit in (("mass", "kg"), ("speed", "m/s")):
-        value = getattr(args, name)
-        if value is not None and not 0 < value < math.inf:
-            raise ParameterError(f"--{name} must be > 0 {unit} and finite, got {value}")
+    for name in ("mass", "speed"):
+        value, declared = getattr(args, name), DECLARED[name]
+        if value is not None and not (math.isfinite(value) and declared.contains(value)):
+            raise ParameterError(f"--{name} must be {declared.domain} and finite, got {value}")
     if not 0 <= args.speed_sd < math.inf:
         raise ParameterError(f"--speed-sd must be a number >= 0 m/s, got {args.speed_sd}")
     if args.solve_for is not None and args.variant is None:

@@ -14,6 +14,7 @@ import argparse
 import sys
 
 from ..model import paper
+from ..model.declarations import INPUTS, PARAMETERS
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from ..solve.json_output import strict_json
 from .common import (
@@ -26,12 +27,23 @@ from .common import (
     writable_output,
 )
 
-PAPER_PREFERRED = dict(
-    radius=paper.RADIUS,
-    stiffness=paper.PREFERRED.stiffness,
-    angle=paper.PREFERRED.angle,
-    speed=paper.PREFERRED.speed,
-)  # Table 1, 100 %
+PAPER_PREFERRED = dict(paper.PREFERRED_PARAMETERS, speed=paper.PREFERRED_SPEED)  # Table 1, 100 %
+#: The gait options, in the order shown, each with what its help adds to the declaration's
+#: title, unit and domain (rollerwalk.model.declarations).
+GAIT_OPTIONS = {
+    "radius": "",
+    "stiffness": "",
+    "angle": "",
+    "speed": "",
+    "mass": "",
+    "height": "upright, unstretched",
+    "gravity": "",
+    "retraction": "swing-leg retraction: 0 is the paper's fixed swing leg",
+    "damping": "axial damper force -b (L0 - L) dL/dt on each stance limb (the damped, actuated "
+    "leg; 0: the paper's passive leg)",
+    "hip_torque": "constant on each stance limb, + forward",
+    "push_off": "the trailing limb's rest length is L0 + dL in double support",
+}
 
 
 def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentParser:
@@ -49,50 +61,16 @@ def build_parser(prog: str = "python -m rollerwalk.shoot") -> argparse.ArgumentP
 def add_gait_options(parser: argparse.ArgumentParser) -> None:
     """The options that name one gait (the model's parameters, the speed, the gait kind, the
     actuator solved, the integrator's tolerance): Table 1's preferred gait by default."""
-    defaults = ModelParameters()
+    defaults = {**{name: declared.default for name, declared in INPUTS.items()}, **PAPER_PREFERRED}
     add = parser.add_argument
-    add("--radius", type=number, default=PAPER_PREFERRED["radius"], help="roller radius R (m)")
-    add(
-        "--stiffness",
-        type=number,
-        default=PAPER_PREFERRED["stiffness"],
-        help="limb stiffness K (N/m)",
-    )
-    add(
-        "--angle",
-        type=number,
-        default=PAPER_PREFERRED["angle"],
-        help="impact angle Theta (degrees)",
-    )
-    add("--speed", type=number, default=PAPER_PREFERRED["speed"], help="mean speed v (m/s)")
-    add("--mass", type=number, default=defaults.mass, help="point mass M (kg)")
-    add("--height", type=number, default=defaults.height, help="upright unstretched height H (m)")
-    add("--gravity", type=number, default=defaults.gravity, help="gravity g (m/s^2)")
-    add(
-        "--retraction",
-        type=number,
-        default=defaults.retraction,
-        help="swing-leg retraction rate omega (rad/s, >= 0; 0: the paper's fixed swing leg)",
-    )
-    add(
-        "--damping",
-        type=number,
-        default=defaults.damping,
-        help="leg damping b (N s/m^2, >= 0): axial damper force -b (L0 - L) dL/dt on each stance "
-        "limb (the damped, actuated leg; 0: the paper's passive leg)",
-    )
-    add(
-        "--hip-torque",
-        type=number,
-        default=defaults.hip_torque,
-        help="constant hip torque tau on each stance limb (N m, + forward)",
-    )
-    add(
-        "--push-off",
-        type=number,
-        default=defaults.push_off,
-        help="push-off dL (m): the trailing limb's rest length is L0 + dL in double support",
-    )
+    for name, note in GAIT_OPTIONS.items():
+        declared = INPUTS[name]
+        add(
+            f"--{name.replace('_', '-')}",
+            type=number,
+            default=defaults[name],
+            help=declared.help + (f": {note}" if note else ""),
+        )
     add(
         "--solve-for",
         choices=("hip-torque", "push-off"),
@@ -112,18 +90,7 @@ def add_gait_options(parser: argparse.ArgumentParser) -> None:
 def gait_params(args) -> ModelParameters:
     """The ModelParameters of parsed :func:`add_gait_options`, with its ``--speed`` and
     ``--rtol`` checked (a ParameterError for a value outside the model's domain)."""
-    params = ModelParameters(
-        radius=args.radius,
-        stiffness=args.stiffness,
-        angle=args.angle,
-        mass=args.mass,
-        height=args.height,
-        gravity=args.gravity,
-        retraction=args.retraction,
-        damping=args.damping,
-        hip_torque=args.hip_torque,
-        push_off=args.push_off,
-    )
+    params = ModelParameters(**{name: getattr(args, name) for name in PARAMETERS})
     check_speed(args.speed, params)
     check_rtol(args.rtol)
     return params

@@ -17,7 +17,8 @@ import sys
 
 import numpy as np
 
-from ..model.parameters import ModelParameters, ParameterError
+from ..model.declarations import INPUTS
+from ..model.parameters import ParameterError
 from ..solve.sweep import MAX_POINTS, Grid, SweepInterrupted, run
 from .common import Parser, exit_cli, writable_output
 
@@ -43,38 +44,39 @@ def parse_axis(text: str) -> tuple[float, ...]:
         ) from None
 
 
+#: The options that take an axis, in the order shown, each with what its help adds to the
+#: declaration's title, unit and domain (rollerwalk.model.declarations).
+AXES = {
+    "radius": "",
+    "stiffness": "",
+    "angle": "",
+    "retraction": "",
+    "speed": "",
+    "damping": "needs --solve-for: the damped, actuated leg",
+    "hip_torque": "",
+    "push_off": "",
+}
+
+
 def build_parser(prog: str = "python -m rollerwalk.sweep"):
-    defaults = ModelParameters()
     parser = Parser(
         prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     add = parser.add_argument
-    add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
-    add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
-    add("--angle", type=parse_axis, default=(25.25,), help="impact angle Theta (degrees)")
-    add(
-        "--retraction",
-        type=parse_axis,
-        default=(0.0,),
-        help="swing-leg retraction rate omega (rad/s, >= 0)",
-    )
-    add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
-    add(
-        "--damping",
-        type=parse_axis,
-        default=(0.0,),
-        help="leg damping b (N s/m^2, >= 0; needs --solve-for): the damped, actuated leg",
-    )
-    add("--hip-torque", type=parse_axis, default=(0.0,), help="hip torque tau (N m, + forward)")
-    add("--push-off", type=parse_axis, default=(0.0,), help="push-off dL (m)")
+    for name, note in AXES.items():
+        add(
+            f"--{name.replace('_', '-')}",
+            type=parse_axis,
+            default=(INPUTS[name].default,),
+            help=INPUTS[name].help + (f": {note}" if note else ""),
+        )
     add(
         "--solve-for",
         choices=("hip-torque", "push-off"),
         help="the actuator solved for the speed at every point (the damped, actuated leg)",
     )
-    add("--mass", type=float, default=defaults.mass)
-    add("--height", type=float, default=defaults.height)
-    add("--gravity", type=float, default=defaults.gravity)
+    for name in ("mass", "height", "gravity"):
+        add(f"--{name}", type=float, default=INPUTS[name].default, help=INPUTS[name].help)
     add(
         "--gait",
         choices=("walk", "run", "any"),

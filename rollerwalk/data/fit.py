@@ -23,6 +23,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..model import paper
+from ..model.declarations import PARAMETERS
 from ..model.parameters import ModelParameters, ParameterError
 from ..solve.actuated import solvable_field
 from ..solve.periodic import solve
@@ -161,10 +163,10 @@ class FitResult:
 def fit(
     data: GaitData,
     *,
-    radius: float = 0.3,
+    radius: float = paper.RADIUS,
     fit_radius: bool = False,
     fit_retraction: bool = False,
-    height: float = 1.0,
+    height: float = PARAMETERS["height"].default,
     grid_points: int = GRID_POINTS,
     workers: int | None = None,
     progress: bool = False,
@@ -484,7 +486,7 @@ def format_report(result: FitResult) -> str:
         *_interval_lines(result),
         *_variant_lines(result),
         f"  rms error: Fx {d['rms_fx_percent_bw']:.2f} % BW, Fy {d['rms_fy_percent_bw']:.2f} % BW "
-        "(paper, Table 1: Fx 2.8 / 4.1 / 5.5, Fy 6.7 / 10.8 / 19.3 % BW)",
+        f"(paper, Table 1: Fx {paper.rms_text('fx')}, Fy {paper.rms_text('fy')} % BW)",
         f"  cadence: model {d['cadence_model']:.3f}, data {d['cadence_data']:.3f} "
         f"+- {d['cadence_sd']:.3f} steps/s",
         f"  step length: model {d['step_length_model']:.3f}, data {d['step_length_data']:.3f} "

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..model.declarations import PARAMETERS
 from ..model.parameters import ModelParameters, ParameterError
 from ..solve.periodic import solve
 from ..solve.sensitivity import stance_curves
@@ -59,14 +60,18 @@ FIT_DT_OUT = 0.0
 #: The optimiser's unit of each parameter (kN/m, deg, cm, rad/s), in which the refinement's
 #: tolerances are set.
 UNITS = dict(stiffness=1000.0, angle=1.0, radius=0.01, retraction=1.0, damping=1000.0)
-#: How each parameter is shown: symbol, unit, number format.
-SHOWN = dict(
-    stiffness=("K", "N/m", ".0f"),
-    angle=("Theta", "deg", ".2f"),
-    radius=("R", "m", ".3f"),
-    retraction=("omega", "rad/s", ".2f"),
-    damping=("b", "N s/m^2", ".0f"),
-)
+#: How each fitted parameter is shown: symbol, unit (both declared:
+#: rollerwalk.model.declarations), number format.
+SHOWN = {
+    name: (PARAMETERS[name].symbol, PARAMETERS[name].unit, shown)
+    for name, shown in (
+        ("stiffness", ".0f"),
+        ("angle", ".2f"),
+        ("radius", ".3f"),
+        ("retraction", ".2f"),
+        ("damping", ".0f"),
+    )
+}
 #: How a fit refines its best grid gait (rollerwalk.data.refine): exact-gradient Gauss-Newton,
 #: or Nelder-Mead (kept for comparison: make bench).
 REFINEMENTS = ("gauss-newton", "nelder-mead")

@@ -21,6 +21,7 @@ import panel as pn
 from bokeh.models import ColumnDataSource
 from bokeh.plotting import figure
 
+from ..model.declarations import PARAMETERS as DECLARED
 from ..model.parameters import ParameterError
 from .upload import (
     ACCEPT,
@@ -37,12 +38,10 @@ from .work import WorkCancelled, WorkerLost, WorkTimeout
 #: of wall time on a machine loaded 13-fold) for the 5-stance C3D in data/ with its bootstrap,
 #: seconds for averaged curves.
 FIT_WALL_S = 600.0
-#: The fitted parameters shown: result key -> (label, unit).
+#: The fitted parameters shown: result key -> (label, unit), as declared.
 PARAMETERS = {
-    "radius": ("roller radius R", "m"),
-    "stiffness": ("stiffness K", "N/m"),
-    "angle": ("impact angle Theta", "deg"),
-    "retraction": ("retraction omega", "rad/s"),
+    name: (DECLARED[name].title, DECLARED[name].unit)
+    for name in ("radius", "stiffness", "angle", "retraction")
 }
 PLOT = dict(height=260, sizing_mode="stretch_width", toolbar_location="above")
 

@@ -16,33 +16,50 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..model.declarations import INPUTS as DECLARED
+from ..model.declarations import Declaration
 from ..model.parameters import ModelParameters, ParameterError, check_speed
 
 
 class Field(NamedTuple):
-    """One input of the page: its label and unit, default, slider range and step, and the
-    accepted bounds (a person-sized walker: inside them a solve takes well under a second,
-    ``tests/test_explorer_bounds.py`` times the corners)."""
+    """One input of the page: its declaration (label, unit, default and the model's domain:
+    rollerwalk.model.declarations), its slider range and step, and the bounds the page accepts:
+    the explorer's own range inside that domain (a person-sized walker: inside them a solve
+    takes well under a second, ``tests/test_explorer_bounds.py`` times the corners)."""
 
-    label: str
-    unit: str
-    default: float
+    declared: Declaration
     start: float
     end: float
     step: float
     low: float
     high: float
 
+    @property
+    def label(self) -> str:
+        return self.declared.title
 
-#: The page's inputs, by name (the URL's keys and ModelParameters' fields, and speed).
+    @property
+    def unit(self) -> str:
+        return self.declared.unit
+
+    @property
+    def default(self) -> float:
+        return self.declared.default
+
+
+#: The page's inputs, by name (the URL's keys and ModelParameters' fields, and speed): slider
+#: (start, end, step) and accepted [low, high].
 INPUTS = {
-    "radius": Field("roller radius R", "m", 0.3, 0.0, 0.45, 0.01, 0.0, 1.0),
-    "stiffness": Field("stiffness K", "N/m", 22000.0, 8000.0, 60000.0, 250.0, 1000.0, 500000.0),
-    "angle": Field("impact angle Theta", "deg", 25.25, 10.0, 40.0, 0.05, 1.0, 70.0),
-    "speed": Field("speed v", "m/s", 1.35, 0.5, 6.0, 0.01, 0.1, 12.0),
-    "mass": Field("mass M", "kg", 80.0, 20.0, 150.0, 0.5, 10.0, 300.0),
-    "height": Field("height H", "m", 1.0, 0.5, 2.0, 0.01, 0.2, 3.0),
-    "retraction": Field("retraction omega", "rad/s", 0.0, 0.0, 6.0, 0.05, 0.0, 20.0),
+    name: Field(DECLARED[name], *ranges)
+    for name, ranges in (
+        ("radius", (0.0, 0.45, 0.01, 0.0, 1.0)),
+        ("stiffness", (8000.0, 60000.0, 250.0, 1000.0, 500000.0)),
+        ("angle", (10.0, 40.0, 0.05, 1.0, 70.0)),
+        ("speed", (0.5, 6.0, 0.01, 0.1, 12.0)),
+        ("mass", (20.0, 150.0, 0.5, 10.0, 300.0)),
+        ("height", (0.5, 2.0, 0.01, 0.2, 3.0)),
+        ("retraction", (0.0, 6.0, 0.05, 0.0, 20.0)),
+    )
 }
 #: Key numbers shown in the page's table: name -> (label, unit); values from Gait.to_dict().
 NUMBERS = {

@@ -1,7 +1,8 @@
 """Model parameters as users give them (SI units, impact angle in degrees), validated.
 
-Defaults come from the generated layout (derive/layout.py, docs/conventions.md); the flat array
-handed to the compiled kernels is built with the generated index constants.
+Defaults and each parameter's own domain are declared once (derive/layout.py, read through
+rollerwalk.model.declarations); the bounds relating parameters are checked here.  The flat
+array handed to the compiled kernels is built with the generated index constants.
 """
 
 from __future__ import annotations
@@ -12,13 +13,14 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..generated import layout as lay
+from .declarations import PARAMETERS, SPEED, out_of_domain
 
 
 class ParameterError(ValueError):
     """A user-supplied value is outside the model's domain; the message says which and why."""
 
 
-_DEFAULTS = dict(zip(lay.PARAM_NAMES, lay.PARAM_DEFAULTS))
+_DEFAULTS = {name: declared.default for name, declared in PARAMETERS.items()}
 
 
 #: Largest dimensionless stiffness K H / (M g) accepted (people walk at ~20-50; 1e5 is 7.8e7 N/m
@@ -40,13 +42,13 @@ class ModelParameters:
     push_off dL (m, the trailing limb's rest length is L0 + dL in double support).
     """
 
-    radius: float = _DEFAULTS["R"]
-    stiffness: float = _DEFAULTS["K"]
-    angle: float = math.degrees(_DEFAULTS["Theta"])
-    mass: float = _DEFAULTS["M"]
-    height: float = _DEFAULTS["H"]
-    gravity: float = _DEFAULTS["g"]
-    retraction: float = _DEFAULTS["omega"]
+    radius: float = _DEFAULTS["radius"]
+    stiffness: float = _DEFAULTS["stiffness"]
+    angle: float = _DEFAULTS["angle"]
+    mass: float = _DEFAULTS["mass"]
+    height: float = _DEFAULTS["height"]
+    gravity: float = _DEFAULTS["gravity"]
+    retraction: float = _DEFAULTS["retraction"]
     damping: float = _DEFAULTS["damping"]
     hip_torque: float = _DEFAULTS["hip_torque"]
     push_off: float = _DEFAULTS["push_off"]
@@ -60,10 +62,17 @@ class ModelParameters:
                 raise ParameterError(f"{name} must be a number, got {value!r}")
             if not math.isfinite(value):
                 raise ParameterError(f"{name} must be finite, got {value!r}")
-        positive = {"stiffness": "N/m", "mass": "kg", "height": "m", "gravity": "m/s^2"}
-        for name, unit in positive.items():
-            if getattr(self, name) <= 0:
-                raise ParameterError(f"{name} must be > 0 {unit}, got {getattr(self, name)!r}")
+            if not PARAMETERS[name].contains(value):
+                raise ParameterError(out_of_domain(PARAMETERS[name], value))
+        self._check_relations()
+
+    def _check_relations(self):
+        """The bounds that relate parameters (each one's own domain is declared)."""
+        if self.radius >= self.height:
+            raise ParameterError(
+                f"radius ({self.radius} m) must be smaller than height "
+                f"({self.height} m): the spring slack length (height less radius) must be > 0"
+            )
         relative = self.stiffness * self.height / (self.mass * self.gravity)
         if relative > MAX_RELATIVE_STIFFNESS:
             raise ParameterError(
@@ -71,19 +80,6 @@ class ModelParameters:
                 f"{MAX_RELATIVE_STIFFNESS:g}: a leg that stiff is rigid (its stance oscillation "
                 "would need millions of integration steps per half cycle)"
             )
-        if self.radius < 0:
-            raise ParameterError(f"radius must be >= 0 m, got {self.radius!r}")
-        if self.radius >= self.height:
-            raise ParameterError(
-                f"radius ({self.radius} m) must be smaller than height "
-                f"({self.height} m): the spring slack length (height less radius) must be > 0"
-            )
-        if not 0 < self.angle < 90:
-            raise ParameterError(f"angle must be in (0, 90) degrees, got {self.angle!r}")
-        if self.retraction < 0:
-            raise ParameterError(f"retraction must be >= 0 rad/s, got {self.retraction!r}")
-        if self.damping < 0:
-            raise ParameterError(f"damping must be >= 0 N s/m^2, got {self.damping!r}")
         slack = self.height - self.radius
         if not -slack < self.push_off < slack:
             raise ParameterError(
@@ -147,8 +143,8 @@ def check_speed(speed, params: ModelParameters | None = None) -> float:
     physically plausible (Froude number at most :data:`MAX_FROUDE`)."""
     if isinstance(speed, bool) or not isinstance(speed, (int, float, np.floating, np.integer)):
         raise ParameterError(f"speed must be a number, got {speed!r}")
-    if not math.isfinite(speed) or speed <= 0:
-        raise ParameterError(f"speed must be > 0 m/s, got {speed!r}")
+    if not math.isfinite(speed) or not SPEED.contains(speed):
+        raise ParameterError(out_of_domain(SPEED, speed))
     if params is not None:
         limit = math.sqrt(MAX_FROUDE * params.gravity * params.height)
         if speed > limit:

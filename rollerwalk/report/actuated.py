@@ -21,12 +21,12 @@ import numpy as np
 import pandas as pd
 
 from ..data.fit import FitError, fit
+from ..data.shipped import TRIALS
 from ..model.parameters import ModelParameters
 from ..solve.periodic import solve
 from ..solve.sweep import Grid
 from .plotting import plt
 from .studies import (
-    HUMAN_TRIALS,
     PREFERRED,
     SPEED,
     shipped_trial,
@@ -169,11 +169,11 @@ def fit_study() -> list[dict]:
     """The shipped trials fitted with the damped, actuated leg beside the paper's model, each
     actuator solved in turn (``rollerwalk fit --variant damped_actuated``, no intervals)."""
     fits = []
-    for path, mass, speed in HUMAN_TRIALS:
-        data, height = shipped_trial(path, mass, speed)
+    for trial in TRIALS:
+        data, height = shipped_trial(trial)
         for channel in CHANNELS:
             row = dict(
-                trial=Path(path).parent.name,
+                trial=trial.label,
                 channel=channel,
                 data_peak_ratio=peak_ratio(data.percent, data.fy_mean),
             )

@@ -7,6 +7,7 @@ from pathlib import Path
 import jinja2
 import numpy as np
 
+from ..model import paper
 from . import actuated
 from .studies import TABLE1
 
@@ -128,5 +129,6 @@ def results_markdown(
             if actuation is None
             else "\n".join(actuated.markdown_lines(actuation, image)),
             image=image,
+            paper=paper,
         )
     )

@@ -17,6 +17,7 @@ import numpy as np
 from ..data.fit import FitError, fit
 from ..data.inputs import DataError
 from ..data.loader import load
+from ..data.shipped import TRIALS, ShippedTrial
 from ..data.subject import sized
 from ..model import paper
 from ..model.parameters import ModelParameters
@@ -24,10 +25,8 @@ from ..solve.boundary import find_boundary
 from ..solve.periodic import continuation, solve
 from ..solve.sweep import Grid, run
 
-PREFERRED = dict(
-    radius=paper.RADIUS, stiffness=paper.PREFERRED.stiffness, angle=paper.PREFERRED.angle
-)
-SPEED = paper.PREFERRED.speed
+PREFERRED = paper.PREFERRED_PARAMETERS
+SPEED = paper.PREFERRED_SPEED
 TABLE1 = paper.TABLE1
 #: Fig. 4: roller radii (m).
 RADII = (0.0, 0.1, 0.2, 0.3, 0.4)
@@ -37,11 +36,6 @@ FIG6_ANGLES = (23.0, 24.0, 25.25, 26.5, 27.5)
 #: Fig. 5 plane: (start, stop, count) of K (N/m) and Theta (deg).
 MAP_STIFFNESS = (15000.0, 35000.0, 60)
 MAP_ANGLES = (20.0, 30.0, 60)
-#: The shipped human trials (data/README.md): (file, body mass kg, belt speed m/s).
-HUMAN_TRIALS = (
-    ("data/gaitalytics-SI02/treadmill_events.c3d", 55.3, 1.08),
-    ("data/gatk-subject7/rawdata.txt", 67.2, 0.98),
-)
 #: Shooter-convergence grid around each Table 1 row: K (N/m) and Theta (deg) offsets.
 GRID_K_OFFSETS = (-2000.0, -1000.0, 0.0, 1000.0, 2000.0)
 GRID_ANGLE_OFFSETS = (-1.0, -0.5, 0.0, 0.5, 1.0)
@@ -192,20 +186,21 @@ def table1_study(out: Path) -> dict:
     return dict(gaits=gaits, table=table)
 
 
-def shipped_trial(path: str, mass: float, speed: float):
-    """A shipped trial's data and the H it is fitted at, as ``rollerwalk fit`` does: the leg
-    length the file states, else 1 m (data/subject.py)."""
-    return sized(load(path, mass, speed), None, ModelParameters().radius, False)
+def shipped_trial(trial: ShippedTrial):
+    """A shipped trial's data (its path from the working folder, the repository's root) and
+    the H it is fitted at, as ``rollerwalk fit`` does: the leg length the file states, else
+    1 m (data/subject.py)."""
+    return sized(load(trial.path, trial.mass, trial.speed), None, ModelParameters().radius, False)
 
 
 def human_fit_study() -> list[dict]:
     """Fits of R = 0.3 m models to the shipped real trials (each a dict; ``result`` is the
     FitResult to draw, absent when the fit failed and ``error`` says why)."""
     results = []
-    for path, mass, speed in HUMAN_TRIALS:
-        name = Path(path).parent.name
+    for trial in TRIALS:
+        name = trial.label
         try:
-            data, height = shipped_trial(path, mass, speed)
+            data, height = shipped_trial(trial)
             result = fit(data, height=height)
         except (DataError, FitError) as error:
             results.append(dict(trial=name, error=str(error)))
@@ -323,10 +318,10 @@ def retraction_map_study(out: Path, workers=None) -> dict:
 def retraction_fit_study() -> list[dict]:
     """The shipped trials refitted with the retraction rate free (--fit-retraction)."""
     results = []
-    for path, mass, speed in HUMAN_TRIALS:
-        name = Path(path).parent.name
+    for trial in TRIALS:
+        name = trial.label
         try:
-            data, height = shipped_trial(path, mass, speed)
+            data, height = shipped_trial(trial)
             result = fit(data, height=height, fit_retraction=True)
         except (DataError, FitError) as error:
             results.append(dict(trial=name, error=str(error)))
