@@ -1,4 +1,4 @@
-"""Shared fixtures: the paper's Table 1 rows (docs/conventions.md) solved once per session, the
+"""Shared fixtures: the paper's Table 1 rows (rollerwalk.model.paper) solved once per session, the
 derivation's audit and rendering done once, and the long independent subprocess runs of several
 modules run side by side (``run_together``)."""
 
@@ -13,19 +13,17 @@ from pathlib import Path
 import pytest
 
 from rollerwalk import ModelParameters, solve
+from rollerwalk.model import paper
 
-#: Table 1 simulated rows, R = 0.3 m: (speed m/s, K N/m, Theta deg, step length m, cadence steps/s)
-TABLE1 = (
-    (1.07, 21000.0, 23.5, 0.64, 1.66),
-    (1.35, 22000.0, 25.25, 0.70, 1.94),
-    (1.59, 24000.0, 27.5, 0.77, 2.06),
-)
+#: Table 1 simulated rows (rollerwalk.model.paper, Whittington & Thelen 2009), R = 0.3 m:
+#: (speed m/s, K N/m, Theta deg, step length m, cadence steps/s)
+TABLE1 = tuple((r.speed, r.stiffness, r.angle, r.step_length, r.cadence) for r in paper.TABLE1)
 
 
 @pytest.fixture(scope="session")
 def table1_gaits():
     return [
-        solve(ModelParameters(radius=0.3, stiffness=K, angle=angle), speed)
+        solve(ModelParameters(radius=paper.RADIUS, stiffness=K, angle=angle), speed)
         for speed, K, angle, _, _ in TABLE1
     ]
 

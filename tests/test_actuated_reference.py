@@ -16,6 +16,7 @@ from derive.actuated_reference import (
 )
 from derive.reference import point_feet_half_cycle
 from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.model import paper
 
 PREFERRED = dict(radius=0.3, stiffness=22000.0, angle_rad=math.radians(25.25))
 POINT_FEET = dict(radius=0.0, stiffness=20000.0, angle_rad=math.radians(20.0))
@@ -25,7 +26,7 @@ ACTUATED = dict(damping=3790.0, hip_torque=5.0, push_off=0.01)
 @pytest.fixture(scope="module")
 def preferred():
     """Table 1's preferred gait (1.35 m/s), its compiled half cycle and the reference's."""
-    params = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)
+    params = ModelParameters(**paper.PREFERRED_PARAMETERS)
     gait = solve(params, 1.35, rtol=1e-12)
     assert gait.converged, gait.failure_message
     start = (gait.initial_L, gait.initial_theta_dot)

@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, solve
+from rollerwalk.model import paper
 from rollerwalk.solve.sensitivity import stance_curves
 
-PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25, damping=3790.0)
-SPEED = 1.35
+PREFERRED = ModelParameters(**paper.PREFERRED_PARAMETERS, damping=3790.0)
+SPEED = paper.PREFERRED_SPEED
 PERCENT = np.linspace(0.0, 100.0, 21)
 NAMES = ("stiffness", "angle", "damping", "radius")
 STEP = dict(stiffness=1.0, angle=1e-4, damping=0.5, radius=1e-6)

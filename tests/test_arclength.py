@@ -11,12 +11,13 @@ import pytest
 
 from rollerwalk import ModelParameters, ParameterError, simulate, solve
 from rollerwalk.generated import layout as lay
+from rollerwalk.model import paper
 from rollerwalk.solve.arclength import continue_branch, switch_branch
 from rollerwalk.solve.periodic import continuation
 from rollerwalk.solve.stride import solve_stride
 
-TABLE1 = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
-SPEED = 1.35
+TABLE1 = ModelParameters(**paper.PREFERRED_PARAMETERS)
+SPEED = paper.PREFERRED_SPEED
 #: Table 1's leg at 0.6 m/s: its branch in the angle folds (the smallest angle) near 23.5 deg.
 SLOW = 0.6
 #: Plain solves and traced points agree to this in (L m, theta_dot rad/s).

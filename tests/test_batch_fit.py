@@ -17,11 +17,12 @@ import pandas as pd
 import pytest
 
 from rollerwalk.data.loader import load
+from rollerwalk.data.shipped import BY_LABEL
 
-ROOT = Path(__file__).resolve().parents[1]
-C3D = ROOT / "data/gaitalytics-SI02/treadmill_events.c3d"
-GATK = ROOT / "data/gatk-subject7/rawdata.txt"
-MASS, SPEED = 55.3, 1.08
+SI02, GATK7 = BY_LABEL["gaitalytics-SI02"], BY_LABEL["gatk-subject7"]  # the shipped trials
+C3D = SI02.file
+GATK = GATK7.file
+MASS, SPEED = SI02.mass, SI02.speed
 
 
 def _fit(*args):

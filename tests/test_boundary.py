@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, ParameterError, solve
+from rollerwalk.model import paper
 from rollerwalk.solve import boundary as bd
 from rollerwalk.solve.arclength import continue_branch
 
@@ -105,7 +106,7 @@ def test_flip_boundary_meets_the_one_parameter_flip_at_the_same_speed(flip):
 def test_neimark_sacker_boundary_of_the_walk():
     # Table 1's preferred leg: its branch in speed has a Neimark-Sacker point at 1.5993 m/s
     # (tests/test_arclength.py); traced in (speed, K), it lands on K = 20 kN/m
-    table1 = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+    table1 = ModelParameters(**paper.PREFERRED_PARAMETERS)
     b = bd.find_boundary(
         solve(table1, 1.35),
         ("speed", "stiffness"),
@@ -128,7 +129,7 @@ def test_neimark_sacker_boundary_of_the_walk():
 def test_flip_boundary_of_the_damped_leg():
     # no trivial multiplier: the test functions over all three (det(I + M)); the solved hip
     # torque is an unknown of every point
-    table1 = ModelParameters(radius=0.3, stiffness=22000, angle=25.25, damping=200.0)
+    table1 = ModelParameters(**paper.PREFERRED_PARAMETERS, damping=200.0)
     start = solve(table1, 1.35, solve_for="hip-torque")
     b = bd.find_boundary(
         start, ("stiffness", "damping"), ((18000, 24000), (100, 300)), kinds=("flip",)
@@ -147,7 +148,7 @@ def test_flip_boundary_of_the_damped_leg():
 def test_fold_boundary_where_the_walk_ends():
     # Table 1's leg at 0.6 m/s folds in the angle at 23.4959 deg (tests/test_arclength.py);
     # the fold traced in (angle, K) lands on K = 21 kN/m where the branch there folds too
-    table1 = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+    table1 = ModelParameters(**paper.PREFERRED_PARAMETERS)
     b = bd.find_boundary(
         solve(table1, 0.6),
         ("angle", "stiffness"),

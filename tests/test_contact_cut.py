@@ -13,10 +13,11 @@ from rollerwalk.data.fit import fit
 from rollerwalk.data.gait_data import PERCENT
 from rollerwalk.data.stances import CONTACT_THRESHOLD_BW, Trial, ensemble
 from rollerwalk.data.synthetic import Noise, trial
+from rollerwalk.model import paper
 from rollerwalk.solve.sensitivity import stance_curves
 
-FIELDS = dict(radius=0.3, stiffness=22000.0, angle=25.25)
-SPEED = 1.35
+FIELDS = dict(paper.PREFERRED_PARAMETERS)
+SPEED = paper.PREFERRED_SPEED
 
 
 @pytest.fixture(scope="module")

@@ -20,6 +20,7 @@ import pytest
 from rollerwalk import ModelParameters, solve
 from rollerwalk.explore.upload import page_words
 from rollerwalk.explore.view import NUMBERS, gait_view, stability_map
+from rollerwalk.model import paper
 
 CHROMIUM, CHROMEDRIVER = "/usr/bin/chromium", "/usr/bin/chromedriver"
 BROWSER_FLAGS = (
@@ -426,7 +427,9 @@ def test_the_server_survives_a_browser_that_leaves_mid_update(server):
     fresh = _chrome()
     try:
         _open(fresh, url)
-        want = _expected(solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35))
+        want = _expected(
+            solve(ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED)
+        )
         wait_for(lambda: _page_numbers(fresh) == want, what="a fresh page")
         assert len(_download_disabled(fresh)) == 3 and not any(_download_disabled(fresh))
     finally:

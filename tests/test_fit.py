@@ -3,7 +3,6 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,10 +10,12 @@ import pytest
 from rollerwalk import ModelParameters, solve
 from rollerwalk.data.fit import FitError, fit, model_curves
 from rollerwalk.data.gait_data import GaitData
+from rollerwalk.data.shipped import BY_LABEL
+from rollerwalk.model import paper
 
-ROOT = Path(__file__).resolve().parent.parent
-C3D = ROOT / "data" / "gaitalytics-SI02" / "treadmill_events.c3d"
-GATK = ROOT / "data" / "gatk-subject7" / "rawdata.txt"
+SI02, GATK7 = BY_LABEL["gaitalytics-SI02"], BY_LABEL["gatk-subject7"]  # the shipped trials
+C3D = SI02.file
+GATK = GATK7.file
 #: Round-trip tolerance at 0.01 BW noise: K within 5 %, Theta within 0.5 deg, R within 0.05 m.
 K_TOL, ANGLE_TOL, R_TOL = 0.05, 0.5, 0.05
 
@@ -40,7 +41,7 @@ def synthetic(params, speed, seed, noise=0.01, sd=0.03, relative_sd=0.03):
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_round_trip_recovers_stiffness_and_angle(seed):
-    truth = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+    truth = ModelParameters(**paper.PREFERRED_PARAMETERS)
     result = fit(synthetic(truth, 1.35, seed), workers=1)
     assert result.params.stiffness == pytest.approx(22000, rel=K_TOL)
     assert result.params.angle == pytest.approx(25.25, abs=ANGLE_TOL)

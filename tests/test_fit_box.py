@@ -12,6 +12,7 @@ from rollerwalk import ModelParameters
 from rollerwalk.data.fit import fit
 from rollerwalk.data.gait_data import GaitData
 from rollerwalk.data.objective import ANGLE_RANGE, STIFFNESS_RANGE_DIMENSIONLESS, search_box
+from rollerwalk.model import paper
 
 
 def test_the_box_is_the_papers_for_an_80_kg_1_m_subject_and_scales():
@@ -66,7 +67,7 @@ def test_garbage_forces_are_fitted_inside_the_box():
 def test_a_fit_on_the_constraint_edge_says_so():
     """Data whose forces want a gait the 1-SD region excludes: the fit ends on the edge of
     the constraint and reports it."""
-    truth = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+    truth = ModelParameters(**paper.PREFERRED_PARAMETERS)
     data = synthetic(truth, 1.35, seed=2, relative_sd=0.02)
     data.cadence *= 1.03  # the forces' gait is 1.5 SD of cadence away
     result = fit(data, workers=1)
@@ -79,7 +80,7 @@ def test_a_body_height_given_as_the_leg_length_is_flagged():
     """--height 1.803 (a body height) for a 1 m leg: the box scales by 1 / H, so the true K
     (22 kN/m, K H / (M g) = 28 at H = 1 m) lies past its top; the fit says the H is longer
     than a leg and where it sits in the dimensionless box."""
-    data = synthetic(ModelParameters(radius=0.3, stiffness=22000, angle=25.25), 1.35, seed=1)
+    data = synthetic(ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED, seed=1)
     result = fit(data, height=1.803, intervals=False, workers=1)
     assert any(n.startswith("H = 1.803 m is longer than a human leg") for n in result.notes)
     assert "stiffness" in result.box_edge

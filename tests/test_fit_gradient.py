@@ -11,8 +11,11 @@ from rollerwalk import ModelParameters
 from rollerwalk.data.fit import FitError, fit
 from rollerwalk.data.gradient import Linearisation
 from rollerwalk.data.loader import load
+from rollerwalk.data.shipped import BY_LABEL
+from rollerwalk.model import paper
 
-MASS, SPEED = 55.3, 1.08
+SI02 = BY_LABEL["gaitalytics-SI02"]  # a shipped trial
+MASS, SPEED = SI02.mass, SI02.speed
 #: Nelder-Mead stops at XATOL = 1e-3 (kN/m, deg) and FATOL = 1e-6 on the score: it may end this
 #: far (relative) above the optimum, never below it.
 NM_SLACK = 1e-6
@@ -22,7 +25,9 @@ NM_SLACK = 1e-6
 def trials():
     return {
         "c3d": load(C3D, body_mass=MASS, speed=SPEED),
-        "synthetic": synthetic(ModelParameters(radius=0.3, stiffness=22000, angle=25.25), 1.35, 3),
+        "synthetic": synthetic(
+            ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED, 3
+        ),
     }
 
 

@@ -17,10 +17,12 @@ from rollerwalk import ModelParameters, solve
 from rollerwalk.data.averaged_csv import load_averaged_csv
 from rollerwalk.data.fit import model_curves
 from rollerwalk.data.gait_data import PERCENT, GaitData
+from rollerwalk.data.shipped import BY_LABEL
 
+SI02, GATK7 = BY_LABEL["gaitalytics-SI02"], BY_LABEL["gatk-subject7"]  # the shipped trials
 ROOT = Path(__file__).resolve().parent.parent
-C3D = ROOT / "data" / "gaitalytics-SI02" / "treadmill_events.c3d"
-GATK = ROOT / "data" / "gatk-subject7" / "rawdata.txt"
+C3D = SI02.file
+GATK = GATK7.file
 
 
 def _fit(*args, cwd, timeout=120):

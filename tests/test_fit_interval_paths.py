@@ -15,6 +15,7 @@ from test_fit import _cli
 
 from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
+from rollerwalk.model import paper
 from rollerwalk.solve.sensitivity import stance_curves
 
 CHILD = dict(mass=22.0, height=0.6)
@@ -24,7 +25,7 @@ CHILD_SPEED = 0.6
 @pytest.mark.parametrize(
     "params, speed",
     [
-        (ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35),
+        (ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED),
         (ModelParameters(radius=0.3858, stiffness=3138.0, angle=23.61, mass=22.0), CHILD_SPEED),
     ],
 )

@@ -16,10 +16,11 @@ from rollerwalk.data.fit import fit
 from rollerwalk.data.gait_data import PERCENT, GaitData
 from rollerwalk.data.loader import load
 from rollerwalk.data.objective import FIT_DT_OUT, cost, model_curves
+from rollerwalk.model import paper
 from rollerwalk.solve.processes import forked_map
 
-TRUTH = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
-SPEED = 1.35
+TRUTH = ModelParameters(**paper.PREFERRED_PARAMETERS)
+SPEED = paper.PREFERRED_SPEED
 REPLICATES = 40
 
 

@@ -15,8 +15,9 @@ from test_fit import synthetic
 
 from rollerwalk import ModelParameters
 from rollerwalk.data.fit import fit
+from rollerwalk.model import paper
 
-TRUTH = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
+TRUTH = ModelParameters(**paper.PREFERRED_PARAMETERS)
 SPEED, SPEED_SD = 1.35, 0.04
 
 

@@ -17,9 +17,12 @@ from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
 from rollerwalk.data.fit import fit
 from rollerwalk.data.loader import load
+from rollerwalk.data.shipped import BY_LABEL
+from rollerwalk.model import paper
 
-PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)  # Table 1, 1.35 m/s
-SPEED = 1.35
+SI02 = BY_LABEL["gaitalytics-SI02"]  # a shipped trial
+PREFERRED = ModelParameters(**paper.PREFERRED_PARAMETERS)  # Table 1, paper.PREFERRED_SPEED m/s
+SPEED = paper.PREFERRED_SPEED
 #: The damped truth: a damping ratio about 0.1 (report/actuated.py's study), hip torque solved.
 DAMPING = 3790.0
 #: Noise of the synthetic trials: a tenth of the default smooth per-stance deviations.
@@ -120,7 +123,7 @@ def test_a_damping_pinned_at_zero_gets_an_interval_not_a_point():
     every replicate puts it there, to rounding; a 0-0 interval would claim b is known exactly.
     The profile's interval leaves the edge instead, and the note says so."""
     pytest.importorskip("ezc3d")
-    data = load(C3D, 55.3, 1.08, None)
+    data = load(C3D, SI02.mass, SI02.speed, None)
     result = fit(data, variant="damped_actuated", solve_for="push-off", bootstrap=20)
     low, high = result.intervals["damping"]
     assert result.params.damping < 1.0

@@ -10,16 +10,17 @@ from rollerwalk.data.force_table import load_force_table
 from rollerwalk.data.gait_data import CSV_MAGIC, PERCENT
 from rollerwalk.data.inputs import DataError
 from rollerwalk.data.loader import load
+from rollerwalk.data.shipped import BY_LABEL
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
-C3D = ROOT / "data" / "gaitalytics-SI02" / "treadmill_events.c3d"
-GATK = ROOT / "data" / "gatk-subject7" / "rawdata.txt"
+SI02, GATK7 = BY_LABEL["gaitalytics-SI02"], BY_LABEL["gatk-subject7"]  # the shipped trials
+C3D = SI02.file
+GATK = GATK7.file
 
 
 @pytest.fixture(scope="module")
 def c3d_data():
     pytest.importorskip("ezc3d")
-    return load(C3D, body_mass=55.3, speed=1.08)
+    return load(C3D, body_mass=SI02.mass, speed=SI02.speed)
 
 
 def test_c3d_keeps_only_stances_wholly_on_one_plate(c3d_data):
@@ -44,14 +45,14 @@ def test_c3d_gait_measures(c3d_data):
 
 
 def test_force_table_gatk():
-    data = load(GATK, body_mass=67.2, speed=0.98)
+    data = load(GATK, body_mass=GATK7.mass, speed=GATK7.speed)
     assert data.n_stances == 2
     assert 0.9 < data.fy_mean.max() < 1.4 and data.fx_mean[5:20].mean() < 0
     assert math.isnan(data.cadence_sd)  # one step time: no spread to estimate
 
 
 def test_averaged_csv_round_trip(tmp_path):
-    data = load(GATK, body_mass=67.2, speed=0.98)
+    data = load(GATK, body_mass=GATK7.mass, speed=GATK7.speed)
     data.to_csv(tmp_path / "avg.csv")
     back = load(tmp_path / "avg.csv")
     assert (tmp_path / "avg.csv").read_text().startswith(CSV_MAGIC)
@@ -82,7 +83,7 @@ def test_wrong_units_force_table(tmp_path):
     path = tmp_path / "kN.txt"
     path.write_text("\n".join([header] + scaled))
     with pytest.raises(DataError, match="wrong units"):
-        load_force_table(path, 67.2, 0.98)
+        load_force_table(path, GATK7.mass, GATK7.speed)
 
 
 def test_no_stances_found(tmp_path):

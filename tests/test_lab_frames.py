@@ -6,8 +6,6 @@ written as an OpenSim .mot in another frame (forward = +x, y up, two plates), mu
 same ensemble, sample for sample (rotations by axis permutations and sign flips are exact).
 """
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -15,10 +13,12 @@ from rollerwalk.data.c3d import _c3d_events
 from rollerwalk.data.frames import FrameError, detect_frame, parse_direction
 from rollerwalk.data.inputs import DataError
 from rollerwalk.data.loader import load
+from rollerwalk.data.shipped import BY_LABEL
 from rollerwalk.data.stances import oriented
 
-C3D = Path(__file__).resolve().parents[1] / "data/gaitalytics-SI02/treadmill_events.c3d"
-MASS, SPEED = 55.3, 1.08
+SI02 = BY_LABEL["gaitalytics-SI02"]  # a shipped trial
+C3D = SI02.file
+MASS, SPEED = SI02.mass, SI02.speed
 
 
 @pytest.fixture(scope="module")

@@ -11,13 +11,14 @@ from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
 from rollerwalk.data.inputs import DataError, sample_rate
 from rollerwalk.data.loader import load
+from rollerwalk.model import paper
 
 MASS, SPEED = 80.0, 1.35
 
 
 @pytest.fixture(scope="module")
 def made():
-    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), SPEED)
+    gait = solve(ModelParameters(**paper.PREFERRED_PARAMETERS), SPEED)
     return synthetic.trial(gait, 5, seed=2, rate=600.0)
 
 

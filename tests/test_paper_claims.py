@@ -13,12 +13,13 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, solve
+from rollerwalk.model import paper
 
-SPEED = 1.35
+SPEED = paper.PREFERRED_SPEED
 
 
 def _gaits(key, values, **fixed):
-    base = dict(radius=0.3, stiffness=22000.0, angle=25.25) | fixed
+    base = dict(paper.PREFERRED_PARAMETERS) | fixed
     gaits = [solve(ModelParameters(**(base | {key: v})), SPEED) for v in values]
     assert all(g.converged for g in gaits)
     return gaits

@@ -10,6 +10,7 @@ from rollerwalk import ModelParameters, simulate, solve
 from rollerwalk.core.hybrid import half_cycle
 from rollerwalk.data.gait_data import PERCENT
 from rollerwalk.generated import layout as lay
+from rollerwalk.model import paper
 from rollerwalk.solve.sensitivity import FIELDS, stance_curves
 
 RTOL = 1e-12
@@ -24,8 +25,8 @@ STEP = dict(
     push_off=1e-6,
 )
 CASES = [
-    ("walk", dict(radius=0.3, stiffness=22000.0, angle=25.25), 1.35),
-    ("walk, retracting", dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=1.5), 1.35),
+    ("walk", dict(paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED),
+    ("walk, retracting", dict(paper.PREFERRED_PARAMETERS, retraction=1.5), paper.PREFERRED_SPEED),
     ("run", dict(radius=0.3, stiffness=15000.0, angle=22.0), 3.0),
 ]
 
@@ -101,7 +102,7 @@ def test_half_cycle_parameter_sensitivities_match_central_differences(label, fie
 def test_stance_curves_are_the_trajectory_at_the_percent_points():
     """The curves sampled exactly at % stance against a finely sampled trajectory (0.1 ms)
     interpolated there: linear interpolation errs by ~F'' dt^2 / 8, under 0.01 N here."""
-    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35, dt_out=1e-4)
+    gait = solve(ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED, dt_out=1e-4)
     curves = stance_curves(gait, PERCENT)
     stance = gait.stance()
     for exact, component in ((curves.fx, "fx"), (curves.fy, "fy")):
@@ -115,7 +116,7 @@ def test_stance_curves_are_the_trajectory_at_the_percent_points():
 def test_gait_sensitivities_match_central_differences_of_solved_gaits(names):
     """du*/dp through the shooter's residual, and the stance curves at the % points (their
     times move with the gait), against re-solved neighbouring gaits."""
-    fields = dict(radius=0.3, stiffness=22000.0, angle=25.25, retraction=0.5)
+    fields = dict(paper.PREFERRED_PARAMETERS, retraction=0.5)
     gait = solve(ModelParameters(**fields), 1.35, rtol=RTOL, dt_out=0.0)
     sens = stance_curves(gait, PERCENT, names, rtol=RTOL)
     plain = stance_curves(gait, PERCENT, rtol=RTOL)

@@ -21,9 +21,10 @@ import pytest
 from conftest import residual_jacobians
 
 from rollerwalk import ModelParameters, simulate, solve
+from rollerwalk.model import paper
 
 REFERENCE = json.loads((Path(__file__).parent / "data" / "fixed_leg_reference.json").read_text())
-PREFERRED = dict(radius=0.3, stiffness=22000.0, angle=25.25)
+PREFERRED = dict(paper.PREFERRED_PARAMETERS)
 RTOL = 1e-12
 #: The slow Table 1 row (1.07 m/s) with the retraction family that keeps its orbit: at
 #: omega = 2 rad/s its complex multiplier pair has modulus ~0.97 (the fixed-leg gait: 1.42).

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from rollerwalk import ModelParameters, ParameterError, simulate, solve, solve_stride
+from rollerwalk.model import paper
 
-PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)
+PREFERRED = ModelParameters(**paper.PREFERRED_PARAMETERS)
 DAMPED = replace(PREFERRED, damping=3790.0)
 
 

@@ -17,10 +17,11 @@ from rollerwalk import ModelParameters, Outcome, simulate
 from rollerwalk.core import shooting
 from rollerwalk.core.hybrid import NCOL_FULL
 from rollerwalk.core.integrator import MAX_STEPS, N_STAGES
+from rollerwalk.model import paper
 from rollerwalk.solve import periodic as g
 
-PREFERRED = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
-TABLE1 = [(1.07, 21000, 23.5), (1.35, 22000, 25.25), (1.59, 24000, 27.5)]
+PREFERRED = ModelParameters(**paper.PREFERRED_PARAMETERS)
+TABLE1 = [(row.speed, row.stiffness, row.angle) for row in paper.TABLE1]
 
 
 def _shoot(params, speed, max_starts=g.MAX_STARTS):
