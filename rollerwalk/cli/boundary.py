@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..model.declarations import PARAMETERS
 from ..model.parameters import ParameterError
 from ..solve.json_output import strict_json
 from .branch import VARIABLE
@@ -93,8 +94,9 @@ def _bounds(args, params, names):
     for name in names:
         value = args.speed if name == "speed" else getattr(params, name)
         lo, hi = sorted((value / 2, value * 2)) if value else (-1.0, 1.0)
-        if name == "angle":
-            lo, hi = max(lo, 1.0), min(hi, 89.0)
+        if name == "angle":  # 1 deg inside the angle's declared domain
+            angle = PARAMETERS["angle"]
+            lo, hi = max(lo, angle.low + 1.0), min(hi, angle.high - 1.0)
         bounds.append((lo, hi))
     return tuple(bounds)
 

@@ -25,16 +25,17 @@ def _stages():
     """(what, call) for each group of compiled entry points a user reaches."""
     import numpy as np
 
+    from ..model import paper
     from ..model.parameters import ModelParameters
     from ..solve.periodic import continuation, simulate, solve
     from ..solve.sensitivity import stance_curves
 
-    preferred = ModelParameters()
+    preferred, speed = ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED
     gait = {}
     return (
         (
             "periodic gaits, Jacobians, Floquet multipliers",
-            lambda: gait.setdefault("walk", solve(preferred, 1.35)),
+            lambda: gait.setdefault("walk", solve(preferred, speed)),
         ),
         (
             "one half cycle with samples",
@@ -42,7 +43,7 @@ def _stages():
         ),
         (
             "continuation (sweeps, fits)",
-            lambda: continuation(preferred, ModelParameters(stiffness=23000.0), 1.35, steps=2),
+            lambda: continuation(preferred, ModelParameters(stiffness=23000.0), speed, steps=2),
         ),
         (
             "fit curves and their exact parameter derivatives",

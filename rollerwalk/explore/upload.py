@@ -25,6 +25,7 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..model.declarations import INPUTS as DECLARED
 from ..model.parameters import ParameterError
 from .view import parse_number
 
@@ -32,9 +33,12 @@ from .view import parse_number
 ACCEPT = ".c3d,.mot,.sto,.csv,.txt,.tsv,.dat"
 #: The upload's inputs: name -> (label, unit, default text); blank mass / speed: the file's.
 FIELDS = {
-    "mass": ("body mass", "kg", ""),
-    "speed": ("speed", "m/s", ""),
-    "height": ("leg length H", "m", "1"),
+    key: (label, DECLARED[key].unit, default)
+    for key, label, default in (
+        ("mass", "body mass", ""),
+        ("speed", "speed", ""),
+        ("height", "leg length H", f"{DECLARED['height'].default:g}"),
+    )
 }
 #: A fit's progress bar: "desc: NN%" (tqdm's, on the worker's stderr).
 _BAR = re.compile(r"([A-Za-z][A-Za-z ]*?):\s*(\d+)%")

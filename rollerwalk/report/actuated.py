@@ -279,8 +279,8 @@ def actuation_figure(study: dict, out: Path) -> None:
     for ax in axes:
         ax.legend(fontsize=7)
     fig.suptitle(
-        "The damped, actuated leg at Table 1's preferred gait (R 0.3 m, K 22 kN/m, "
-        "25.25 deg, 1.35 m/s)"
+        f"The damped, actuated leg at Table 1's preferred gait (R {PREFERRED['radius']:g} m, "
+        f"K {PREFERRED['stiffness'] / 1000:g} kN/m, {PREFERRED['angle']:g} deg, {SPEED:g} m/s)"
     )
     fig.savefig(out / "actuation.png", dpi=110)
     plt.close(fig)

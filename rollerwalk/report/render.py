@@ -12,6 +12,11 @@ from .fit_figure import fit_figure
 from .plotting import plt
 from .studies import GAIT_MAP_ANGLE, GAIT_MAP_STIFFNESS, PREFERRED, SPEED, TABLE1
 
+#: The Table 1 preferred values the figures' titles state (rollerwalk.model.paper).
+R_TEXT = f"R = {PREFERRED['radius']:g} m"
+K_TEXT = f"K = {PREFERRED['stiffness'] / 1000:g} kN/m"
+THETA_TEXT = f"Theta = {PREFERRED['angle']:g} deg"
+
 
 def _save(fig, out: Path, name: str) -> None:
     fig.savefig(out / f"{name}.png", dpi=110)
@@ -39,7 +44,7 @@ def energy_figure(study: dict, out: Path) -> None:
     ax.set(
         xlabel="% half gait cycle (from upright single support)",
         ylabel="energy change from t = 0 (J)",
-        title=f"Fig. 3: energy exchange, R = 0.3 m, {SPEED} m/s; total {gait.total_energy:.1f} J "
+        title=f"Fig. 3: energy exchange, {R_TEXT}, {SPEED} m/s; total {gait.total_energy:.1f} J "
         f"(drift {study['drift']:.1e} J)",
     )
     ax.legend(fontsize=8)
@@ -66,8 +71,7 @@ def radius_figure(study: dict, out: Path) -> None:
     for ax in axes:
         ax.legend(fontsize=8)
     fig.suptitle(
-        f"Fig. 4: K = 22 kN/m, Theta = 25.25 deg (Table 1 preferred; not given for "
-        f"Fig. 4), v = {SPEED} m/s"
+        f"Fig. 4: {K_TEXT}, {THETA_TEXT} (Table 1 preferred; not given for Fig. 4), v = {SPEED} m/s"
     )
     _save(fig, out, "fig4_radius")
 
@@ -99,7 +103,7 @@ def map_figures(study: dict, out: Path) -> None:
         fig.colorbar(mesh, ax=ax, label=label)
         ax.set(xlabel="limb stiffness K (kN/m)", ylabel="impact angle Theta (deg)", title=label)
     fig.suptitle(
-        f"Fig. 5: R = 0.3 m, v = {SPEED} m/s, {len(K)} x {len(angle)} grid; limit cycles "
+        f"Fig. 5: {R_TEXT}, v = {SPEED} m/s, {len(K)} x {len(angle)} grid; limit cycles "
         f"at {100 * study['coverage']:.1f} % of points"
     )
     _save(fig, out, "fig5_map")
@@ -114,7 +118,7 @@ def map_figures(study: dict, out: Path) -> None:
         ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
     for row in TABLE1:
         if row.speed == SPEED:
-            ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label="Table 1 (1.35 m/s)")
+            ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label=f"Table 1 ({SPEED} m/s)")
     ax.set(
         xlabel="limb stiffness K (kN/m)",
         ylabel="impact angle Theta (deg)",
@@ -133,8 +137,8 @@ def series_figure(study: dict, label: str, out: Path) -> None:
     axes[1].set(xlabel="time from touchdown (s)", ylabel="Fy (BW)")
     for ax in axes:
         ax.legend(fontsize=8)
-    fixed = "Theta = 25.25 deg" if study["key"] == "stiffness" else "K = 22 kN/m"
-    fig.suptitle(f"Fig. 6: R = 0.3 m, v = {SPEED} m/s, {fixed} (Table 1 preferred value)")
+    fixed = THETA_TEXT if study["key"] == "stiffness" else K_TEXT
+    fig.suptitle(f"Fig. 6: {R_TEXT}, v = {SPEED} m/s, {fixed} (Table 1 preferred value)")
     _save(fig, out, study["name"])
 
 
@@ -150,7 +154,7 @@ def table1_figure(study: dict, out: Path) -> None:
     for ax, ylabel in zip(axes, ("Fx (BW)", "Fy (BW)", "COP from roller origin (m)")):
         ax.set(xlabel="% stance", ylabel=ylabel)
         ax.legend(fontsize=7)
-    fig.suptitle("Fig. 7: the Table 1 gaits (R = 0.3 m)")
+    fig.suptitle(f"Fig. 7: the Table 1 gaits ({R_TEXT})")
     _save(fig, out, "fig7_table1")
 
 
@@ -205,7 +209,7 @@ def retraction_map_figure(study: dict, out: Path) -> None:
             f"of {entry['limit_cycles']} gaits",
         )
     fig.colorbar(mesh, ax=axes, label="log10 largest |non-trivial multiplier| (blue: stable)")
-    fig.suptitle("Where limit cycles exist (coloured) and are stable (blue), R = 0.3 m")
+    fig.suptitle(f"Where limit cycles exist (coloured) and are stable (blue), {R_TEXT}")
     _save(fig, out, "fig_retraction_map")
 
 
