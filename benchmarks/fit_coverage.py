@@ -25,10 +25,11 @@ from rollerwalk import ModelParameters, solve
 from rollerwalk.data import synthetic
 from rollerwalk.data.fit import FitError, fit
 from rollerwalk.data.loader import load
+from rollerwalk.model import paper
 
 #: The known gait: the paper's preferred-speed fit (Table 1).
-TRUTH = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)
-SPEED = 1.35
+TRUTH = ModelParameters(**paper.PREFERRED_PARAMETERS)
+SPEED = paper.PREFERRED_SPEED
 PATHS = ("c3d", "mot", "table", "csv")
 #: Plates of each path's trials (the force table has one plate under one foot).
 PLATES = dict(c3d=2, mot=2, table=1, csv=2)

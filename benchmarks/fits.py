@@ -7,12 +7,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from rollerwalk.data.shipped import BY_LABEL
+
 from .measure import _interleaved
 
 ROOT = Path(__file__).resolve().parent.parent
+#: The shipped trials (rollerwalk.data.shipped) by the names results.json keeps: (file, mass, speed)
 TRIALS = {
-    "C3D (gaitalytics SI02)": ("data/gaitalytics-SI02/treadmill_events.c3d", 55.3, 1.08),
-    "GATK subject 7": ("data/gatk-subject7/rawdata.txt", 67.2, 0.98),
+    name: (BY_LABEL[label].path, BY_LABEL[label].mass, BY_LABEL[label].speed)
+    for name, label in (
+        ("C3D (gaitalytics SI02)", "gaitalytics-SI02"),
+        ("GATK subject 7", "gatk-subject7"),
+    )
 }
 #: name -> (grid points per axis, refinement)
 CONFIGURATIONS = {

@@ -100,11 +100,11 @@ HALF_CYCLE_REPEATS = 30
 
 
 def bench_half_cycle():
-    params = ModelParameters(radius=0.3, stiffness=22000, angle=25.25)
-    gait = solve(params, 1.35)
+    params = ModelParameters(**paper.PREFERRED_PARAMETERS)
+    gait = solve(params, paper.PREFERRED_SPEED)
     L, rate = gait.initial_L, gait.initial_theta_dot
     p = params.to_array()
-    core, nfev_ours = _half_cycle_call(params, 1.35)
+    core, nfev_ours = _half_cycle_call(params, paper.PREFERRED_SPEED)
     ours = simulate(params, L, rate, rtol=RTOL, dt_out=0)
     baseline = lambdified_half_cycle(p, L, rate, rtol=RTOL, atol=RTOL * 1e-2)
     agree = (
@@ -308,10 +308,10 @@ def bench_retraction(repeats=3):
     gait's parameters, omega = RETRACTION) and the 50 x 50 map on all cores."""
     import pandas as pd
 
-    base = dict(radius=0.3, stiffness=22000.0, angle=25.25)
-    fixed, fixed_nfev = _half_cycle_call(ModelParameters(**base), 1.35)
+    base = dict(paper.PREFERRED_PARAMETERS)
+    fixed, fixed_nfev = _half_cycle_call(ModelParameters(**base), paper.PREFERRED_SPEED)
     retracting, retracting_nfev = _half_cycle_call(
-        ModelParameters(**base, retraction=RETRACTION), 1.35
+        ModelParameters(**base, retraction=RETRACTION), paper.PREFERRED_SPEED
     )
     half = _interleaved(dict(fixed=fixed, retraction=retracting), 300)
     workers = os.cpu_count() or 1

@@ -31,6 +31,7 @@ from numba.extending import intrinsic
 from rollerwalk import ModelParameters, solve
 from rollerwalk.generated import layout as lay
 from rollerwalk.generated.single_support import ss_rhs
+from rollerwalk.model import paper
 
 RTOL, ATOL = 1e-10, 1e-12
 END_FRACTION = 0.9
@@ -39,7 +40,7 @@ REPEATS, INNER = 25, 20
 
 def problem():
     """(x0, p, t_end) of the preferred gait's single support."""
-    gait = solve(ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25), 1.35)
+    gait = solve(ModelParameters(**paper.PREFERRED_PARAMETERS), paper.PREFERRED_SPEED)
     x0 = np.zeros(lay.N_SS)
     x0[lay.SS_L], x0[lay.SS_THETA_DOT] = gait.initial_L, gait.initial_theta_dot
     return x0, gait.params.to_array(), END_FRACTION * gait.half.touchdown_time
