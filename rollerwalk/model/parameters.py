@@ -30,16 +30,12 @@ MAX_RELATIVE_STIFFNESS = 1e5
 
 @dataclass(frozen=True)
 class ModelParameters:
-    """Roller-foot spring-mass walker.
-
-    radius R (m), stiffness K (N/m), angle Theta (degrees from vertical), mass M (kg),
-    height H (m, upright unstretched; the spring slack length L0 is the height less the
-    radius), gravity g (m/s^2), retraction omega (rad/s, >= 0: the swing limb's angle from the
-    vertical is Theta - omega t from the upright start of each half cycle; 0 is the paper's
-    fixed swing limb); the damped, actuated leg (derive/actuation.py, all 0 in the paper's
-    model): damping b (N s/m^2, >= 0: an axial damper force -b (L0 - L) dL/dt on each stance
-    limb), hip_torque tau (N m, a constant torque on each stance limb's angle, + forward) and
-    push_off dL (m, the trailing limb's rest length is L0 + dL in double support).
+    """Roller-foot spring-mass walker: radius R, stiffness K, impact angle Theta (degrees),
+    mass M, height H (upright, unstretched: the spring's slack length is H - R), gravity g,
+    swing-leg retraction omega (0: the paper's fixed swing leg), and the damped, actuated leg's
+    damping b, hip torque tau and push-off dL (all 0 in the paper's model).  Each field's unit,
+    default, domain and meaning are its declaration, ``PARAMETERS[field]``
+    (rollerwalk.model.declarations, from derive/layout.py).
     """
 
     radius: float = _DEFAULTS["radius"]
