@@ -45,36 +45,34 @@ def parse_axis(text: str) -> tuple[float, ...]:
 
 
 #: The options that take an axis, in the order shown, each with what its help adds to the
-#: declaration's title, unit and domain (rollerwalk.model.declarations).
-AXES = {
-    "radius": "",
-    "stiffness": "",
-    "angle": "",
-    "retraction": "",
-    "speed": "",
+#: declaration's title, unit and domain (rollerwalk.model.declarations): the grid's, then the
+#: damped, actuated leg's.
+AXES = {"radius": "", "stiffness": "", "angle": "", "retraction": "", "speed": ""}
+VARIANT_AXES = {
     "damping": "needs --solve-for: the damped, actuated leg",
     "hip_torque": "",
     "push_off": "",
 }
 
 
-def build_parser(prog: str = "python -m rollerwalk.sweep"):
-    parser = Parser(
-        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
-    add = parser.add_argument
-    for name, note in AXES.items():
-        add(
+def _add_axis_options(parser, axes: dict) -> None:
+    for name, note in axes.items():
+        parser.add_argument(
             f"--{name.replace('_', '-')}",
             type=parse_axis,
             default=(INPUTS[name].default,),
             help=INPUTS[name].help + (f": {note}" if note else ""),
         )
-    add(
-        "--solve-for",
-        choices=("hip-torque", "push-off"),
-        help="the actuator solved for the speed at every point (the damped, actuated leg)",
-    )
+
+
+def add_axes(parser) -> None:
+    """The grid's axes R, K, Theta, omega, v: what ``sweep`` and ``atlas`` both take."""
+    _add_axis_options(parser, AXES)
+
+
+def add_model_and_work(parser) -> None:
+    """The model's other parameters, the gait kind and tolerance, and where the work runs."""
+    add = parser.add_argument
     for name in ("mass", "height", "gravity"):
         add(f"--{name}", type=float, default=INPUTS[name].default, help=INPUTS[name].help)
     add(
@@ -84,38 +82,57 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
         help="gait kind to map: walk (the paper's), run (flight), any (either, per point)",
     )
     add("--rtol", type=float, default=1e-10)
-    add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
     add("--workers", type=int, default=None, help="processes (default: all cores)")
     add("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://host:8786")
     add("--no-progress", action="store_true", help="no progress bar")
+
+
+def grid_of(args, **variant) -> Grid:
+    """The Grid of parsed ``args`` (of :func:`add_axes` and :func:`add_model_and_work`), with
+    the damped, actuated leg's ``variant`` options; the workers checked too."""
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError("--workers must be >= 1")
+    return Grid(
+        args.radius,
+        args.stiffness,
+        args.angle,
+        args.speed,
+        retraction=args.retraction,
+        mass=args.mass,
+        height=args.height,
+        gravity=args.gravity,
+        rtol=args.rtol,
+        gait=args.gait,
+        **variant,
+    )
+
+
+def build_parser(prog: str = "python -m rollerwalk.sweep"):
+    parser = Parser(
+        prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    add_axes(parser)
+    _add_axis_options(parser, VARIANT_AXES)
+    add = parser.add_argument
+    add(
+        "--solve-for",
+        choices=("hip-torque", "push-off"),
+        help="the actuator solved for the speed at every point (the damped, actuated leg)",
+    )
+    add_model_and_work(parser)
+    add("--out", required=True, help="result table: .csv (streamed, resumable) or .parquet")
     return parser
 
 
-def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
-    parser = build_parser(prog)
-    args = parser.parse_args(argv)
+def run_grid(parser, args, work, output, **variant) -> int:
+    """Build the grid of ``args`` (with ``variant``), check ``output(args.out)`` and run
+    ``work`` (a sweep's or an atlas's ``run``) on it: 0 when done, the status of a stop by a
+    signal (its one line printed), bad input one line with exit 2 (``parser.error``)."""
     try:
-        grid = Grid(
-            args.radius,
-            args.stiffness,
-            args.angle,
-            args.speed,
-            retraction=args.retraction,
-            damping=args.damping,
-            hip_torque=args.hip_torque,
-            push_off=args.push_off,
-            solve_for=args.solve_for,
-            mass=args.mass,
-            height=args.height,
-            gravity=args.gravity,
-            rtol=args.rtol,
-            gait=args.gait,
-        )
-        if args.workers is not None and args.workers < 1:
-            raise ParameterError("--workers must be >= 1")
-        run(
+        grid = grid_of(args, **variant)
+        work(
             grid,
-            writable_output(args.out, (".csv", ".parquet"), "--out"),
+            output(args.out),
             workers=args.workers,
             scheduler=args.scheduler,
             progress=not args.no_progress,
@@ -126,6 +143,21 @@ def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
     except (ParameterError, OSError) as error:
         parser.error(str(error))
     return 0
+
+
+def main(argv=None, prog: str = "python -m rollerwalk.sweep") -> int:
+    parser = build_parser(prog)
+    args = parser.parse_args(argv)
+    return run_grid(
+        parser,
+        args,
+        run,
+        lambda path: writable_output(path, (".csv", ".parquet"), "--out"),
+        damping=args.damping,
+        hip_torque=args.hip_torque,
+        push_off=args.push_off,
+        solve_for=args.solve_for,
+    )
 
 
 if __name__ == "__main__":

@@ -79,14 +79,25 @@ def radius_figure(study: dict, out: Path) -> None:
 def _field(table, grid, column):
     values = table[column].to_numpy(dtype=float, copy=True)
     values[~table["converged"].to_numpy(dtype=bool)] = np.nan
-    return values.reshape(len(grid.axes_values[2]), len(grid.axes_values[1]))  # (angle, K)
+    return values.reshape(len(grid.values("angle")), len(grid.values("stiffness")))
+
+
+def stability_mesh(fig, ax, K, angle, largest) -> None:
+    """log10 of the largest non-trivial |multiplier| (shape (angle, K); NaN: no limit cycle)
+    over K (kN/m) and Theta (deg), blue below 0 (stable), with the |multiplier| = 1 line."""
+    mesh = ax.pcolormesh(
+        K, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
+    )
+    fig.colorbar(mesh, ax=ax, label="log10 largest |Floquet multiplier| (non-trivial)")
+    if np.isfinite(largest).any() and np.nanmin(largest) < 1 < np.nanmax(largest):
+        ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
 
 
 def map_figures(study: dict, out: Path) -> None:
     """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane."""
     grid, table = study["grid"], study["table"]
-    K = np.array(grid.axes_values[1]) / 1000
-    angle = np.array(grid.axes_values[2])
+    K = np.array(grid.values("stiffness")) / 1000
+    angle = np.array(grid.values("angle"))
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
     panels = (
         ("converged", "limit cycle exists", "Greys"),
@@ -110,12 +121,7 @@ def map_figures(study: dict, out: Path) -> None:
 
     largest = _field(table, grid, "max_nontrivial_multiplier")
     fig, ax = plt.subplots(figsize=(7.5, 5.5), constrained_layout=True)
-    mesh = ax.pcolormesh(
-        K, angle, np.log10(largest), cmap="coolwarm", vmin=-0.5, vmax=0.5, shading="nearest"
-    )
-    fig.colorbar(mesh, ax=ax, label="log10 largest |Floquet multiplier| (non-trivial)")
-    if np.nanmin(largest) < 1 < np.nanmax(largest):
-        ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
+    stability_mesh(fig, ax, K, angle, largest)
     for row in TABLE1:
         if row.speed == SPEED:
             ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label=f"Table 1 ({SPEED} m/s)")
@@ -192,8 +198,8 @@ def retraction_map_figure(study: dict, out: Path) -> None:
     fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.6), constrained_layout=True)
     for ax, entry in zip(np.atleast_1d(axes), maps):
         grid, table, row = entry["grid"], entry["table"], entry["row"]
-        angle = np.array(grid.axes_values[2])
-        omega = np.array(grid.axes_values[4])
+        angle = np.array(grid.values("angle"))
+        omega = np.array(grid.values("retraction"))
         largest = table["max_nontrivial_multiplier"].to_numpy(dtype=float, copy=True)
         largest[~table["converged"].to_numpy(dtype=bool)] = np.nan
         largest = largest.reshape(len(angle), len(omega))  # (Theta, omega), omega fastest
