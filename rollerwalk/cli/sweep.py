@@ -17,7 +17,8 @@ import sys
 
 import numpy as np
 
-from ..model.parameters import ModelParameters, ParameterError
+from ..model.declarations import INPUTS
+from ..model.parameters import ParameterError
 from ..solve.sweep import MAX_POINTS, Grid, SweepInterrupted, run
 from .common import Parser, exit_cli, writable_output
 
@@ -43,28 +44,37 @@ def parse_axis(text: str) -> tuple[float, ...]:
         ) from None
 
 
+#: The options that take an axis, in the order shown, each with what its help adds to the
+#: declaration's title, unit and domain (rollerwalk.model.declarations): the grid's, then the
+#: damped, actuated leg's.
+AXES = {"radius": "", "stiffness": "", "angle": "", "retraction": "", "speed": ""}
+VARIANT_AXES = {
+    "damping": "needs --solve-for: the damped, actuated leg",
+    "hip_torque": "",
+    "push_off": "",
+}
+
+
+def _add_axis_options(parser, axes: dict) -> None:
+    for name, note in axes.items():
+        parser.add_argument(
+            f"--{name.replace('_', '-')}",
+            type=parse_axis,
+            default=(INPUTS[name].default,),
+            help=INPUTS[name].help + (f": {note}" if note else ""),
+        )
+
+
 def add_axes(parser) -> None:
     """The grid's axes R, K, Theta, omega, v: what ``sweep`` and ``atlas`` both take."""
-    add = parser.add_argument
-    add("--radius", type=parse_axis, default=(0.3,), help="roller radius R (m)")
-    add("--stiffness", type=parse_axis, default=(22000.0,), help="limb stiffness K (N/m)")
-    add("--angle", type=parse_axis, default=(25.25,), help="impact angle Theta (degrees)")
-    add(
-        "--retraction",
-        type=parse_axis,
-        default=(0.0,),
-        help="swing-leg retraction rate omega (rad/s, >= 0)",
-    )
-    add("--speed", type=parse_axis, default=(1.35,), help="mean speed v (m/s)")
+    _add_axis_options(parser, AXES)
 
 
 def add_model_and_work(parser) -> None:
     """The model's other parameters, the gait kind and tolerance, and where the work runs."""
-    defaults = ModelParameters()
     add = parser.add_argument
-    add("--mass", type=float, default=defaults.mass)
-    add("--height", type=float, default=defaults.height)
-    add("--gravity", type=float, default=defaults.gravity)
+    for name in ("mass", "height", "gravity"):
+        add(f"--{name}", type=float, default=INPUTS[name].default, help=INPUTS[name].help)
     add(
         "--gait",
         choices=("walk", "run", "any"),
@@ -102,15 +112,8 @@ def build_parser(prog: str = "python -m rollerwalk.sweep"):
         prog=prog, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     add_axes(parser)
+    _add_axis_options(parser, VARIANT_AXES)
     add = parser.add_argument
-    add(
-        "--damping",
-        type=parse_axis,
-        default=(0.0,),
-        help="leg damping b (N s/m^2, >= 0; needs --solve-for): the damped, actuated leg",
-    )
-    add("--hip-torque", type=parse_axis, default=(0.0,), help="hip torque tau (N m, + forward)")
-    add("--push-off", type=parse_axis, default=(0.0,), help="push-off dL (m)")
     add(
         "--solve-for",
         choices=("hip-torque", "push-off"),

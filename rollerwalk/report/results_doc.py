@@ -7,6 +7,7 @@ from pathlib import Path
 import jinja2
 import numpy as np
 
+from ..model import paper
 from ..solve.stability import nontrivial
 from . import actuated
 from .studies import TABLE1
@@ -129,5 +130,6 @@ def results_markdown(
             if actuation is None
             else "\n".join(actuated.markdown_lines(actuation, image)),
             image=image,
+            paper=paper,
         )
     )
