@@ -37,6 +37,12 @@ PLANE_AXES = dict(stiffness=(10000.0, 40000.0, 100), angle=(12.0, 34.0, 100))
 MILLION_AXES = dict(radius=(0.0, 0.45, 10), speed=(0.45, 1.8, 10))
 
 
+def _shown(path: Path) -> str:
+    """``path`` relative to the repository when inside it (as results files name files)."""
+    path = path.resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
 def grid(size: int) -> Grid:
     """The benchmark's grid of ``size`` gaits (10^6, or 10^4: one plane)."""
     axes = {a: tuple(float(v) for v in np.linspace(*spec)) for a, spec in PLANE_AXES.items()}
@@ -93,7 +99,7 @@ def main(argv=None) -> int:
         workers=args.workers or (None if args.scheduler else os.cpu_count()),
         scheduler=args.scheduler,
         machine=f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
-        figure=str(args.figure),
+        figure=_shown(args.figure),
     )
     args.results.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps(result, indent=1))

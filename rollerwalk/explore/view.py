@@ -24,8 +24,8 @@ from ..model.parameters import ModelParameters, ParameterError, check_speed
 class Field(NamedTuple):
     """One input of the page: its declaration (label, unit, default and the model's domain:
     rollerwalk.model.declarations), its slider range and step, and the bounds the page accepts:
-    the explorer's own range inside that domain (a person-sized walker: inside them a solve
-    takes well under a second, ``tests/test_explorer_bounds.py`` times the corners)."""
+    the explorer's own range inside that domain (a person-sized walker, for whom a solve takes
+    well under a second)."""
 
     declared: Declaration
     start: float

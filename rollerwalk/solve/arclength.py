@@ -1,5 +1,5 @@
 """Pseudo-arclength continuation of a gait family in one parameter, with its bifurcations
-(issue 28, item 1; the method and its checks: docs/continuation.md).
+(the method and its checks: docs/continuation.md).
 
 The gait solves r(u, lambda) = 0 (core/shooting.py: r = (L2(tf) - L, theta2_dot(tf) - theta_dot,
 L2_dot(tf) [- L_dot], mean speed - v)), u the shooter's unknowns: (L, theta_dot) at the

@@ -111,7 +111,7 @@ class Grid:
     gravity: float = ModelParameters().gravity
     rtol: float = 1e-10
     gait: str = "walk"  # the kind searched for: walk, run or any (gait.solve)
-    #: the damped, actuated leg (issue 32): its axes, and the actuator solved for the speed
+    #: the damped, actuated leg: its axes, and the actuator solved for the speed
     #: ("hip-torque" or "push-off"; None: the paper's leg, the variant's axes at 0)
     damping: tuple[float, ...] = (0.0,)
     hip_torque: tuple[float, ...] = (0.0,)

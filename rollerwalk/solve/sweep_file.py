@@ -23,7 +23,7 @@ FORMAT_VERSION = 2
 #: Grid axes, in index order (the last one varies fastest): the table's axis columns and its
 #: record's ``axes``.
 AXES = ("radius", "stiffness", "angle", "speed", "retraction")
-#: The damped, actuated leg's parameters (issue 32): axes after AXES in a sweep that solves an
+#: The damped, actuated leg's parameters: axes after AXES in a sweep that solves an
 #: actuator for the speed, except the actuator solved (a result column, not an axis).
 VARIANT_AXES = ("damping", "hip_torque", "push_off")
 
