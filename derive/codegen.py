@@ -393,6 +393,10 @@ def _render_taylor(env, printer) -> str:
     phases = []
     for (prefix, name, state, rhs), (_, _, program) in zip(PHASES, phase_programs()):
         used = set().union(set(), *(e.free_symbols for _, e in program.constants))
+        # a parameter (or L0) used as itself is written by name in the operations and rates
+        written = {c for op in program.operations for c in op.constants}
+        written |= {str(source) for kind, source in program.rates if kind == "constant"}
+        used |= {s for s in (*PARAMETERS.symbols, L0) if s.name in written}
         if L0 in used:
             used |= slack_length_definition().free_symbols
         input_lines = [

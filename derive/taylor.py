@@ -25,14 +25,46 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .flight import flight_rhs
-from .kernels import DS_STATE, FL_STATE, SS_STATE, double_support_rhs, single_support_rhs
+from .kernels import (
+    DS_STATE,
+    FL_STATE,
+    SS_STATE,
+    double_support_actuation_rhs,
+    double_support_rhs,
+    single_support_actuation_rhs,
+    single_support_rhs,
+)
+
+
+def single_support_actuated_rhs() -> sp.Matrix:
+    """dx/dt of single support with the damped, actuated leg's terms."""
+    return single_support_rhs() + single_support_actuation_rhs()
+
+
+def double_support_actuated_rhs() -> sp.Matrix:
+    """dx/dt of double support with the damped, actuated leg's terms."""
+    return double_support_rhs() + double_support_actuation_rhs()
+
 
 #: The phases given a Taylor program: (prefix of the generated function, its name, state
-#: argument, right-hand side).
+#: argument, right-hand side).  The damped, actuated leg's support phases have programs of
+#: their own (flight has no such terms), so the paper's model pays nothing for them.
 PHASES = (
     ("ss", "single support", SS_STATE, single_support_rhs),
     ("ds", "double support", DS_STATE, double_support_rhs),
     ("fl", "flight", FL_STATE, flight_rhs),
+    (
+        "ss_actuated",
+        "single support with the damped, actuated leg",
+        SS_STATE,
+        single_support_actuated_rhs,
+    ),
+    (
+        "ds_actuated",
+        "double support with the damped, actuated leg",
+        DS_STATE,
+        double_support_actuated_rhs,
+    ),
 )
 
 

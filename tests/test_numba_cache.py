@@ -166,7 +166,8 @@ CACHE_PROBE = """
 import sys
 from numba.core.registry import CPUDispatcher
 import rollerwalk
-rollerwalk.solve(rollerwalk.ModelParameters(), 1.35)
+gait = rollerwalk.solve(rollerwalk.ModelParameters(), 1.35)
+rollerwalk.simulate(gait.params, gait.initial_L, gait.initial_theta_dot)
 used = [f.stats for m in list(sys.modules.values()) if m and m.__name__.startswith("rollerwalk")
         for f in vars(m).values() if isinstance(f, CPUDispatcher) and f.stats.cache_path]
 used = [s for s in used if s.cache_hits or s.cache_misses]

@@ -7,6 +7,7 @@ gait) or the exact parabola (flight).
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,6 +17,7 @@ from scipy.integrate import solve_ivp
 from derive.kernels import DS_STATE, PARAMETERS, SS_STATE, double_support_rhs, single_support_rhs
 from derive.symbols import L0, slack_length_definition
 from rollerwalk import ModelParameters, solve
+from rollerwalk.core.actuation import add_rates
 from rollerwalk.core.phases import DS, FL, SS1
 from rollerwalk.core.taylor import taylor_integrate, taylor_order
 from rollerwalk.generated import layout as lay
@@ -100,6 +102,31 @@ def test_double_support_matches_scipy(preferred):
     x, steps = taylor_integrate(DS, start, p, t_end, 1e-12)
     assert steps > 0
     np.testing.assert_allclose(x, _scipy(ds_rhs, start, p, t_end), rtol=0, atol=1e-11)
+
+
+@pytest.mark.parametrize("phase", ["single", "double"])
+def test_the_damped_actuated_leg_is_integrated_with_its_terms(preferred, phase):
+    """With damping, hip torque and push-off set, each support phase against SciPy on the
+    passive kernel plus the variant's (rollerwalk.core.actuation.add_rates)."""
+    p = replace(PREFERRED, damping=2000.0, hip_torque=4.0, push_off=0.01).to_array()
+    x0 = np.array([0.0, preferred.initial_L, preferred.initial_theta_dot, 0.0])
+    if phase == "single":
+        code, start, t_end = SS1, x0, 0.9 * preferred.half.touchdown_time
+    else:
+        t_touchdown = preferred.half.touchdown_time
+        start = np.empty(lay.N_DS)
+        touchdown_reset(_scipy(ss_rhs, x0, p, t_touchdown), p, t_touchdown, start)
+        code, t_end = DS, 0.5 * preferred.double_support_time
+
+    def actuated(y, p, out):
+        (ds_rhs if code == DS else ss_rhs)(y, p, out)
+        add_rates(code, y, p, out)
+
+    x, _ = taylor_integrate(code, start, p, t_end, 1e-12)
+    passive, _ = taylor_integrate(code, start, PREFERRED.to_array(), t_end, 1e-12)
+    expected = _scipy(actuated, start, p, t_end)
+    np.testing.assert_allclose(x, expected, rtol=0, atol=1e-11)
+    assert np.abs(passive - expected).max() > 1e-6  # the variant's terms are there
 
 
 def test_flight_is_the_parabola():

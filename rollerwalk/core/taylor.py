@@ -11,8 +11,10 @@ N_j the largest |coefficient j| of the state divided by max(1, |x|_inf) (eps abs
 small state, relative for a large one).  Its error per step is about eps; the dense output is
 the polynomial itself.
 
-This is the phase integrator alone (to a given end time, no guards yet): the DOP853 of
-``integrator.py`` stays the half cycle's and the cross-check of this one.
+The damped, actuated leg's support phases have programs of their own (chosen when its
+parameters are set, as ``phases.phase_rhs`` adds its terms).  This is the phase integrator
+alone (to a given end time, no guards yet): the DOP853 of ``integrator.py`` stays the half
+cycle's and the cross-check of this one.
 """
 
 from __future__ import annotations
@@ -23,17 +25,24 @@ import numpy as np
 from numba import njit
 
 from ..generated.taylor import (
+    DS_ACTUATED_TAYLOR_ROWS,
     DS_TAYLOR_ROWS,
     FL_TAYLOR_ROWS,
+    SS_ACTUATED_TAYLOR_ROWS,
     SS_TAYLOR_ROWS,
+    ds_actuated_taylor,
     ds_taylor,
     fl_taylor,
+    ss_actuated_taylor,
     ss_taylor,
 )
+from .actuation import is_actuated
 from .phases import DS, FL, STATE_SIZE
 
 #: Rows of the coefficient table of any phase.
-TAYLOR_ROWS = max(SS_TAYLOR_ROWS, DS_TAYLOR_ROWS, FL_TAYLOR_ROWS)
+TAYLOR_ROWS = max(
+    SS_TAYLOR_ROWS, DS_TAYLOR_ROWS, FL_TAYLOR_ROWS, SS_ACTUATED_TAYLOR_ROWS, DS_ACTUATED_TAYLOR_ROWS
+)
 #: Jorba & Zou's safety factor exp(-0.7 / (p - 1)) and step factor 1 / e^2.
 SAFETY_EXPONENT = -0.7
 STEP_FACTOR = math.exp(-2.0)
@@ -50,8 +59,13 @@ def taylor_order(tol):
 @njit(cache=True, error_model="numpy", inline="always")
 def taylor_coefficients(phase, x, p, order, w):
     """Coefficients 0 .. order of ``phase``'s solution about ``x`` into ``w`` (rows 0 .. n-1:
-    the state's)."""
-    if phase == DS:
+    the state's), with the damped, actuated leg's terms when its parameters are set."""
+    if is_actuated(p) and phase != FL:
+        if phase == DS:
+            ds_actuated_taylor(x, p, order, w)
+        else:
+            ss_actuated_taylor(x, p, order, w)
+    elif phase == DS:
         ds_taylor(x, p, order, w)
     elif phase == FL:
         fl_taylor(x, p, order, w)

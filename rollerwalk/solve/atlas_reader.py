@@ -2,10 +2,12 @@
 own file, or any selection (another plane, a range) through pyarrow's dataset filters over
 the finished planes.  The folder's layout is declared here; reading loads no compiled code.
 
->>> atlas = open_atlas("atlas")                          # doctest: +SKIP
->>> atlas.plane(radius=0.3, speed=1.35)                  # one file: a (K, Theta) plane
->>> atlas.select(radius=0.3, stiffness=22000)            # the (Theta, v) plane at K = 22 kN/m
->>> atlas.select(speed=(1.0, 1.4), columns=["cadence"])  # a range, some columns
+::
+
+    atlas = open_atlas("atlas")
+    atlas.plane(radius=0.3, speed=1.35)                  # one file: a (K, Theta) plane
+    atlas.select(radius=0.3, stiffness=22000)            # the (Theta, v) plane at K = 22 kN/m
+    atlas.select(speed=(1.0, 1.4), columns=["cadence"])  # a range, some columns
 
 A value given for an axis is matched to the nearest value of that axis (within a millionth of
 the axis's span), so 0.3 finds the 0.30000000000000004 of a ``0:0.4:5`` axis.
