@@ -175,7 +175,7 @@ def bench_limit_cycles():
         p = params.to_array()
         starts, _, _ = default_guesses(
             problem(p, lay.GAIT_WALK, speed),
-            T_MAX,
+            tolerances(1e-10, 1e-12, T_MAX),  # the ranking reads t_max and the integrator
             start_grid(GUESS_COMPRESSION, GUESS_RATE, GUESS_INTERVAL),
             np.full(1, MAX_SOLVE_RHS),
         )

@@ -12,7 +12,6 @@ from __future__ import annotations
 import difflib
 import hashlib
 import re
-from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,9 +21,9 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from . import layout
-from .kernels import PARAMETERS, Kernel, modules
+from .kernels import Kernel, modules
 from .symbols import L0, slack_length_definition
-from .taylor import PHASES, phase_programs
+from .taylor_code import taylor_context, taylor_inputs
 from .variants import VARIANTS, Theta_td, swing_angle
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -360,78 +359,11 @@ def _render_step(env) -> str:
     )
 
 
-#: A Taylor operation's line of generated code, by kind (t: target row, a, b: operand rows,
-#: c: the constant; the coefficient index is k).
-_TAYLOR_LINES = {
-    "scale": "w[{t}, k] = {c} * w[{a}, k]",
-    "product": "w[{t}, k] = _product(w, {a}, {b}, k)",
-    "quotient": "w[{t}, k] = _quotient(w, {a}, {b}, {t}, k)",
-    "reciprocal": "w[{t}, k] = _reciprocal({c}, w, {a}, {t}, k)",
-    "sin_cos": "_sin_cos(w, {a}, {t}, {s}, k)",
-}
-#: Longest right-hand-side expression written as a comment beside its operation.
-_TAYLOR_COMMENT = 48
-
-
-def _taylor_line(op) -> str:
-    """One operation of a Taylor program (derive/taylor.py) as a line of the k loop."""
-    if op.kind == "sum":
-        terms = [f"w[{r}, k]" for r in op.operands]
-        terms += [f"({c} if k == 0 else 0.0)" for c in op.constants]
-        line = f"w[{op.target}, k] = " + " + ".join(terms)
-    else:
-        a, b = (op.operands + (None,))[:2]
-        c = op.constants[0] if op.constants else None
-        line = _TAYLOR_LINES[op.kind].format(t=op.target, a=a, b=b, c=c, s=op.second)
-    if op.expression and len(op.expression) <= _TAYLOR_COMMENT:
-        line += f"  # {op.expression}"
-    return line
-
-
 def _render_taylor(env, printer) -> str:
-    """Each phase's Taylor program (derive/taylor.py) as a numba function (templates/taylor)."""
-    phases = []
-    for (prefix, name, state, rhs), (_, _, program) in zip(PHASES, phase_programs()):
-        used = set().union(set(), *(e.free_symbols for _, e in program.constants))
-        # a parameter (or L0) used as itself is written by name in the operations and rates
-        written = {c for op in program.operations for c in op.constants}
-        written |= {str(source) for kind, source in program.rates if kind == "constant"}
-        used |= {s for s in (*PARAMETERS.symbols, L0) if s.name in written}
-        if L0 in used:
-            used |= slack_length_definition().free_symbols
-        input_lines = [
-            f"{symbol.name} = p[{index}]"
-            for index, symbol in enumerate(PARAMETERS.symbols)
-            if symbol in used
-        ]
-        if L0 in used:
-            input_lines.append(f"L0 = {printer.doprint(slack_length_definition())}  # m")
-        rate_lines = []
-        for i, (kind, source) in enumerate(program.rates):
-            value = f"w[{source}, k]" if kind == "row" else f"({source} if k == 0 else 0.0)"
-            rate_lines.append(f"w[{i}, k + 1] = {value} / (k + 1)")
-        counts = Counter(op.kind for op in program.operations)
-        rows = ", ".join(f"{i}: {q.name}" for i, q in enumerate(state.quantities))
-        phases.append(
-            dict(
-                prefix=prefix,
-                summary=name,
-                derived_by=f"{rhs.__module__}.{rhs.__qualname__}",
-                argument_doc=f"x: {rows}; p: the parameter array; w: (>= {prefix.upper()}"
-                f"_TAYLOR_ROWS, > order)",
-                n_state=program.n_state,
-                n_rows=program.n_rows,
-                n_operations=len(program.operations),
-                counts=", ".join(f"{n} {kind}" for kind, n in sorted(counts.items())),
-                input_lines=input_lines,
-                constant_lines=[f"{n} = {printer.doprint(e)}" for n, e in program.constants],
-                operation_lines=[_taylor_line(op) for op in program.operations],
-                rate_lines=rate_lines,
-            )
-        )
-    digest = _digest(*(rhs() for *_, rhs in PHASES))
+    """Each phase's Taylor program, its tangents and each support kind's guards
+    (derive/taylor.py, derive/taylor_code.py) as numba functions (templates/taylor)."""
     return env.get_template("taylor.py.jinja").render(
-        header=_header("taylor.py.jinja", digest), phases=phases
+        header=_header("taylor.py.jinja", _digest(*taylor_inputs())), **taylor_context(printer)
     )
 
 

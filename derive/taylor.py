@@ -14,8 +14,25 @@ differentiation of series: Jorba & Zou 2005, Exp. Math. 14, 99, Sect. 3):
 
 and the state's own coefficients follow from x' = f(x): x_{k+1} = f_k / (k + 1).  Evaluated
 for k = 0, 1, ..., order - 1 in program order, this gives the solution's Taylor polynomial
-to ``order`` about the current state.  :mod:`derive.codegen` renders each program into
-``generated/taylor.py`` (templates/taylor.py.jinja); ``rollerwalk/core/taylor.py`` steps with it.
+to ``order`` about the current state.
+
+The same program, differentiated operation by operation (forward mode on series), carries
+the variational equations: with a perturbation direction d (a column of Phi = dx/du, or a
+parameter), each row's tangent series follows from its operands' and their tangents',
+
+    d(a b) = da b + a db,   d(a / b) = (da - (a / b) db) / b,   d sin u = cos u du, ...
+
+and d of a parameter-only constant is its symbolic derivative (for the parameter columns:
+d/dp of the constants of the right-hand side, the df/dp of the variational equations).  The
+state's tangent coefficients are those of Phi(t0 + h) = sum_k Phi_k h^k, exactly the
+derivative of the Taylor polynomial above with respect to its start (or parameter).
+
+Each phase's guards (derive.kernels *_events, the swing angle Theta_td = Theta - omega t
+written out with t a series t0 + h) are programs of their own on the state's coefficients,
+so that a guard along a step is a polynomial in h whose roots are the events.
+
+:mod:`derive.codegen` renders each program into ``generated/taylor.py``
+(templates/taylor.py.jinja); ``rollerwalk/core/taylor.py`` steps with it.
 """
 
 from __future__ import annotations
@@ -24,16 +41,23 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from . import variants
 from .flight import flight_rhs
 from .kernels import (
     DS_STATE,
     FL_STATE,
+    SENSITIVITY_SYMBOLS,
     SS_STATE,
     double_support_actuation_rhs,
+    double_support_events,
     double_support_rhs,
+    flight_events,
     single_support_actuation_rhs,
+    single_support_events,
     single_support_rhs,
 )
+from .symbols import L0, slack_length_definition
+from .symbols import t as time
 
 
 def single_support_actuated_rhs() -> sp.Matrix:
@@ -67,6 +91,14 @@ PHASES = (
     ),
 )
 
+#: The guards of each support kind (prefix, name, state argument, guard values): the same
+#: for the damped, actuated leg, whose terms change the motion, not the guards.
+GUARDS = (
+    ("ss", "single support", SS_STATE, single_support_events),
+    ("ds", "double support", DS_STATE, double_support_events),
+    ("fl", "flight", FL_STATE, flight_events),
+)
+
 
 @dataclass(frozen=True)
 class Operation:
@@ -92,16 +124,52 @@ class TaylorProgram:
     operations: list[Operation] = field(default_factory=list)
     rates: list[tuple[str, object]] = field(default_factory=list)
     n_rows: int = 0
+    #: the row of the time series t0 + h (a guard program's), or -1
+    time_row: int = -1
+
+    def written_constants(self) -> list[str]:
+        """The names the operations and rates use as constants, in first use."""
+        names = [c for op in self.operations for c in op.constants]
+        names += [str(source) for kind, source in self.rates if kind == "constant"]
+        return list(dict.fromkeys(names))
+
+    def constant_derivatives(self) -> list[tuple[str, list[tuple[int, sp.Expr]]]]:
+        """Per constant the operations use that depends on a sensitivity parameter (layout
+        SENS_* columns): its name and (column, derivative) pairs, with L0 = H - R written
+        out (the tangents' df/dp)."""
+        definitions = {name: expr for name, expr in self.constants}
+        by_name = {s.name: s for s in (*SENSITIVITY_SYMBOLS, L0)} | {
+            s.name: s for _, e in self.constants for s in e.free_symbols
+        }
+        derivatives = []
+        for name in self.written_constants():
+            expr = definitions.get(name, by_name.get(name))
+            if expr is None:  # an integer
+                continue
+            expr = sp.sympify(expr).subs(L0, slack_length_definition())
+            pairs = [
+                (j, sp.diff(expr, s))
+                for j, s in enumerate(SENSITIVITY_SYMBOLS)
+                if sp.diff(expr, s) != 0
+            ]
+            if pairs:
+                derivatives.append((name, pairs))
+        return derivatives
 
 
 class _Builder:
     """Decomposes expressions into a :class:`TaylorProgram` (each distinct subexpression
     once)."""
 
-    def __init__(self, state: tuple[sp.Symbol, ...]):
+    def __init__(self, state: tuple[sp.Symbol, ...], first_row: int | None = None):
         self.rows: dict[sp.Expr, int] = {s: i for i, s in enumerate(state)}
         self.state = set(state)
         self.program = TaylorProgram(len(state), n_rows=len(state))
+        if first_row is not None:  # a guard program: its rows after the phase's, and t
+            self.program.n_rows = first_row
+            self.program.time_row = self._new_row()
+            self.rows[time] = self.program.time_row
+            self.state.add(time)
         self.constant_names: dict[sp.Expr, str] = {}
         self.emitted: dict[tuple, int] = {}
 
@@ -216,6 +284,28 @@ def taylor_program(state: tuple[sp.Symbol, ...], rhs: sp.Matrix) -> TaylorProgra
     return builder.program
 
 
+def guard_program(state: tuple[sp.Symbol, ...], guards: sp.Matrix, first_row: int):
+    """The Taylor program of the ``guards`` along the solution whose state coefficients are
+    rows 0 .. n-1 (its ``rates`` are the guards' rows), its own rows from ``first_row`` on:
+    the time series in the first, the swing angle Theta - omega t written out."""
+    builder = _Builder(state, first_row)
+    for guard in variants.in_parameters(guards):
+        if builder.is_constant(guard):
+            builder.program.rates.append(("constant", builder.constant(guard)))
+        else:
+            builder.program.rates.append(("row", builder.row(guard)))
+    return builder.program
+
+
 def phase_programs() -> list[tuple[str, object, TaylorProgram]]:
     """(prefix, state argument, program) of every phase in :data:`PHASES`."""
     return [(prefix, arg, taylor_program(arg.symbols, rhs())) for prefix, _, arg, rhs in PHASES]
+
+
+def guard_programs(first_row: int) -> list[tuple[str, object, TaylorProgram]]:
+    """(prefix, state argument, guard program) of every support kind in :data:`GUARDS`, its
+    rows from ``first_row`` on (after every phase program's)."""
+    return [
+        (prefix, arg, guard_program(arg.symbols, guards(), first_row))
+        for prefix, _, arg, guards in GUARDS
+    ]

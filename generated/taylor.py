@@ -1,13 +1,22 @@
 # Generated from templates/taylor.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 8bc822ed9ef8e051
-"""Taylor coefficients of each phase's motion about a state, by the recurrences of
-derive/taylor.py (one row of ``w`` per elementary operation of the phase's right-hand side).
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 b5ec2dc3036372f5
+"""Taylor coefficients of each phase's motion about a state, of their tangents and of the
+guards along it, by the recurrences of derive/taylor.py (one row of ``w`` per elementary
+operation of the phase's right-hand side).
 
-``<phase>_taylor(x, p, order, w)`` fills ``w[:, :order + 1]``; rows 0 .. n-1 are the state's
-Taylor coefficients x(t0 + h) = sum_k w[i, k] h^k, the other rows the operations'.  ``w``
-must have at least ``<PHASE>_TAYLOR_ROWS`` rows.  Used by rollerwalk/core/taylor.py; no
-allocation, so no reference counting.
+- ``<phase>_taylor(x, p, order, w)`` fills ``w[:, :order + 1]``; rows 0 .. n-1 are the
+  state's Taylor coefficients x(t0 + h) = sum_k w[i, k] h^k, the other rows the operations'.
+- ``<phase>_taylor_tangents(p, order, w, v, ncol, pcols, dq)``, after it, fills
+  ``v[:, :ncol, :order + 1]`` from ``v[0 .. n-1, :ncol, 0]`` = Phi: rows 0 .. n-1 are the
+  coefficients of Phi(t0 + h) = dx(t0 + h)/du, the last ``pcols.size`` columns those of the
+  parameters ``pcols`` (layout SENS_*, with df/dp); ``dq`` (>= TAYLOR_DERIVATIVES, ncol) is
+  work space.
+- ``<support>_taylor_guards(t0, p, order, w, gw)``, after the phase's coefficients, fills
+  ``gw[e, :order + 1]`` with the coefficients of guard e along the step from time t0 (s).
+
+``w`` and ``v`` need TAYLOR_TABLE_ROWS rows (the guards' rows follow every phase's).  Used
+by rollerwalk/core/taylor.py; no allocation, so no reference counting.
 """
 
 from math import cos, sin
@@ -19,6 +28,13 @@ DS_TAYLOR_ROWS = 103
 FL_TAYLOR_ROWS = 4
 SS_ACTUATED_TAYLOR_ROWS = 61
 DS_ACTUATED_TAYLOR_ROWS = 137
+SS_TAYLOR_GUARDS = 5
+DS_TAYLOR_GUARDS = 4
+FL_TAYLOR_GUARDS = 2
+#: Rows of a coefficient table of any phase with its guards.
+TAYLOR_TABLE_ROWS = 148
+#: Rows of the tangents' table of constant derivatives ``dq`` of any phase.
+TAYLOR_DERIVATIVES = 19
 
 
 @njit(cache=True, error_model="numpy", _nrt=False, inline="always")
@@ -62,6 +78,39 @@ def _sin_cos(w, u, s, c, k):
         acc_c += j * w[u, j] * w[s, k - j]
     w[s, k] = acc_s / k
     w[c, k] = -acc_c / k
+
+
+@njit(cache=True, error_model="numpy", _nrt=False, inline="always")
+def _tangent_product(w, v, a, b, c, k):
+    """Coefficient k of the tangent along column c of row a times row b."""
+    acc = 0.0
+    for j in range(k + 1):
+        acc += v[a, c, j] * w[b, k - j] + w[a, j] * v[b, c, k - j]
+    return acc
+
+
+@njit(cache=True, error_model="numpy", _nrt=False, inline="always")
+def _tangent_ratio(d_numerator, w, v, b, r, c, k):
+    """Coefficient k of the tangent of r = numerator / b, dr = (d numerator - r db) / b, from
+    coefficient k of d numerator and dr's lower coefficients."""
+    acc = d_numerator
+    for j in range(k + 1):
+        acc -= w[r, j] * v[b, c, k - j]
+    for j in range(1, k + 1):
+        acc -= w[b, j] * v[r, c, k - j]
+    return acc / w[b, 0]
+
+
+@njit(cache=True, error_model="numpy", _nrt=False, inline="always")
+def _tangent_sin_cos(w, v, u, s, co, c, k):
+    """Coefficient k of the tangents of s = sin(u) and co = cos(u): ds = co du, dco = -s du."""
+    acc_s = 0.0
+    acc_c = 0.0
+    for j in range(k + 1):
+        acc_s += w[co, j] * v[u, c, k - j]
+        acc_c += w[s, j] * v[u, c, k - j]
+    v[s, c, k] = acc_s
+    v[co, c, k] = -acc_c
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -142,6 +191,105 @@ def ss_taylor(x, p, order, w):
         w[1, k + 1] = w[3, k] / (k + 1)
         w[2, k + 1] = w[22, k] / (k + 1)
         w[3, k + 1] = w[44, k] / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_taylor_tangents(p, order, w, v, ncol, pcols, dq):
+    """Tangents of single support's coefficients along ``ncol`` columns (after
+    ``ss_taylor``, from v[0 .. 3, :ncol, 0] = Phi).
+
+    Parameter-dependent constants: c0, c2, c4, c5, R, c7, c8, c9, c11, c13, c14.
+    """
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # m
+    c0 = K*R
+    c1 = M*g
+    c2 = -K*L0*R
+    c3 = -2*M
+    c4 = M*R*g
+    c5 = -2*M*R
+    c6 = 1/M
+    c7 = 2*R
+    c8 = R**2
+    c9 = -K
+    c10 = -M*g
+    c11 = K*L0
+    c12 = -g
+    c13 = -R
+    c14 = M*R
+    # d(constant)/d(parameter) along each parameter column, zero along the state's
+    for c in range(ncol):
+        for i in range(11):
+            dq[i, c] = 0.0
+    for j in range(pcols.size):
+        c = ncol - pcols.size + j
+        column = pcols[j]
+        if column == 0:  # R
+            dq[0, c] = K
+            dq[1, c] = K*R - K*(H - R)
+            dq[2, c] = M*g
+            dq[3, c] = -2*M
+            dq[4, c] = 1
+            dq[5, c] = 2
+            dq[6, c] = 2*R
+            dq[8, c] = -K
+            dq[9, c] = -1
+            dq[10, c] = M
+        elif column == 1:  # K
+            dq[0, c] = R
+            dq[1, c] = -R*(H - R)
+            dq[7, c] = -1
+            dq[8, c] = H - R
+    for c in range(ncol):
+        for k in range(order):
+            _tangent_sin_cos(w, v, 0, 4, 5, c, k)
+            v[6, c, k] = _tangent_product(w, v, 1, 4, c, k)
+            v[7, c, k] = c0 * v[6, c, k] + dq[0, c] * w[6, k]
+            v[8, c, k] = c1 * v[6, c, k]
+            v[9, c, k] = c2 * v[4, c, k] + dq[1, c] * w[4, k]
+            v[10, c, k] = _tangent_product(w, v, 3, 2, c, k)
+            v[11, c, k] = _tangent_product(w, v, 10, 1, c, k)
+            v[12, c, k] = c3 * v[11, c, k]
+            v[13, c, k] = _tangent_product(w, v, 5, 4, c, k)
+            v[14, c, k] = c4 * v[13, c, k] + dq[2, c] * w[13, k]
+            v[15, c, k] = _tangent_product(w, v, 10, 5, c, k)
+            v[16, c, k] = c5 * v[15, c, k] + dq[3, c] * w[15, k]
+            v[17, c, k] = v[7, c, k] + v[8, c, k] + v[9, c, k] + v[12, c, k] + v[14, c, k] + v[16, c, k]
+            v[18, c, k] = R * v[5, c, k] + dq[4, c] * w[5, k]
+            v[19, c, k] = v[1, c, k] + v[18, c, k]
+            v[20, c, k] = _tangent_product(w, v, 19, 19, c, k)
+            v[21, c, k] = _tangent_ratio(v[17, c, k], w, v, 20, 21, c, k)
+            v[22, c, k] = c6 * v[21, c, k]
+            v[23, c, k] = _tangent_product(w, v, 1, 1, c, k)
+            v[24, c, k] = _tangent_product(w, v, 1, 5, c, k)
+            v[25, c, k] = c7 * v[24, c, k] + dq[5, c] * w[24, k]
+            v[26, c, k] = v[23, c, k] + v[25, c, k] + (dq[6, c] if k == 0 else 0.0)
+            v[27, c, k] = c9 * v[1, c, k] + dq[7, c] * w[1, k]
+            v[28, c, k] = _tangent_product(w, v, 2, 2, c, k)
+            v[29, c, k] = _tangent_product(w, v, 1, 28, c, k)
+            v[30, c, k] = M * v[29, c, k]
+            v[31, c, k] = c10 * v[5, c, k]
+            v[32, c, k] = v[27, c, k] + v[30, c, k] + v[31, c, k] + (dq[8, c] if k == 0 else 0.0)
+            v[33, c, k] = _tangent_product(w, v, 26, 32, c, k)
+            v[34, c, k] = c12 * v[6, c, k]
+            v[35, c, k] = 2 * v[11, c, k]
+            v[36, c, k] = _tangent_product(w, v, 29, 4, c, k)
+            v[37, c, k] = c13 * v[36, c, k] + dq[9, c] * w[36, k]
+            v[38, c, k] = c7 * v[15, c, k] + dq[5, c] * w[15, k]
+            v[39, c, k] = v[34, c, k] + v[35, c, k] + v[37, c, k] + v[38, c, k]
+            v[40, c, k] = _tangent_product(w, v, 39, 4, c, k)
+            v[41, c, k] = c14 * v[40, c, k] + dq[10, c] * w[40, k]
+            v[42, c, k] = v[33, c, k] + v[41, c, k]
+            v[43, c, k] = _tangent_ratio(v[42, c, k], w, v, 20, 43, c, k)
+            v[44, c, k] = c6 * v[43, c, k]
+            v[0, c, k + 1] = v[2, c, k] / (k + 1)
+            v[1, c, k + 1] = v[3, c, k] / (k + 1)
+            v[2, c, k + 1] = v[22, c, k] / (k + 1)
+            v[3, c, k + 1] = v[44, c, k] / (k + 1)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -283,6 +431,168 @@ def ds_taylor(x, p, order, w):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
+def ds_taylor_tangents(p, order, w, v, ncol, pcols, dq):
+    """Tangents of double support's coefficients along ``ncol`` columns (after
+    ``ds_taylor``, from v[0 .. 5, :ncol, 0] = Phi).
+
+    Parameter-dependent constants: c2, R, K, c3, c4, c5, c6, c7, c8, c10, c12, c14, c15.
+    """
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    L0 = H - R  # m
+    c0 = M*g
+    c1 = -2*M
+    c2 = M*R
+    c3 = -K*R
+    c4 = -2*M*R
+    c5 = K*L0*R
+    c6 = K*R
+    c7 = -K*L0*R
+    c8 = -K*L0
+    c9 = -M
+    c10 = -K
+    c11 = -M*g
+    c12 = K*L0
+    c13 = -1/M**2
+    c14 = -M*R**2
+    c15 = -R
+    # d(constant)/d(parameter) along each parameter column, zero along the state's
+    for c in range(ncol):
+        for i in range(13):
+            dq[i, c] = 0.0
+    for j in range(pcols.size):
+        c = ncol - pcols.size + j
+        column = pcols[j]
+        if column == 0:  # R
+            dq[0, c] = M
+            dq[1, c] = 1
+            dq[3, c] = -K
+            dq[4, c] = -2*M
+            dq[5, c] = -K*R + K*(H - R)
+            dq[6, c] = K
+            dq[7, c] = K*R - K*(H - R)
+            dq[8, c] = K
+            dq[10, c] = -K
+            dq[11, c] = -2*M*R
+            dq[12, c] = -1
+        elif column == 1:  # K
+            dq[2, c] = 1
+            dq[3, c] = -R
+            dq[5, c] = R*(H - R)
+            dq[6, c] = R
+            dq[7, c] = -R*(H - R)
+            dq[8, c] = -H + R
+            dq[9, c] = -1
+            dq[10, c] = H - R
+    for c in range(ncol):
+        for k in range(order):
+            _tangent_sin_cos(w, v, 0, 6, 7, c, k)
+            v[8, c, k] = _tangent_product(w, v, 1, 6, c, k)
+            v[9, c, k] = c0 * v[8, c, k]
+            v[10, c, k] = _tangent_product(w, v, 3, 2, c, k)
+            v[11, c, k] = _tangent_product(w, v, 10, 1, c, k)
+            v[12, c, k] = c1 * v[11, c, k]
+            v[13, c, k] = _tangent_product(w, v, 2, 2, c, k)
+            v[14, c, k] = _tangent_product(w, v, 1, 13, c, k)
+            v[15, c, k] = _tangent_product(w, v, 14, 6, c, k)
+            v[16, c, k] = c2 * v[15, c, k] + dq[0, c] * w[15, k]
+            v[17, c, k] = _tangent_product(w, v, 5, 5, c, k)
+            v[18, c, k] = _tangent_product(w, v, 1, 17, c, k)
+            _tangent_sin_cos(w, v, 4, 19, 20, c, k)
+            v[21, c, k] = _tangent_product(w, v, 20, 6, c, k)
+            v[22, c, k] = _tangent_product(w, v, 7, 19, c, k)
+            v[23, c, k] = -1 * v[22, c, k]
+            v[24, c, k] = v[21, c, k] + v[23, c, k]
+            v[25, c, k] = _tangent_product(w, v, 18, 24, c, k)
+            v[26, c, k] = R * v[20, c, k] + dq[1, c] * w[20, k]
+            v[27, c, k] = v[5, c, k] + v[26, c, k]
+            v[28, c, k] = _tangent_ratio(v[25, c, k], w, v, 27, 28, c, k)
+            v[29, c, k] = K * v[28, c, k] + dq[2, c] * w[28, k]
+            v[30, c, k] = _tangent_product(w, v, 17, 19, c, k)
+            v[31, c, k] = _tangent_ratio(v[30, c, k], w, v, 27, 31, c, k)
+            v[32, c, k] = c3 * v[31, c, k] + dq[3, c] * w[31, k]
+            v[33, c, k] = _tangent_product(w, v, 10, 7, c, k)
+            v[34, c, k] = c4 * v[33, c, k] + dq[4, c] * w[33, k]
+            v[35, c, k] = _tangent_product(w, v, 5, 19, c, k)
+            v[36, c, k] = _tangent_ratio(v[35, c, k], w, v, 27, 36, c, k)
+            v[37, c, k] = c5 * v[36, c, k] + dq[5, c] * w[36, k]
+            v[38, c, k] = _tangent_product(w, v, 1, 5, c, k)
+            v[39, c, k] = _tangent_product(w, v, 38, 6, c, k)
+            v[40, c, k] = _tangent_ratio(v[39, c, k], w, v, 27, 40, c, k)
+            v[41, c, k] = c6 * v[40, c, k] + dq[6, c] * w[40, k]
+            v[42, c, k] = _tangent_ratio(v[8, c, k], w, v, 27, 42, c, k)
+            v[43, c, k] = c7 * v[42, c, k] + dq[7, c] * w[42, k]
+            v[44, c, k] = _tangent_product(w, v, 38, 24, c, k)
+            v[45, c, k] = _tangent_ratio(v[44, c, k], w, v, 27, 45, c, k)
+            v[46, c, k] = c8 * v[45, c, k] + dq[8, c] * w[45, k]
+            v[47, c, k] = v[9, c, k] + v[12, c, k] + v[16, c, k] + v[29, c, k] + v[32, c, k] + v[34, c, k] + v[37, c, k] + v[41, c, k] + v[43, c, k] + v[46, c, k]
+            v[48, c, k] = c9 * v[47, c, k]
+            v[49, c, k] = c10 * v[1, c, k] + dq[9, c] * w[1, k]
+            v[50, c, k] = M * v[14, c, k]
+            v[51, c, k] = c11 * v[7, c, k]
+            v[52, c, k] = _tangent_product(w, v, 7, 20, c, k)
+            v[53, c, k] = _tangent_product(w, v, 6, 19, c, k)
+            v[54, c, k] = v[52, c, k] + v[53, c, k]
+            v[55, c, k] = _tangent_product(w, v, 17, 54, c, k)
+            v[56, c, k] = _tangent_ratio(v[55, c, k], w, v, 27, 56, c, k)
+            v[57, c, k] = c10 * v[56, c, k] + dq[9, c] * w[56, k]
+            v[58, c, k] = _tangent_ratio(v[7, c, k], w, v, 27, 58, c, k)
+            v[59, c, k] = c5 * v[58, c, k] + dq[5, c] * w[58, k]
+            v[60, c, k] = _tangent_product(w, v, 5, 54, c, k)
+            v[61, c, k] = _tangent_ratio(v[60, c, k], w, v, 27, 61, c, k)
+            v[62, c, k] = c12 * v[61, c, k] + dq[10, c] * w[61, k]
+            v[63, c, k] = _tangent_product(w, v, 5, 7, c, k)
+            v[64, c, k] = _tangent_ratio(v[63, c, k], w, v, 27, 64, c, k)
+            v[65, c, k] = c3 * v[64, c, k] + dq[3, c] * w[64, k]
+            v[66, c, k] = v[49, c, k] + v[50, c, k] + v[51, c, k] + v[57, c, k] + v[59, c, k] + v[62, c, k] + v[65, c, k] + (dq[10, c] if k == 0 else 0.0)
+            v[67, c, k] = _tangent_product(w, v, 66, 6, c, k)
+            v[68, c, k] = c2 * v[67, c, k] + dq[0, c] * w[67, k]
+            v[69, c, k] = v[48, c, k] + v[68, c, k]
+            v[70, c, k] = R * v[7, c, k] + dq[1, c] * w[7, k]
+            v[71, c, k] = v[1, c, k] + v[70, c, k]
+            v[72, c, k] = _tangent_product(w, v, 71, 71, c, k)
+            v[73, c, k] = _tangent_ratio(v[69, c, k], w, v, 72, 73, c, k)
+            v[74, c, k] = c13 * v[73, c, k]
+            v[75, c, k] = _tangent_product(w, v, 1, 1, c, k)
+            v[76, c, k] = c9 * v[75, c, k]
+            v[77, c, k] = _tangent_product(w, v, 1, 7, c, k)
+            v[78, c, k] = c4 * v[77, c, k] + dq[4, c] * w[77, k]
+            v[79, c, k] = v[76, c, k] + v[78, c, k] + (dq[11, c] if k == 0 else 0.0)
+            v[80, c, k] = _tangent_product(w, v, 79, 66, c, k)
+            v[81, c, k] = _tangent_product(w, v, 47, 6, c, k)
+            v[82, c, k] = c2 * v[81, c, k] + dq[0, c] * w[81, k]
+            v[83, c, k] = v[80, c, k] + v[82, c, k]
+            v[84, c, k] = _tangent_ratio(v[83, c, k], w, v, 72, 84, c, k)
+            v[85, c, k] = c13 * v[84, c, k]
+            v[86, c, k] = _tangent_product(w, v, 3, 24, c, k)
+            v[87, c, k] = _tangent_ratio(v[86, c, k], w, v, 27, 87, c, k)
+            v[88, c, k] = _tangent_product(w, v, 1, 54, c, k)
+            v[89, c, k] = v[26, c, k] + v[88, c, k]
+            v[90, c, k] = _tangent_product(w, v, 2, 89, c, k)
+            v[91, c, k] = _tangent_ratio(v[90, c, k], w, v, 27, 91, c, k)
+            v[92, c, k] = v[87, c, k] + v[91, c, k]
+            v[93, c, k] = v[70, c, k] + v[60, c, k]
+            v[94, c, k] = _tangent_product(w, v, 3, 93, c, k)
+            v[95, c, k] = _tangent_ratio(v[94, c, k], w, v, 27, 95, c, k)
+            v[96, c, k] = R * v[8, c, k] + dq[1, c] * w[8, k]
+            v[97, c, k] = c15 * v[35, c, k] + dq[12, c] * w[35, k]
+            v[98, c, k] = v[96, c, k] + v[44, c, k] + v[97, c, k]
+            v[99, c, k] = _tangent_product(w, v, 2, 98, c, k)
+            v[100, c, k] = _tangent_ratio(v[99, c, k], w, v, 27, 100, c, k)
+            v[101, c, k] = -1 * v[100, c, k]
+            v[102, c, k] = v[95, c, k] + v[101, c, k]
+            v[0, c, k + 1] = v[2, c, k] / (k + 1)
+            v[1, c, k + 1] = v[3, c, k] / (k + 1)
+            v[2, c, k + 1] = v[74, c, k] / (k + 1)
+            v[3, c, k + 1] = v[85, c, k] / (k + 1)
+            v[4, c, k + 1] = v[92, c, k] / (k + 1)
+            v[5, c, k + 1] = v[102, c, k] / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
 def fl_taylor(x, p, order, w):
     """Taylor coefficients 0 .. order of flight about the state ``x``.
 
@@ -301,6 +611,23 @@ def fl_taylor(x, p, order, w):
         w[1, k + 1] = w[3, k] / (k + 1)
         w[2, k + 1] = (0 if k == 0 else 0.0) / (k + 1)
         w[3, k + 1] = (c0 if k == 0 else 0.0) / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def fl_taylor_tangents(p, order, w, v, ncol, pcols, dq):
+    """Tangents of flight's coefficients along ``ncol`` columns (after
+    ``fl_taylor``, from v[0 .. 3, :ncol, 0] = Phi).
+
+    Parameter-dependent constants: none.
+    """
+    g = p[1]
+    c0 = -g
+    for c in range(ncol):
+        for k in range(order):
+            v[0, c, k + 1] = v[2, c, k] / (k + 1)
+            v[1, c, k + 1] = v[3, c, k] / (k + 1)
+            v[2, c, k + 1] = 0.0
+            v[3, c, k + 1] = 0.0
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -402,6 +729,135 @@ def ss_actuated_taylor(x, p, order, w):
         w[1, k + 1] = w[3, k] / (k + 1)
         w[2, k + 1] = w[31, k] / (k + 1)
         w[3, k + 1] = w[60, k] / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_actuated_taylor_tangents(p, order, w, v, ncol, pcols, dq):
+    """Tangents of single support with the damped, actuated leg's coefficients along ``ncol`` columns (after
+    ``ss_actuated_taylor``, from v[0 .. 3, :ncol, 0] = Phi).
+
+    Parameter-dependent constants: L0, c0, hip_torque, R, c2, c4, c6, c7, c8, c9, c10, c12, c14, c15, c16, c17.
+    """
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    damping = p[7]
+    hip_torque = p[8]
+    L0 = H - R  # m
+    c0 = R*damping
+    c1 = 1/M
+    c2 = K*R
+    c3 = M*g
+    c4 = -K*L0*R
+    c5 = -2*M
+    c6 = M*R*g
+    c7 = -2*M*R
+    c8 = 2*R
+    c9 = R**2
+    c10 = -K
+    c11 = -M*g
+    c12 = K*L0
+    c13 = -g
+    c14 = -R
+    c15 = M*R
+    c16 = -R*hip_torque
+    c17 = -damping
+    # d(constant)/d(parameter) along each parameter column, zero along the state's
+    for c in range(ncol):
+        for i in range(16):
+            dq[i, c] = 0.0
+    for j in range(pcols.size):
+        c = ncol - pcols.size + j
+        column = pcols[j]
+        if column == 0:  # R
+            dq[0, c] = -1
+            dq[1, c] = damping
+            dq[3, c] = 1
+            dq[4, c] = K
+            dq[5, c] = K*R - K*(H - R)
+            dq[6, c] = M*g
+            dq[7, c] = -2*M
+            dq[8, c] = 2
+            dq[9, c] = 2*R
+            dq[11, c] = -K
+            dq[12, c] = -1
+            dq[13, c] = M
+            dq[14, c] = -hip_torque
+        elif column == 1:  # K
+            dq[4, c] = R
+            dq[5, c] = -R*(H - R)
+            dq[10, c] = -1
+            dq[11, c] = H - R
+        elif column == 4:  # damping
+            dq[1, c] = R
+            dq[15, c] = -1
+        elif column == 5:  # hip_torque
+            dq[2, c] = 1
+            dq[14, c] = -R
+    for c in range(ncol):
+        for k in range(order):
+            v[4, c, k] = -1 * v[1, c, k]
+            v[5, c, k] = v[4, c, k] + (dq[0, c] if k == 0 else 0.0)
+            v[6, c, k] = _tangent_product(w, v, 3, 5, c, k)
+            _tangent_sin_cos(w, v, 0, 7, 8, c, k)
+            v[9, c, k] = _tangent_product(w, v, 6, 7, c, k)
+            v[10, c, k] = c0 * v[9, c, k] + dq[1, c] * w[9, k]
+            v[11, c, k] = v[10, c, k] + (dq[2, c] if k == 0 else 0.0)
+            v[12, c, k] = R * v[8, c, k] + dq[3, c] * w[8, k]
+            v[13, c, k] = v[1, c, k] + v[12, c, k]
+            v[14, c, k] = _tangent_product(w, v, 13, 13, c, k)
+            v[15, c, k] = _tangent_ratio(v[11, c, k], w, v, 14, 15, c, k)
+            v[16, c, k] = c1 * v[15, c, k]
+            v[17, c, k] = _tangent_product(w, v, 1, 7, c, k)
+            v[18, c, k] = c2 * v[17, c, k] + dq[4, c] * w[17, k]
+            v[19, c, k] = c3 * v[17, c, k]
+            v[20, c, k] = c4 * v[7, c, k] + dq[5, c] * w[7, k]
+            v[21, c, k] = _tangent_product(w, v, 3, 2, c, k)
+            v[22, c, k] = _tangent_product(w, v, 21, 1, c, k)
+            v[23, c, k] = c5 * v[22, c, k]
+            v[24, c, k] = _tangent_product(w, v, 8, 7, c, k)
+            v[25, c, k] = c6 * v[24, c, k] + dq[6, c] * w[24, k]
+            v[26, c, k] = _tangent_product(w, v, 21, 8, c, k)
+            v[27, c, k] = c7 * v[26, c, k] + dq[7, c] * w[26, k]
+            v[28, c, k] = v[18, c, k] + v[19, c, k] + v[20, c, k] + v[23, c, k] + v[25, c, k] + v[27, c, k]
+            v[29, c, k] = _tangent_ratio(v[28, c, k], w, v, 14, 29, c, k)
+            v[30, c, k] = c1 * v[29, c, k]
+            v[31, c, k] = v[16, c, k] + v[30, c, k]
+            v[32, c, k] = _tangent_product(w, v, 1, 1, c, k)
+            v[33, c, k] = _tangent_product(w, v, 1, 8, c, k)
+            v[34, c, k] = c8 * v[33, c, k] + dq[8, c] * w[33, k]
+            v[35, c, k] = v[32, c, k] + v[34, c, k] + (dq[9, c] if k == 0 else 0.0)
+            v[36, c, k] = c10 * v[1, c, k] + dq[10, c] * w[1, k]
+            v[37, c, k] = _tangent_product(w, v, 2, 2, c, k)
+            v[38, c, k] = _tangent_product(w, v, 1, 37, c, k)
+            v[39, c, k] = M * v[38, c, k]
+            v[40, c, k] = c11 * v[8, c, k]
+            v[41, c, k] = v[36, c, k] + v[39, c, k] + v[40, c, k] + (dq[11, c] if k == 0 else 0.0)
+            v[42, c, k] = _tangent_product(w, v, 35, 41, c, k)
+            v[43, c, k] = c13 * v[17, c, k]
+            v[44, c, k] = 2 * v[22, c, k]
+            v[45, c, k] = _tangent_product(w, v, 38, 7, c, k)
+            v[46, c, k] = c14 * v[45, c, k] + dq[12, c] * w[45, k]
+            v[47, c, k] = c8 * v[26, c, k] + dq[8, c] * w[26, k]
+            v[48, c, k] = v[43, c, k] + v[44, c, k] + v[46, c, k] + v[47, c, k]
+            v[49, c, k] = _tangent_product(w, v, 48, 7, c, k)
+            v[50, c, k] = c15 * v[49, c, k] + dq[13, c] * w[49, k]
+            v[51, c, k] = v[42, c, k] + v[50, c, k]
+            v[52, c, k] = _tangent_ratio(v[51, c, k], w, v, 14, 52, c, k)
+            v[53, c, k] = c1 * v[52, c, k]
+            v[54, c, k] = c16 * v[7, c, k] + dq[14, c] * w[7, k]
+            v[55, c, k] = _tangent_product(w, v, 6, 35, c, k)
+            v[56, c, k] = c17 * v[55, c, k] + dq[15, c] * w[55, k]
+            v[57, c, k] = v[54, c, k] + v[56, c, k]
+            v[58, c, k] = _tangent_ratio(v[57, c, k], w, v, 14, 58, c, k)
+            v[59, c, k] = c1 * v[58, c, k]
+            v[60, c, k] = v[53, c, k] + v[59, c, k]
+            v[0, c, k + 1] = v[2, c, k] / (k + 1)
+            v[1, c, k + 1] = v[3, c, k] / (k + 1)
+            v[2, c, k + 1] = v[31, c, k] / (k + 1)
+            v[3, c, k + 1] = v[60, c, k] / (k + 1)
 
 
 @njit(cache=True, error_model="numpy", _nrt=False)
@@ -580,3 +1036,311 @@ def ds_actuated_taylor(x, p, order, w):
         w[3, k + 1] = w[131, k] / (k + 1)
         w[4, k + 1] = w[136, k] / (k + 1)
         w[5, k + 1] = w[40, k] / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ds_actuated_taylor_tangents(p, order, w, v, ncol, pcols, dq):
+    """Tangents of double support with the damped, actuated leg's coefficients along ``ncol`` columns (after
+    ``ds_actuated_taylor``, from v[0 .. 5, :ncol, 0] = Phi).
+
+    Parameter-dependent constants: R, hip_torque, L0, c0, damping, c2, c3, c4, c5, K, c9, c10, c11, c12, c13, c14, c15, c17, c18.
+    """
+    M = p[0]
+    g = p[1]
+    H = p[2]
+    R = p[3]
+    K = p[4]
+    damping = p[7]
+    hip_torque = p[8]
+    push_off = p[9]
+    L0 = H - R  # m
+    c0 = -R
+    c1 = -M
+    c2 = L0 + push_off
+    c3 = -damping
+    c4 = K*push_off
+    c5 = M*R
+    c6 = -1/M**2
+    c7 = M*g
+    c8 = -2*M
+    c9 = -K*R
+    c10 = -2*M*R
+    c11 = K*L0*R
+    c12 = K*R
+    c13 = -K*L0*R
+    c14 = -K*L0
+    c15 = -K
+    c16 = -M*g
+    c17 = K*L0
+    c18 = -M*R**2
+    # d(constant)/d(parameter) along each parameter column, zero along the state's
+    for c in range(ncol):
+        for i in range(19):
+            dq[i, c] = 0.0
+    for j in range(pcols.size):
+        c = ncol - pcols.size + j
+        column = pcols[j]
+        if column == 0:  # R
+            dq[0, c] = 1
+            dq[2, c] = -1
+            dq[3, c] = -1
+            dq[5, c] = -1
+            dq[8, c] = M
+            dq[10, c] = -K
+            dq[11, c] = -2*M
+            dq[12, c] = -K*R + K*(H - R)
+            dq[13, c] = K
+            dq[14, c] = K*R - K*(H - R)
+            dq[15, c] = K
+            dq[17, c] = -K
+            dq[18, c] = -2*M*R
+        elif column == 1:  # K
+            dq[7, c] = push_off
+            dq[9, c] = 1
+            dq[10, c] = -R
+            dq[12, c] = R*(H - R)
+            dq[13, c] = R
+            dq[14, c] = -R*(H - R)
+            dq[15, c] = -H + R
+            dq[16, c] = -1
+            dq[17, c] = H - R
+        elif column == 4:  # damping
+            dq[4, c] = 1
+            dq[6, c] = -1
+        elif column == 5:  # hip_torque
+            dq[1, c] = 1
+        elif column == 6:  # push_off
+            dq[5, c] = 1
+            dq[7, c] = K
+    for c in range(ncol):
+        for k in range(order):
+            _tangent_sin_cos(w, v, 4, 6, 7, c, k)
+            v[8, c, k] = R * v[7, c, k] + dq[0, c] * w[7, k]
+            _tangent_sin_cos(w, v, 0, 9, 10, c, k)
+            v[11, c, k] = _tangent_product(w, v, 10, 7, c, k)
+            v[12, c, k] = _tangent_product(w, v, 9, 6, c, k)
+            v[13, c, k] = v[11, c, k] + v[12, c, k]
+            v[14, c, k] = _tangent_product(w, v, 1, 13, c, k)
+            v[15, c, k] = v[8, c, k] + v[14, c, k]
+            v[16, c, k] = v[5, c, k] + v[8, c, k]
+            v[17, c, k] = _tangent_ratio(v[15, c, k], w, v, 16, 17, c, k)
+            v[18, c, k] = hip_torque * v[17, c, k] + dq[1, c] * w[17, k]
+            v[19, c, k] = -1 * v[5, c, k]
+            v[20, c, k] = v[19, c, k] + (dq[2, c] if k == 0 else 0.0)
+            v[21, c, k] = R * v[10, c, k] + dq[0, c] * w[10, k]
+            v[22, c, k] = _tangent_product(w, v, 5, 13, c, k)
+            v[23, c, k] = v[21, c, k] + v[22, c, k]
+            v[24, c, k] = _tangent_product(w, v, 3, 23, c, k)
+            v[25, c, k] = _tangent_ratio(v[24, c, k], w, v, 16, 25, c, k)
+            v[26, c, k] = _tangent_product(w, v, 1, 9, c, k)
+            v[27, c, k] = R * v[26, c, k] + dq[0, c] * w[26, k]
+            v[28, c, k] = _tangent_product(w, v, 1, 5, c, k)
+            v[29, c, k] = _tangent_product(w, v, 7, 9, c, k)
+            v[30, c, k] = _tangent_product(w, v, 10, 6, c, k)
+            v[31, c, k] = -1 * v[30, c, k]
+            v[32, c, k] = v[29, c, k] + v[31, c, k]
+            v[33, c, k] = _tangent_product(w, v, 28, 32, c, k)
+            v[34, c, k] = _tangent_product(w, v, 5, 6, c, k)
+            v[35, c, k] = c0 * v[34, c, k] + dq[3, c] * w[34, k]
+            v[36, c, k] = v[27, c, k] + v[33, c, k] + v[35, c, k]
+            v[37, c, k] = _tangent_product(w, v, 2, 36, c, k)
+            v[38, c, k] = _tangent_ratio(v[37, c, k], w, v, 16, 38, c, k)
+            v[39, c, k] = -1 * v[38, c, k]
+            v[40, c, k] = v[25, c, k] + v[39, c, k]
+            v[41, c, k] = _tangent_product(w, v, 20, 40, c, k)
+            v[42, c, k] = _tangent_product(w, v, 41, 36, c, k)
+            v[43, c, k] = _tangent_ratio(v[42, c, k], w, v, 16, 43, c, k)
+            v[44, c, k] = damping * v[43, c, k] + dq[4, c] * w[43, k]
+            v[45, c, k] = v[18, c, k] + v[44, c, k] + (dq[1, c] if k == 0 else 0.0)
+            v[46, c, k] = c1 * v[45, c, k]
+            v[47, c, k] = _tangent_ratio(v[32, c, k], w, v, 16, 47, c, k)
+            v[48, c, k] = hip_torque * v[47, c, k] + dq[1, c] * w[47, k]
+            v[49, c, k] = -1 * v[1, c, k]
+            v[50, c, k] = v[49, c, k] + (dq[5, c] if k == 0 else 0.0)
+            v[51, c, k] = _tangent_product(w, v, 3, 50, c, k)
+            v[52, c, k] = c3 * v[51, c, k] + dq[6, c] * w[51, k]
+            v[53, c, k] = _tangent_product(w, v, 20, 23, c, k)
+            v[54, c, k] = _tangent_product(w, v, 53, 40, c, k)
+            v[55, c, k] = _tangent_ratio(v[54, c, k], w, v, 16, 55, c, k)
+            v[56, c, k] = c3 * v[55, c, k] + dq[6, c] * w[55, k]
+            v[57, c, k] = v[48, c, k] + v[52, c, k] + v[56, c, k] + (dq[7, c] if k == 0 else 0.0)
+            v[58, c, k] = _tangent_product(w, v, 57, 9, c, k)
+            v[59, c, k] = c5 * v[58, c, k] + dq[8, c] * w[58, k]
+            v[60, c, k] = v[46, c, k] + v[59, c, k]
+            v[61, c, k] = v[1, c, k] + v[21, c, k]
+            v[62, c, k] = _tangent_product(w, v, 61, 61, c, k)
+            v[63, c, k] = _tangent_ratio(v[60, c, k], w, v, 62, 63, c, k)
+            v[64, c, k] = c6 * v[63, c, k]
+            v[65, c, k] = c7 * v[26, c, k]
+            v[66, c, k] = _tangent_product(w, v, 3, 2, c, k)
+            v[67, c, k] = _tangent_product(w, v, 66, 1, c, k)
+            v[68, c, k] = c8 * v[67, c, k]
+            v[69, c, k] = _tangent_product(w, v, 2, 2, c, k)
+            v[70, c, k] = _tangent_product(w, v, 1, 69, c, k)
+            v[71, c, k] = _tangent_product(w, v, 70, 9, c, k)
+            v[72, c, k] = c5 * v[71, c, k] + dq[8, c] * w[71, k]
+            v[73, c, k] = _tangent_product(w, v, 5, 5, c, k)
+            v[74, c, k] = _tangent_product(w, v, 1, 73, c, k)
+            v[75, c, k] = _tangent_product(w, v, 74, 32, c, k)
+            v[76, c, k] = _tangent_ratio(v[75, c, k], w, v, 16, 76, c, k)
+            v[77, c, k] = K * v[76, c, k] + dq[9, c] * w[76, k]
+            v[78, c, k] = _tangent_product(w, v, 73, 6, c, k)
+            v[79, c, k] = _tangent_ratio(v[78, c, k], w, v, 16, 79, c, k)
+            v[80, c, k] = c9 * v[79, c, k] + dq[10, c] * w[79, k]
+            v[81, c, k] = _tangent_product(w, v, 66, 10, c, k)
+            v[82, c, k] = c10 * v[81, c, k] + dq[11, c] * w[81, k]
+            v[83, c, k] = _tangent_ratio(v[34, c, k], w, v, 16, 83, c, k)
+            v[84, c, k] = c11 * v[83, c, k] + dq[12, c] * w[83, k]
+            v[85, c, k] = _tangent_product(w, v, 28, 9, c, k)
+            v[86, c, k] = _tangent_ratio(v[85, c, k], w, v, 16, 86, c, k)
+            v[87, c, k] = c12 * v[86, c, k] + dq[13, c] * w[86, k]
+            v[88, c, k] = _tangent_ratio(v[26, c, k], w, v, 16, 88, c, k)
+            v[89, c, k] = c13 * v[88, c, k] + dq[14, c] * w[88, k]
+            v[90, c, k] = _tangent_ratio(v[33, c, k], w, v, 16, 90, c, k)
+            v[91, c, k] = c14 * v[90, c, k] + dq[15, c] * w[90, k]
+            v[92, c, k] = v[65, c, k] + v[68, c, k] + v[72, c, k] + v[77, c, k] + v[80, c, k] + v[82, c, k] + v[84, c, k] + v[87, c, k] + v[89, c, k] + v[91, c, k]
+            v[93, c, k] = c1 * v[92, c, k]
+            v[94, c, k] = c15 * v[1, c, k] + dq[16, c] * w[1, k]
+            v[95, c, k] = M * v[70, c, k]
+            v[96, c, k] = c16 * v[10, c, k]
+            v[97, c, k] = _tangent_product(w, v, 73, 13, c, k)
+            v[98, c, k] = _tangent_ratio(v[97, c, k], w, v, 16, 98, c, k)
+            v[99, c, k] = c15 * v[98, c, k] + dq[16, c] * w[98, k]
+            v[100, c, k] = _tangent_ratio(v[10, c, k], w, v, 16, 100, c, k)
+            v[101, c, k] = c11 * v[100, c, k] + dq[12, c] * w[100, k]
+            v[102, c, k] = _tangent_ratio(v[22, c, k], w, v, 16, 102, c, k)
+            v[103, c, k] = c17 * v[102, c, k] + dq[17, c] * w[102, k]
+            v[104, c, k] = _tangent_product(w, v, 5, 10, c, k)
+            v[105, c, k] = _tangent_ratio(v[104, c, k], w, v, 16, 105, c, k)
+            v[106, c, k] = c9 * v[105, c, k] + dq[10, c] * w[105, k]
+            v[107, c, k] = v[94, c, k] + v[95, c, k] + v[96, c, k] + v[99, c, k] + v[101, c, k] + v[103, c, k] + v[106, c, k] + (dq[17, c] if k == 0 else 0.0)
+            v[108, c, k] = _tangent_product(w, v, 107, 9, c, k)
+            v[109, c, k] = c5 * v[108, c, k] + dq[8, c] * w[108, k]
+            v[110, c, k] = v[93, c, k] + v[109, c, k]
+            v[111, c, k] = _tangent_ratio(v[110, c, k], w, v, 62, 111, c, k)
+            v[112, c, k] = c6 * v[111, c, k]
+            v[113, c, k] = v[64, c, k] + v[112, c, k]
+            v[114, c, k] = _tangent_product(w, v, 1, 1, c, k)
+            v[115, c, k] = c1 * v[114, c, k]
+            v[116, c, k] = _tangent_product(w, v, 1, 10, c, k)
+            v[117, c, k] = c10 * v[116, c, k] + dq[11, c] * w[116, k]
+            v[118, c, k] = v[115, c, k] + v[117, c, k] + (dq[18, c] if k == 0 else 0.0)
+            v[119, c, k] = _tangent_product(w, v, 118, 57, c, k)
+            v[120, c, k] = _tangent_product(w, v, 45, 9, c, k)
+            v[121, c, k] = c5 * v[120, c, k] + dq[8, c] * w[120, k]
+            v[122, c, k] = v[119, c, k] + v[121, c, k]
+            v[123, c, k] = _tangent_ratio(v[122, c, k], w, v, 62, 123, c, k)
+            v[124, c, k] = c6 * v[123, c, k]
+            v[125, c, k] = _tangent_product(w, v, 118, 107, c, k)
+            v[126, c, k] = _tangent_product(w, v, 92, 9, c, k)
+            v[127, c, k] = c5 * v[126, c, k] + dq[8, c] * w[126, k]
+            v[128, c, k] = v[125, c, k] + v[127, c, k]
+            v[129, c, k] = _tangent_ratio(v[128, c, k], w, v, 62, 129, c, k)
+            v[130, c, k] = c6 * v[129, c, k]
+            v[131, c, k] = v[124, c, k] + v[130, c, k]
+            v[132, c, k] = _tangent_product(w, v, 3, 32, c, k)
+            v[133, c, k] = _tangent_ratio(v[132, c, k], w, v, 16, 133, c, k)
+            v[134, c, k] = _tangent_product(w, v, 2, 15, c, k)
+            v[135, c, k] = _tangent_ratio(v[134, c, k], w, v, 16, 135, c, k)
+            v[136, c, k] = v[133, c, k] + v[135, c, k]
+            v[0, c, k + 1] = v[2, c, k] / (k + 1)
+            v[1, c, k + 1] = v[3, c, k] / (k + 1)
+            v[2, c, k + 1] = v[113, c, k] / (k + 1)
+            v[3, c, k + 1] = v[131, c, k] / (k + 1)
+            v[4, c, k + 1] = v[136, c, k] / (k + 1)
+            v[5, c, k + 1] = v[40, c, k] / (k + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ss_taylor_guards(t0, p, order, w, gw):
+    """Coefficients 0 .. order of the single support guards along the step from time
+    ``t0`` (s) into ``gw``, after the phase's coefficients.
+
+    Derived by: derive.kernels.single_support_events, with Theta_td = Theta - omega t.
+    """
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # m
+    c0 = -omega
+    c1 = -L0
+    # the time t0 + h
+    w[137, 0] = t0
+    w[137, 1] = 1.0
+    for k in range(2, order + 1):
+        w[137, k] = 0.0
+    for k in range(order + 1):
+        _sin_cos(w, 0, 138, 139, k)  # cos(theta)
+        w[140, k] = _product(w, 1, 139, k)
+        w[141, k] = c0 * w[137, k]  # -omega*t
+        w[142, k] = w[141, k] + (Theta if k == 0 else 0.0)  # Theta - omega*t
+        _sin_cos(w, 142, 143, 144, k)  # cos(Theta - omega*t)
+        w[145, k] = c1 * w[144, k]  # -L0*cos(Theta - omega*t)
+        w[146, k] = w[140, k] + w[145, k]  # L*cos(theta) - L0*cos(Theta - omega*t)
+        w[147, k] = w[1, k] + (c1 if k == 0 else 0.0)  # L - L0
+        gw[0, k] = w[146, k]
+        gw[1, k] = w[147, k]
+        gw[2, k] = w[0, k]
+        gw[3, k] = w[2, k]
+        gw[4, k] = w[140, k]
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def ds_taylor_guards(t0, p, order, w, gw):
+    """Coefficients 0 .. order of the double support guards along the step from time
+    ``t0`` (s) into ``gw``, after the phase's coefficients.
+
+    Derived by: derive.kernels.double_support_events, with Theta_td = Theta - omega t.
+    """
+    H = p[2]
+    R = p[3]
+    push_off = p[9]
+    L0 = H - R  # m
+    c0 = -L0 - push_off
+    c1 = -L0
+    # the time t0 + h
+    w[137, 0] = t0
+    w[137, 1] = 1.0
+    for k in range(2, order + 1):
+        w[137, k] = 0.0
+    for k in range(order + 1):
+        w[138, k] = w[1, k] + (c0 if k == 0 else 0.0)  # -L0 + L1 - push_off
+        w[139, k] = w[5, k] + (c1 if k == 0 else 0.0)  # -L0 + L2
+        _sin_cos(w, 0, 140, 141, k)  # cos(theta1)
+        w[142, k] = _product(w, 1, 141, k)
+        gw[0, k] = w[138, k]
+        gw[1, k] = w[139, k]
+        gw[2, k] = w[2, k]
+        gw[3, k] = w[142, k]
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def fl_taylor_guards(t0, p, order, w, gw):
+    """Coefficients 0 .. order of the flight guards along the step from time
+    ``t0`` (s) into ``gw``, after the phase's coefficients.
+
+    Derived by: derive.kernels.flight_events, with Theta_td = Theta - omega t.
+    """
+    H = p[2]
+    R = p[3]
+    Theta = p[5]
+    omega = p[6]
+    L0 = H - R  # m
+    c0 = -omega
+    c1 = -L0
+    c2 = -R
+    # the time t0 + h
+    w[137, 0] = t0
+    w[137, 1] = 1.0
+    for k in range(2, order + 1):
+        w[137, k] = 0.0
+    for k in range(order + 1):
+        w[138, k] = c0 * w[137, k]  # -omega*t
+        w[139, k] = w[138, k] + (Theta if k == 0 else 0.0)  # Theta - omega*t
+        _sin_cos(w, 139, 140, 141, k)  # cos(Theta - omega*t)
+        w[142, k] = c1 * w[141, k]  # -L0*cos(Theta - omega*t)
+        w[143, k] = w[1, k] + w[142, k] + (c2 if k == 0 else 0.0)  # -L0*cos(Theta - omega*t) - R + y
+        w[144, k] = w[1, k] + (c2 if k == 0 else 0.0)  # -R + y
+        gw[0, k] = w[143, k]
+        gw[1, k] = w[144, k]

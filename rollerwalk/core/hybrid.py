@@ -86,7 +86,8 @@ from .phases import (
     START_MARGIN_REQUIRED,
     STATE_SIZE,
 )
-from .records import Columns, HalfCycleOutputs, Samples, Tolerances
+from .records import TAYLOR, Columns, HalfCycleOutputs, Samples, Tolerances
+from .taylor import taylor_integrate_phase
 
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
@@ -233,7 +234,8 @@ def half_cycle(x0, p, gait, tolerances, columns, samples, out):
 
     Writes ``out`` (:data:`records.HalfCycleOutputs`): the summary (layout ``SUM_*``: limb 2's
     touchdown, limb 1's lift-off or take-off and the final time in s, step length in m, RHS
-    evaluations, theta1 when limb 1 leaves the ground in rad), the final limb-2 state and,
+    evaluations (Taylor steps with that integrator), theta1 when limb 1 leaves the ground in
+    rad), the final limb-2 state and,
     with sensitivity columns, its sensitivities and those of the step length and the event
     times.  Returns (Outcome code, phase reached).
     """
@@ -308,9 +310,14 @@ def _run_phase(phase, gait, state, p, tolerances, columns, samples, out):
     starts (or, at the end of the half cycle, write the outputs).  Returns (Outcome code,
     state at the start of the next phase, next phase or END_OF_HALF_CYCLE)."""
     t, y, h, nfev = state
-    status, event, t, y, h, n_calls = integrate_phase(
-        phase, gait, t, y, p, columns, tolerances, h, samples
-    )
+    if tolerances.method == TAYLOR:  # its steps counted as the RHS evaluations
+        status, event, t, y, h, n_calls = taylor_integrate_phase(
+            phase, gait, t, y, p, columns, tolerances, samples
+        )
+    else:
+        status, event, t, y, h, n_calls = integrate_phase(
+            phase, gait, t, y, p, columns, tolerances, h, samples
+        )
     nfev += n_calls
     out.summary[lay.SUM_RHS_EVALUATIONS] = nfev
     # the helpers below run once per phase: one compiled copy serves every phase (the literal

@@ -147,7 +147,9 @@ def dense_eval(F, y_old, x, out, m):
 
 
 @njit(**REFCOUNT_FREE)
-def _crossed(direction, g_old, g_new):
+def crossed(direction, g_old, g_new):
+    """A guard went from g_old to g_new through zero in its ``direction`` (+1 rising, -1
+    falling): from strictly one side to zero or the other."""
     if direction > 0:
         return g_old < 0.0 <= g_new
     return g_old > 0.0 >= g_new
@@ -202,7 +204,7 @@ def integrate_phase(phase, gait, t0, y0, p, columns, tolerances, h_start, sample
     (``generated/dop853_step.py``, the event and sampling helpers above).
     """
     ncol, pcols = columns
-    rtol, atol, t_max = tolerances
+    rtol, atol, t_max = tolerances.rtol, tolerances.atol, tolerances.t_max
     dt_out, sample_times, rec_count = samples.dt_out, samples.times, samples.count
     n = y0.size
     nx = STATE_SIZE[phase]
@@ -263,7 +265,7 @@ def integrate_phase(phase, gait, t0, y0, p, columns, tolerances, h_start, sample
         phase_events(phase, y_new, p, t + h, g_new)
         crossing = False
         for e in range(N_EVENTS_MAX):
-            crossing |= EVENT_ARMED[gait, phase, e] and _crossed(
+            crossing |= EVENT_ARMED[gait, phase, e] and crossed(
                 EVENT_DIRECTION[phase, e], g_old[e], g_new[e]
             )
         sampling = dt_out > 0.0 or (
@@ -281,7 +283,7 @@ def integrate_phase(phase, gait, t0, y0, p, columns, tolerances, h_start, sample
             if (
                 crossing
                 and EVENT_ARMED[gait, phase, e]
-                and _crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e])
+                and crossed(EVENT_DIRECTION[phase, e], g_old[e], g_new[e])
             ):
                 x = _locate(any_phase, e, F, y, nx, t, h, p, g_old[e], g_new[e], work, g_work)
                 if x < x_event:
@@ -306,25 +308,34 @@ def integrate_phase(phase, gait, t0, y0, p, columns, tolerances, h_start, sample
 
 
 @njit(**REFCOUNT_FREE)
+def next_sample_time(samples, k):
+    """The time (s) of the next row of ``samples`` (:data:`records.Samples`): k * dt_out on
+    its grid, or else its next sorted time; NaN when its buffer is full or its times are
+    done."""
+    i = samples.count[0]
+    if i >= samples.t.size:
+        return np.nan
+    if samples.dt_out > 0.0:
+        return k * samples.dt_out
+    if i < samples.times.size:
+        return samples.times[i]
+    return np.nan
+
+
+@njit(**REFCOUNT_FREE)
 def _record(phase, t, h, x_end, samples, F, y_old, m, work):
     """Append dense samples inside (t, t + x_end h] to ``samples`` (:data:`records.Samples`):
     at multiples of its dt_out > 0, or else at the next of its sorted ``times`` (row i holds
     times[i]; a time before t, e.g. 0 at the start, is taken on the first step).  A row holds
     the first m components of the augmented state."""
-    dt_out, times, rec_t, rec_y, rec_phase, rec_count = samples
-    on_grid = dt_out > 0.0
-    k = np.floor(t / dt_out) + 1.0 if on_grid else 0.0
-    while rec_count[0] < rec_t.size:
-        i = rec_count[0]
-        if on_grid:
-            ts = k * dt_out
-        elif i < times.size:
-            ts = times[i]
-        else:
-            break
-        if ts > t + x_end * h:
+    rec_t, rec_y, rec_phase, rec_count = samples.t, samples.y, samples.phase, samples.count
+    k = np.floor(t / samples.dt_out) + 1.0 if samples.dt_out > 0.0 else 0.0
+    while True:
+        ts = next_sample_time(samples, k)
+        if not (ts <= t + x_end * h):  # NaN: the buffer is full or the times are done
             break
         dense_eval(F, y_old, (ts - t) / h, work, m)
+        i = rec_count[0]
         rec_t[i] = ts
         rec_phase[i] = phase
         for j in range(m):

@@ -8,7 +8,8 @@ built in Python come from the constructors below, which fix every field's type (
 scalars, int64 counts, C-contiguous arrays): a field of another type would compile the core
 a second time for it (tests/test_compile_once.py).
 
-- :data:`Tolerances`: how a phase is integrated (relative and absolute tolerance, time limit).
+- :data:`Tolerances`: how a phase is integrated (relative and absolute tolerance, time limit,
+  integrator).
 - :data:`Columns`: the sensitivity columns the variational equations carry.
 - :data:`Samples`: where the trajectory is sampled and the buffers the samples go into.
 - :data:`Scratch`: the work arrays of one phase's step loop.
@@ -31,9 +32,13 @@ from ..generated import layout as lay
 N_EVENT_TIMES = 3
 assert (lay.SUM_T_TOUCHDOWN, lay.SUM_T_LIFTOFF, lay.SUM_T_FINAL) == (0, 1, 2)
 
+#: The integrators of a phase (``Tolerances.method``): the DOP853 of core/integrator.py, the
+#: Taylor series of core/taylor.py (its tolerance: rtol).
+INTEGRATORS = ("dop853", "taylor")
+DOP853, TAYLOR = range(len(INTEGRATORS))
 #: Integration of each phase: relative tolerance, absolute tolerance (in the states' SI
-#: units) and the longest half cycle t_max (s).
-Tolerances = namedtuple("Tolerances", ["rtol", "atol", "t_max"])
+#: units), the longest half cycle t_max (s) and the integrator (DOP853 or TAYLOR).
+Tolerances = namedtuple("Tolerances", ["rtol", "atol", "t_max", "method"])
 #: Sensitivity columns: ``ncol`` in all, of which the last ``pcols.size`` are parameters (their
 #: SENS_* indices ``pcols``, int64) and the first are the initial (L, theta_dot, L_dot).
 Columns = namedtuple("Columns", ["ncol", "pcols"])
@@ -76,9 +81,12 @@ def plain(*records) -> tuple:
     return tuple(map(tuple, records))
 
 
-def tolerances(rtol: float, atol: float, t_max: float) -> Tolerances:
-    """A :data:`Tolerances` record of float64 fields."""
-    return Tolerances(float(rtol), float(atol), float(t_max))
+def tolerances(rtol: float, atol: float, t_max: float, integrator: str = "dop853") -> Tolerances:
+    """A :data:`Tolerances` record of float64 fields, with the integrator named in
+    :data:`INTEGRATORS`."""
+    return Tolerances(
+        float(rtol), float(atol), float(t_max), np.int64(INTEGRATORS.index(integrator))
+    )
 
 
 def columns(ncol: int, pcols=()) -> Columns:

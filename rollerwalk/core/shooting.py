@@ -332,7 +332,7 @@ RANKING_RTOL = 1e-6
 
 
 @njit(**FOLDED)
-def default_guesses(problem, t_max, grid, work):
+def default_guesses(problem, tolerances, grid, work):
     """Starting points ranked by residual norm (failed starts last), with their outcomes.
 
     From the :data:`records.StartGrid` ``grid``: lengths L = L0 - compression * M g / K and
@@ -341,7 +341,9 @@ def default_guesses(problem, t_max, grid, work):
     """
     p, speed = problem.p, problem.speed
     compression, rates, interval = grid
-    ranking = Tolerances(RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, t_max)
+    ranking = Tolerances(
+        RANKING_RTOL, RANKING_RTOL * ATOL_PER_RTOL, tolerances.t_max, tolerances.method
+    )
     L0 = slack_length(p)
     static = p[lay.P_M] * p[lay.P_G] / p[lay.P_K]
     lowest = ss_start_min_length(p)
@@ -398,13 +400,13 @@ def typical_failure(outcomes):
 
 
 @njit(**FOLDED)
-def _starts(problem, t_max, guess, grid, max_starts, work):
+def _starts(problem, tolerances, guess, grid, max_starts, work):
     """Starts to shoot from: ``guess`` (L, theta_dot), or when it is NaN the ``max_starts`` best
     of the ranked default starts of ``grid``.  Returns (starts (n, 2), OK, or the starts'
     typical outcome when none of them simulates: then n = 0)."""
     if np.isfinite(guess[0]):
         return guess.reshape(1, lay.N_UNKNOWNS).copy(), lay.OUT_OK
-    ranked, norms, outcomes = default_guesses(problem, t_max, grid, work)
+    ranked, norms, outcomes = default_guesses(problem, tolerances, grid, work)
     n_finite = 0
     for norm in norms:
         n_finite += np.isfinite(norm)
@@ -528,7 +530,9 @@ def _refine(coarse, optimistic, problem, tolerances, tol, samples, out, work):
 def _search(start, optimistic, problem, tolerances, tol, samples, out, work):
     """All stages from one start; returns (Search, final outcome, final phase, optimistic)."""
     if tolerances.rtol < COARSE_RTOL and tol < COARSE_TOL:
-        coarse_tolerances = Tolerances(COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, tolerances.t_max)
+        coarse_tolerances = Tolerances(
+            COARSE_RTOL, COARSE_RTOL * ATOL_PER_RTOL, tolerances.t_max, tolerances.method
+        )
         coarse = levenberg_marquardt(start, problem, coarse_tolerances, COARSE_TOL, work)
         if not coarse.converged:
             return coarse, lay.OUT_OK, 0, optimistic
@@ -554,7 +558,7 @@ def solve_periodic(problem, tolerances, tol, guess, grid, max_starts, samples, o
     closest search's last failed trial when its |r| is infinite; or NOT_CONVERGED.
     """
     work = np.full(1, MAX_SOLVE_RHS, dtype=np.int64)
-    starts, failure = _starts(problem, tolerances.t_max, guess, grid, max_starts, work)
+    starts, failure = _starts(problem, tolerances, guess, grid, max_starts, work)
     if failure != lay.OUT_OK:
         failure = lay.OUT_STEP_LIMIT if work[0] <= 0 else failure
         return Solution(
