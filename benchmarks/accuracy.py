@@ -18,7 +18,7 @@ def time_at_error(rows, target: float) -> tuple[float, str] | None:
     """``rows``: [(tolerance, end-state error, time s)] of one peer.  Its time at ``target``
     and how it was found; None when no row is as accurate."""
     rows = sorted(rows, key=lambda row: row[1])
-    candidates = [(time, f"row tol {tol:g}") for tol, error, time in rows if error <= target]
+    candidates = [(time, f"row tol {tol:.3g}") for tol, error, time in rows if error <= target]
     if not candidates:
         return None
     for (tol_a, err_a, t_a), (tol_b, err_b, t_b) in zip(rows, rows[1:]):
@@ -26,7 +26,7 @@ def time_at_error(rows, target: float) -> tuple[float, str] | None:
             a, b = math.log(max(err_a, ERROR_FLOOR)), math.log(err_b)
             w = (math.log(target) - a) / (b - a)
             time = math.exp((1 - w) * math.log(t_a) + w * math.log(t_b))
-            candidates.append((time, f"interpolated, tol {tol_a:g} to {tol_b:g}"))
+            candidates.append((time, f"interpolated, tol {tol_a:.3g} to {tol_b:.3g}"))
     return min(candidates)
 
 

@@ -296,55 +296,141 @@ def _optional(value, spec: str) -> str:
 
 
 def _peer_lines(r) -> list[str]:
-    """The single-support phase beside the ODE libraries and the C floor (benchmarks/peers.py)."""
+    """The single-support phase beside the ODE libraries, the C floor and heyoka
+    (benchmarks/peers.py), at equal tolerance and at equal accuracy."""
     if r is None:
         return []
     lines = [
         "## Single-support phase beside the peers",
         "",
         f"Single support of the preferred gait to a fixed end time ({r['t_end'] * 1e3:.1f} ms, "
-        f"no event fires), DOP853 at rtol {r['rtol']:g}, atol {r['atol']:g}, every solver given "
-        "the generated right-hand side; each side runs its batch in its own compiled loop, "
-        "batches interleaved (benchmarks/peers.py). rollerwalk also evaluates the phase's five "
-        "guards after every step; the others do not. The Taylor rows are rollerwalk's generated "
-        "Taylor integrator (core/taylor.py, no guards yet) at its own tolerance; the error "
-        "column is the end state's largest difference from SciPy's DOP853 at rtol 1e-13.",
+        "no event fires), every solver given the same right-hand side (the generated kernel; "
+        "for heyoka the same SymPy expression through `heyoka.from_sympy`); each side runs its "
+        "batch in its own compiled loop, batches interleaved (benchmarks/peers.py). The "
+        f"DOP853 peers run at rtol {r['rtol']:g}, atol {r['atol']:g} (the rows named as the "
+        "peer) and at rtol 1e-9 and 1e-11 (atol = rtol / 100); rollerwalk also evaluates the "
+        "phase's five guards after every step, the others do not. The Taylor rows are "
+        "rollerwalk's generated Taylor integrator (core/taylor.py, no guards yet) and "
+        "heyoka's, at their own tolerance. Times are per trajectory; the error column is the "
+        "end state's largest difference from SciPy's DOP853 at rtol 1e-13.",
         "",
-        "| | min | median | RHS evaluations | ns per RHS evaluation (min) | time / rollerwalk's "
-        "| end state vs rollerwalk | end-state error |",
-        "|---|---|---|---|---|---|---|---|",
+        "| | min | median | RHS evaluations | Taylor steps | ns per RHS evaluation (min) | "
+        "time / rollerwalk's | end state vs rollerwalk | end-state error |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for name, p in r["peers"].items():
-        nfev = "" if p["rhs_evaluations"] is None else p["rhs_evaluations"]
-        ns = "" if p["ns_per_rhs"] is None else f"{p['ns_per_rhs']:.0f}"
         lines.append(
-            f"| {name} | {p['min_s'] * 1e6:.2f} us | {p['median_s'] * 1e6:.2f} us | {nfev} | "
-            f"{ns} | {p['ratio_to_rollerwalk']:.2f} | {p['end_state_difference']:.1e} | "
-            f"{_optional(p.get('end_state_error'), '.1e')} |"
+            f"| {name} | {p['min_s'] * 1e6:.2f} us | {p['median_s'] * 1e6:.2f} us | "
+            f"{_optional(p['rhs_evaluations'], 'd')} | {_optional(p.get('steps'), 'd')} | "
+            f"{_optional(p['ns_per_rhs'], '.0f')} | {p['ratio_to_rollerwalk']:.2f} | "
+            f"{p['end_state_difference']:.1e} | {_optional(p.get('end_state_error'), '.1e')} |"
         )
     lines += [f"* {name}: skipped, {why}" for name, why in r["skipped"].items()]
+    return lines + ["", *_floor_lines(r), *_heyoka_lines(r), *_equal_accuracy_lines(r)]
+
+
+def _floor_lines(r) -> list[str]:
+    """The C floor, and the phase against CyRK and numbalsoda at rtol 1e-10."""
     peers = r["peers"]
     floor = peers.get("C floor (gcc -O3)")
-    libraries = [p["ratio_to_rollerwalk"] for n, p in peers.items() if n.split()[0] in LIBRARIES]
+    libraries = [
+        p["ratio_to_rollerwalk"]
+        for n, p in peers.items()
+        if n.split()[0] in LIBRARIES and p.get("tolerance", r["rtol"]) == r["rtol"]
+    ]
     verdict = (
         "not measured (a library is missing)"
         if len(libraries) < len(LIBRARIES)
         else ("met" if min(libraries) >= PEER_TARGET else "not met")
     )
-    lines += [
-        "",
+    return [
         "The C floor is the same phase rendered from the same SymPy expressions (`sympy.ccode`) "
         "with the same rendered step and step-size control, compiled by gcc -O3 -march=native "
         "at benchmark time: it takes the same steps and ends on the same state to the last "
         "bit, so the ratio is the cost of the compiled core against plain C"
         + (f" (rollerwalk takes {1 / floor['ratio_to_rollerwalk']:.2f}x its time)" if floor else "")
-        + f". Target: the phase >= {PEER_TARGET}x faster than CyRK and numbalsoda: "
-        f"**{verdict}** (their times are {', '.join(f'{x:.2f}' for x in libraries)}x ours).",
+        + f". Target: the phase at rtol {r['rtol']:g} >= {PEER_TARGET}x faster than CyRK and "
+        f"numbalsoda: **{verdict}** (their times are "
+        f"{', '.join(f'{x:.2f}' for x in libraries)}x ours).",
         "",
     ]
-    return lines
+
+
+def _heyoka_lines(r) -> list[str]:
+    """How heyoka is timed, and its matched tolerance."""
+    heyoka = [p for n, p in r["peers"].items() if n.startswith("heyoka")]
+    if not heyoka:
+        return []
+    lanes = max(p["lanes"] for p in heyoka)
+    overhead = min(p["call_overhead_s"] for p in heyoka if p["lanes"] == 1)
+    matched = r.get("matched_tolerance")
+    return [
+        "heyoka is called from Python, one `propagate_until` per integration, so its rows are "
+        "the time of a loop of N integrations less the time of a loop of N trivial calls (the "
+        "same reset of time and state, then `propagate_until` to the start time, which takes "
+        "no step): the Python call, its argument conversion and the reset are not counted "
+        f"(a trivial call costs {overhead * 1e6:.1f} us in scalar mode; the subtraction may "
+        "also remove a little of heyoka's own set-up, in its favour). Batch mode is "
+        f"`taylor_adaptive_batch` with {lanes} lanes (`heyoka.recommended_simd_size()`, the "
+        "CPU's double SIMD width), every lane from the same start, its time divided by the "
+        "lanes. The matched rows are at the loosest tolerance found (bisection in log tol) "
+        "where heyoka's scalar end state is at least as accurate as our DOP853's at rtol "
+        f"{r['rtol']:g}"
+        + (f": tol {matched:.3g}." if matched else ": none found.")
+        + " A Taylor method's error falls in steps with its order (a tolerance sets the order), "
+        "so the matched row can be more accurate than the target.",
+        "",
+    ]
+
+
+def _equal_accuracy_lines(r) -> list[str]:
+    """Each peer's time at our DOP853's end-state error, and the Taylor targets."""
+    eq = r.get("equal_accuracy")
+    if not eq:
+        return []
+    families = eq["families"]
+    lines = [
+        f"### At equal accuracy (end-state error {eq['target_error']:.1e}, our DOP853 at "
+        f"rtol {r['rtol']:g})",
+        "",
+        "Each peer's time (min) at that error: interpolated in log-log between its two rows "
+        "that bracket it, or its cheapest row at least as accurate when that costs less "
+        "(benchmarks/accuracy.py).",
+        "",
+        "| | time | time / our DOP853's | from |",
+        "|---|---|---|---|",
+    ]
+    for family, f in families.items():
+        label = f"{family} (our DOP853)" if family == eq["reference"] else family
+        lines.append(
+            f"| {label} | no row as accurate | | |"
+            if f is None
+            else f"| {label} | {f['time_s'] * 1e6:.2f} us | {f['ratio_to_reference']:.2f} | "
+            f"{f['found']} |"
+        )
+    return lines + ["", _taylor_verdict(families), ""]
+
+
+def _taylor_verdict(families) -> str:
+    taylor, heyoka = families.get("rollerwalk Taylor"), families.get("heyoka scalar")
+    if taylor is None:
+        return "Target (Taylor >= 2x faster than our DOP853 at equal accuracy): not measured."
+    speedup = 1 / taylor["ratio_to_reference"]
+    line = (
+        f"Targets at equal accuracy: the Taylor integrator >= {TAYLOR_SPEEDUP:.0f}x faster "
+        f"than our DOP853: {speedup:.2f}x, **{'met' if speedup >= TAYLOR_SPEEDUP else 'missed'}**"
+    )
+    if heyoka is None:
+        return line + "; no slower than heyoka's scalar mode: not measured (heyoka missing)."
+    ratio = taylor["time_s"] / heyoka["time_s"]
+    return (
+        line + f"; no slower than heyoka's scalar mode: {ratio:.2f}x its time, "
+        f"**{'met' if ratio <= 1 else 'missed'}**."
+    )
 
 
 #: Peer libraries of the target, and how much faster than them the phase should be.
 LIBRARIES = ("CyRK", "numbalsoda")
 PEER_TARGET = 1.3
+#: how much faster than our DOP853 the Taylor integrator should be at equal accuracy
+TAYLOR_SPEEDUP = 2.0
