@@ -32,6 +32,7 @@ does not report them) or Taylor steps, and ns per RHS evaluation.
 from __future__ import annotations
 
 import time
+from functools import cache
 
 import numba
 import numpy as np
@@ -197,10 +198,16 @@ def _numbalsoda(x0, p, t_end, rtol):
     return run
 
 
-def _c_floor(x0, p, t_end, rtol):
+@cache
+def _c_floor_library():
+    """The C floor, compiled once for all its tolerance rows."""
     from .c_floor import CFloor
 
-    floor = CFloor()
+    return CFloor()
+
+
+def _c_floor(x0, p, t_end, rtol):
+    floor = _c_floor_library()
 
     def run(n):
         return *floor.integrate(x0, p, t_end, rtol, _atol(rtol), n), None
