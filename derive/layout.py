@@ -321,6 +321,20 @@ class Named(NamedTuple):
     meaning: str
 
 
+#: The integrators of a phase, by the name users give (``integrator=``, ``--integrator``):
+#: the compiled DOP853 (the default and the cross-check) and the Taylor series generated
+#: from each phase's right-hand side (derive/taylor.py).
+INTEGRATORS: tuple[Named, ...] = (
+    Named(
+        "dop853", "adaptive Dormand-Prince 8(5,3) with dense output (rollerwalk/core/integrator.py)"
+    ),
+    Named(
+        "taylor",
+        "Taylor series of the generated recurrences, order and step of Jorba & Zou (rollerwalk/core/taylor.py)",
+    ),
+)
+
+
 #: How a simulation ends: a run that is not gait-like stops with a reason, never a number.
 OUTCOMES: tuple[Named, ...] = (
     Named("ok", "half cycle completed"),

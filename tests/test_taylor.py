@@ -1,9 +1,10 @@
 """The generated Taylor integrator (derive/taylor.py -> generated/taylor.py -> core/taylor.py).
 
 Its coefficients are checked against repeated symbolic differentiation of the right-hand
-side along the flow (Lie derivatives, a second route through SymPy), and its integration of
+side along the flow (Lie derivatives, a second route through SymPy), their tangents against
+central differences, the guards' series against the guard kernels, and its integration of
 each phase against SciPy's DOP853 at rtol 1e-13 (single and double support of the preferred
-gait) or the exact parabola (flight).
+gait) or the exact parabola (flight).  The half cycle on it: tests/test_taylor_switch.py.
 """
 
 import math
@@ -21,9 +22,18 @@ from rollerwalk.core.actuation import add_rates
 from rollerwalk.core.phases import DS, FL, SS1
 from rollerwalk.core.taylor import taylor_integrate, taylor_order
 from rollerwalk.generated import layout as lay
-from rollerwalk.generated.double_support import ds_rhs
-from rollerwalk.generated.single_support import ss_rhs
-from rollerwalk.generated.taylor import DS_TAYLOR_ROWS, SS_TAYLOR_ROWS, ds_taylor, ss_taylor
+from rollerwalk.generated import taylor as generated_taylor
+from rollerwalk.generated.double_support import ds_events, ds_rhs
+from rollerwalk.generated.flight import fl_events
+from rollerwalk.generated.single_support import ss_events, ss_rhs
+from rollerwalk.generated.taylor import (
+    DS_TAYLOR_ROWS,
+    SS_TAYLOR_ROWS,
+    TAYLOR_DERIVATIVES,
+    TAYLOR_TABLE_ROWS,
+    ds_taylor,
+    ss_taylor,
+)
 from rollerwalk.generated.transitions import touchdown_reset
 
 PREFERRED = ModelParameters(radius=0.3, stiffness=22000.0, angle=25.25)
@@ -143,3 +153,87 @@ def test_order_follows_the_tolerance():
     """Jorba & Zou: ceil(-ln(tol) / 2) + 1."""
     assert taylor_order(1e-12) == 15
     assert taylor_order(1e-16) == 20
+
+
+def _central(f, x, p, order, perturb, e):
+    """Fourth-order central difference of the coefficient table along ``perturb(x, p, h)``."""
+    tables = []
+    for h in (2 * e, e, -e, -2 * e):
+        w = np.zeros((TAYLOR_TABLE_ROWS, order + 1))
+        f(*perturb(x, p, h), order, w)
+        tables.append(w[: x.size])
+    far_plus, plus, minus, far_minus = tables
+    return (8 * (plus - minus) - (far_plus - far_minus)) / (12 * e)
+
+
+RETRACTING = ModelParameters(radius=0.25, stiffness=18000.0, angle=22.0, retraction=0.7)
+ACTUATED = ModelParameters(
+    radius=0.25, stiffness=18000.0, angle=22.0, damping=300.0, hip_torque=5.0, push_off=0.01
+)
+SS_X = np.array([0.21, 0.66, 1.3, -0.11])
+DS_X = np.array([0.21, 0.66, 1.3, -0.11, -0.3, 0.64])
+
+
+@pytest.mark.parametrize(
+    "prefix, x0, params, pcols",
+    [
+        ("ss", SS_X, RETRACTING, (lay.SENS_R, lay.SENS_K)),
+        ("ds", DS_X, RETRACTING, (lay.SENS_R, lay.SENS_K)),
+        ("fl", np.array([0.1, 0.9, 1.3, 0.4]), RETRACTING, (lay.SENS_R,)),
+        ("ss_actuated", SS_X, ACTUATED, (lay.SENS_R, lay.SENS_DAMPING, lay.SENS_HIP_TORQUE)),
+        ("ds_actuated", DS_X, ACTUATED, (lay.SENS_K, lay.SENS_DAMPING, lay.SENS_PUSH_OFF)),
+    ],
+)
+def test_tangents_are_the_derivatives_of_the_coefficients(prefix, x0, params, pcols):
+    """The tangent recurrences (the variational equations on the series) against fourth-order
+    central differences of the coefficients in each initial state and parameter."""
+    coefficients = getattr(generated_taylor, f"{prefix}_taylor")
+    tangents = getattr(generated_taylor, f"{prefix}_taylor_tangents")
+    p, n, order = params.to_array(), x0.size, 6
+    pcols = np.array(pcols, dtype=np.int64)
+    ncol = n + pcols.size
+    w = np.zeros((TAYLOR_TABLE_ROWS, order + 1))
+    v = np.zeros((TAYLOR_TABLE_ROWS, ncol, order + 1))
+    coefficients(x0, p, order, w)
+    v[:n, :n, 0] = np.eye(n)
+    tangents(p, order, w, v, ncol, pcols, np.zeros((TAYLOR_DERIVATIVES, ncol)))
+    for c in range(ncol):
+        if c < n:
+            unit = np.eye(n)[c]
+            perturb = lambda x, p, h, unit=unit: (x + h * unit, p)  # noqa: E731
+            e = 1e-4
+        else:
+            index = lay.SENS_PARAMETER_INDEX[pcols[c - n]]
+            unit = np.eye(p.size)[index]
+            perturb = lambda x, p, h, unit=unit: (x, p + h * unit)  # noqa: E731
+            e = 1e-4 * max(1.0, abs(p[index]))
+        expected = _central(coefficients, x0, p, order, perturb, e)
+        scale = 1.0 + np.abs(expected)
+        assert np.max(np.abs(v[:n, c] - expected) / scale) < 1e-7, (prefix, c)
+
+
+@pytest.mark.parametrize(
+    "prefix, events, x0, t0",
+    [("ss", ss_events, SS_X, 0.13), ("ds", ds_events, DS_X, 0.0), ("fl", fl_events, None, 0.2)],
+)
+def test_guard_polynomials_are_the_guards_along_the_step(prefix, events, x0, t0):
+    """Each guard's series, evaluated along a step, against the generated guard kernel at the
+    state the step's polynomial gives (the retracting swing limb's touchdown guard depends on
+    time through Theta - omega t)."""
+    p = RETRACTING.to_array()
+    x0 = np.array([0.1, 0.9, 1.3, 0.4]) if x0 is None else x0
+    order = 14
+    w = np.zeros((TAYLOR_TABLE_ROWS, order + 1))
+    gw = np.zeros((6, order + 1))
+    getattr(generated_taylor, f"{prefix}_taylor")(x0, p, order, w)
+    getattr(generated_taylor, f"{prefix}_taylor_guards")(t0, p, order, w, gw)
+    n_guards = getattr(generated_taylor, f"{prefix.upper()}_TAYLOR_GUARDS")
+    for h in (0.0, 0.004, 0.011):
+        x = np.array([np.polyval(w[i, order::-1], h) for i in range(x0.size)])
+        expected = np.empty(n_guards)
+        if prefix == "ds":
+            events(x, p, expected)
+        else:
+            events(x, p, t0 + h, expected)
+        along = [np.polyval(gw[e, order::-1], h) for e in range(n_guards)]
+        np.testing.assert_allclose(along, expected, rtol=0, atol=1e-13)

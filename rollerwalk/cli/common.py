@@ -10,6 +10,7 @@ import math
 import os
 from pathlib import Path
 
+from ..generated.layout import INTEGRATOR_NAMES
 from .process import EXIT_NO_GAIT as EXIT_NO_GAIT
 from .process import EXIT_OK as EXIT_OK
 from .process import EXIT_USAGE
@@ -17,10 +18,30 @@ from .process import exit_cli as exit_cli
 
 
 class Parser(argparse.ArgumentParser):
-    """argparse that reports a user mistake in one line and exits with status 2."""
+    """argparse that reports a user mistake in one line and exits with status 2, with the
+    ``--integrator`` every command takes (it sets the process's integrator, and its worker
+    processes', solve/integration.py)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.add_argument(
+            "--integrator",
+            choices=INTEGRATOR_NAMES,
+            default=None,
+            help="the phase integrator: dop853 (default) or taylor (the Taylor series "
+            "generated from the model; its tolerance is the relative tolerance)",
+        )
 
     def error(self, message):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+    def parse_args(self, args=None, namespace=None):
+        parsed = super().parse_args(args, namespace)
+        if parsed.integrator is not None:
+            from ..solve.integration import ENVIRONMENT
+
+            os.environ[ENVIRONMENT] = parsed.integrator
+        return parsed
 
 
 def number(text: str) -> float:

@@ -92,6 +92,8 @@ def grid_of(args, **variant) -> Grid:
     the damped, actuated leg's ``variant`` options; the workers checked too."""
     if args.workers is not None and args.workers < 1:
         raise ParameterError("--workers must be >= 1")
+    from ..solve.integration import current as current_integrator
+
     return Grid(
         args.radius,
         args.stiffness,
@@ -103,6 +105,7 @@ def grid_of(args, **variant) -> Grid:
         gravity=args.gravity,
         rtol=args.rtol,
         gait=args.gait,
+        integrator=args.integrator or current_integrator(),
         **variant,
     )
 

@@ -32,10 +32,10 @@ from ..generated import layout as lay
 N_EVENT_TIMES = 3
 assert (lay.SUM_T_TOUCHDOWN, lay.SUM_T_LIFTOFF, lay.SUM_T_FINAL) == (0, 1, 2)
 
-#: The integrators of a phase (``Tolerances.method``): the DOP853 of core/integrator.py, the
-#: Taylor series of core/taylor.py (its tolerance: rtol).
-INTEGRATORS = ("dop853", "taylor")
-DOP853, TAYLOR = range(len(INTEGRATORS))
+#: The integrators of a phase (``Tolerances.method``, derive/layout.py INTEGRATORS): the
+#: DOP853 of core/integrator.py, the Taylor series of core/taylor.py (its tolerance: rtol).
+INTEGRATORS = lay.INTEGRATOR_NAMES
+DOP853, TAYLOR = lay.INTEGRATOR_DOP853, lay.INTEGRATOR_TAYLOR
 #: Integration of each phase: relative tolerance, absolute tolerance (in the states' SI
 #: units), the longest half cycle t_max (s) and the integrator (DOP853 or TAYLOR).
 Tolerances = namedtuple("Tolerances", ["rtol", "atol", "t_max", "method"])

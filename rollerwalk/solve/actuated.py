@@ -28,10 +28,11 @@ from dataclasses import replace
 import numpy as np
 
 from ..core.hybrid import run_half_cycle
-from ..core.records import columns, half_cycle_outputs, samples_every, tolerances
+from ..core.records import columns, half_cycle_outputs, samples_every
 from ..core.shooting import ATOL_PER_RTOL
 from ..generated import layout as lay
 from ..model.parameters import ModelParameters, ParameterError
+from .integration import phase_tolerances
 
 #: Actuators the square shooter can solve for: CLI/API name -> ModelParameters field.
 SOLVABLE = {"hip-torque": "hip_torque", "push-off": "push_off"}
@@ -79,7 +80,7 @@ def sensitivity_run(p, x0, pcols, ncol, gait, rtol):
         x0,
         p,
         gait,
-        tolerances(rtol, rtol * ATOL_PER_RTOL, 10.0),
+        phase_tolerances(rtol, rtol * ATOL_PER_RTOL, 10.0),
         columns(ncol, pcols),
         samples_every(0.0, 0),
         out,

@@ -60,6 +60,7 @@ from ..core.outcomes import Outcome
 from ..generated import layout as lay
 from ..model.parameters import ModelParameters, ParameterError, check_count, check_rtol
 from .actuated import sensitivity_run
+from .integration import accepts_integrator
 from .periodic import RESIDUAL_TOL
 from .records import Gait, gait_code
 from .sensitivity import ACTUATION_FIELDS, FIELD_SCALE, FIELDS
@@ -387,6 +388,7 @@ def _refine(system: _System, start: _Point, end: float, k: int, f_start, f_end):
     return found
 
 
+@accepts_integrator
 def continue_branch(
     gait: Gait,
     parameter: str,

@@ -57,6 +57,7 @@ from .arclength import (
     continue_branch,
 )
 from .gait import Gait
+from .integration import accepts_integrator
 
 #: Boundary kinds: the fold (where the family ends in the first parameter), then the
 #: stability boundaries, each with its test function of the monodromy.
@@ -336,6 +337,7 @@ class NoBoundary(ValueError):
     """No boundary point of the kinds asked for on the one-parameter branch."""
 
 
+@accepts_integrator
 def trace_boundary(
     branch: Branch,
     row: int,

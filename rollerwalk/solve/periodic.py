@@ -22,7 +22,6 @@ from ..core.records import (
     problem,
     samples_every,
     start_grid,
-    tolerances,
 )
 from ..core.samples import run_evaluate_samples
 from ..core.shooting import (
@@ -47,6 +46,7 @@ from ..model.parameters import (
     check_speed,
 )
 from .actuated import START_SPEED_FACTORS, actuator_to_solve, solve_near, solve_square
+from .integration import accepts_integrator, phase_tolerances
 from .records import Gait, HalfCycle, gait_code
 from .stability import floquet_multipliers
 from .trajectory import Trajectory
@@ -61,6 +61,7 @@ MAX_STARTS = 12
 MAX_STEPS = 10_000
 
 
+@accepts_integrator
 def simulate(
     params: ModelParameters,
     L: float,
@@ -77,7 +78,8 @@ def simulate(
     ``dt_out`` s (0: no samples).
 
     ``variational=True`` also integrates the sensitivities of the final state to the initial
-    (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input)."""
+    (L, theta_dot, L_dot) (``HalfCycle.sensitivity``, the Floquet analysis input).
+    ``integrator``: "dop853" (the default) or "taylor" (solve/integration.py)."""
     rtol = check_rtol(rtol)
     code = gait_code(gait)
     t_max, dt_out = check_sampling(t_max, dt_out)
@@ -94,7 +96,7 @@ def simulate(
         x0,
         p,
         code,
-        tolerances(rtol, rtol * ATOL_PER_RTOL, t_max),
+        phase_tolerances(rtol, rtol * ATOL_PER_RTOL, t_max),
         columns(ncol),
         run.samples,
         run.out,
@@ -138,6 +140,7 @@ class _Buffers:
         )
 
 
+@accepts_integrator
 def solve(
     params: ModelParameters,
     speed: float,
@@ -162,7 +165,8 @@ def solve(
     theta1_dot(0) in rad/s; with ``solve_for``, a nearby solution's (L, theta_dot, L_dot,
     actuator) may be given instead, from which Newton starts); by default the ``max_starts``
     best of a ranked grid of starts are tried (``coarse``: a smaller grid, for sweeps that
-    mostly warm-start).  ``dt_out`` is the trajectory sampling interval (s).
+    mostly warm-start).  ``dt_out`` is the trajectory sampling interval (s).  ``integrator``:
+    "dop853" (the default) or "taylor" (solve/integration.py).
     Never raises for a missing limit cycle: see ``Gait.converged`` and ``failure``.
     """
     if gait == "any":
@@ -200,7 +204,7 @@ def _solve_passive(params, speed, gait, rtol, guess, dt_out, max_starts, grid) -
     run = _Buffers(dt_out, T_MAX, NCOL_FULL)
     solution = run_solve_periodic(
         problem(p, code, speed),
-        tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
+        phase_tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
         RESIDUAL_TOL,
         start,
         start_grid(*grid),
@@ -356,6 +360,7 @@ def _check_guess(guess, size: int = 2) -> np.ndarray:
     return start
 
 
+@accepts_integrator
 def continuation(
     start: ModelParameters,
     end: ModelParameters,

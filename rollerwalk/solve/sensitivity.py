@@ -44,11 +44,11 @@ from ..core.records import (
     columns,
     half_cycle_outputs,
     samples_at,
-    tolerances,
 )
 from ..core.samples import run_force_sensitivities
 from ..core.shooting import ATOL_PER_RTOL, residual_jacobian
 from ..generated import layout as lay
+from .integration import phase_tolerances
 from .periodic import T_MAX
 from .records import Gait, gait_code
 
@@ -250,7 +250,7 @@ def _sampled(
             x0,
             p,
             gait_code(gait.kind),
-            tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
+            phase_tolerances(rtol, rtol * ATOL_PER_RTOL, T_MAX),
             columns(ncol, pcols),
             samples,
             out,

@@ -29,6 +29,7 @@ from ..model.parameters import (
     check_speed,
 )
 from .actuated import MAX_STEP, ReturnMap, actuator_to_solve, newton
+from .integration import accepts_integrator
 from .periodic import T_MAX, simulate
 from .records import HalfCycle, gait_code
 from .stability import floquet_multipliers, is_stable
@@ -79,6 +80,7 @@ class Stride:
         return sum(self.step_lengths) / sum(h.half_period for h in self.halves)
 
 
+@accepts_integrator
 def solve_stride(
     params: ModelParameters,
     speed: float,

@@ -36,6 +36,7 @@ import numpy as np
 from ..generated.layout import GAIT_NAMES
 from ..model.parameters import ModelParameters, ParameterError, check_rtol, check_speed
 from .actuated import solvable_field
+from .integration import check_integrator
 from .periodic import solve
 from .processes import POLL_S, forked_map, interrupts
 from .sweep_file import AXES, VARIANT_AXES, SweepFile, describe, lock_path, meta_path
@@ -117,6 +118,8 @@ class Grid:
     hip_torque: tuple[float, ...] = (0.0,)
     push_off: tuple[float, ...] = (0.0,)
     solve_for: str | None = None
+    #: the phase integrator, "dop853" or "taylor" (solve/integration.py)
+    integrator: str = "dop853"
     axes_values: tuple = field(init=False, repr=False)
 
     def __post_init__(self):
@@ -145,6 +148,7 @@ class Grid:
         if self.gait not in (*GAIT_NAMES, "any"):
             raise ParameterError(f"gait must be walk, run or any, got {self.gait!r}")
         check_rtol(self.rtol)
+        check_integrator(self.integrator)
         object.__setattr__(self, "axes_values", values)
         for corner in itertools.product(*({min(x), max(x)} for x in values)):
             # validates the corners (the domain is a box), the speed's Froude bound too
@@ -286,7 +290,9 @@ def line_rows(grid: Grid, line: list[int], start=None):
     """Solve one continuation line, yielding one row per index, in order.  ``start`` is what
     the point before ``line[0]`` carries (:func:`_carry`; None: the line's beginning)."""
     guess, kind = start or (None, grid.gait)
-    options = dict(rtol=grid.rtol, dt_out=SWEEP_DT_OUT, solve_for=grid.solve_for)
+    options = dict(
+        rtol=grid.rtol, dt_out=SWEEP_DT_OUT, solve_for=grid.solve_for, integrator=grid.integrator
+    )
     for index in line:
         point = grid.point(index)
         speed, params = grid.speed_and_params(point)

@@ -42,6 +42,8 @@ def describe(grid, columns) -> dict:
     )
     if grid.solve_for is not None:
         parameters["solve_for"] = grid.solve_for
+    if grid.integrator != "dop853":  # a sweep of before the Taylor integrator resumes
+        parameters["integrator"] = grid.integrator
     return dict(
         format="rollerwalk sweep",
         version=FORMAT_VERSION,
