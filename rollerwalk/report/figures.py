@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from . import actuated, render, studies
+from . import actuated, render, studies, table1_residual, table1_residual_doc
 from .results_doc import results_markdown, table1_markdown
 
 
@@ -34,6 +34,9 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     table1 = studies.table1_study(out)
     render.table1_figure(table1, out)
     (out / "table1.md").write_text(table1_markdown(table1["gaits"]))
+    residual = table1_residual.residual_study()
+    table1_residual.write_json(residual, out / f"{table1_residual_doc.NAME}.json")
+    table1_residual_doc.figure(residual, out)
     family = studies.retraction_family_study(out)
     render.retraction_family_figure(family, out)
     maps = studies.retraction_map_study(out, workers)
@@ -63,5 +66,6 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
             retraction,
             running,
             actuation,
+            residual,
         )
     )

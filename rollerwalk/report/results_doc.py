@@ -9,7 +9,7 @@ import numpy as np
 
 from ..model import paper
 from ..solve.stability import nontrivial
-from . import actuated
+from . import actuated, table1_residual_doc
 from .studies import TABLE1
 
 #: Where the templates of docs/results.md and table1.md are (``results.md.jinja``,
@@ -95,8 +95,10 @@ def results_markdown(
     retraction=None,
     running=None,
     actuation=None,
+    residual=None,
 ) -> str:
-    """docs/results.md; ``figures`` is the figure directory relative to it (for the images)."""
+    """docs/results.md; ``figures`` is the figure directory relative to it (for the images);
+    ``residual``: the Table 1 residual study (report/table1_residual.py), or None."""
 
     def image(name, caption):
         return f"![{caption}]({figures}/{name}.png)"
@@ -129,6 +131,9 @@ def results_markdown(
             actuation=None
             if actuation is None
             else "\n".join(actuated.markdown_lines(actuation, image)),
+            residual=None
+            if residual is None
+            else "\n".join(table1_residual_doc.markdown_lines(residual, image)),
             image=image,
             paper=paper,
         )

@@ -1,0 +1,327 @@
+"""The Table 1 residual study's figure and its section of docs/results.md (the numbers:
+:mod:`rollerwalk.report.table1_residual`).
+
+    python -m rollerwalk.report.table1_residual_doc [OUT]
+
+computes the study, writes OUT/table1_residual.json and OUT/table1_residual.png (OUT:
+figures) and prints the section.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..model import paper
+from . import table1_residual as study_module
+from .plotting import plt
+
+ROW_COLOURS = ("tab:blue", "tab:orange", "tab:green")
+NAME = "table1_residual"
+
+
+def figure(study: dict, out: Path) -> None:
+    """OUT/table1_residual.png: cadence less the printed one (steps/s) along each row's
+    branch, one panel per hypothesis, the rounding band shaded; dots at each row's fit, a
+    dashed line at the shared value."""
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), constrained_layout=True)
+    band = study["rounding"]
+    for ax, h in zip(axes.flat, study["hypotheses"]):
+        for colour, row, table_row in zip(ROW_COLOURS, h["rows"], paper.TABLE1):
+            branch = row["branch"]
+            d = np.array(branch["cadence"]) - table_row.cadence
+            ax.plot(branch["value"], d, color=colour, label=f"{row['speed']} m/s")
+            if row["fit"] is not None:
+                ax.plot(row["fit"]["value"], 0.0, "o", color=colour)
+        ax.axvline(h["rows"][0]["printed"], color="0.5", lw=0.8, ls=":")
+        if h["shared"]:
+            ax.axvline(h["shared_fit"]["value"], color="k", lw=0.9, ls="--")
+        unit = f" ({h['unit']})" if h["unit"] else ""
+        ax.set(title=h["label"], xlabel=f"{h['symbol']}{unit}")
+    ax = axes.flat[len(study["hypotheses"])]
+    for colour, table_row, *rows in zip(
+        ROW_COLOURS, paper.TABLE1, *(s["rows"] for s in study["speed_definitions"])
+    ):
+        branch = rows[0]["branch"]
+        d = np.array(branch["cadence"]) - table_row.cadence
+        ax.plot(np.array(branch["mean_speed"]) / table_row.speed, d, color=colour)
+        for marker, row in zip("o^", rows):
+            if row["fit"] is not None:
+                fit = row["fit"]
+                ax.plot(fit["mean_speed"] / table_row.speed, fit["d_cadence"], marker, color=colour)
+    ax.axvline(1.0, color="0.5", lw=0.8, ls=":")
+    ax.set(
+        title="(b) the printed speed read at upright (o) or heel strike (^)",
+        xlabel="mean speed / printed speed",
+    )
+    for ax in axes.flat:
+        ax.axhspan(-band, band, color="0.85", zorder=0)
+        ax.axhline(0.0, color="0.6", lw=0.6)
+        ax.set_ylabel("cadence - printed (steps/s)")
+        ax.title.set_fontsize(9)
+    axes.flat[0].legend(fontsize=8)
+    fig.suptitle(
+        "Table 1's residual along each row's branch (grey band: the printed cadence's rounding;"
+        " dotted: the printed model)",
+        fontsize=10,
+    )
+    fig.savefig(out / f"{NAME}.png", dpi=110)
+    plt.close(fig)
+
+
+def _triple(values, spec: str) -> str:
+    """Three numbers (or "-" for None) joined by " / "."""
+    return " / ".join("-" if v is None else format(v, spec) for v in values)
+
+
+def _window_text(h: dict) -> str:
+    """A hypothesis's common rounding window, or how far the rows' windows miss each other."""
+    if h["common_window"] is not None:
+        lo, hi = h["common_window"]
+        return f"{lo:.4g} to {hi:.4g}"
+    if h["window_gap"] is None:
+        return "none (a row has no window)"
+    return f"none (a gap of {h['window_gap']:.2g})"
+
+
+def _shared_window(h: dict) -> str:
+    """Whether one value lies in every row's rounding window, as a clause."""
+    if h["common_window"] is not None:
+        lo, hi = h["common_window"]
+        return f"Every row rounds to the printed digits for {h['symbol']} = {lo:.5g} to {hi:.5g}"
+    return f"No value is inside all three rows' windows (they miss by {h['window_gap']:.2g})"
+
+
+def _fit_rows(study: dict) -> list[str]:
+    """The table of fits: each hypothesis's value per row, its windows and its shared fit."""
+    lines = [
+        "| hypothesis | value giving each row's printed cadence (1.07 / 1.35 / 1.59 m/s) "
+        "| each row's rounding window | one value for all rows | cadence left (steps/s) "
+        "| step length left (m) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for h in study["hypotheses"]:
+        values = [None if r["fit"] is None else r["fit"]["value"] for r in h["rows"]]
+        windows = " / ".join(
+            "-" if r["window"] is None else f"{r['window'][0]:.4g} to {r['window'][1]:.4g}"
+            for r in h["rows"]
+        )
+        unit = f" {h['unit']}" if h["unit"] else ""
+        shared = cadence = step = "(per row)"
+        if h["shared"]:
+            fit = h["shared_fit"]
+            shared = f"{h['symbol'].split(' ')[0]} = {fit['value']:.4g}{unit}"
+            cadence = _triple([r["d_cadence"] for r in fit["rows"]], "+.4f")
+            step = _triple([r["d_step"] for r in fit["rows"]], "+.4f")
+        lines.append(
+            f"| {h['label']}: {h['symbol']} | {_triple(values, '.4g')}{unit} | {windows}; "
+            f"all rows: {_window_text(h)} | {shared} | {cadence} | {step} |"
+        )
+    for s in study["speed_definitions"]:
+        fits = [r["fit"] for r in s["rows"]]
+        lines.append(
+            f"| (b) the printed speed read at {s['section']}: the mean speed "
+            f"| {_triple([None if f is None else f['mean_speed'] for f in fits], '.4g')} m/s "
+            f"| - | (no free value) "
+            f"| {_triple([None if f is None else f['d_cadence'] for f in fits], '+.4f')} "
+            f"| {_triple([None if f is None else f['d_step'] for f in fits], '+.4f')} |"
+        )
+    return lines
+
+
+def _signature_rows(study: dict) -> list[str]:
+    """The table of signatures: each hypothesis's change of the other measures at its fit
+    (the shared value, else each row's own), slow / preferred / fast."""
+    lines = [
+        "| hypothesis, at | double support (ms) | double support (% stance) | stance (ms) "
+        "| peak Fy (BW) | braking Fx (BW) | total energy (J) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    entries = [
+        (
+            f"{h['label']}, {'the shared value' if h['shared'] else 'each row'}",
+            h["shared_fit"]["rows"] if h["shared"] else [r["fit"] for r in h["rows"]],
+        )
+        for h in study["hypotheses"]
+    ] + [
+        (f"(b) the speed read at {s['section']}, each row", [r["fit"] for r in s["rows"]])
+        for s in study["speed_definitions"]
+    ]
+    for label, fits in entries:
+        cells = []
+        for name, factor, spec in (
+            ("double_support_time", 1e3, "+.1f"),
+            ("double_support_percent", 1.0, "+.2f"),
+            ("stance_time", 1e3, "+.1f"),
+            ("peak_fy_bw", 1.0, "+.3f"),
+            ("min_fx_bw", 1.0, "+.3f"),
+            ("total_energy", 1.0, "+.1f"),
+        ):
+            cells.append(
+                _triple([None if f is None else factor * f["delta"][name] for f in fits], spec)
+            )
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _closeness(h: dict) -> float:
+    """A shared hypothesis's worst misfit at the value nearest to every row's window, in
+    rounding units (<= 1: it closes the table)."""
+    return h["nearest"]["worst"] if "nearest" in h else float("inf")
+
+
+def _verdicts(study: dict) -> list[str]:
+    """The findings, each from the study's numbers."""
+    by_key = {h["key"]: h for h in study["hypotheses"]}
+    base = [b["d_cadence"] for b in study["baseline"]]
+    lines = []
+    g = by_key["gravity"]
+    shift = [r["probe"]["d_cadence"] - b for r, b in zip(g["rows"], base)]
+    lines.append(
+        f"* **(d) gravity is ruled out.** Closing the cadence needs g = "
+        f"{_triple([r['fit']['value'] for r in g['rows']], '.3g')} m/s^2; g = 9.80 instead of "
+        f"9.81 moves the cadence by {_triple(shift, '+.4f')} steps/s (the wrong way, and "
+        f"{abs(base[1] / shift[1]):.0f} times too little at 1.35 m/s)."
+    )
+    angle = by_key["angle"]
+    least = [min(map(abs, r["window"])) for r in angle["rows"]]
+    digits = [0.5 * 10.0 ** -len(repr(row.angle).split(".")[1]) for row in paper.TABLE1]
+    grid = ", ".join(f"{r['speed']:g}" for r, m in zip(angle["rows"], least) if m <= 0.125)
+    lines.append(
+        f"* **(c) a rounded angle is ruled out.** Each row needs dTheta = "
+        f"{_triple([r['fit']['value'] for r in angle['rows']], '+.3f')} deg, and at least "
+        f"{_triple(least, '.3f')} deg to reach its rounding window; rounding to the printed "
+        f"digits moves an angle by at most {_triple(digits, 'g')} deg"
+        + (
+            ", which reaches no row's window"
+            if all(d < m for d, m in zip(digits, least))
+            else ", which reaches some rows' windows"
+        )
+        + ". Even angles on a 0.25 deg grid (as 25.25 suggests), off by up to 0.125 deg, "
+        f"would reach the windows of the rows at {grid or 'no'} m/s only."
+    )
+    up, down = study["speed_definitions"]
+    lines.append(
+        "* **(b) another speed definition is ruled out.** The printed rows' own step length x "
+        "cadence is "
+        f"{_triple([r.step_length * r.cadence for r in paper.TABLE1], '.3f')} m/s, the printed "
+        "speeds to the printed digits, so the printed speed is the mean speed. Read as the "
+        f"speed at upright (the shooter's section: ours is "
+        f"{_triple([r['printed_section_speed'] for r in up['rows']], '.3f')} m/s), it leaves "
+        f"the cadence {_triple([r['fit']['d_cadence'] for r in up['rows']], '+.3f')} steps/s "
+        "off; read at heel strike (ours "
+        f"{_triple([r['printed_section_speed'] for r in down['rows']], '.3f')} m/s) it lowers "
+        "the cadence further ("
+        f"{_triple([r['fit'] and r['fit']['d_cadence'] for r in down['rows']], '+.3f')}"
+        "; '-': the family ends first)."
+    )
+    shared = sorted((h for h in study["hypotheses"] if h["shared"]), key=_closeness)
+    for h in shared:
+        fit, near = h["shared_fit"], h["nearest"]
+        worst = max(fit["rows"], key=lambda r: abs(r["d_cadence"]))
+        unit = f" {h['unit']}" if h["unit"] else ""
+        state = (
+            "puts every row inside its rounding window"
+            if near["worst"] <= 1
+            else f"leaves the worst row {near['worst']:.3g} rounding units off"
+        )
+        lines.append(
+            f"* **{h['label']}: {h['symbol']}.** The rows' own values are "
+            f"{_triple([r['fit']['value'] for r in h['rows']], '.4g')}{unit}. The least-squares "
+            f"value {fit['value']:.4g}{unit} leaves up to {worst['d_cadence']:+.4f} steps/s "
+            f"({worst['speed']} m/s). {_shared_window(h)}; the value nearest to all three, "
+            f"{near['value']:.5g}{unit}, {state} (of 0.005 steps/s or m)."
+        )
+    lines.append(_summary(shared))
+    return lines
+
+
+def _summary(shared: list[dict]) -> str:
+    """Which shared hypotheses come closest, and how their signatures tell them apart at the
+    preferred speed."""
+    best, second = shared[0], shared[1]
+
+    def grows(h):  # each row's own value farther from the printed one than the slower row's
+        away = [abs(r["fit"]["value"] - r["printed"]) for r in h["rows"]]
+        return all(a < b for a, b in zip(away, away[1:]))
+
+    trend = (
+        "both need the change to grow with speed"
+        if grows(best) and grows(second)
+        else "the change each row needs does not grow with speed for both"
+    )
+
+    def sign(h):
+        d = h["shared_fit"]["rows"][1]["delta"]
+        return (
+            f"{h['label']} lengthens double support by {1e3 * d['double_support_time']:.1f} ms "
+            f"with the stance time changed by {1e3 * d['stance_time']:+.1f} ms, peak Fy "
+            f"{d['peak_fy_bw']:+.3f} BW, total energy {d['total_energy']:+.1f} J"
+        )
+
+    return (
+        f"* **What the evidence favours.** {best['label']} comes closest (worst row "
+        f"{best['nearest']['worst']:.2f} rounding units at {best['symbol']} = "
+        f"{best['nearest']['value']:.4g}), then {second['label']} "
+        f"({second['nearest']['worst']:.2f} at {second['nearest']['value']:.4g}); neither "
+        f"puts all three rows strictly inside their rounding windows, and {trend}. At 1.35 "
+        f"m/s, {sign(best)}; {sign(second)}."
+    )
+
+
+def markdown_lines(study: dict, image) -> list[str]:
+    """docs/results.md's section on the residual; ``image(name, caption)`` links a figure."""
+    base = study["baseline"]
+    percent = [100 * b["d_cadence"] / b["paper_cadence"] for b in base]
+    return [
+        "### The residual: what could close it (`rollerwalk/report/table1_residual.py`)",
+        "",
+        "At a fixed mean speed v, step length = v / cadence, so each row's residual is one "
+        f"number: our cadence is {_triple([b['d_cadence'] for b in base], '+.4f')} steps/s "
+        f"({_triple(percent, '+.2f')} %) off the printed one. The paper prints two decimals, "
+        f"so a change closes a row when cadence and step length both lie within "
+        f"{study['rounding']:g} of the printed values (its *rounding window*). Each hypothesis "
+        "below changes one thing; its gaits are followed from each row's printed gait by "
+        "pseudo-arclength continuation in what it changes (docs/continuation.md), the value "
+        "giving the printed cadence is a root along that branch, landed on exactly, and the "
+        "one value for all three rows minimises the rounding-normalised squared misfit of "
+        "cadence and step length over them (data: `figures/table1_residual.json`).",
+        "",
+        *_fit_rows(study),
+        "",
+        *_verdicts(study),
+        "",
+        "Each hypothesis's signature on the measures the paper's force figures show (Figs. 3, "
+        "4, 6 and 7), at its fit, less our printed gait's (slow / preferred / fast):",
+        "",
+        *_signature_rows(study),
+        "",
+        "The paper's figure data are not available to us (its text only), so these "
+        "signatures are predictions to read against Figs. 3-7, not comparisons made here.",
+        "",
+        image(NAME, "Table 1's residual along each row's branch, one panel per hypothesis"),
+    ]
+
+
+def main(argv=None) -> int:
+    """Compute the study, write its JSON and figure into OUT (default figures) and print
+    the section."""
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) > 1:
+        print("usage: python -m rollerwalk.report.table1_residual_doc [OUT]", file=sys.stderr)
+        return 2
+    out = Path(args[0] if args else "figures")
+    if not out.is_dir():
+        print(f"error: {out} is not a folder", file=sys.stderr)
+        return 2
+    study = study_module.residual_study()
+    study_module.write_json(study, out / f"{NAME}.json")
+    figure(study, out)
+    print("\n".join(markdown_lines(study, lambda name, caption: f"![{caption}]({name}.png)")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
