@@ -18,6 +18,7 @@ EXPECTED = [
     "fig7_table1",
     "fig_retraction_family",
     "fig_retraction_map",
+    "table1_residual",
 ]
 COMMITTED = Path(__file__).resolve().parent.parent / "figures"
 #: Two correct solves of one gait agree to the shooter's tolerance (|r| < 1e-9): gait measures
@@ -57,6 +58,7 @@ def test_figures_pipeline(together):
     text = results.read_text()
     assert "Table 1" in text and "limit cycles at" in text
     assert "Swing-leg retraction" in text and "heel-strike hypothesis" in text
+    assert "The residual: what could close it" in text
     family = pd.read_csv(out / "fig_retraction_family.csv")
     # every member of a family keeps its Table 1 orbit (massless limbs), to the shooter's tolerance
     assert family["orbit_difference"].max() < 1e-9
