@@ -85,10 +85,12 @@ class Hypothesis:
     probe: float | None = None
 
     def to_parameter(self, row, value: float) -> float:
+        """The continued parameter (its field units) at the hypothesis's ``value`` on ``row``."""
         printed = printed_value(row, self.parameter)
         return {"ratio": value * printed, "offset": printed + value}.get(self.kind, value)
 
     def to_value(self, row, parameter: float) -> float:
+        """The hypothesis's value at the continued ``parameter`` on ``row``."""
         printed = printed_value(row, self.parameter)
         return {"ratio": parameter / printed, "offset": parameter - printed}.get(
             self.kind, parameter

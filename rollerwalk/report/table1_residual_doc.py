@@ -17,6 +17,7 @@ import numpy as np
 from ..model import paper
 from . import table1_residual as study_module
 from .plotting import plt
+from .table1_residual import ROUNDING
 
 ROW_COLOURS = ("tab:blue", "tab:orange", "tab:green")
 NAME = "table1_residual"
@@ -166,6 +167,20 @@ def _signature_rows(study: dict) -> list[str]:
     return lines
 
 
+def _product_bounds(row) -> tuple[float, float]:
+    """The range of step length x cadence (m/s) over the printed digits' rounding."""
+    d = ROUNDING
+    return (row.step_length - d) * (row.cadence - d), (row.step_length + d) * (row.cadence + d)
+
+
+def _product_ranges() -> str:
+    return " / ".join("{:.3f}-{:.3f}".format(*_product_bounds(r)) for r in paper.TABLE1)
+
+
+def _products_contain_speeds() -> bool:
+    return all(lo <= r.speed <= hi for r in paper.TABLE1 for lo, hi in [_product_bounds(r)])
+
+
 def _closeness(h: dict) -> float:
     """A shared hypothesis's worst misfit at the value nearest to every row's window, in
     rounding units (<= 1: it closes the table)."""
@@ -206,8 +221,10 @@ def _verdicts(study: dict) -> list[str]:
     lines.append(
         "* **(b) another speed definition is ruled out.** The printed rows' own step length x "
         "cadence is "
-        f"{_triple([r.step_length * r.cadence for r in paper.TABLE1], '.3f')} m/s, the printed "
-        "speeds to the printed digits, so the printed speed is the mean speed. Read as the "
+        f"{_triple([r.step_length * r.cadence for r in paper.TABLE1], '.3f')} m/s "
+        f"({_product_ranges()} with the digits' rounding), "
+        f"{'containing every' if _products_contain_speeds() else 'not containing each'} "
+        "printed speed: the printed speed is the mean speed. Read as the "
         f"speed at upright (the shooter's section: ours is "
         f"{_triple([r['printed_section_speed'] for r in up['rows']], '.3f')} m/s), it leaves "
         f"the cadence {_triple([r['fit']['d_cadence'] for r in up['rows']], '+.3f')} steps/s "
