@@ -9,6 +9,7 @@ figures) and prints the section.
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -21,6 +22,9 @@ from .table1_residual import ROUNDING
 
 ROW_COLOURS = ("tab:blue", "tab:orange", "tab:green")
 NAME = "table1_residual"
+#: The last run of hypothesis (f), the paper's integration tolerance (benchmarks/
+#: table1_ode45.py: it needs derive.reference, outside the package); absent in an install.
+TOLERANCE_RUN = Path(__file__).resolve().parents[2] / "benchmarks" / "table1_ode45.json"
 
 
 def figure(study: dict, out: Path) -> None:
@@ -251,8 +255,29 @@ def _verdicts(study: dict) -> list[str]:
             f"({worst['speed']} m/s). {_shared_window(h)}; the value nearest to all three, "
             f"{near['value']:.5g}{unit}, {state} (of 0.005 steps/s or m)."
         )
+    lines.extend(_tolerance_lines(base))
     lines.append(_summary(shared))
     return lines
+
+
+def _tolerance_lines(base) -> list[str]:
+    """Hypothesis (f) from its last run (TOLERANCE_RUN), or nothing where there is none."""
+    if not TOLERANCE_RUN.is_file():
+        return []
+    run = json.loads(TOLERANCE_RUN.read_text())
+    rows = run["rows"]
+    return [
+        "* **(f) the paper's integration tolerance is ruled out** (`benchmarks/table1_ode45.py`,"
+        " its last run). Shot with the Dormand-Prince 5(4) pair of MATLAB's ode45 at its "
+        f"default tolerances (RelTol {run['integration']['rtol']:g}, AbsTol "
+        f"{run['integration']['atol']:g}; SciPy's RK45 on derive.reference's lambdified "
+        "model), the cadence moves by "
+        f"{_triple([r['square']['d_cadence'] for r in rows], '+.4f')} steps/s with fsolve's "
+        "square problem (L2(tf) = L1(0) and the mean speed, as the paper states it) and by "
+        f"{_triple([r['four']['d_cadence'] for r in rows], '+.4f')} with our four residuals "
+        "by least squares, against a residual of "
+        f"{_triple([-d for d in base], '+.4f')}."
+    ]
 
 
 def _summary(shared: list[dict]) -> str:
