@@ -477,6 +477,7 @@ def hypothesis_study(h: Hypothesis, starts, bases) -> dict:
         parameter=h.parameter,
         symbol=h.symbol,
         unit=h.unit,
+        kind=h.kind,
         shared=h.shared,
         bounds=list(h.bounds),
         rows=rows,

@@ -10,6 +10,7 @@ figures) and prints the section.
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -191,73 +192,117 @@ def _closeness(h: dict) -> float:
     return h["nearest"]["worst"] if "nearest" in h else float("inf")
 
 
+def _fitted(rows, name: str = "value") -> list:
+    """Each row's fit's ``name``, None where the branch never reached the printed cadence."""
+    return [None if r["fit"] is None else r["fit"][name] for r in rows]
+
+
+def _gravity_line(g: dict, base: list[float]) -> str:
+    shift = [r["probe"]["d_cadence"] - b for r, b in zip(g["rows"], base)]
+    wrong_way = all(s * b > 0 for s, b in zip(shift, base))
+    verdict = "is ruled out" if g["common_window"] is None and wrong_way else "is not ruled out"
+    return (
+        f"* **(d) gravity {verdict}.** Closing the cadence needs g = "
+        f"{_triple(_fitted(g['rows']), '.3g')} m/s^2; g = 9.80 instead of 9.81 moves the "
+        f"cadence by {_triple(shift, '+.4f')} steps/s ("
+        f"{'the wrong way, and ' if wrong_way else ''}"
+        f"{abs(base[1] / shift[1]):.0f} times too little at 1.35 m/s)."
+    )
+
+
+def _angle_line(angle: dict) -> str:
+    least = [math.inf if r["window"] is None else min(map(abs, r["window"])) for r in angle["rows"]]
+    digits = [0.5 * 10.0 ** -len(repr(row.angle).split(".")[1]) for row in paper.TABLE1]
+    grid = ", ".join(f"{r['speed']:g}" for r, m in zip(angle["rows"], least) if m <= 0.125)
+    closes = [d >= m for d, m in zip(digits, least)]
+    return (
+        f"* **(c) a rounded angle {'is ruled out' if not any(closes) else 'closes some rows'}.**"
+        f" Each row needs dTheta = {_triple(_fitted(angle['rows']), '+.3f')} deg, and at least "
+        f"{_triple(least, '.3f')} deg to reach its rounding window; rounding to the printed "
+        f"digits moves an angle by at most {_triple(digits, 'g')} deg, which reaches "
+        f"{'no' if not any(closes) else 'some'} row's window. Even angles on a 0.25 deg grid "
+        "(as 25.25 suggests), off by up to 0.125 deg, would reach the windows of the rows at "
+        f"{grid or 'no'} m/s only."
+    )
+
+
+_MEAN = "containing every printed speed: the printed speed is the mean speed"
+
+
+def _speed_line(up: dict, down: dict) -> str:
+    mean = _products_contain_speeds()
+    far = all(f is not None and abs(f) > ROUNDING for f in _fitted(up["rows"], "d_cadence"))
+    verdict = "is ruled out" if mean and far else "is not ruled out"
+    return (
+        f"* **(b) another speed definition {verdict}.** The printed rows' own step length x "
+        f"cadence is {_triple([r.step_length * r.cadence for r in paper.TABLE1], '.3f')} m/s "
+        f"({_product_ranges()} with the digits' rounding), "
+        f"{_MEAN if mean else 'not containing each printed speed'}. Read as the speed at "
+        "upright (the shooter's section: ours is "
+        f"{_triple([r['printed_section_speed'] for r in up['rows']], '.3f')} m/s), it leaves "
+        f"the cadence {_triple(_fitted(up['rows'], 'd_cadence'), '+.3f')} steps/s off; read at "
+        f"heel strike (ours {_triple([r['printed_section_speed'] for r in down['rows']], '.3f')}"
+        f" m/s) {_triple(_fitted(down['rows'], 'd_cadence'), '+.3f')} ('-': the family ends "
+        "first)."
+    )
+
+
+#: The printed stiffnesses' rounding, read as printed to the thousand (N/m).
+K_ROUNDING = 500.0
+
+
+def _stiffness_rounding(h: dict) -> str:
+    """Which rows' windows a rounding of the printed K (K_ROUNDING) reaches, as a sentence."""
+    reach = [
+        f"{r['speed']:g}"
+        for r, row in zip(h["rows"], paper.TABLE1)
+        if r["window"] is not None and r["window"][1] >= 1 - K_ROUNDING / row.stiffness
+    ]
+    return (
+        f"The printed K, if rounded to the thousand (+-{K_ROUNDING:g} N/m), may be off by "
+        f"{_triple([100 * K_ROUNDING / row.stiffness for row in paper.TABLE1], '.1f')} %: that "
+        f"reaches the windows of the rows at {', '.join(reach) or 'no'} m/s only. "
+    )
+
+
+def _shared_line(h: dict) -> str:
+    fit, near = h["shared_fit"], h.get("nearest")
+    worst = max(fit["rows"], key=lambda r: abs(r["d_cadence"]))
+    unit = f" {h['unit']}" if h["unit"] else ""
+    line = (
+        f"* **{h['label']}: {h['symbol']}.** The rows' own values are "
+        f"{_triple(_fitted(h['rows']), '.4g')}{unit}. The least-squares value "
+        f"{fit['value']:.4g}{unit} leaves up to {worst['d_cadence']:+.4f} steps/s "
+        f"({worst['speed']} m/s). "
+    )
+    if h["kind"] == "ratio":
+        line += _stiffness_rounding(h)
+    if near is None:
+        return line + "A row has no rounding window within the branch."
+    state = (
+        "puts every row inside its rounding window"
+        if near["worst"] <= 1
+        else f"leaves the worst row {near['worst']:.3g} rounding units off"
+    )
+    return line + (
+        f"{_shared_window(h)}; the value nearest to all three, {near['value']:.5g}{unit}, "
+        f"{state} (of 0.005 steps/s or m)."
+    )
+
+
 def _verdicts(study: dict) -> list[str]:
     """The findings, each from the study's numbers."""
     by_key = {h["key"]: h for h in study["hypotheses"]}
     base = [b["d_cadence"] for b in study["baseline"]]
-    lines = []
-    g = by_key["gravity"]
-    shift = [r["probe"]["d_cadence"] - b for r, b in zip(g["rows"], base)]
-    lines.append(
-        f"* **(d) gravity is ruled out.** Closing the cadence needs g = "
-        f"{_triple([r['fit']['value'] for r in g['rows']], '.3g')} m/s^2; g = 9.80 instead of "
-        f"9.81 moves the cadence by {_triple(shift, '+.4f')} steps/s (the wrong way, and "
-        f"{abs(base[1] / shift[1]):.0f} times too little at 1.35 m/s)."
-    )
-    angle = by_key["angle"]
-    least = [min(map(abs, r["window"])) for r in angle["rows"]]
-    digits = [0.5 * 10.0 ** -len(repr(row.angle).split(".")[1]) for row in paper.TABLE1]
-    grid = ", ".join(f"{r['speed']:g}" for r, m in zip(angle["rows"], least) if m <= 0.125)
-    lines.append(
-        f"* **(c) a rounded angle is ruled out.** Each row needs dTheta = "
-        f"{_triple([r['fit']['value'] for r in angle['rows']], '+.3f')} deg, and at least "
-        f"{_triple(least, '.3f')} deg to reach its rounding window; rounding to the printed "
-        f"digits moves an angle by at most {_triple(digits, 'g')} deg"
-        + (
-            ", which reaches no row's window"
-            if all(d < m for d, m in zip(digits, least))
-            else ", which reaches some rows' windows"
-        )
-        + ". Even angles on a 0.25 deg grid (as 25.25 suggests), off by up to 0.125 deg, "
-        f"would reach the windows of the rows at {grid or 'no'} m/s only."
-    )
-    up, down = study["speed_definitions"]
-    lines.append(
-        "* **(b) another speed definition is ruled out.** The printed rows' own step length x "
-        "cadence is "
-        f"{_triple([r.step_length * r.cadence for r in paper.TABLE1], '.3f')} m/s "
-        f"({_product_ranges()} with the digits' rounding), "
-        f"{'containing every' if _products_contain_speeds() else 'not containing each'} "
-        "printed speed: the printed speed is the mean speed. Read as the "
-        f"speed at upright (the shooter's section: ours is "
-        f"{_triple([r['printed_section_speed'] for r in up['rows']], '.3f')} m/s), it leaves "
-        f"the cadence {_triple([r['fit']['d_cadence'] for r in up['rows']], '+.3f')} steps/s "
-        "off; read at heel strike (ours "
-        f"{_triple([r['printed_section_speed'] for r in down['rows']], '.3f')} m/s) it lowers "
-        "the cadence further ("
-        f"{_triple([r['fit'] and r['fit']['d_cadence'] for r in down['rows']], '+.3f')}"
-        "; '-': the family ends first)."
-    )
     shared = sorted((h for h in study["hypotheses"] if h["shared"]), key=_closeness)
-    for h in shared:
-        fit, near = h["shared_fit"], h["nearest"]
-        worst = max(fit["rows"], key=lambda r: abs(r["d_cadence"]))
-        unit = f" {h['unit']}" if h["unit"] else ""
-        state = (
-            "puts every row inside its rounding window"
-            if near["worst"] <= 1
-            else f"leaves the worst row {near['worst']:.3g} rounding units off"
-        )
-        lines.append(
-            f"* **{h['label']}: {h['symbol']}.** The rows' own values are "
-            f"{_triple([r['fit']['value'] for r in h['rows']], '.4g')}{unit}. The least-squares "
-            f"value {fit['value']:.4g}{unit} leaves up to {worst['d_cadence']:+.4f} steps/s "
-            f"({worst['speed']} m/s). {_shared_window(h)}; the value nearest to all three, "
-            f"{near['value']:.5g}{unit}, {state} (of 0.005 steps/s or m)."
-        )
-    lines.extend(_tolerance_lines(base))
-    lines.append(_summary(shared))
-    return lines
+    return [
+        _gravity_line(by_key["gravity"], base),
+        _angle_line(by_key["angle"]),
+        _speed_line(*study["speed_definitions"]),
+        *(_shared_line(h) for h in shared),
+        *_tolerance_lines(base),
+        _summary(shared),
+    ]
 
 
 def _tolerance_lines(base) -> list[str]:
@@ -266,8 +311,10 @@ def _tolerance_lines(base) -> list[str]:
         return []
     run = json.loads(TOLERANCE_RUN.read_text())
     rows = run["rows"]
+    moved = max(abs(r[name]["d_cadence"]) for r in rows for name in ("square", "four"))
+    verdict = "is ruled out" if moved < 0.5 * min(abs(b) for b in base) else "is not ruled out"
     return [
-        "* **(f) the paper's integration tolerance is ruled out** (`benchmarks/table1_ode45.py`,"
+        f"* **(f) the paper's integration tolerance {verdict}** (`benchmarks/table1_ode45.py`,"
         " its last run). Shot with the Dormand-Prince 5(4) pair of MATLAB's ode45 at its "
         f"default tolerances (RelTol {run['integration']['rtol']:g}, AbsTol "
         f"{run['integration']['atol']:g}; SciPy's RK45 on derive.reference's lambdified "
@@ -286,6 +333,8 @@ def _summary(shared: list[dict]) -> str:
     best, second = shared[0], shared[1]
 
     def grows(h):  # each row's own value farther from the printed one than the slower row's
+        if any(r["fit"] is None for r in h["rows"]):
+            return False
         away = [abs(r["fit"]["value"] - r["printed"]) for r in h["rows"]]
         return all(a < b for a, b in zip(away, away[1:]))
 
@@ -293,6 +342,12 @@ def _summary(shared: list[dict]) -> str:
         "both need the change to grow with speed"
         if grows(best) and grows(second)
         else "the change each row needs does not grow with speed for both"
+    )
+
+    inside = (
+        "neither puts all three rows strictly inside their rounding windows"
+        if best["nearest"]["worst"] > 1
+        else f"{best['label']} puts all three rows inside their rounding windows"
     )
 
     def sign(h):
@@ -307,8 +362,8 @@ def _summary(shared: list[dict]) -> str:
         f"* **What the evidence favours.** {best['label']} comes closest (worst row "
         f"{best['nearest']['worst']:.2f} rounding units at {best['symbol']} = "
         f"{best['nearest']['value']:.4g}), then {second['label']} "
-        f"({second['nearest']['worst']:.2f} at {second['nearest']['value']:.4g}); neither "
-        f"puts all three rows strictly inside their rounding windows, and {trend}. At 1.35 "
+        f"({second['nearest']['worst']:.2f} at {second['nearest']['value']:.4g}); "
+        f"{inside}, and {trend}. At 1.35 "
         f"m/s, {sign(best)}; {sign(second)}."
     )
 
