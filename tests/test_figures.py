@@ -19,6 +19,7 @@ EXPECTED = [
     "fig_retraction_family",
     "fig_retraction_map",
     "table1_residual",
+    "table1_residual_forces",
 ]
 COMMITTED = Path(__file__).resolve().parent.parent / "figures"
 #: Two correct solves of one gait agree to the shooter's tolerance (|r| < 1e-9): gait measures

@@ -13,6 +13,7 @@ import pytest
 
 from rollerwalk import solve
 from rollerwalk.model import paper
+from rollerwalk.report import actuated, table1_residual_doc
 from rollerwalk.report import table1_residual as residual
 
 ROW = paper.PREFERRED
@@ -77,3 +78,20 @@ def test_the_upright_speed_is_the_sections_forward_velocity(printed):
     upright = (paper.RADIUS + printed.initial_L) * printed.initial_theta_dot
     assert sig["upright_speed"] == pytest.approx(upright, rel=1e-12)
     assert sig["upright_speed"] < ROW.speed < sig["touchdown_speed"]
+
+
+def test_the_signature_forces_are_the_stance_features_of_a_plain_solve(printed):
+    sig = residual.signature(residual.gait_point(printed))
+    gait = solve(printed.params, ROW.speed, dt_out=residual.DT_OUT)
+    features = actuated.stance_features(gait)
+    assert sig["trough_fy_bw"] == pytest.approx(features["fy_trough"], abs=1e-9)
+    assert sig["peak_fy_bw"] == pytest.approx(
+        max(features["fy_first"], features["fy_second"]), abs=1e-9
+    )
+    assert sig["min_fx_bw"] == pytest.approx(features["fx_brake"], abs=1e-9)
+
+
+def test_the_command_refuses_bad_input_in_one_line(tmp_path, capsys):
+    assert table1_residual_doc.main([str(tmp_path / "missing")]) == 2
+    assert table1_residual_doc.main(["a", "b"]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 2

@@ -37,6 +37,7 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     residual = table1_residual.residual_study()
     table1_residual.write_json(residual, out / f"{table1_residual_doc.NAME}.json")
     table1_residual_doc.figure(residual, out)
+    table1_residual_doc.force_figure(residual, out)
     family = studies.retraction_family_study(out)
     render.retraction_family_figure(family, out)
     maps = studies.retraction_map_study(out, workers)

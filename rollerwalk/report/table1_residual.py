@@ -59,6 +59,7 @@ SIGNATURE = {
     "double_support_percent": "% stance",
     "stance_time": "s",
     "peak_fy_bw": "BW",
+    "trough_fy_bw": "BW",
     "min_fx_bw": "BW",
     "total_energy": "J",
 }
@@ -249,14 +250,20 @@ def trace(row, start, parameter: str, lo: float, hi: float) -> Trace:
 
 def signature(point: dict) -> dict[str, float]:
     """The measures of the gait at a landed ``point`` (Trace.land), from one half cycle
-    simulated from its upright state: SIGNATURE's, and the mass's forward velocity at the
-    upright start and at heel strike (m/s)."""
+    simulated from its upright state: SIGNATURE's (the trough: the least Fy between the
+    largest of each half of stance), and the mass's forward velocity at the upright start
+    and at heel strike (m/s)."""
     half = simulate(point["params"], point["L"], point["theta_dot"], dt_out=DT_OUT)
     if half.outcome.name != "OK":
         raise ValueError(f"the landed gait does not simulate: {half.outcome.message}")
     data = half.trajectory
     heel_strike = int(np.flatnonzero(data["phase"] == 1)[0])  # the event row, t = t_td
     forces = measures.peak_forces_bw(half, point["params"].body_weight)
+    stance = measures.stance(half)
+    fy, first = stance["fy"] / point["params"].body_weight, stance["percent"] <= 50.0
+    peaks = sorted(
+        (int(np.argmax(np.where(first, fy, -np.inf))), int(np.argmax(np.where(first, -np.inf, fy))))
+    )
     return dict(
         cadence=measures.cadence(half),
         step_length=half.step_length,
@@ -266,6 +273,7 @@ def signature(point: dict) -> dict[str, float]:
         / measures.stance_time(half),
         stance_time=measures.stance_time(half),
         peak_fy_bw=forces["peak_fy_bw"],
+        trough_fy_bw=float(fy[peaks[0] : peaks[1] + 1].min()),
         min_fx_bw=forces["min_fx_bw"],
         total_energy=measures.total_energy(point["params"], point["L"], point["theta_dot"], 0.0),
         upright_speed=float(data["x_dot"][0]),

@@ -12,11 +12,13 @@ from __future__ import annotations
 import json
 import math
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from ..model import paper
+from ..solve.periodic import solve
 from . import table1_residual as study_module
 from .plotting import plt
 from .table1_residual import ROUNDING
@@ -142,8 +144,8 @@ def _signature_rows(study: dict) -> list[str]:
     (the shared value, else each row's own), slow / preferred / fast."""
     lines = [
         "| hypothesis, at | double support (ms) | double support (% stance) | stance (ms) "
-        "| peak Fy (BW) | braking Fx (BW) | total energy (J) |",
-        "|---|---|---|---|---|---|---|",
+        "| peak Fy (BW) | mid-stance trough Fy (BW) | braking Fx (BW) | total energy (J) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     entries = [
         (
@@ -162,6 +164,7 @@ def _signature_rows(study: dict) -> list[str]:
             ("double_support_percent", 1.0, "+.2f"),
             ("stance_time", 1e3, "+.1f"),
             ("peak_fy_bw", 1.0, "+.3f"),
+            ("trough_fy_bw", 1.0, "+.3f"),
             ("min_fx_bw", 1.0, "+.3f"),
             ("total_energy", 1.0, "+.1f"),
         ):
@@ -355,7 +358,8 @@ def _summary(shared: list[dict]) -> str:
         return (
             f"{h['label']} lengthens double support by {1e3 * d['double_support_time']:.1f} ms "
             f"with the stance time changed by {1e3 * d['stance_time']:+.1f} ms, peak Fy "
-            f"{d['peak_fy_bw']:+.3f} BW, total energy {d['total_energy']:+.1f} J"
+            f"{d['peak_fy_bw']:+.3f} BW, mid-stance trough {d['trough_fy_bw']:+.3f} BW, total "
+            f"energy {d['total_energy']:+.1f} J"
         )
 
     return (
@@ -399,7 +403,53 @@ def markdown_lines(study: dict, image) -> list[str]:
         "signatures are predictions to read against Figs. 3-7, not comparisons made here.",
         "",
         image(NAME, "Table 1's residual along each row's branch, one panel per hypothesis"),
+        "",
+        image(
+            f"{NAME}_forces",
+            "The preferred row's stance forces at the printed model and at each hypothesis's fit",
+        ),
     ]
+
+
+def fit_gaits(study: dict, row_index: int = 1) -> list[tuple[str, object]]:
+    """(label, gait) of one Table 1 row (default the preferred) at the printed model and at
+    each hypothesis's fit (the shared value, else the row's own), each a plain ``solve`` at
+    the fitted parameter (sampled at the study's DT_OUT)."""
+    row = paper.TABLE1[row_index]
+    printed = study_module.printed_gait(row)
+    gaits = [("printed", solve(printed.params, row.speed, dt_out=study_module.DT_OUT))]
+    for h, data in zip(study_module.HYPOTHESES, study["hypotheses"]):
+        fit = data["rows"][row_index]["fit"]
+        value = data["shared_fit"]["value"] if h.shared else fit and fit["value"]
+        if value is None:
+            continue
+        params = replace(printed.params, **{h.parameter: h.to_parameter(row, value)})
+        gait = solve(params, row.speed, dt_out=study_module.DT_OUT)
+        if gait.converged:
+            gaits.append((f"{h.label}: {h.symbol} = {value:.4g}", gait))
+    return gaits
+
+
+def force_figure(study: dict, out: Path) -> None:
+    """OUT/table1_residual_forces.png: Fy and Fx (BW) over % stance of the preferred row at
+    the printed model and at each hypothesis's fit: what Figs. 6 and 7 would have to show."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), constrained_layout=True)
+    for label, gait in fit_gaits(study):
+        stance = gait.stance()
+        bw = gait.params.body_weight
+        style = dict(color="k", lw=2.0) if label == "printed" else dict(lw=1.0)
+        axes[0].plot(stance["percent"], stance["fy"] / bw, label=label, **style)
+        axes[1].plot(stance["percent"], stance["fx"] / bw, **style)
+    axes[0].set(xlabel="% stance", ylabel="vertical GRF Fy (BW)")
+    axes[1].set(xlabel="% stance", ylabel="fore-aft GRF Fx (BW)")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(
+        f"{paper.PREFERRED.speed} m/s, K = {paper.PREFERRED.stiffness:g} N/m, Theta = "
+        f"{paper.PREFERRED.angle} deg: the stance forces at each hypothesis's fit",
+        fontsize=10,
+    )
+    fig.savefig(out / f"{NAME}_forces.png", dpi=110)
+    plt.close(fig)
 
 
 def main(argv=None) -> int:
@@ -416,6 +466,7 @@ def main(argv=None) -> int:
     study = study_module.residual_study()
     study_module.write_json(study, out / f"{NAME}.json")
     figure(study, out)
+    force_figure(study, out)
     print("\n".join(markdown_lines(study, lambda name, caption: f"![{caption}]({name}.png)")))
     return 0
 
