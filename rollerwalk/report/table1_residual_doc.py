@@ -287,9 +287,14 @@ def _shared_line(h: dict) -> str:
         if near["worst"] <= 1
         else f"leaves the worst row {near['worst']:.3g} rounding units off"
     )
+    mass = (
+        f" (f = {near['value']:.4g} is the printed K with M = {80.0 / near['value']:.1f} kg.)"
+        if h["kind"] == "ratio"
+        else ""
+    )
     return line + (
         f"{_shared_window(h)}; the value nearest to all three, {near['value']:.5g}{unit}, "
-        f"{state} (of 0.005 steps/s or m)."
+        f"{state} (of 0.005 steps/s or m).{mass}"
     )
 
 
