@@ -1,5 +1,6 @@
 """`make figures` end to end: every figure, its data, table1.md and the results summary."""
 
+import json
 import sys
 from pathlib import Path
 
@@ -64,6 +65,27 @@ def test_figures_pipeline(together):
     # every member of a family keeps its Table 1 orbit (massless limbs), to the shooter's tolerance
     assert family["orbit_difference"].max() < 1e-9
     assert_committed_data_current(out)
+    assert_residual_study_current(out)
+
+
+def assert_residual_study_current(fresh: Path):
+    """The committed Table 1 residual study (figures/table1_residual.json) has the fresh
+    run's fitted values, shared values and misfits, to MEASURE_TOL relative."""
+    name = "table1_residual.json"
+    old, new = (json.loads((folder / name).read_text()) for folder in (COMMITTED, fresh))
+    for h_old, h_new in zip(old["hypotheses"], new["hypotheses"], strict=True):
+        pairs = [(r["fit"], s["fit"]) for r, s in zip(h_old["rows"], h_new["rows"], strict=True)]
+        if h_old["shared"]:
+            pairs.append((h_old["shared_fit"], h_new["shared_fit"]))
+        for a, b in pairs:
+            assert (a is None) == (b is None), h_old["key"]
+            for key in (
+                () if a is None else ("value", "d_cadence" if "d_cadence" in a else "misfit")
+            ):
+                assert b[key] == pytest.approx(a[key], rel=MEASURE_TOL, abs=1e-9), (
+                    h_old["key"],
+                    key,
+                )
 
 
 def assert_committed_data_current(fresh: Path):
