@@ -14,13 +14,15 @@ max(1, |x|_inf, |Phi|_inf) (eps absolute for a small state, relative for a large
 error per step is about eps; the dense output is the polynomial itself.
 
 Events are roots of the guards' polynomials: each armed guard is evaluated at
-``GUARD_SAMPLES`` equal fractions of the step (so that two crossings of one guard further
-apart than h / GUARD_SAMPLES are told apart), the first subinterval where it crosses zero in
-its direction (the rule of the DOP853's events, integrator._crossed) brackets the root, and a
-safeguarded Newton iteration on the polynomial (bisection when Newton leaves the bracket)
-finds it to ``EVENT_TIME_TOL``.  The earliest root over the armed guards ends the phase, with
-the augmented state [x, Phi] there: what hybrid.half_cycle's saltation needs, as from the
-DOP853.
+``GUARD_SAMPLES`` equal fractions of the step, and a subinterval in which its derivative
+changes sign is split at that extremum (so a guard that rises through zero and falls back
+within one subinterval, as the touchdown guard does at a symmetric run's take-off, is seen:
+flight's polynomials are exact and its step is the whole time left).  The first piece where
+it crosses zero in its direction (the rule of the DOP853's events, integrator.crossed)
+brackets the root, and a safeguarded Newton iteration on the polynomial (bisection when
+Newton leaves the bracket) finds it to ``EVENT_TIME_TOL``.  The earliest root over the
+armed guards ends the phase, with the augmented state [x, Phi] there: what
+hybrid.half_cycle's saltation needs, as from the DOP853.
 
 The damped, actuated leg's support phases have programs of their own, chosen when its
 parameters are set (as ``phases.phase_rhs`` adds its terms).
@@ -201,23 +203,41 @@ def _root(g, order, a, b, ga, gb):
 
 
 @njit(cache=True, error_model="numpy")
-def _first_event(phase, gait, gw, order, h):
+def _crossing_in(g, slope, order, direction, a, b, ga, gb):
+    """The first root in (a, b] where the polynomial g crosses zero in ``direction``, or NaN:
+    an extremum inside (``slope``, g's derivative, changes sign) splits the interval there, so
+    that a guard that touches zero and turns back within it is seen."""
+    sa, sb = _horner(slope, order - 1, a), _horner(slope, order - 1, b)
+    if (sa > 0.0) != (sb > 0.0) and sa != 0.0 and sb != 0.0:
+        c = _root(slope, order - 1, a, b, sa, sb)
+        gc = _horner(g, order, c)
+        if crossed(direction, ga, gc):
+            return _root(g, order, a, c, ga, gc)
+        a, ga = c, gc
+    if crossed(direction, ga, gb):
+        return _root(g, order, a, b, ga, gb)
+    return np.nan
+
+
+@njit(cache=True, error_model="numpy")
+def _first_event(phase, gait, gw, slopes, order, h):
     """(guard, time along the step) of the earliest armed guard crossing in (0, h], or
-    (-1, h)."""
+    (-1, h).  ``slopes``: work space for the guards' derivatives."""
     first = -1
     s_first = h
     for e in range(N_EVENTS_MAX):
         if not EVENT_ARMED[gait, phase, e]:
             continue
-        direction = EVENT_DIRECTION[phase, e]
+        for k in range(order):
+            slopes[e, k] = (k + 1) * gw[e, k + 1]
         a, ga = 0.0, gw[e, 0]
         for i in range(1, GUARD_SAMPLES + 1):
-            b = h * i / GUARD_SAMPLES
             if first >= 0 and a >= s_first:
                 break  # past an earlier guard's root
+            b = h * i / GUARD_SAMPLES
             gb = _horner(gw[e], order, b)
-            if crossed(direction, ga, gb):
-                s = _root(gw[e], order, a, b, ga, gb)
+            s = _crossing_in(gw[e], slopes[e], order, EVENT_DIRECTION[phase, e], a, b, ga, gb)
+            if s == s:  # not NaN
                 if first < 0 or s < s_first:
                     first, s_first = e, s
                 break
@@ -264,6 +284,7 @@ def taylor_integrate_phase(phase, gait, t0, y0, p, columns, tolerances, samples)
     v = np.empty((TAYLOR_TABLE_ROWS, max(ncol, 1), order + 1))
     dq = np.empty((TAYLOR_DERIVATIVES, max(ncol, 1)))
     gw = np.empty((N_EVENTS_MAX, order + 1))
+    slopes = np.empty((N_EVENTS_MAX, order))
     m_rec = n if samples.y.shape[1] >= n else nx
     work = np.empty(n)
     y = y0.copy()
@@ -283,7 +304,7 @@ def taylor_integrate_phase(phase, gait, t0, y0, p, columns, tolerances, samples)
         h = min(taylor_step_size(w, v, nx, ncol, order), t_max - t)
         if not h > 10.0 * abs(np.nextafter(t, np.inf) - t):  # too small, or NaN
             return STEP_FAILED, no_event, t, y, h, steps
-        event, s = _first_event(phase, gait, gw, order, h)
+        event, s = _first_event(phase, gait, gw, slopes, order, h)
         _record(phase, t, s, samples, w, v, nx, ncol, order, m_rec, work)
         _evaluate_augmented(w, v, nx, ncol, order, s, y, n)
         if event >= 0:
