@@ -41,7 +41,17 @@ derive: $(STAMP)
 check: $(STAMP)
 	$(DERIVE) check
 
-bench: $(STAMP)
+## the peer integrators of make bench, installed where they can be (a missing one is skipped:
+## numbalsoda needs gfortran; heyoka takes the newest release with a binary wheel)
+BENCH_STAMP := $(VENV)/.bench-stamp
+$(BENCH_STAMP): $(STAMP)
+	-$(PY) -m pip install --quiet "cyrk>=0.20"
+	-$(PY) -m pip install --quiet --only-binary heyoka "heyoka>=7.13"
+	-$(PY) -m pip install --quiet "numbalsoda>=0.3"
+	touch $(BENCH_STAMP)
+
+## the benchmark studies side by side with the peers: benchmarks/results.json, docs/benchmarks.md
+bench: $(BENCH_STAMP)
 	$(PY) -m benchmarks.run
 
 ## time a 10^6-gait atlas on all cores and draw one plane (minutes; docs/atlas.md)

@@ -46,6 +46,7 @@ def markdown(results) -> str:
         *_map_lines(results["map"]),
         *_retraction_lines(results.get("retraction")),
         *_peer_lines(results.get("peers")),
+        *_integrator_lines(results.get("integrators")),
         *_fit_lines(results.get("fit")),
         *_shoot_startup_lines(results["startup"]),
         *_profile_lines(results["profile"], h),
@@ -427,6 +428,58 @@ def _taylor_verdict(families) -> str:
         line + f"; no slower than heyoka's scalar mode: {ratio:.2f}x its time, "
         f"**{'met' if ratio <= 1 else 'missed'}**."
     )
+
+
+#: how much faster than today's DOP853 the Taylor half cycle with 3 sensitivity columns
+#: should be, and the map's limit cycles per second on 2 workers (issue targets)
+TAYLOR_SENSITIVITY_SPEEDUP = 1.5
+TAYLOR_MAP_RATE = 5000.0
+
+
+def _integrator_lines(r) -> list[str]:
+    """The half cycle on the DOP853 and on the Taylor series, and the map on each."""
+    if not r:
+        return []
+    lines = [
+        "## The half cycle on each integrator (benchmarks/integrators.py)",
+        "",
+        "The preferred gait's full half cycle (single support, double support, single "
+        "support to upright, with events), plain and with the shooter's 3 sensitivity "
+        "columns; error: the largest absolute difference of event times, step length, final "
+        "state (and Phi) from the DOP853 at rtol 1e-13; time: min of interleaved samples.",
+        "",
+        "| half cycle | row | error | time | steps (Taylor) / RHS evaluations |",
+        "|---|---|---|---|---|",
+    ]
+    verdicts = []
+    for key, label in (("half_cycle", "plain"), ("half_cycle_3_columns", "3 columns")):
+        for name, row in r[key]["rows"].items():
+            lines.append(
+                f"| {label} | {name} | {row['end_state_error']:.1e} | "
+                f"{row['min_s'] * 1e6:.1f} us | {row['steps_or_rhs']} |"
+            )
+        taylor = r[key]["equal_accuracy"]["families"].get("taylor")
+        speedup = None if taylor is None else 1 / taylor["ratio_to_reference"]
+        verdicts.append((label, speedup))
+    lines.append("")
+    for label, speedup in verdicts:
+        text = "no Taylor row as accurate" if speedup is None else f"{speedup:.2f}x"
+        target = TAYLOR_SENSITIVITY_SPEEDUP if label == "3 columns" else 1.0
+        met = speedup is not None and speedup >= target
+        lines.append(
+            f"- {label}: the Taylor half cycle at the DOP853's rtol-1e-10 error is {text} as "
+            f"fast as the DOP853 (target {target:g}x: **{'met' if met else 'missed'}**)."
+        )
+    m = r["map"]
+    rate = m["taylor"]["limit_cycles_per_s"]
+    lines += [
+        f"- The 50 x 50 map on {m['taylor']['workers']} workers: "
+        f"{m['dop853']['limit_cycles_per_s']:.0f} limit cycles/s on the DOP853, {rate:.0f} on "
+        f"the Taylor series ({m['taylor_over_dop853']:.2f}x; target {TAYLOR_MAP_RATE:.0f}: "
+        f"**{'met' if rate >= TAYLOR_MAP_RATE else 'missed'}**).",
+        "",
+    ]
+    return lines
 
 
 #: Peer libraries of the target, and how much faster than them the phase should be.

@@ -24,6 +24,7 @@ STUDIES = {
     "map": "bench_map",
     "retraction": "bench_retraction",
     "peers": "peers.bench_peers",
+    "integrators": "integrators.bench_integrators",
     "fit": "fits.bench_fit",
     "startup": "bench_startup",
     "profile": "bench_profile",
