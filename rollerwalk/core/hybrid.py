@@ -68,13 +68,8 @@ from ..generated.transitions import (
     touchdown_step_length_time_derivative,
 )
 from .actuation import add_rates, is_actuated
-from .integrator import (
-    HIT_STEP_LIMIT,
-    HIT_TIME_LIMIT,
-    PHASE_SPECIALISED,
-    REACHED_EVENT,
-    integrate_phase,
-)
+from .choice import integrate_chosen
+from .integrator import HIT_STEP_LIMIT, HIT_TIME_LIMIT, PHASE_SPECIALISED, REACHED_EVENT
 from .phases import (
     DS,
     END_OF_HALF_CYCLE,
@@ -86,8 +81,7 @@ from .phases import (
     START_MARGIN_REQUIRED,
     STATE_SIZE,
 )
-from .records import TAYLOR, Columns, HalfCycleOutputs, Samples, Tolerances
-from .taylor import taylor_integrate_phase
+from .records import Columns, HalfCycleOutputs, Samples, Tolerances
 
 #: Sensitivity columns: perturbations of the initial (L, theta_dot, L_dot), the single-support
 #: states from SS_L on (theta = 0 is fixed by the upright section).
@@ -310,14 +304,9 @@ def _run_phase(phase, gait, state, p, tolerances, columns, samples, out):
     starts (or, at the end of the half cycle, write the outputs).  Returns (Outcome code,
     state at the start of the next phase, next phase or END_OF_HALF_CYCLE)."""
     t, y, h, nfev = state
-    if tolerances.method == TAYLOR:  # its steps counted as the RHS evaluations
-        status, event, t, y, h, n_calls = taylor_integrate_phase(
-            phase, gait, t, y, p, columns, tolerances, samples
-        )
-    else:
-        status, event, t, y, h, n_calls = integrate_phase(
-            phase, gait, t, y, p, columns, tolerances, h, samples
-        )
+    status, event, t, y, h, n_calls = integrate_chosen(
+        phase, gait, t, y, p, columns, tolerances, h, samples
+    )
     nfev += n_calls
     out.summary[lay.SUM_RHS_EVALUATIONS] = nfev
     # the helpers below run once per phase: one compiled copy serves every phase (the literal

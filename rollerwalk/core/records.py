@@ -32,12 +32,13 @@ from ..generated import layout as lay
 N_EVENT_TIMES = 3
 assert (lay.SUM_T_TOUCHDOWN, lay.SUM_T_LIFTOFF, lay.SUM_T_FINAL) == (0, 1, 2)
 
-#: The integrators of a phase (``Tolerances.method``, derive/layout.py INTEGRATORS): the
-#: DOP853 of core/integrator.py, the Taylor series of core/taylor.py (its tolerance: rtol).
+#: The integrators of a phase (derive/layout.py INTEGRATORS): the DOP853 of
+#: core/integrator.py, the Taylor series of core/taylor.py (its tolerance: rtol).
 INTEGRATORS = lay.INTEGRATOR_NAMES
-DOP853, TAYLOR = lay.INTEGRATOR_DOP853, lay.INTEGRATOR_TAYLOR
 #: Integration of each phase: relative tolerance, absolute tolerance (in the states' SI
-#: units), the longest half cycle t_max (s) and the integrator (DOP853 or TAYLOR).
+#: units), the longest half cycle t_max (s) and the integrator ``method``: None for the
+#: DOP853, layout INTEGRATOR_TAYLOR for the Taylor series (a type, not only a value: a
+#: compiled program holds the one integrator its records name, core/choice.py).
 Tolerances = namedtuple("Tolerances", ["rtol", "atol", "t_max", "method"])
 #: Sensitivity columns: ``ncol`` in all, of which the last ``pcols.size`` are parameters (their
 #: SENS_* indices ``pcols``, int64) and the first are the initial (L, theta_dot, L_dot).
@@ -84,9 +85,10 @@ def plain(*records) -> tuple:
 def tolerances(rtol: float, atol: float, t_max: float, integrator: str = "dop853") -> Tolerances:
     """A :data:`Tolerances` record of float64 fields, with the integrator named in
     :data:`INTEGRATORS`."""
-    return Tolerances(
-        float(rtol), float(atol), float(t_max), np.int64(INTEGRATORS.index(integrator))
-    )
+    if integrator not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {integrator!r}")
+    method = None if integrator == "dop853" else np.int64(lay.INTEGRATOR_TAYLOR)
+    return Tolerances(float(rtol), float(atol), float(t_max), method)
 
 
 def columns(ncol: int, pcols=()) -> Columns:

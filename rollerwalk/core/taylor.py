@@ -13,7 +13,7 @@ N_j the largest |coefficient j| of the state and its tangents divided by
 max(1, |x|_inf, |Phi|_inf) (eps absolute for a small state, relative for a large one).  Its
 error per step is about eps; the dense output is the polynomial itself.
 
-Events are roots of the guards' polynomials: each armed guard is evaluated at
+Events are roots of the guards' polynomials: each armed guard and its slope are evaluated at
 ``GUARD_SAMPLES`` equal fractions of the step, and a subinterval in which its derivative
 changes sign is split at that extremum (so a guard that rises through zero and falls back
 within one subinterval, as the touchdown guard does at a symmetric run's take-off, is seen:
@@ -69,8 +69,10 @@ SAFETY_EXPONENT = -0.7
 STEP_FACTOR = math.exp(-2.0)
 #: Steps one phase may take before it gives up (a phase takes ~5).
 MAX_TAYLOR_STEPS = 100_000
-#: Points per step at which each armed guard is evaluated to bracket its first root.
-GUARD_SAMPLES = 8
+#: Points per step at which each armed guard and its slope are evaluated to bracket its first
+#: root (with the split at an extremum, a piece holds one crossing unless the guard turns twice
+#: in it).
+GUARD_SAMPLES = 4
 #: Iterations of the event's Newton-bisection (it converges in ~5).
 MAX_ROOT_ITERATIONS = 60
 
@@ -203,11 +205,10 @@ def _root(g, order, a, b, ga, gb):
 
 
 @njit(cache=True, error_model="numpy")
-def _crossing_in(g, slope, order, direction, a, b, ga, gb):
+def _crossing_in(g, slope, order, direction, a, b, ga, gb, sa, sb):
     """The first root in (a, b] where the polynomial g crosses zero in ``direction``, or NaN:
-    an extremum inside (``slope``, g's derivative, changes sign) splits the interval there, so
-    that a guard that touches zero and turns back within it is seen."""
-    sa, sb = _horner(slope, order - 1, a), _horner(slope, order - 1, b)
+    an extremum inside (``slope``, g's derivative, sa at a and sb at b, changes sign) splits
+    the interval there, so that a guard that touches zero and turns back within it is seen."""
     if (sa > 0.0) != (sb > 0.0) and sa != 0.0 and sb != 0.0:
         c = _root(slope, order - 1, a, b, sa, sb)
         gc = _horner(g, order, c)
@@ -230,18 +231,20 @@ def _first_event(phase, gait, gw, slopes, order, h):
             continue
         for k in range(order):
             slopes[e, k] = (k + 1) * gw[e, k + 1]
-        a, ga = 0.0, gw[e, 0]
+        a, ga, sa = 0.0, gw[e, 0], slopes[e, 0]
         for i in range(1, GUARD_SAMPLES + 1):
             if first >= 0 and a >= s_first:
                 break  # past an earlier guard's root
             b = h * i / GUARD_SAMPLES
-            gb = _horner(gw[e], order, b)
-            s = _crossing_in(gw[e], slopes[e], order, EVENT_DIRECTION[phase, e], a, b, ga, gb)
+            gb, sb = _horner(gw[e], order, b), _horner(slopes[e], order - 1, b)
+            s = _crossing_in(
+                gw[e], slopes[e], order, EVENT_DIRECTION[phase, e], a, b, ga, gb, sa, sb
+            )
             if s == s:  # not NaN
                 if first < 0 or s < s_first:
                     first, s_first = e, s
                 break
-            a, ga = b, gb
+            a, ga, sa = b, gb, sb
     return first, s_first
 
 
