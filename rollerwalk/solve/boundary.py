@@ -420,6 +420,55 @@ def find_boundary(
     return trace_boundary(branch, row, kind, second, bounds, **options)
 
 
+@dataclass(frozen=True)
+class LinePoint:
+    """The point of a traced boundary on a line of its plane: both parameters (field units),
+    the unknowns, the multipliers, the residual norm of (r, g) and the rows of the Boundary
+    it lies between."""
+
+    values: np.ndarray  # (2,)
+    unknowns: np.ndarray
+    multipliers: np.ndarray  # (3,) complex
+    residual_norm: float
+    rows: tuple[int, int]
+
+
+def on_line(boundary: Boundary, weights, value: float) -> LinePoint:
+    """Where ``boundary`` crosses the line weights[0] p1 + weights[1] p2 = ``value`` (field
+    units; p1, p2 its parameters): the extended system F = (r, g) = 0 corrected on that line
+    from the linear interpolation of the first two traced rows either side of it, to the
+    tracer's tolerance (|F| < 1e-9).  A :class:`NoBoundary` error where no two rows bracket
+    the line or the corrector fails."""
+    weights = np.asarray(weights, dtype=float)
+    if weights.shape != (2,) or not np.all(np.isfinite(weights)) or not weights.any():
+        raise ParameterError(f"weights must be two finite numbers, not both 0, got {weights!r}")
+    side = boundary.values @ weights - float(value)
+    changes = np.flatnonzero(side[:-1] * side[1:] <= 0)
+    if changes.size == 0:
+        raise NoBoundary(f"the {boundary.kind} boundary does not cross the line")
+    i = int(changes[0])
+    weight = side[i] / (side[i] - side[i + 1]) if side[i] != side[i + 1] else 0.0
+    scales = np.array(boundary.scales)
+    rows = np.column_stack([boundary.unknowns, boundary.values / scales])
+    y = (1 - weight) * rows[i] + weight * rows[i + 1]
+    plane = _Plane(boundary.branch, boundary.parameters[1], boundary.scales[1], boundary.kind)
+    first = plane._one(y)
+    if boundary.kind == "fold" and isinstance(first, _Point):
+        plane.prepare(first.jac)
+    a = np.zeros(y.size)
+    a[-2:] = weights * scales
+    point, failure = _correct(plane, y, a, float(value))
+    if point is None:
+        raise NoBoundary(f"the {boundary.kind} point on the line does not solve: {failure[1]}")
+    return LinePoint(
+        values=point.y[-2:] * scales,
+        unknowns=point.y[:-2],
+        multipliers=point.multipliers,
+        residual_norm=float(np.linalg.norm(point.r)),
+        rows=(i, i + 1),
+    )
+
+
 def _checked(branch, row, kind, second, bounds, scale):
     """Validated inputs: (the _Plane, the start's scaled y, the scaled box)."""
     if not isinstance(branch, Branch) or branch.halves != 1:

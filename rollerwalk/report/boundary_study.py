@@ -1,0 +1,229 @@
+"""docs/results.md's findings on traced boundaries and continuation ends, not grid cells:
+the running stability region of each walk / run map panel, the retraction families' stability
+onset, and the Fig. 5 plane's existence boundary and low-K crack.  ``make boundaries``
+(benchmarks/boundary_findings.py) writes them to figures/boundaries.json; the figures and
+docs/results.md read that file (:func:`load`).
+
+Accuracy: a traced point solves the shooter's residuals and its test function to 1e-9
+(solve/boundary.py); a point where a curve crosses a line (:func:`on_line`) likewise; a
+continuation end lies within the last step, under ``ds_min`` = 1e-6 in scaled arclength
+(angle: 1e-6 x the start's angle, ~3e-5 deg).  The figures in this file are rounded to well
+within those.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from ..model import paper
+from ..model.parameters import ModelParameters
+from ..solve.arclength import continue_branch
+from ..solve.boundary import find_boundary, on_line
+from ..solve.periodic import solve
+
+#: The walk / run map's panels (studies.GAIT_MAP_*): (radius m, second parameter, the
+#: stable 5 m/s run each trace starts from: angle deg, stiffness N/m; the panel's fixed
+#: value is the one not varied: K = 20 kN/m or Theta = 22 deg).
+RUNNING_PANELS = (
+    (0.0, "angle", 22.0, 20000.0),
+    (0.0, "stiffness", 22.0, 20000.0),
+    (0.3, "angle", 24.5, 20000.0),
+    (0.3, "stiffness", 22.0, 25000.0),
+)
+RUN_START_SPEED = 5.0
+#: The box of every running trace: speed (m/s), and the second parameter's range.
+RUN_SPEEDS = (2.5, 10.0)
+RUN_RANGES = dict(angle=(10.0, 34.0), stiffness=(10000.0, 40000.0))
+#: Speeds (m/s) at which the stable window between the two curves is stated.
+WINDOW_SPEEDS = (3.6, 4.0, 4.5, 5.0)
+#: Retraction families: per Table 1 row, the family's rate (rad/s) the trace starts from and
+#: the boundary kind met there; the (retraction rad/s, angle deg) box.
+RETRACTION_STARTS = {1.07: (1.3, "neimark_sacker"), 1.59: (3.86, "neimark_sacker")}
+RETRACTION_BOX = ((0.0, 6.0), (15.0, 89.0))
+#: The Fig. 5 plane (R 0.3 m, 1.35 m/s): stiffnesses (N/m) at which the walk is continued in
+#: the angle (deg) within FIG5_ANGLES, from FIG5_STARTS (below the crack, above it).
+FIG5_ANGLES = (20.0, 30.0)
+FIG5_STARTS = (20.0, 23.0)
+#: A walk's continuation that stops with its start's spring this close to slack (m) has
+#: reached the slack-length edge (the gap closes as a square root: ~1e-6 m at the end).
+SLACK_END = 1e-4
+
+
+def _curve(boundary) -> dict:
+    """A traced boundary as plain data, in arclength order."""
+    return dict(
+        kind=boundary.kind,
+        parameters=list(boundary.parameters),
+        points=boundary.values.tolist(),
+        borders_stable=boundary.borders_stable.tolist(),
+        mu_max=boundary.largest_modulus.tolist(),
+        stops=list(boundary.stops),
+        residual_max=float(boundary.residual_norm.max()),
+    )
+
+
+def _at_speed(curve: dict, speed: float) -> float:
+    """The second parameter of ``curve`` at ``speed`` (linear between traced points; NaN
+    outside the traced speeds)."""
+    points = np.array(curve["points"])
+    order = np.argsort(points[:, 0])
+    return float(np.interp(speed, *points[order].T, left=math.nan, right=math.nan))
+
+
+def running_panel(radius, second, angle, stiffness) -> dict:
+    """The stability boundaries of point-foot or roller running in (speed, ``second``) at
+    ``fixed`` (the other of angle / stiffness): the 5 m/s run continued down in speed to its
+    +1 boundary and up to its flip, each traced; the slowest stable run (on the curve that
+    borders stable gaits, an upper bound where the trace stops at a graze) and the stable
+    window between the curves at WINDOW_SPEEDS."""
+    params = ModelParameters(radius=radius, stiffness=stiffness, angle=angle)
+    run = solve(params, RUN_START_SPEED, gait="run")
+    box = (RUN_SPEEDS, RUN_RANGES[second])
+    curves = [
+        _curve(find_boundary(run, ("speed", second), box, direction=direction))
+        for direction in (-1, 1)
+    ]
+    slowest = None
+    for curve in curves:
+        rows = [p for p, ok in zip(curve["points"], curve["borders_stable"]) if ok]
+        low = min(rows, key=lambda p: p[0], default=None)
+        if low is not None and (slowest is None or low[0] < slowest["speed"]):
+            ends = curve["points"][0][0], curve["points"][-1][0]
+            stop = curve["stops"][int(ends[1] < ends[0])]
+            slowest = dict(speed=low[0], value=low[1], kind=curve["kind"], stop=stop)
+    windows = [
+        dict(speed=v, lower=min(a, b), upper=max(a, b), width=abs(a - b))
+        for v in WINDOW_SPEEDS
+        for a, b in [tuple(_at_speed(c, v) for c in curves)]
+        if math.isfinite(a) and math.isfinite(b)
+    ]
+    return dict(
+        radius=radius,
+        second=second,
+        fixed=stiffness if second == "angle" else angle,
+        start=dict(speed=RUN_START_SPEED, angle=params.angle, stiffness=params.stiffness),
+        curves=curves,
+        slowest_stable=slowest,
+        windows=windows,
+    )
+
+
+def _retraction_row(row) -> tuple[ModelParameters, float, float]:
+    """(the fixed-leg gait's parameters, its touchdown time s, its initial guess) of a
+    Table 1 row."""
+    params = ModelParameters(
+        **{**paper.PREFERRED_PARAMETERS, "stiffness": row.stiffness, "angle": row.angle}
+    )
+    fixed = solve(params, row.speed)
+    return params, fixed.half.touchdown_time, (fixed.initial_L, fixed.initial_theta_dot)
+
+
+def retraction_onset(row) -> dict:
+    """Where a Table 1 row's retraction family (Theta = Theta_td + omega t_td: the fixed-leg
+    orbit kept) becomes stable: the boundary of RETRACTION_STARTS's kind traced in (omega,
+    Theta) from a family member, and the point where it crosses the family's line."""
+    omega, kind = RETRACTION_STARTS[row.speed]
+    params, t_td, guess = _retraction_row(row)
+    angle = row.angle + math.degrees(omega * t_td)
+    member = solve(
+        replace(params, angle=angle, retraction=omega),
+        row.speed,
+        guess=guess,
+    )
+    curve = find_boundary(member, ("retraction", "angle"), RETRACTION_BOX, kinds=(kind,))
+    # the family's line: Theta - degrees(t_td) omega = Theta_td
+    onset = on_line(curve, (-math.degrees(t_td), 1.0), row.angle)
+    return dict(
+        speed=row.speed,
+        touchdown_angle=row.angle,
+        touchdown_time=t_td,
+        curve=_curve(curve),
+        onset=dict(
+            retraction=float(onset.values[0]),
+            angle=float(onset.values[1]),
+            residual=onset.residual_norm,
+            multipliers=[[float(m.real), float(m.imag)] for m in onset.multipliers],
+        ),
+    )
+
+
+def _end(branch) -> dict:
+    """A walk's continuation end in the angle: where, why, and the start's margins (m) from
+    the slack length (L0 - L) and from the swing roller's ground contact at the upright
+    (L - L0 cos Theta)."""
+    angle, L = float(branch.values[-1]), float(branch.unknowns[-1, 0])
+    slack = branch.params.height - branch.params.radius
+    return dict(
+        angle=angle,
+        stop=branch.stop,
+        slack_margin=slack - L,
+        ground_margin=L - slack * math.cos(math.radians(angle)),
+    )
+
+
+def _walk_end(params, angle: float, direction: int) -> dict | None:
+    """The end of the Fig. 5 walk at ``params`` solved at ``angle`` and continued in the angle
+    towards ``direction`` within FIG5_ANGLES (None where no walk solves there)."""
+    start = solve(replace(params, angle=angle), paper.PREFERRED_SPEED)
+    if not start.converged:
+        return None
+    branch = continue_branch(start, "angle", FIG5_ANGLES, direction=direction, max_points=5000)
+    return _end(branch)
+
+
+def fig5_column(stiffness: float) -> dict:
+    """The Fig. 5 plane's walks at ``stiffness`` continued in the angle: up from
+    FIG5_STARTS[0] to the existence boundary ("top") or to the crack's lower edge
+    ("crack_bottom": the start's spring reaches its slack length, L0 - L < SLACK_END), and in
+    that case (or where no walk solves at FIG5_STARTS[0]) from FIG5_STARTS[1] down to the
+    crack's upper edge ("crack_top") and up to the top."""
+    params = replace(ModelParameters(**paper.PREFERRED_PARAMETERS), stiffness=stiffness)
+    first = _walk_end(params, FIG5_STARTS[0], 1)
+    column = dict(stiffness=stiffness)
+    if first is not None and not (
+        first["stop"] == "invalid_start" and first["slack_margin"] < SLACK_END
+    ):
+        return {**column, "top": first}
+    column.update(crack_bottom=first, crack_top=_walk_end(params, FIG5_STARTS[1], -1))
+    return {**column, "top": _walk_end(params, FIG5_STARTS[1], 1)}
+
+
+def _inside(column: dict, angle: float) -> bool:
+    """Whether the continued walks of a fig5_column cover ``angle`` (deg): below its top end
+    and outside the crack (the starts at FIG5_STARTS and every angle between them and the
+    ends are gaits of the continued families)."""
+    top = column.get("top")
+    if top is None or angle > top["angle"]:
+        return False
+    bottom, crack_top = column.get("crack_bottom"), column.get("crack_top")
+    if "crack_top" not in column:
+        return True
+    below = bottom is not None and angle <= bottom["angle"]
+    return below or (crack_top is not None and angle >= crack_top["angle"])
+
+
+def fig5_cells(columns: list[dict], table) -> dict:
+    """The Fig. 5 grid (``table``: its sweep rows) against the continued walks of
+    ``columns`` (one fig5_column per grid stiffness): per failure name, how many cells lie
+    where the families have no gait and how many where they do (a shooter miss); and the
+    converged cells outside the families (another family's gaits)."""
+    by_k = {round(c["stiffness"], 6): c for c in columns}
+    counts: dict = {}
+    for k, angle, converged, failure in zip(
+        table["stiffness"], table["angle"], table["converged"], table["failure"]
+    ):
+        inside = _inside(by_k[round(float(k), 6)], float(angle))
+        name = "converged" if converged else str(failure)
+        entry = counts.setdefault(name, dict(inside=0, outside=0))
+        entry["inside" if inside else "outside"] += 1
+    return counts
+
+
+def load(path: Path) -> dict:
+    """figures/boundaries.json as written by ``make boundaries``."""
+    return json.loads(Path(path).read_text())
