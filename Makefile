@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 # derivation output must not depend on Python's hash seed
 DERIVE := PYTHONHASHSEED=0 $(PY) -m derive
 
-.PHONY: run test test-fast derive check lint bench atlas-bench figures clean-cache
+.PHONY: run test test-fast derive check lint bench atlas-bench boundaries figures clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -47,6 +47,10 @@ bench: $(STAMP)
 ## time a 10^6-gait atlas on all cores and draw one plane (minutes; docs/atlas.md)
 atlas-bench: $(STAMP)
 	$(PY) -m benchmarks.atlas_million
+
+## trace the boundaries docs/results.md states into figures/boundaries.json (a minute; then make figures)
+boundaries: $(STAMP)
+	$(PY) -m benchmarks.boundary_findings
 
 figures: $(STAMP)
 	$(PY) -m rollerwalk.figures --out figures

@@ -84,18 +84,20 @@ def running_panel(radius, second, angle, stiffness) -> dict:
     params = ModelParameters(radius=radius, stiffness=stiffness, angle=angle)
     run = solve(params, RUN_START_SPEED, gait="run")
     box = (RUN_SPEEDS, RUN_RANGES[second])
-    curves = [
-        _curve(find_boundary(run, ("speed", second), box, direction=direction))
-        for direction in (-1, 1)
-    ]
+    traced = [find_boundary(run, ("speed", second), box, direction=d) for d in (-1, 1)]
+    curves = [_curve(b) for b in traced]
     slowest = None
-    for curve in curves:
-        rows = [p for p, ok in zip(curve["points"], curve["borders_stable"]) if ok]
-        low = min(rows, key=lambda p: p[0], default=None)
-        if low is not None and (slowest is None or low[0] < slowest["speed"]):
+    for boundary, curve in zip(traced, curves):
+        row = boundary.slowest_stable()
+        if row is not None and (slowest is None or curve["points"][row][0] < slowest["speed"]):
             ends = curve["points"][0][0], curve["points"][-1][0]
-            stop = curve["stops"][int(ends[1] < ends[0])]
-            slowest = dict(speed=low[0], value=low[1], kind=curve["kind"], stop=stop)
+            slowest = dict(
+                speed=curve["points"][row][0],
+                value=curve["points"][row][1],
+                unknowns=boundary.unknowns[row].tolist(),
+                kind=curve["kind"],
+                stop=curve["stops"][int(ends[1] < ends[0])],
+            )
     windows = [
         dict(speed=v, lower=min(a, b), upper=max(a, b), width=abs(a - b))
         for v in WINDOW_SPEEDS
@@ -153,13 +155,17 @@ def retraction_onset(row) -> dict:
 
 
 def _end(branch) -> dict:
-    """A walk's continuation end in the angle: where, why, and the start's margins (m) from
+    """A walk's continuation end in the angle: where, its unknowns, tangent's angle
+    component and multipliers, why it ended, and the start's margins (m) from
     the slack length (L0 - L) and from the swing roller's ground contact at the upright
     (L - L0 cos Theta)."""
     angle, L = float(branch.values[-1]), float(branch.unknowns[-1, 0])
     slack = branch.params.height - branch.params.radius
     return dict(
         angle=angle,
+        unknowns=branch.unknowns[-1].tolist(),
+        tangent=float(branch.tangent_parameter[-1]),
+        multipliers=[[float(m.real), float(m.imag)] for m in branch.multipliers[-1]],
         stop=branch.stop,
         slack_margin=slack - L,
         ground_margin=L - slack * math.cos(math.radians(angle)),
