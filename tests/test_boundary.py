@@ -12,7 +12,8 @@ from itertools import combinations
 import numpy as np
 import pytest
 
-from rollerwalk import ModelParameters, ParameterError, solve
+from rollerwalk import ModelParameters, ParameterError, simulate, solve
+from rollerwalk.generated import layout as lay
 from rollerwalk.model import paper
 from rollerwalk.solve import boundary as bd
 from rollerwalk.solve.arclength import continue_branch
@@ -312,3 +313,55 @@ def test_done_when_command_prints_both_boundaries_and_the_slowest_stable_run(tmp
     assert sorted(set(table.curve)) == [0, 1] and len(table) == sum(
         len(b["points"]) for b in out["boundaries"]
     )
+
+
+#: The low-K crack of the Fig. 5 plane at K = 15 kN/m (docs/results.md): the walk continued
+#: up in the angle from 21 deg ends where its start's spring reaches the slack length, the
+#: one continued down from 23 deg where the swing roller reaches the ground at the upright.
+CRACK = {"slack_length": (21.0, 1), "swing_ground": (23.0, -1)}
+
+
+def _edge_margin(kind, L, angle):
+    slack = 1.0 - 0.3
+    return slack - L if kind == "slack_length" else L - slack * np.cos(np.radians(angle))
+
+
+@pytest.mark.parametrize("kind", sorted(CRACK))
+def test_start_edges_of_the_walk_are_traced_inside_them(kind):
+    angle, direction = CRACK[kind]
+    walk = solve(replace(ModelParameters(**paper.PREFERRED_PARAMETERS), stiffness=15000), 1.35)
+    walk = solve(replace(walk.params, angle=angle), 1.35)
+    box = ((20.0, 30.0), (14000.0, 16000.0))
+    b = bd.find_boundary(walk, ("angle", "stiffness"), box, kinds=(kind,), direction=direction)
+    assert b.kind == kind and b.stops == ("bound", "bound") and len(b.values) >= 3
+    for i in range(len(b.values)):
+        params, speed = b.params_at(i)
+        L, theta_dot = b.unknowns[i]
+        # the margin from the edge, recomputed from the point: EDGE_MARGIN to the tolerance
+        assert abs(_edge_margin(kind, L, params.angle) - bd.EDGE_MARGIN) < 1e-9
+        half = simulate(params, L, theta_dot, dt_out=0.0)  # a gait: one half cycle returns
+        final = half.final_state
+        assert abs(final[lay.SS_L] - L) < 1e-8 and abs(final[lay.SS_THETA_DOT] - theta_dot) < 1e-8
+    # the start (K = 15 kN/m) is where the branch in the angle ends, by an invalid start, to
+    # the edge's margin over the rate the margin closes at along the branch (measured: ~0.5
+    # m/deg for the slack length, ~0.07 m/deg for the ground: 2e-6 and 1.5e-5 deg)
+    end = b.branch.values[-1]
+    assert b.branch.stop == "invalid_start" and b.values[b.start, 1] == 15000.0
+    assert abs(b.values[b.start, 0] - end) < 5e-5
+    # plain solves a little inside find the walk, a little beyond none
+    middle = len(b.values) // 2
+    params, speed = b.params_at(middle)
+    inside = solve(replace(params, angle=params.angle - direction * 1e-3), speed)
+    assert inside.converged
+    beyond = replace(params, angle=params.angle + direction * 1e-3)
+    for guess in (None, tuple(b.unknowns[middle])):
+        assert not solve(beyond, speed, guess=guess, dt_out=0.0).converged
+
+
+def test_command_traces_an_edge(capsys):
+    from rollerwalk.cli.boundary import main
+
+    argv = "--stiffness 15000 --angle 21 --vary angle,stiffness --kind slack_length --up --json"
+    assert main([*argv.split(), "--range", "20", "30", "14500", "15500"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [b["kind"] for b in out["boundaries"]] == ["slack_length"]

@@ -39,6 +39,8 @@ def _figures(folder):
         str(out),
         "--results",
         str(results),
+        "--boundaries",
+        str(COMMITTED / "boundaries.json"),
     ]
     return dict(args=args, capture_output=True, timeout=900)
 
@@ -57,6 +59,7 @@ def test_figures_pipeline(together):
     text = results.read_text()
     assert "Table 1" in text and "limit cycles at" in text
     assert "Swing-leg retraction" in text and "heel-strike hypothesis" in text
+    assert "slowest stable run, traced" in text and "The low-K crack" in text
     family = pd.read_csv(out / "fig_retraction_family.csv")
     # every member of a family keeps its Table 1 orbit (massless limbs), to the shooter's tolerance
     assert family["orbit_difference"].max() < 1e-9

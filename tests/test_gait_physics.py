@@ -181,12 +181,13 @@ def _continue_until_lost(stiffness, angles):
     return found
 
 
-def test_the_walk_ends_at_slack_length_and_at_a_fold():
+def test_the_walk_ends_at_slack_length_and_where_the_swing_roller_lands_at_the_upright():
     """The thin band without gaits across the low-K corner of the benchmark map (docs/physics.md,
     "Where the walk ends") is the model's: at K = 15 kN/m the walk continued up in Theta ends as
     L1(0) reaches the slack length L0 = H - R (the stance spring unloaded at the upright, the
-    admissible starts' bound); continued down from the far side it ends at a fold, where a
-    second Floquet multiplier reaches 1; between them the full default search finds no walk."""
+    admissible starts' bound); continued down from the far side it ends where the swing
+    roller reaches the ground at the upright, L1(0) = L0 cos(Theta) (the other bound), not at a
+    fold: no multiplier reaches 1; between them the full default search finds no walk."""
     from rollerwalk import ModelParameters, solve
 
     slack = 1.0 - 0.3
@@ -201,8 +202,15 @@ def test_the_walk_ends_at_slack_length_and_at_a_fold():
     assert angles[-1] < -offset / slope < angles[-1] + 0.01
     above = _continue_until_lost(15000.0, np.arange(22.86, 22.2, -0.01))
     assert 22.55 < above[-1].params.angle < 22.75
-    # a second multiplier closes on 1 (a fold): within 0.02, several times closer than at 22.86
+    # the swing roller's clearance at the upright closes, linearly: extrapolated, it lands
+    # just past the last gait; the multiplier nearest 1 stays ~0.01 away (1.009 at the end,
+    # tests/test_boundary_findings.py)
+    angles = np.array([g.params.angle for g in above])
+    clearance = np.array([g.initial_L - slack * np.cos(np.radians(g.params.angle)) for g in above])
+    assert clearance[-1] < 1e-3 and np.all(np.diff(clearance) < 0)
+    slope, offset = np.polyfit(angles[-4:], clearance[-4:], 1)
+    assert angles[-1] - 0.01 < -offset / slope < angles[-1]
     distance = [np.min(np.abs(np.abs(g.multipliers[1:]) - 1.0)) for g in above]
-    assert distance[-1] < 0.02 and distance[0] > 4 * distance[-1]
+    assert distance[-1] > 5e-3
     middle = solve(ModelParameters(radius=0.3, stiffness=15000.0, angle=22.35), 1.35)
     assert not middle.converged

@@ -31,7 +31,7 @@ from .shoot import add_gait_options, gait_params
 
 #: Boundary kinds (solve/boundary.py's KINDS; named here so a refused command loads no numpy):
 #: the fold (the family's end in the first parameter), then the stability boundaries.
-KINDS = ("fold", "flip", "plus_one", "neimark_sacker")
+KINDS = ("fold", "flip", "plus_one", "neimark_sacker", "slack_length", "swing_ground")
 #: The start of ``--gait run`` when neither --speed nor --angle is given (shoot's example).
 RUN_START = dict(speed=5.0, angle=22.0)
 
@@ -55,7 +55,8 @@ def build_parser(prog: str = "rollerwalk boundary") -> argparse.ArgumentParser:
         "--kind",
         choices=KINDS,
         action="append",
-        help="the boundary sought, repeatable (default: the stability boundaries, no fold)",
+        help="the boundary sought, repeatable (default: the stability boundaries; fold, and "
+        "the walk's start edges slack_length and swing_ground, only when asked)",
     )
     way = parser.add_mutually_exclusive_group()
     way.add_argument("--up", action="store_true", help="continue the first parameter up only")
@@ -167,7 +168,7 @@ def _trace(start, names, bounds, args) -> tuple[list, list[str]]:
                 start,
                 names,
                 bounds,
-                kinds=tuple(args.kind or KINDS[1:]),
+                kinds=tuple(args.kind or KINDS[1:4]),
                 direction=direction,
                 ds=min(0.01, args.ds_max),
                 ds_max=args.ds_max,

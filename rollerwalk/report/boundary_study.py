@@ -199,6 +199,28 @@ def fig5_column(stiffness: float) -> dict:
     return {**column, "top": _walk_end(params, FIG5_STARTS[1], 1)}
 
 
+#: The crack's edges traced in (angle, stiffness) from K = CRACK_STIFFNESS (N/m): each kind
+#: with the angle (deg) its walk is solved at and the direction the angle is continued in.
+CRACK_STIFFNESS = 15000.0
+CRACK_EDGES = (("slack_length", 21.0, 1), ("swing_ground", 23.0, -1))
+CRACK_BOX = (FIG5_ANGLES, (10000.0, 25000.0))
+
+
+def crack_edges() -> list[dict]:
+    """The low-K crack's two edges as traced curves (solve/boundary.py's EDGES: the start's
+    spring at its slack length, the swing roller on the ground at the upright), each EDGE_MARGIN
+    inside its edge, from the Fig. 5 walk at CRACK_STIFFNESS."""
+    params = replace(ModelParameters(**paper.PREFERRED_PARAMETERS), stiffness=CRACK_STIFFNESS)
+    curves = []
+    for kind, angle, direction in CRACK_EDGES:
+        walk = solve(replace(params, angle=angle), paper.PREFERRED_SPEED)
+        boundary = find_boundary(
+            walk, ("angle", "stiffness"), CRACK_BOX, kinds=(kind,), direction=direction
+        )
+        curves.append(_curve(boundary))
+    return curves
+
+
 def _inside(column: dict, angle: float) -> bool:
     """Whether the continued walks of a fig5_column cover ``angle`` (deg): below its top end
     and outside the crack (the starts at FIG5_STARTS and every angle between them and the

@@ -13,19 +13,24 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from . import actuated, render, studies
+from . import actuated, boundary_study, render, studies
 from .results_doc import results_markdown, table1_markdown
 
 
-def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
-    """Every study, its figure and data in ``out``; the summary at ``results``."""
+def make_figures(
+    out: Path, results: Path, workers: int | None = None, boundaries: Path | None = None
+) -> None:
+    """Every study, its figure and data in ``out``; the summary at ``results``; the traced
+    boundaries of ``boundaries`` (figures/boundaries.json, ``make boundaries``) drawn over the
+    grids and stated in the summary."""
     out.mkdir(parents=True, exist_ok=True)
+    traced = None if boundaries is None else boundary_study.load(boundaries)
     energy = studies.energy_study(out)
     render.energy_figure(energy, out)
     radius = studies.radius_study(out)
     render.radius_figure(radius, out)
     plane = studies.map_study(out, workers)
-    render.map_figures(plane, out)
+    render.map_figures(plane, out, traced)
     for name, label, key, values in (
         ("fig6_stiffness", "K (N/m)", "stiffness", studies.FIG6_STIFFNESS),
         ("fig6_angle", "Theta (deg)", "angle", studies.FIG6_ANGLES),
@@ -37,9 +42,9 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
     family = studies.retraction_family_study(out)
     render.retraction_family_figure(family, out)
     maps = studies.retraction_map_study(out, workers)
-    render.retraction_map_figure(maps, out)
+    render.retraction_map_figure(maps, out, traced)
     running = studies.gait_map_study(out, workers)
-    render.gait_map_figure(running, out)
+    render.gait_map_figure(running, out, traced)
     render.running_stance_figure(running["stance"], out)
     grid = studies.shooter_grid()
     fits = studies.human_fit_study()
@@ -63,5 +68,6 @@ def make_figures(out: Path, results: Path, workers: int | None = None) -> None:
             retraction,
             running,
             actuation,
+            traced,
         )
     )

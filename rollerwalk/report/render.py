@@ -23,6 +23,30 @@ def _save(fig, out: Path, name: str) -> None:
     plt.close(fig)
 
 
+#: Colours of the traced curves drawn over the grids, by boundary kind.
+CURVE_COLOURS = dict(plus_one="tab:green", flip="tab:red", neimark_sacker="tab:cyan")
+CURVE_LABELS = dict(plus_one="traced: multiplier +1", flip="traced: flip (-1)")
+CURVE_LABELS["neimark_sacker"] = "traced: Neimark-Sacker"
+CURVE_COLOURS.update(slack_length="tab:olive", swing_ground="tab:pink")
+CURVE_LABELS["slack_length"] = "traced: start spring slack (L = L0)"
+CURVE_LABELS["swing_ground"] = "traced: swing roller on the ground at the upright"
+
+
+def _kept_limits(ax, draw) -> None:
+    """Call ``draw()`` on ``ax`` without changing its axis limits (the grid's)."""
+    limits = ax.get_xlim(), ax.get_ylim()
+    draw()
+    ax.set_xlim(*limits[0])
+    ax.set_ylim(*limits[1])
+
+
+def _plot_curve(ax, curve: dict, scale=(1.0, 1.0), **style) -> None:
+    """A traced boundary (boundary_study's plain data) as a line, coloured by its kind."""
+    points = np.array(curve["points"]) / np.array(scale)
+    kind = curve["kind"]
+    ax.plot(*points.T, color=CURVE_COLOURS[kind], lw=1.6, label=CURVE_LABELS[kind], **style)
+
+
 def _plot_stance(axes, gait, label, fy_over_time=False):
     """Plot one limb's Fx and Fy (BW) over % stance (Fy over time from touchdown if asked)."""
     s = gait.stance()
@@ -93,8 +117,30 @@ def stability_mesh(fig, ax, K, angle, largest) -> None:
         ax.contour(K, angle, largest, levels=[1.0], colors="k", linewidths=1.2)
 
 
-def map_figures(study: dict, out: Path) -> None:
-    """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane."""
+def _fig5_edges(ax, boundaries: dict | None) -> None:
+    """Over a (K kN/m, Theta) panel of the Fig. 5 plane: where the continued walks end at the
+    top (not where they land on the plane's edge), and the crack's two edges, traced."""
+    if boundaries is None:
+        return
+    fig5 = boundaries["fig5"]
+
+    def draw():
+        ends = [
+            (c["stiffness"] / 1000, c["top"]["angle"])
+            for c in fig5["columns"]
+            if c.get("top") and c["top"]["stop"] != "bound"
+        ]
+        label = "continued walks end (graze / stall)"
+        ax.plot(*np.array(ends).T, "-", color="tab:purple", lw=1.4, label=label)
+        for curve in fig5["crack"]:
+            _plot_curve(ax, dict(curve, points=np.array(curve["points"])[:, ::-1]), (1000, 1))
+
+    _kept_limits(ax, draw)
+
+
+def map_figures(study: dict, out: Path, boundaries: dict | None = None) -> None:
+    """Fig. 5 (existence, step, cadence, energy) and the stability map of the same plane, with
+    the continued walks' ends (``boundaries``: figures/boundaries.json) drawn over them."""
     grid, table = study["grid"], study["table"]
     K = np.array(grid.values("stiffness")) / 1000
     angle = np.array(grid.values("angle"))
@@ -113,6 +159,9 @@ def map_figures(study: dict, out: Path) -> None:
         mesh = ax.pcolormesh(K, angle, data, cmap=cmap, shading="nearest")
         fig.colorbar(mesh, ax=ax, label=label)
         ax.set(xlabel="limb stiffness K (kN/m)", ylabel="impact angle Theta (deg)", title=label)
+        _fig5_edges(ax, boundaries)
+    if boundaries is not None:
+        axes[0, 0].legend(fontsize=7, loc="upper right")
     fig.suptitle(
         f"Fig. 5: {R_TEXT}, v = {SPEED} m/s, {len(K)} x {len(angle)} grid; limit cycles "
         f"at {100 * study['coverage']:.1f} % of points"
@@ -122,6 +171,7 @@ def map_figures(study: dict, out: Path) -> None:
     largest = _field(table, grid, "max_nontrivial_multiplier")
     fig, ax = plt.subplots(figsize=(7.5, 5.5), constrained_layout=True)
     stability_mesh(fig, ax, K, angle, largest)
+    _fig5_edges(ax, boundaries)
     for row in TABLE1:
         if row.speed == SPEED:
             ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label=f"Table 1 ({SPEED} m/s)")
@@ -192,8 +242,28 @@ def retraction_family_figure(study: dict, out: Path) -> None:
     _save(fig, out, "fig_retraction_family")
 
 
-def retraction_map_figure(study: dict, out: Path) -> None:
-    """(Theta, omega) maps at each Table 1 row's R, K and speed: existence and stability."""
+def _retraction_onset(ax, onsets: list[dict], speed: float) -> None:
+    """The traced stability boundary of the row at ``speed`` over its (omega, Theta) map,
+    the family's line Theta = Theta_td + omega t_td and the onset where they cross."""
+    for onset in onsets:
+        if onset["speed"] != speed:
+            continue
+
+        def draw(onset=onset):
+            _plot_curve(ax, onset["curve"])
+            omega = np.array(ax.get_xlim())
+            line = onset["touchdown_angle"] + np.degrees(omega * onset["touchdown_time"])
+            ax.plot(omega, line, "k--", lw=1, label="family: the fixed leg's orbit")
+            point = onset["onset"]
+            ax.plot(point["retraction"], point["angle"], "k*", ms=11, label="stable from")
+
+        _kept_limits(ax, draw)
+        ax.legend(fontsize=7, loc="lower right")
+
+
+def retraction_map_figure(study: dict, out: Path, boundaries: dict | None = None) -> None:
+    """(Theta, omega) maps at each Table 1 row's R, K and speed: existence and stability, with
+    the traced onsets of figures/boundaries.json (``boundaries``) where there is one."""
     maps = study["maps"]
     fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.6), constrained_layout=True)
     for ax, entry in zip(np.atleast_1d(axes), maps):
@@ -214,14 +284,44 @@ def retraction_map_figure(study: dict, out: Path) -> None:
             title=f"{row.speed} m/s, K {row.stiffness / 1000:g} kN/m: {entry['stable']} stable "
             f"of {entry['limit_cycles']} gaits",
         )
+        if boundaries is not None:
+            _retraction_onset(ax, boundaries["retraction"], row.speed)
     fig.colorbar(mesh, ax=axes, label="log10 largest |non-trivial multiplier| (blue: stable)")
     fig.suptitle(f"Where limit cycles exist (coloured) and are stable (blue), {R_TEXT}")
     _save(fig, out, "fig_retraction_map")
 
 
-def gait_map_figure(study: dict, out: Path) -> None:
+def _running_curves(ax, boundaries: dict | None, radius: float, second: str) -> None:
+    """The traced running stability boundaries of the panel (``radius``, ``second``) and the
+    slowest stable run on them (a star)."""
+    if boundaries is None:
+        return
+    scale = (1.0, 1000.0 if second == "stiffness" else 1.0)
+    for panel in boundaries["running"]:
+        if panel["radius"] != radius or panel["second"] != second:
+            continue
+
+        def draw(panel=panel):
+            for curve in panel["curves"]:
+                _plot_curve(ax, curve, scale)
+            slowest = panel["slowest_stable"]
+            ax.plot(
+                slowest["speed"],
+                slowest["value"] / scale[1],
+                "*",
+                color="tab:green",
+                mec="k",
+                ms=12,
+                label=f"slowest stable run, traced: {slowest['speed']:.2f} m/s",
+            )
+
+        _kept_limits(ax, draw)
+
+
+def gait_map_figure(study: dict, out: Path, boundaries: dict | None = None) -> None:
     """Walk / run / both over speed x impact angle and speed x stiffness, per radius; stable
-    gaits marked (o: stable walk, x: stable run)."""
+    gaits marked (o: stable walk, x: stable run); the traced running stability boundaries of
+    figures/boundaries.json (``boundaries``) over them."""
     from matplotlib.colors import ListedColormap
 
     panels = study["panels"]
@@ -241,6 +341,7 @@ def gait_map_figure(study: dict, out: Path) -> None:
             rows, cols = np.nonzero(stable[kind])
             ax.plot(speeds[cols], other[rows], "k" + marker, ms=3.5, label=f"stable {kind}")
         ax.axvline(study["human_transition_speed"], color="k", ls="--", lw=1)
+        _running_curves(ax, boundaries, panel["radius"], panel["panel"])
         ax.set(
             xlabel="mean speed v (m/s)",
             ylabel="impact angle Theta (deg)"
@@ -258,12 +359,19 @@ def gait_map_figure(study: dict, out: Path) -> None:
     handles = [
         plt.Rectangle((0, 0), 1, 1, color=c) for c in ("tab:blue", "tab:orange", "tab:purple")
     ]
+    lines = axes[0, 0].get_lines()
+    traced = [line for line in lines if line.get_label().startswith(("traced", "slowest"))]
     axes[0, 0].legend(
-        handles + axes[0, 0].get_lines()[:2],
-        ["walk only", "run only", "both", "stable walk", "stable run"],
-        fontsize=8,
-        loc="upper right",
+        handles + lines[:2] + traced,
+        ["walk only", "run only", "both", "stable walk", "stable run"]
+        + [line.get_label() for line in traced],
+        fontsize=7,
+        loc="upper left",
     )
+    for ax in axes.flat[1:]:
+        stars = [line for line in ax.get_lines() if line.get_label().startswith("slowest")]
+        if stars:
+            ax.legend(stars, [line.get_label() for line in stars], fontsize=7, loc="upper left")
     fig.suptitle(
         "Walking and running limit cycles of the roller-foot spring-mass model "
         "(dashed: human walk-run transition, Froude 0.5)"

@@ -69,6 +69,37 @@ def _families(families) -> list[dict]:
     return rows
 
 
+def _traced(boundaries) -> dict | None:
+    """figures/boundaries.json arranged for the template: the running panels by
+    "<radius>-<second>", the retraction onsets by speed, the Fig. 5 crack (the columns where
+    both its edges lie in the plane) and its top's stops."""
+    if boundaries is None:
+        return None
+    running = {f"{p['radius']:g}-{p['second']}": p for p in boundaries["running"]}
+    columns = boundaries["fig5"]["columns"]
+    crack = [
+        dict(stiffness=c["stiffness"], bottom=c["crack_bottom"], top=c["crack_top"])
+        for c in columns
+        if c.get("crack_bottom") and c.get("crack_top")
+    ]
+    tops = [c["top"] for c in columns if c.get("top")]
+    stops = {}
+    for top in tops:
+        stops[top["stop"]] = stops.get(top["stop"], 0) + 1
+    inside = [t["angle"] for t in tops if t["stop"] != "bound"]
+    no_crack = [c["stiffness"] for c in columns if not c.get("crack_top")]
+    return dict(
+        running=running,
+        onsets={o["speed"]: o for o in boundaries["retraction"]},
+        crack=crack,
+        crack_leaves=min(no_crack) if no_crack else None,
+        top_stops=stops,
+        top_range=(min(inside), max(inside)) if inside else None,
+        columns=len(columns),
+        cells=boundaries["fig5"]["cells"],
+    )
+
+
 def _refits(retraction_fits, fits) -> list[tuple]:
     """(trial, model, fit or None, largest non-trivial multiplier) for each trial's fixed-leg
     fit and its refit with retraction free."""
@@ -95,6 +126,7 @@ def results_markdown(
     retraction=None,
     running=None,
     actuation=None,
+    boundaries=None,
 ) -> str:
     """docs/results.md; ``figures`` is the figure directory relative to it (for the images)."""
 
@@ -126,6 +158,7 @@ def results_markdown(
             within=within,
             retraction=retraction,
             running=running,
+            traced=_traced(boundaries),
             actuation=None
             if actuation is None
             else "\n".join(actuated.markdown_lines(actuation, image)),

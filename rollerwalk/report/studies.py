@@ -21,7 +21,6 @@ from ..data.shipped import TRIALS, ShippedTrial
 from ..data.subject import sized
 from ..model import paper
 from ..model.parameters import ModelParameters
-from ..solve.boundary import find_boundary
 from ..solve.periodic import continuation, solve
 from ..solve.sweep import Grid, run
 
@@ -384,41 +383,6 @@ def gait_map_study(out: Path, workers=None) -> dict:
         panels=panels,
         human_transition_speed=froude_speed,
         stance=running_stance_study(out),
-        boundary=running_boundary_study(),
-    )
-
-
-#: The (speed m/s, angle deg) box of the traced running boundaries, and the speeds (m/s) at
-#: which the stable angle window between them is stated.
-RUN_BOUNDARY_BOX = ((3.0, 6.0), (15.0, 25.0))
-RUN_WINDOW_SPEEDS = (4.0, 5.0)
-
-
-def running_boundary_study() -> dict:
-    """RUN_EXAMPLE's run continued in speed down to its +1 boundary and up to its flip, both
-    traced in (speed, angle): the slowest stable run on the +1 curve (an upper bound where the
-    trace stops at a graze) and the stable angle window between the curves (deg) at
-    RUN_WINDOW_SPEEDS, read off each curve by linear interpolation between traced points."""
-    example = {k: v for k, v in RUN_EXAMPLE.items() if k != "speed"}
-    run = solve(ModelParameters(**example), RUN_EXAMPLE["speed"], gait="run")
-    curves = {
-        direction: find_boundary(run, ("speed", "angle"), RUN_BOUNDARY_BOX, direction=direction)
-        for direction in (-1, 1)
-    }
-    lower, upper = curves[-1], curves[1]
-    slowest = lower.slowest_stable()
-
-    def angle_at(curve, speed):
-        order = np.argsort(curve.values[:, 0])
-        return float(np.interp(speed, *curve.values[order].T, left=np.nan, right=np.nan))
-
-    return dict(
-        kinds=(lower.kind, upper.kind),
-        slowest_stable_speed=float(lower.values[slowest, 0]),
-        slowest_stable_angle=float(lower.values[slowest, 1]),
-        lower_stop=lower.stops[int(lower.values[-1, 0] < lower.values[0, 0])],
-        windows=[(v, angle_at(lower, v) - angle_at(upper, v)) for v in RUN_WINDOW_SPEEDS],
-        points=len(lower.values) + len(upper.values),
     )
 
 

@@ -58,10 +58,15 @@ from .arclength import (
 )
 from .gait import Gait
 
-#: Boundary kinds: the fold (where the family ends in the first parameter), then the
-#: stability boundaries, each with its test function of the monodromy.
-KINDS = ("fold", "flip", "plus_one", "neimark_sacker")
-STABILITY = KINDS[1:]
+#: Boundary kinds: the fold (where the family ends in the first parameter), the stability
+#: boundaries, each with its test function of the monodromy, and the edges of the shooter's
+#: admissible starts (EDGES), where a walk family ends without a fold.
+KINDS = ("fold", "flip", "plus_one", "neimark_sacker", "slack_length", "swing_ground")
+STABILITY = KINDS[1:4]
+EDGES = KINDS[4:]
+#: An edge is traced at this margin (m) inside it: its exact line is not an admissible start
+#: (the spring slack at the upright, or the swing roller on the ground there).
+EDGE_MARGIN = 1e-6
 #: A multiplier counts as inside the unit circle below 1 - UNIT_TOL in modulus.
 UNIT_TOL = 1e-6
 
@@ -97,12 +102,22 @@ def boundary_test(kind: str, trace: float, minors: float, det: float, conservati
     return -(1 - minors + det * trace - det**2)
 
 
+def edge_margin(kind: str, params, L: float) -> float:
+    """The start's margin (m) from an edge of EDGES, less EDGE_MARGIN: ``slack_length``
+    L0 - L (the stance spring compressed at the upright, L0 = H - R), ``swing_ground``
+    L - L0 cos(Theta) (the swing roller above the ground there); zero on the traced curve."""
+    slack = params.height - params.radius
+    if kind == "slack_length":
+        return slack - L - EDGE_MARGIN
+    return L - slack * math.cos(math.radians(params.angle)) - EDGE_MARGIN
+
+
 def on_circle(kind: str, mu: np.ndarray) -> np.ndarray:
     """Which of ``mu`` the boundary of ``kind`` puts on the unit circle: the one nearest -1
     (flip) or +1 (plus_one), the pair with mu_i mu_j nearest 1 (neimark_sacker), none (a
     fold)."""
     mask = np.zeros(mu.size, dtype=bool)
-    if kind == "fold":
+    if kind == "fold" or kind in EDGES:
         return mask
     if kind == "neimark_sacker":
         i, j = min(combinations(range(mu.size), 2), key=lambda p: abs(mu[p[0]] * mu[p[1]] - 1))
@@ -145,6 +160,14 @@ class _Plane:
             b.rtol,
         )
 
+    def params_at(self, y) -> object:
+        """The ModelParameters at y (both parameters set; the speed is not one of them)."""
+        b = self.branch
+        params, speed = b.params, b.speed
+        for name, value in zip(self.parameters, y[-2:] * np.array(self.scales)):
+            params, speed = _at(params, speed, name, value, {})
+        return params
+
     def _one(self, y, parameter: int = 0):
         """The one-parameter point (its y without the other parameter), or a failure."""
         try:
@@ -160,24 +183,31 @@ class _Plane:
         point = self._one(y)
         if not isinstance(point, _Point):
             return point
-        return self.value(point)
+        return self.value(point, y)
 
-    def value(self, point: _Point) -> float:
-        """g of a one-parameter point: of its monodromy, or a fold's det(Q^T dr/du) (Q the
-        basis: zero where dr/du loses rank within the range of dr/d(u, p1), i.e. where the
-        branch in p1 at fixed p2 turns)."""
+    def value(self, point: _Point | None, y) -> float:
+        """g at the extended point y, from its one-parameter ``point``: of its monodromy, a
+        fold's det(Q^T dr/du) (Q the basis: zero where dr/du loses rank within the range of
+        dr/d(u, p1), i.e. where the branch in p1 at fixed p2 turns), or an edge's margin (of
+        y alone: ``point`` may be None)."""
         if self.kind == "fold":
             return float(np.linalg.det(self.basis.T @ point.jac[:, :-1]))
+        if self.kind in EDGES:
+            return edge_margin(self.kind, self.params_at(y), float(y[0]))
         conservative = self.branch.solved_for is None
         return boundary_test(self.kind, *invariants(point.monodromy), conservative)
 
     def gradient(self, y) -> np.ndarray | tuple[str, str]:
-        """dg/dy by central differences, DIFFERENCE_STEP either side."""
+        """dg/dy by central differences, DIFFERENCE_STEP either side (an edge's g of y alone,
+        without half cycles: a step across the edge would be no admissible start)."""
         gradient = np.zeros(y.size)
+        test = self.test
+        if self.kind in EDGES:
+            test = lambda y: self.value(None, y)  # noqa: E731
         for k in range(y.size):
             offset = np.zeros(y.size)
             offset[k] = DIFFERENCE_STEP
-            ahead, behind = self.test(y + offset), self.test(y - offset)
+            ahead, behind = test(y + offset), test(y - offset)
             for side in (ahead, behind):
                 if isinstance(side, tuple):
                     return side
@@ -195,7 +225,7 @@ class _Plane:
         gradient = self.gradient(y)
         if isinstance(gradient, tuple):
             return gradient
-        g = self.value(first)
+        g = self.value(first, y)
         jac = np.vstack([np.column_stack([first.jac, second.jac[:, -1]]), gradient])
         return _Point(
             y,
@@ -317,6 +347,13 @@ def _row_tests(branch: Branch, kind: str) -> np.ndarray:
     parameter component, the others' of the multipliers."""
     if kind == "fold":
         return branch.tangent_parameter
+    if kind in EDGES:
+        return np.array(
+            [
+                edge_margin(kind, _at(branch.params, branch.speed, branch.parameter, v, {})[0], u)
+                for v, u in zip(branch.values, branch.unknowns[:, 0])
+            ]
+        )
     conservative = branch.solved_for is None
     return np.array(
         [
