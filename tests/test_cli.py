@@ -232,7 +232,7 @@ def test_a_refusal_is_the_only_output(tmp_path):
         (["--out="], "--out '': give a folder"),  # was the current folder
         (["--results", "summary.txt"], "unknown file type '.txt' (use .md)"),
         (["--workers", "0"], "--workers must be >= 1"),
-        (["--boundaries", "none.json"], "--boundaries 'none.json': no such file"),
+        (["--results", "r.md", "--boundaries", "none.json"], "--boundaries 'none.json': no such"),
     ],
 )
 def test_figures_refuses_a_bad_output_before_any_work(tmp_path, args, fragment):

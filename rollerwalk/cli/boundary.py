@@ -1,5 +1,6 @@
 """Trace a stability boundary (a flip, a multiplier through +1, or a Neimark-Sacker point), or
-with ``--kind fold`` where a family ends, as a curve in the plane of two parameters
+with ``--kind fold`` where a family ends (``--kind slack_length`` / ``swing_ground``: where a
+walk's admissible starts end), as a curve in the plane of two parameters
 (docs/continuation.md).
 
     rollerwalk boundary --gait run --radius 0 --stiffness 20000 --vary speed,angle --json

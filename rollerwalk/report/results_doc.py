@@ -97,7 +97,14 @@ def _traced(boundaries) -> dict | None:
         top_range=(min(inside), max(inside)) if inside else None,
         columns=len(columns),
         cells=boundaries["fig5"]["cells"],
+        edges={c["kind"]: _ends_by_stiffness(c) for c in boundaries["fig5"]["crack"]},
     )
+
+
+def _ends_by_stiffness(curve) -> dict:
+    """A traced (angle, stiffness) curve's points at its smallest and largest stiffness."""
+    points = sorted(curve["points"], key=lambda p: p[1])
+    return dict(low=points[0], high=points[-1])
 
 
 def _refits(retraction_fits, fits) -> list[tuple]:

@@ -1,6 +1,7 @@
 """Two-parameter boundary tracing: a codimension-1 point of a gait family (a flip, a second
-multiplier through +1, a Neimark-Sacker point, or a fold where the family ends) followed as a
-curve in the plane of two parameters (docs/continuation.md, "Boundaries in a plane").
+multiplier through +1, a Neimark-Sacker point, a fold where the family ends, or an edge of the
+walk's admissible starts) followed as a curve in the plane of two parameters
+(docs/continuation.md, "Boundaries in a plane"), and where such a curve crosses a line.
 
 With u the shooter's unknowns and y = (u, p1 / s1, p2 / s2), a boundary point solves
 
@@ -16,17 +17,21 @@ non-trivial multipliers mu:
     neimark_sacker  prod_{i<j} (mu_i mu_j - 1)  (a complex pair on the unit circle),
     fold            det(Q^T dr/du)              (Q: an orthonormal basis of the range of
                                                  dr/d(u, p1), fixed during a step: zero where
-                                                 the branch in p1 turns).
+                                                 the branch in p1 turns),
+    slack_length    L0 - L - EDGE_MARGIN        (the start's spring slack at the upright),
+    swing_ground    L - L0 cos(Theta) - EDGE_MARGIN  (the swing roller on the ground there;
+                                                 both edges' exact lines are no admissible
+                                                 start, so each is traced just inside).
 
 dF/dy: the r rows are exact (the sensitivity columns of the one-parameter system, one
 half cycle per parameter); the g row is a **central difference** of g, DIFFERENCE_STEP
 (scaled units) either side in each unknown (g holds the monodromy or dr/du, whose
-derivatives would be second-order sensitivities).  The curve F(y) = 0 is continued by
-arclength.py's predictor-corrector (``advance``: the same corrector, step checks and graze
-test) with its step control, from a start corrected on the one-parameter branch's value of
-p2, in both directions until each end leaves the box of ``bounds`` (landed on exactly),
-reaches ``max_points`` or the step falls below ``ds_min`` (the family or the boundary ends
-there).
+derivatives would be second-order sensitivities; an edge's g is of y alone).  The curve
+F(y) = 0 is continued by arclength.py's predictor-corrector (``advance``: the same
+corrector, step checks and graze test) with its step control, from a start corrected on the
+one-parameter branch's value of p2, in both directions until each end leaves the box of
+``bounds`` (landed on exactly), reaches ``max_points`` or the step falls below ``ds_min``
+(the family or the boundary ends there).
 """
 
 from __future__ import annotations
