@@ -5,8 +5,8 @@ the figures and docs/results.md read it).
 The running stability boundaries of the four walk / run map panels (a flip and a +1 curve
 each), the retraction families' stability onset (1.07 and 1.59 m/s), and the Fig. 5 plane's
 walks continued in the angle at each of its 60 stiffnesses (the existence boundary and the
-crack), compared with the committed Fig. 5 grid (figures/fig5_map.csv), and the crack's two
-edges traced as curves.  A minute or two on
+crack), compared with the committed Fig. 5 grid (figures/fig5_map.csv), the crack's two
+edges traced as curves, and the stability boundary of the plane's stable walks.  A minute or two on
 one core.
 """
 
@@ -53,7 +53,10 @@ def findings() -> dict:
         running=running,
         retraction=retraction,
         fig5=dict(
-            columns=columns, cells=study.fig5_cells(columns, grid), crack=study.crack_edges()
+            columns=columns,
+            cells=study.fig5_cells(columns, grid),
+            crack=study.crack_edges(),
+            stability=study.fig5_stability(),
         ),
         seconds=time.perf_counter() - started,
     )

@@ -176,3 +176,20 @@ def test_on_line_refuses_bad_weights_and_a_line_it_does_not_cross():
     assert point.values[0] == pytest.approx(speed, abs=1e-12) and point.residual_norm < 1e-9
     gait = solve(_panel_params(panel, point.values[1]), speed, gait="run", dt_out=0.0)
     assert abs(gait.initial_L - point.unknowns[0]) < 1e-8
+
+
+def test_fig5_stable_walks_end_at_the_traced_plus_one():
+    curve = FINDINGS["fig5"]["stability"]
+    assert curve["kind"] == "plus_one" and curve["residual_max"] < 1e-9
+    points = np.array(curve["points"])
+    # the start's stiffness, and a point half-way along the curve
+    for angle, stiffness in (
+        points[np.argmin(np.abs(points[:, 1] - 15000.0))],
+        points[len(points) // 2],
+    ):
+        below, above = (_walk(stiffness, angle * f) for f in (1 - SIDE, 1 + SIDE))
+        assert below.converged and above.converged
+        assert below.stable and not above.stable
+        mu = above.multipliers[1:]
+        largest = mu[np.argmax(np.abs(mu))]
+        assert largest.imag == 0 and 1 < largest.real < 1.2

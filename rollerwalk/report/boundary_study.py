@@ -221,6 +221,22 @@ def crack_edges() -> list[dict]:
     return curves
 
 
+#: The Fig. 5 plane's stable walks (below the crack, at low K): the one the stability
+#: boundary is traced from (angle deg) and the (angle, stiffness) box.
+STABLE_WALK_ANGLE = 20.5
+STABLE_BOX = ((15.0, 30.0), (10000.0, 25000.0))
+
+
+def fig5_stability() -> dict:
+    """The stability boundary of the Fig. 5 plane's stable walks: the stable walk at
+    CRACK_STIFFNESS, STABLE_WALK_ANGLE continued up in the angle to its first stability
+    boundary, traced in (angle, stiffness)."""
+    params = replace(ModelParameters(**paper.PREFERRED_PARAMETERS), stiffness=CRACK_STIFFNESS)
+    walk = solve(replace(params, angle=STABLE_WALK_ANGLE), paper.PREFERRED_SPEED)
+    curve = _curve(find_boundary(walk, ("angle", "stiffness"), STABLE_BOX))
+    return dict(curve, start=dict(angle=STABLE_WALK_ANGLE, stiffness=CRACK_STIFFNESS))
+
+
 def _inside(column: dict, angle: float) -> bool:
     """Whether the continued walks of a fig5_column cover ``angle`` (deg): below its top end
     and outside the crack (the starts at FIG5_STARTS and every angle between them and the

@@ -172,6 +172,10 @@ def map_figures(study: dict, out: Path, boundaries: dict | None = None) -> None:
     fig, ax = plt.subplots(figsize=(7.5, 5.5), constrained_layout=True)
     stability_mesh(fig, ax, K, angle, largest)
     _fig5_edges(ax, boundaries)
+    if boundaries is not None:
+        curve = boundaries["fig5"]["stability"]
+        flipped = dict(curve, points=np.array(curve["points"])[:, ::-1])
+        _kept_limits(ax, lambda: _plot_curve(ax, flipped, (1000, 1), ls="--"))
     for row in TABLE1:
         if row.speed == SPEED:
             ax.plot(row.stiffness / 1000, row.angle, "k*", ms=12, label=f"Table 1 ({SPEED} m/s)")

@@ -98,6 +98,27 @@ def _traced(boundaries) -> dict | None:
         columns=len(columns),
         cells=boundaries["fig5"]["cells"],
         edges={c["kind"]: _ends_by_stiffness(c) for c in boundaries["fig5"]["crack"]},
+        graze_mu=[
+            max(abs(complex(*m)) for m in t["multipliers"][1:])
+            for t in tops
+            if t["stop"] == "grazing"
+        ],
+        stability=_stability(boundaries["fig5"]["stability"]),
+    )
+
+
+def _stability(curve) -> dict:
+    """The Fig. 5 walks' traced stability boundary: its kind, the angle at its start's
+    stiffness and the stiffness where it crosses the plane's lowest angle (20 deg)."""
+    points = np.array(curve["points"])
+    start = curve["start"]
+    at_start = points[np.argmin(np.abs(points[:, 1] - start["stiffness"])), 0]
+    order = np.argsort(points[:, 0])
+    return dict(
+        kind=curve["kind"],
+        stiffness=start["stiffness"],
+        angle=float(at_start),
+        at_20=float(np.interp(20.0, points[order, 0], points[order, 1])),
     )
 
 
