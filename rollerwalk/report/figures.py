@@ -40,7 +40,7 @@ def make_figures(
     render.table1_figure(table1, out)
     (out / "table1.md").write_text(table1_markdown(table1["gaits"]))
     family = studies.retraction_family_study(out)
-    render.retraction_family_figure(family, out)
+    render.retraction_family_figure(family, out, traced)
     maps = studies.retraction_map_study(out, workers)
     render.retraction_map_figure(maps, out, traced)
     running = studies.gait_map_study(out, workers)

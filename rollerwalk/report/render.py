@@ -225,14 +225,22 @@ def fit_figures(fits: list[dict], out: Path) -> None:
             plt.close("all")
 
 
-def retraction_family_figure(study: dict, out: Path) -> None:
-    """Largest non-trivial multiplier modulus along each Table 1 row's retraction family."""
+def retraction_family_figure(study: dict, out: Path, boundaries: dict | None = None) -> None:
+    """Largest non-trivial multiplier modulus along each Table 1 row's retraction family, with
+    the traced stability onsets of figures/boundaries.json (``boundaries``) as stars."""
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.4), constrained_layout=True)
+    onsets = {} if boundaries is None else {o["speed"]: o for o in boundaries["retraction"]}
     for family in study["families"]:
         row = family["row"]
         label = f"{row.speed} m/s (K {row.stiffness / 1000:g} kN/m, Theta_td {row.angle} deg)"
-        axes[0].plot(family["omega"], family["modulus"], label=label)
+        (line,) = axes[0].plot(family["omega"], family["modulus"], label=label)
         axes[1].plot(family["angle"], family["modulus"], label=label)
+        if row.speed in onsets:
+            point = onsets[row.speed]["onset"]
+            style = dict(marker="*", ms=12, color=line.get_color(), mec="k", ls="none")
+            onset = f"stable from omega = {point['retraction']:.3f} rad/s (traced)"
+            axes[0].plot(point["retraction"], 1.0, **style, label=onset)
+            axes[1].plot(point["angle"], 1.0, **style)
     for ax, xlabel in zip(
         axes, ("retraction rate omega (rad/s)", "impact angle Theta at the upright start (deg)")
     ):
