@@ -138,6 +138,11 @@ def test_fig5_edges_bracketed_by_plain_solves(edge):
     for guess in (None, end["unknowns"]):
         assert not _walk(stiffness, end["angle"] - inward * 1e-3, guess=guess).converged
     slack = 1.0 - 0.3
+    if edge == "top":  # the swing roller scuffs the ground before touchdown at the end
+        gait = _walk(stiffness, end["angle"] + inward * depth, guess=end["unknowns"])
+        inside = study.swing_clearance(gait.params, gait.initial_L, gait.initial_theta_dot)
+        # ... while 0.03 deg inside it falls straight to the touchdown (no interior minimum)
+        assert abs(end["clearance"]) < 1e-6 and (inside is None or inside > 1e-6)
     if edge == "crack_bottom":  # the start's spring at its slack length
         assert slack - end["unknowns"][0] < 1e-5
     if edge == "crack_top":  # the swing roller on the ground at the upright: not a fold

@@ -24,7 +24,7 @@ from ..model import paper
 from ..model.parameters import ModelParameters
 from ..solve.arclength import continue_branch
 from ..solve.boundary import find_boundary, on_line
-from ..solve.periodic import solve
+from ..solve.periodic import simulate, solve
 
 #: The walk / run map's panels (studies.GAIT_MAP_*): (radius m, second parameter, the
 #: stable 5 m/s run each trace starts from: angle deg, stiffness N/m; the panel's fixed
@@ -154,14 +154,40 @@ def retraction_onset(row) -> dict:
     )
 
 
+#: Sampling (s) of the half cycle in which the swing roller's clearance is searched for an
+#: interior minimum before touchdown.
+CLEARANCE_DT = 1e-4
+
+
+def swing_clearance(params, L: float, theta_dot: float) -> float | None:
+    """The smallest interior minimum (m) of the swing roller's height above the ground,
+    L1 cos(theta1) - L0 cos(Theta), over the walk's first single support (a parabola through
+    the three samples around it), or None where it only falls to the touchdown."""
+    half = simulate(params, L, theta_dot, dt_out=CLEARANCE_DT)
+    table = half.trajectory.to_dataframe()
+    support = table[table["t"] < half.touchdown_time]
+    slack = params.height - params.radius
+    clear = (support["L1"] * np.cos(support["theta1"])).to_numpy() - slack * math.cos(
+        math.radians(params.angle)
+    )
+    inner = [k for k in range(1, clear.size - 1) if clear[k] < min(clear[k - 1], clear[k + 1])]
+    if not inner:
+        return None
+    k = min(inner, key=lambda k: clear[k])
+    a, b, c = clear[k - 1 : k + 2]
+    return float(b - (a - c) ** 2 / (8 * (a - 2 * b + c)))
+
+
 def _end(branch) -> dict:
     """A walk's continuation end in the angle: where, its unknowns, tangent's angle
-    component and multipliers, why it ended, and the start's margins (m) from
-    the slack length (L0 - L) and from the swing roller's ground contact at the upright
-    (L - L0 cos Theta)."""
+    component and multipliers, why it ended, the start's margins (m) from the slack length
+    (L0 - L) and from the swing roller's ground contact at the upright (L - L0 cos Theta),
+    and the swing roller's smallest interior clearance before touchdown (swing_clearance)."""
     angle, L = float(branch.values[-1]), float(branch.unknowns[-1, 0])
     slack = branch.params.height - branch.params.radius
+    params = replace(branch.params, angle=angle)
     return dict(
+        clearance=swing_clearance(params, *branch.unknowns[-1, :2]),
         angle=angle,
         unknowns=branch.unknowns[-1].tolist(),
         tangent=float(branch.tangent_parameter[-1]),

@@ -98,6 +98,7 @@ def _traced(boundaries) -> dict | None:
         columns=len(columns),
         cells=boundaries["fig5"]["cells"],
         edges={c["kind"]: _ends_by_stiffness(c) for c in boundaries["fig5"]["crack"]},
+        clearance=max(abs(t["clearance"]) for t in tops if t["stop"] != "bound"),
         graze_mu=[
             max(abs(complex(*m)) for m in t["multipliers"][1:])
             for t in tops
