@@ -7,8 +7,8 @@ docs/results.md read that file (:func:`load`).
 Accuracy: a traced point solves the shooter's residuals and its test function to 1e-9
 (solve/boundary.py); a point where a curve crosses a line (:func:`on_line`) likewise; a
 continuation end lies within the last step, under ``ds_min`` = 1e-6 in scaled arclength
-(angle: 1e-6 x the start's angle, ~3e-5 deg).  The figures in this file are rounded to well
-within those.
+(angle: 1e-6 x the start's angle, ~3e-5 deg); an edge of the walk's starts is traced
+EDGE_MARGIN = 1e-6 m inside it.  The numbers docs/results.md states are rounded within those.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ RETRACTION_BOX = ((0.0, 6.0), (15.0, 89.0))
 FIG5_ANGLES = (20.0, 30.0)
 FIG5_STARTS = (20.0, 23.0)
 #: A walk's continuation that stops with its start's spring this close to slack (m) has
-#: reached the slack-length edge (the gap closes as a square root: ~1e-6 m at the end).
+#: reached the slack-length edge (the gap is ~5e-7 m where the continuation ends).
 SLACK_END = 1e-4
 
 
@@ -76,8 +76,9 @@ def _at_speed(curve: dict, speed: float) -> float:
 
 
 def running_panel(radius, second, angle, stiffness) -> dict:
-    """The stability boundaries of point-foot or roller running in (speed, ``second``) at
-    ``fixed`` (the other of angle / stiffness): the 5 m/s run continued down in speed to its
+    """The stability boundaries of point-foot or roller (``radius`` m) running in (speed,
+    ``second``), the other of angle (deg) / stiffness (N/m) fixed: the 5 m/s run at ``angle``,
+    ``stiffness`` continued down in speed to its
     +1 boundary and up to its flip, each traced; the slowest stable run (on the curve that
     borders stable gaits, an upper bound where the trace stops at a graze) and the stable
     window between the curves at WINDOW_SPEEDS."""
@@ -115,7 +116,7 @@ def running_panel(radius, second, angle, stiffness) -> dict:
     )
 
 
-def _retraction_row(row) -> tuple[ModelParameters, float, float]:
+def _retraction_row(row) -> tuple[ModelParameters, float, tuple[float, float]]:
     """(the fixed-leg gait's parameters, its touchdown time s, its initial guess) of a
     Table 1 row."""
     params = ModelParameters(
