@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from . import actuated, boundary_study, render, studies
+from . import actuated, boundary_study, render, studies, table1_residual, table1_residual_doc
 from .results_doc import results_markdown, table1_markdown
 
 
@@ -39,6 +39,10 @@ def make_figures(
     table1 = studies.table1_study(out)
     render.table1_figure(table1, out)
     (out / "table1.md").write_text(table1_markdown(table1["gaits"]))
+    residual = table1_residual.residual_study()
+    table1_residual.write_json(residual, out / f"{table1_residual_doc.NAME}.json")
+    table1_residual_doc.figure(residual, out)
+    table1_residual_doc.force_figure(residual, out)
     family = studies.retraction_family_study(out)
     render.retraction_family_figure(family, out, traced)
     maps = studies.retraction_map_study(out, workers)
@@ -69,5 +73,6 @@ def make_figures(
             running,
             actuation,
             traced,
+            residual,
         )
     )

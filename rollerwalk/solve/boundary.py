@@ -62,6 +62,7 @@ from .arclength import (
     continue_branch,
 )
 from .gait import Gait
+from .integration import accepts_integrator
 
 #: Boundary kinds: the fold (where the family ends in the first parameter), the stability
 #: boundaries, each with its test function of the monodromy, and the edges of the shooter's
@@ -378,6 +379,7 @@ class NoBoundary(ValueError):
     """No boundary point of the kinds asked for on the one-parameter branch."""
 
 
+@accepts_integrator
 def trace_boundary(
     branch: Branch,
     row: int,
