@@ -477,12 +477,13 @@ class LinePoint:
     rows: tuple[int, int]
 
 
+@accepts_integrator
 def on_line(boundary: Boundary, weights, value: float) -> LinePoint:
     """Where ``boundary`` crosses the line weights[0] p1 + weights[1] p2 = ``value`` (field
     units; p1, p2 its parameters): the extended system F = (r, g) = 0 corrected on that line
     from the linear interpolation of the first two traced rows either side of it, to the
     tracer's tolerance (|F| < 1e-9).  A :class:`NoBoundary` error where no two rows bracket
-    the line or the corrector fails."""
+    the line or the corrector fails.  ``integrator=``: as trace_boundary's."""
     weights = np.asarray(weights, dtype=float)
     if weights.shape != (2,) or not np.all(np.isfinite(weights)) or not weights.any():
         raise ParameterError(f"weights must be two finite numbers, not both 0, got {weights!r}")
