@@ -69,6 +69,66 @@ def _families(families) -> list[dict]:
     return rows
 
 
+def _traced(boundaries) -> dict | None:
+    """figures/boundaries.json arranged for the template: the running panels by
+    "<radius>-<second>", the retraction onsets by speed, the Fig. 5 crack (the columns where
+    both its edges lie in the plane) and its top's stops."""
+    if boundaries is None:
+        return None
+    running = {f"{p['radius']:g}-{p['second']}": p for p in boundaries["running"]}
+    columns = boundaries["fig5"]["columns"]
+    crack = [
+        dict(stiffness=c["stiffness"], bottom=c["crack_bottom"], top=c["crack_top"])
+        for c in columns
+        if c.get("crack_bottom") and c.get("crack_top")
+    ]
+    tops = [c["top"] for c in columns if c.get("top")]
+    stops = {}
+    for top in tops:
+        stops[top["stop"]] = stops.get(top["stop"], 0) + 1
+    inside = [t["angle"] for t in tops if t["stop"] != "bound"]
+    no_crack = [c["stiffness"] for c in columns if not c.get("crack_top")]
+    return dict(
+        running=running,
+        onsets={o["speed"]: o for o in boundaries["retraction"]},
+        crack=crack,
+        crack_leaves=min(no_crack) if no_crack else None,
+        top_stops=stops,
+        top_range=(min(inside), max(inside)) if inside else None,
+        columns=len(columns),
+        cells=boundaries["fig5"]["cells"],
+        edges={c["kind"]: _ends_by_stiffness(c) for c in boundaries["fig5"]["crack"]},
+        clearance=max(abs(t["clearance"]) for t in tops if t["stop"] != "bound"),
+        graze_mu=[
+            max(abs(complex(*m)) for m in t["multipliers"][1:])
+            for t in tops
+            if t["stop"] == "grazing"
+        ],
+        stability=_stability(boundaries["fig5"]["stability"]),
+    )
+
+
+def _stability(curve) -> dict:
+    """The Fig. 5 walks' traced stability boundary: its kind, the angle at its start's
+    stiffness and the stiffness where it crosses the plane's lowest angle (20 deg)."""
+    points = np.array(curve["points"])
+    start = curve["start"]
+    at_start = points[np.argmin(np.abs(points[:, 1] - start["stiffness"])), 0]
+    order = np.argsort(points[:, 0])
+    return dict(
+        kind=curve["kind"],
+        stiffness=start["stiffness"],
+        angle=float(at_start),
+        at_20=float(np.interp(20.0, points[order, 0], points[order, 1])),
+    )
+
+
+def _ends_by_stiffness(curve) -> dict:
+    """A traced (angle, stiffness) curve's points at its smallest and largest stiffness."""
+    points = sorted(curve["points"], key=lambda p: p[1])
+    return dict(low=points[0], high=points[-1])
+
+
 def _refits(retraction_fits, fits) -> list[tuple]:
     """(trial, model, fit or None, largest non-trivial multiplier) for each trial's fixed-leg
     fit and its refit with retraction free."""
@@ -95,6 +155,7 @@ def results_markdown(
     retraction=None,
     running=None,
     actuation=None,
+    boundaries=None,
     residual=None,
 ) -> str:
     """docs/results.md; ``figures`` is the figure directory relative to it (for the images);
@@ -128,6 +189,7 @@ def results_markdown(
             within=within,
             retraction=retraction,
             running=running,
+            traced=_traced(boundaries),
             actuation=None
             if actuation is None
             else "\n".join(actuated.markdown_lines(actuation, image)),

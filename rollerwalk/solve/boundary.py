@@ -1,6 +1,7 @@
 """Two-parameter boundary tracing: a codimension-1 point of a gait family (a flip, a second
-multiplier through +1, a Neimark-Sacker point, or a fold where the family ends) followed as a
-curve in the plane of two parameters (docs/continuation.md, "Boundaries in a plane").
+multiplier through +1, a Neimark-Sacker point, a fold where the family ends, or an edge of the
+walk's admissible starts) followed as a curve in the plane of two parameters
+(docs/continuation.md, "Boundaries in a plane"), and where such a curve crosses a line.
 
 With u the shooter's unknowns and y = (u, p1 / s1, p2 / s2), a boundary point solves
 
@@ -16,17 +17,21 @@ non-trivial multipliers mu:
     neimark_sacker  prod_{i<j} (mu_i mu_j - 1)  (a complex pair on the unit circle),
     fold            det(Q^T dr/du)              (Q: an orthonormal basis of the range of
                                                  dr/d(u, p1), fixed during a step: zero where
-                                                 the branch in p1 turns).
+                                                 the branch in p1 turns),
+    slack_length    L0 - L - EDGE_MARGIN        (the start's spring slack at the upright),
+    swing_ground    L - L0 cos(Theta) - EDGE_MARGIN  (the swing roller on the ground there;
+                                                 both edges' exact lines are no admissible
+                                                 start, so each is traced just inside).
 
 dF/dy: the r rows are exact (the sensitivity columns of the one-parameter system, one
 half cycle per parameter); the g row is a **central difference** of g, DIFFERENCE_STEP
 (scaled units) either side in each unknown (g holds the monodromy or dr/du, whose
-derivatives would be second-order sensitivities).  The curve F(y) = 0 is continued by
-arclength.py's predictor-corrector (``advance``: the same corrector, step checks and graze
-test) with its step control, from a start corrected on the one-parameter branch's value of
-p2, in both directions until each end leaves the box of ``bounds`` (landed on exactly),
-reaches ``max_points`` or the step falls below ``ds_min`` (the family or the boundary ends
-there).
+derivatives would be second-order sensitivities; an edge's g is of y alone).  The curve
+F(y) = 0 is continued by arclength.py's predictor-corrector (``advance``: the same
+corrector, step checks and graze test) with its step control, from a start corrected on the
+one-parameter branch's value of p2, in both directions until each end leaves the box of
+``bounds`` (landed on exactly), reaches ``max_points`` or the step falls below ``ds_min``
+(the family or the boundary ends there).
 """
 
 from __future__ import annotations
@@ -59,10 +64,15 @@ from .arclength import (
 from .gait import Gait
 from .integration import accepts_integrator
 
-#: Boundary kinds: the fold (where the family ends in the first parameter), then the
-#: stability boundaries, each with its test function of the monodromy.
-KINDS = ("fold", "flip", "plus_one", "neimark_sacker")
-STABILITY = KINDS[1:]
+#: Boundary kinds: the fold (where the family ends in the first parameter), the stability
+#: boundaries, each with its test function of the monodromy, and the edges of the shooter's
+#: admissible starts (EDGES), where a walk family ends without a fold.
+KINDS = ("fold", "flip", "plus_one", "neimark_sacker", "slack_length", "swing_ground")
+STABILITY = KINDS[1:4]
+EDGES = KINDS[4:]
+#: An edge is traced at this margin (m) inside it: its exact line is not an admissible start
+#: (the spring slack at the upright, or the swing roller on the ground there).
+EDGE_MARGIN = 1e-6
 #: A multiplier counts as inside the unit circle below 1 - UNIT_TOL in modulus.
 UNIT_TOL = 1e-6
 
@@ -98,12 +108,22 @@ def boundary_test(kind: str, trace: float, minors: float, det: float, conservati
     return -(1 - minors + det * trace - det**2)
 
 
+def edge_margin(kind: str, params, L: float) -> float:
+    """The start's margin (m) from an edge of EDGES, less EDGE_MARGIN: ``slack_length``
+    L0 - L (the stance spring compressed at the upright, L0 = H - R), ``swing_ground``
+    L - L0 cos(Theta) (the swing roller above the ground there); zero on the traced curve."""
+    slack = params.height - params.radius
+    if kind == "slack_length":
+        return slack - L - EDGE_MARGIN
+    return L - slack * math.cos(math.radians(params.angle)) - EDGE_MARGIN
+
+
 def on_circle(kind: str, mu: np.ndarray) -> np.ndarray:
     """Which of ``mu`` the boundary of ``kind`` puts on the unit circle: the one nearest -1
     (flip) or +1 (plus_one), the pair with mu_i mu_j nearest 1 (neimark_sacker), none (a
     fold)."""
     mask = np.zeros(mu.size, dtype=bool)
-    if kind == "fold":
+    if kind == "fold" or kind in EDGES:
         return mask
     if kind == "neimark_sacker":
         i, j = min(combinations(range(mu.size), 2), key=lambda p: abs(mu[p[0]] * mu[p[1]] - 1))
@@ -146,6 +166,14 @@ class _Plane:
             b.rtol,
         )
 
+    def params_at(self, y) -> object:
+        """The ModelParameters at y (both parameters set; the speed is not one of them)."""
+        b = self.branch
+        params, speed = b.params, b.speed
+        for name, value in zip(self.parameters, y[-2:] * np.array(self.scales)):
+            params, speed = _at(params, speed, name, value, {})
+        return params
+
     def _one(self, y, parameter: int = 0):
         """The one-parameter point (its y without the other parameter), or a failure."""
         try:
@@ -161,24 +189,31 @@ class _Plane:
         point = self._one(y)
         if not isinstance(point, _Point):
             return point
-        return self.value(point)
+        return self.value(point, y)
 
-    def value(self, point: _Point) -> float:
-        """g of a one-parameter point: of its monodromy, or a fold's det(Q^T dr/du) (Q the
-        basis: zero where dr/du loses rank within the range of dr/d(u, p1), i.e. where the
-        branch in p1 at fixed p2 turns)."""
+    def value(self, point: _Point | None, y) -> float:
+        """g at the extended point y, from its one-parameter ``point``: of its monodromy, a
+        fold's det(Q^T dr/du) (Q the basis: zero where dr/du loses rank within the range of
+        dr/d(u, p1), i.e. where the branch in p1 at fixed p2 turns), or an edge's margin (of
+        y alone: ``point`` may be None)."""
         if self.kind == "fold":
             return float(np.linalg.det(self.basis.T @ point.jac[:, :-1]))
+        if self.kind in EDGES:
+            return edge_margin(self.kind, self.params_at(y), float(y[0]))
         conservative = self.branch.solved_for is None
         return boundary_test(self.kind, *invariants(point.monodromy), conservative)
 
     def gradient(self, y) -> np.ndarray | tuple[str, str]:
-        """dg/dy by central differences, DIFFERENCE_STEP either side."""
+        """dg/dy by central differences, DIFFERENCE_STEP either side (an edge's g of y alone,
+        without half cycles: a step across the edge would be no admissible start)."""
         gradient = np.zeros(y.size)
+        test = self.test
+        if self.kind in EDGES:
+            test = lambda y: self.value(None, y)  # noqa: E731
         for k in range(y.size):
             offset = np.zeros(y.size)
             offset[k] = DIFFERENCE_STEP
-            ahead, behind = self.test(y + offset), self.test(y - offset)
+            ahead, behind = test(y + offset), test(y - offset)
             for side in (ahead, behind):
                 if isinstance(side, tuple):
                     return side
@@ -196,7 +231,7 @@ class _Plane:
         gradient = self.gradient(y)
         if isinstance(gradient, tuple):
             return gradient
-        g = self.value(first)
+        g = self.value(first, y)
         jac = np.vstack([np.column_stack([first.jac, second.jac[:, -1]]), gradient])
         return _Point(
             y,
@@ -318,6 +353,13 @@ def _row_tests(branch: Branch, kind: str) -> np.ndarray:
     parameter component, the others' of the multipliers."""
     if kind == "fold":
         return branch.tangent_parameter
+    if kind in EDGES:
+        return np.array(
+            [
+                edge_margin(kind, _at(branch.params, branch.speed, branch.parameter, v, {})[0], u)
+                for v, u in zip(branch.values, branch.unknowns[:, 0])
+            ]
+        )
     conservative = branch.solved_for is None
     return np.array(
         [
@@ -420,6 +462,56 @@ def find_boundary(
         )
     row, kind = starts[0]
     return trace_boundary(branch, row, kind, second, bounds, **options)
+
+
+@dataclass(frozen=True)
+class LinePoint:
+    """The point of a traced boundary on a line of its plane: both parameters (field units),
+    the unknowns, the multipliers, the residual norm of (r, g) and the rows of the Boundary
+    it lies between."""
+
+    values: np.ndarray  # (2,)
+    unknowns: np.ndarray
+    multipliers: np.ndarray  # (3,) complex
+    residual_norm: float
+    rows: tuple[int, int]
+
+
+@accepts_integrator
+def on_line(boundary: Boundary, weights, value: float) -> LinePoint:
+    """Where ``boundary`` crosses the line weights[0] p1 + weights[1] p2 = ``value`` (field
+    units; p1, p2 its parameters): the extended system F = (r, g) = 0 corrected on that line
+    from the linear interpolation of the first two traced rows either side of it, to the
+    tracer's tolerance (|F| < 1e-9).  A :class:`NoBoundary` error where no two rows bracket
+    the line or the corrector fails.  ``integrator=``: as trace_boundary's."""
+    weights = np.asarray(weights, dtype=float)
+    if weights.shape != (2,) or not np.all(np.isfinite(weights)) or not weights.any():
+        raise ParameterError(f"weights must be two finite numbers, not both 0, got {weights!r}")
+    side = boundary.values @ weights - float(value)
+    changes = np.flatnonzero(side[:-1] * side[1:] <= 0)
+    if changes.size == 0:
+        raise NoBoundary(f"the {boundary.kind} boundary does not cross the line")
+    i = int(changes[0])
+    weight = side[i] / (side[i] - side[i + 1]) if side[i] != side[i + 1] else 0.0
+    scales = np.array(boundary.scales)
+    rows = np.column_stack([boundary.unknowns, boundary.values / scales])
+    y = (1 - weight) * rows[i] + weight * rows[i + 1]
+    plane = _Plane(boundary.branch, boundary.parameters[1], boundary.scales[1], boundary.kind)
+    first = plane._one(y)
+    if boundary.kind == "fold" and isinstance(first, _Point):
+        plane.prepare(first.jac)
+    a = np.zeros(y.size)
+    a[-2:] = weights * scales
+    point, failure = _correct(plane, y, a, float(value))
+    if point is None:
+        raise NoBoundary(f"the {boundary.kind} point on the line does not solve: {failure[1]}")
+    return LinePoint(
+        values=point.y[-2:] * scales,
+        unknowns=point.y[:-2],
+        multipliers=point.multipliers,
+        residual_norm=float(np.linalg.norm(point.r)),
+        rows=(i, i + 1),
+    )
 
 
 def _checked(branch, row, kind, second, bounds, scale):
