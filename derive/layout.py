@@ -325,12 +325,9 @@ class Named(NamedTuple):
 #: the compiled DOP853 (the default and the cross-check) and the Taylor series generated
 #: from each phase's right-hand side (derive/taylor.py).
 INTEGRATORS: tuple[Named, ...] = (
+    Named("dop853", "adaptive Dormand-Prince 8(5,3) with dense output (core/integrator.py)"),
     Named(
-        "dop853", "adaptive Dormand-Prince 8(5,3) with dense output (rollerwalk/core/integrator.py)"
-    ),
-    Named(
-        "taylor",
-        "Taylor series of the generated recurrences, order and step of Jorba & Zou (rollerwalk/core/taylor.py)",
+        "taylor", "Taylor series of the generated recurrences, Jorba & Zou's steps (core/taylor.py)"
     ),
 )
 

@@ -1,6 +1,6 @@
 # Generated from templates/layout.py.jinja by `python -m derive generate`.
 # Do NOT edit by hand: `make derive` rewrites it and `make check` fails when it is stale.
-# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 18f93b8646377872
+# sympy 1.14.0, jinja2 3.1.6; symbolic inputs sha256 c0d57b038f876f25
 """Index constants, units and defaults of the flat arrays, from derive/layout.py."""
 
 # parameters p[...]
@@ -132,8 +132,8 @@ PHASE_SUPPORT = ("single", "double", "single", "flight", )
 PHASE_STATE_SIZE = (4, 6, 4, 4, )
 
 # integrators of a phase (records.Tolerances.method)
-INTEGRATOR_DOP853 = 0  # adaptive Dormand-Prince 8(5,3) with dense output (rollerwalk/core/integrator.py)
-INTEGRATOR_TAYLOR = 1  # Taylor series of the generated recurrences, order and step of Jorba & Zou (rollerwalk/core/taylor.py)
+INTEGRATOR_DOP853 = 0  # adaptive Dormand-Prince 8(5,3) with dense output (core/integrator.py)
+INTEGRATOR_TAYLOR = 1  # Taylor series of the generated recurrences, Jorba & Zou's steps (core/taylor.py)
 INTEGRATOR_NAMES = ("dop853", "taylor", )
 
 # gait kinds: the transitions of each, (phase, event index, next phase or -1 for the end)

@@ -27,7 +27,7 @@ def integrate_chosen(phase, gait, t0, y0, p, columns, tolerances, h_start, sampl
     return taylor_integrate_phase(phase, gait, t0, y0, p, columns, tolerances, samples)
 
 
-@overload(integrate_chosen)
+@overload(integrate_chosen, prefer_literal=True)
 def _integrate_chosen(phase, gait, t0, y0, p, columns, tolerances, h_start, samples):
     if isinstance(tolerances.types[3], types.NoneType):
 
