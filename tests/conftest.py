@@ -31,13 +31,16 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def pytest_sessionstart(session):
     """Under xdist, the controller compiles (or loads) every kernel of the repository's cache
-    once before the workers start: each worker's first solve would otherwise compile the same
-    kernels at the same time (a minute of both cores on a fresh clone).  A compile that fails
-    is left to the tests to report."""
+    once before the workers start, for each integrator (one process each, side by side): each
+    worker's first solve would otherwise compile the same kernels at the same time (a minute
+    of both cores on a fresh clone).  A compile that fails is left to the tests to report."""
     if getattr(session.config.option, "numprocesses", 0) and not hasattr(
         session.config, "workerinput"
     ):
-        subprocess.run([sys.executable, "-m", "rollerwalk", "compile"], cwd=ROOT)
+        command = [sys.executable, "-m", "rollerwalk", "compile", "--integrator"]
+        runs = [subprocess.Popen([*command, name], cwd=ROOT) for name in ("dop853", "taylor")]
+        for run in runs:
+            run.wait()
 
 
 def _xdist_group(item) -> str | None:

@@ -6,7 +6,8 @@ numba compiles the kernels on first use, once per version of the compiled source
 on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
 command does that work up front, saying what it is doing, instead of inside the first solve
 (on a terminal, a stage's line names the function numba is compiling as it goes); ``make run``
-runs it before the paper's gait.  Exit status 0, or 130 when interrupted (Ctrl-C: one line;
+runs it before the paper's gait.  ``--integrator taylor`` compiles the same stages on the
+Taylor integrator (compiled apart, only where it is used: docs/integrators.md).  Exit status 0, or 130 when interrupted (Ctrl-C: one line;
 what was compiled is kept).
 """
 
