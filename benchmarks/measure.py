@@ -465,8 +465,8 @@ def _map_point_times() -> dict:
         compiled.clear()
 
     patches = [
-        (periodic_module, "solve", record_solve),
-        (periodic_module, "solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
+        (sweep_module, "solve", record_solve),
+        (periodic_module, "run_solve_periodic", lambda _, elapsed: compiled.append(elapsed)),
         (sweep_module, "_row", lambda _, elapsed: rows.append(elapsed)),
     ]
     originals = [getattr(module, name) for module, name, _ in patches]
