@@ -2,13 +2,13 @@
 
     rollerwalk compile
 
-numba compiles the kernels on first use, once per version of the compiled sources: under a minute
-on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
+numba compiles the kernels on first use, once per version of the compiled sources: a minute or
+two on 2 cores (docs/benchmarks.md), after which every run loads them in about a second.  This
 command does that work up front, saying what it is doing, instead of inside the first solve
 (on a terminal, a stage's line names the function numba is compiling as it goes); ``make run``
 runs it before the paper's gait.  ``--integrator taylor`` compiles the same stages on the
-Taylor integrator (compiled apart, only where it is used: docs/integrators.md).  Exit status 0, or 130 when interrupted (Ctrl-C: one line;
-what was compiled is kept).
+Taylor integrator (compiled apart, only where it is used: docs/integrators.md).  Exit status
+0, or 130 when interrupted (Ctrl-C: one line; what was compiled is kept).
 """
 
 from __future__ import annotations
