@@ -166,6 +166,7 @@ def test_a_batch_takes_the_manifest_then_the_command_line_then_the_file(made, tm
         assert main([str(folder), "--out", str(out), *quick, *extra]) == 0
         table = pd.read_csv(out)
         heights[len(extra)] = dict(zip(table["file"].map(lambda f: Path(f).stem), table["height"]))
-        assert "leg length 0.733 m" in table.set_index("file")["input_notes"].iloc[1]
+        notes = dict(zip(table["file"].map(lambda f: Path(f).stem), table["input_notes"]))
+        assert "leg length 0.733 m" in notes["b_legs"]  # rows come in the order fits end
     assert heights[0] == {"a_listed": 0.95, "b_legs": LEG, "c_plain": 1.0}
     assert heights[2] == {"a_listed": 0.95, "b_legs": 0.9, "c_plain": 0.9}

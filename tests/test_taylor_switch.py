@@ -218,13 +218,16 @@ def test_a_sweep_records_and_uses_its_integrator():
 
 
 def test_every_command_takes_integrator(capsys, monkeypatch):
-    monkeypatch.delenv(ENVIRONMENT, raising=False)
+    """--integrator sets the process's integrator (for the command's workers too): set here
+    through monkeypatch first, so that the test leaves the environment as it found it."""
+    monkeypatch.setenv(ENVIRONMENT, "dop853")
     argv = ["--radius", "0.3", "--stiffness", "22000", "--angle", "25.25", "--speed", "1.35"]
     assert shoot_main([*argv, "--json"]) == 0
     dop853 = json.loads(capsys.readouterr().out)
     assert shoot_main([*argv, "--json", "--integrator", "taylor"]) == 0
     taylor = json.loads(capsys.readouterr().out)
-    monkeypatch.delenv(ENVIRONMENT, raising=False)  # the command set it for its workers
+    assert current() == "taylor"  # the command set it, for its workers
+    monkeypatch.setenv(ENVIRONMENT, "dop853")
     assert taylor["step_length"] == pytest.approx(dop853["step_length"], rel=1e-9)
     with pytest.raises(SystemExit) as stop:
         shoot_main([*argv, "--integrator", "euler"])
