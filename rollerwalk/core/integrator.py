@@ -323,22 +323,34 @@ def next_sample_time(samples, k):
 
 
 @njit(**REFCOUNT_FREE)
+def first_sample_index(samples, t):
+    """The k of the first grid time k * dt_out after t (s), or 0 when ``samples`` lists its
+    times: where a step from t starts its next_sample_time cursor."""
+    return np.floor(t / samples.dt_out) + 1.0 if samples.dt_out > 0.0 else 0.0
+
+
+@njit(**REFCOUNT_FREE)
+def write_sample(samples, ts, phase, values, m):
+    """Append the row (ts, phase, values[:m]) to ``samples`` (:data:`records.Samples`)."""
+    i = samples.count[0]
+    samples.t[i] = ts
+    samples.phase[i] = phase
+    for j in range(m):
+        samples.y[i, j] = values[j]
+    samples.count[0] += 1
+
+
+@njit(**REFCOUNT_FREE)
 def _record(phase, t, h, x_end, samples, F, y_old, m, work):
     """Append dense samples inside (t, t + x_end h] to ``samples`` (:data:`records.Samples`):
     at multiples of its dt_out > 0, or else at the next of its sorted ``times`` (row i holds
     times[i]; a time before t, e.g. 0 at the start, is taken on the first step).  A row holds
     the first m components of the augmented state."""
-    rec_t, rec_y, rec_phase, rec_count = samples.t, samples.y, samples.phase, samples.count
-    k = np.floor(t / samples.dt_out) + 1.0 if samples.dt_out > 0.0 else 0.0
+    k = first_sample_index(samples, t)
     while True:
         ts = next_sample_time(samples, k)
         if not (ts <= t + x_end * h):  # NaN: the buffer is full or the times are done
             break
         dense_eval(F, y_old, (ts - t) / h, work, m)
-        i = rec_count[0]
-        rec_t[i] = ts
-        rec_phase[i] = phase
-        for j in range(m):
-            rec_y[i, j] = work[j]
-        rec_count[0] += 1
+        write_sample(samples, ts, phase, work, m)
         k += 1.0

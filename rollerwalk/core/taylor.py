@@ -60,7 +60,9 @@ from .integrator import (
     REACHED_EVENT,
     STEP_FAILED,
     crossed,
+    first_sample_index,
     next_sample_time,
+    write_sample,
 )
 from .phases import DS, EVENT_ARMED, EVENT_DIRECTION, FL, N_EVENTS_MAX, STATE_SIZE
 
@@ -253,19 +255,13 @@ def _record(phase, t, s_end, samples, w, v, n, ncol, order, m, work):
     """Append samples inside (t, t + s_end] (the grid or the sorted times of ``samples``,
     integrator.next_sample_time) from the step's polynomials, rows of the first m entries of
     the augmented state."""
-    rec_t, rec_y, rec_phase, rec_count = samples.t, samples.y, samples.phase, samples.count
-    k = np.floor(t / samples.dt_out) + 1.0 if samples.dt_out > 0.0 else 0.0
+    k = first_sample_index(samples, t)
     while True:
         ts = next_sample_time(samples, k)
         if not (ts <= t + s_end):  # NaN: the buffer is full or the times are done
             break
         _evaluate_augmented(w, v, n, ncol, order, ts - t, work, m)
-        i = rec_count[0]
-        rec_t[i] = ts
-        rec_phase[i] = phase
-        for j in range(m):
-            rec_y[i, j] = work[j]
-        rec_count[0] += 1
+        write_sample(samples, ts, phase, work, m)
         k += 1.0
 
 
