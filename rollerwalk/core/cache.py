@@ -270,7 +270,7 @@ def install_self_healing() -> None:
 
 
 #: What a first run costs, measured on this project's 2-core machines (docs/benchmarks.md).
-FIRST_COMPILE = "under a minute on 2 cores"
+FIRST_COMPILE = "about two minutes on 2 cores"
 
 
 def _announce_first_compile(directory: Path) -> None:

@@ -19,7 +19,7 @@ import threading
 import time
 
 #: Wall-time cap of the warm-up solve a new worker runs before its first job (s): the first
-#: run after a change of the sources compiles the kernels (under a minute on 2 cores).
+#: run after a change of the sources compiles the kernels (about two minutes on 2 cores).
 WARM_UP_S = 300.0
 #: How often a cancellable job's caller looks at its cancel event (s).
 POLL_S = 0.1
