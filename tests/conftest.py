@@ -10,14 +10,17 @@ starts, so the workers load them from the one cache instead of each compiling th
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
+import rollerwalk
 from rollerwalk import ModelParameters, solve
 from rollerwalk.model import paper
 
@@ -166,3 +169,71 @@ def _together_runs(request, tmp_path_factory):
 def together(request, _together_runs) -> TogetherRun:
     """The finished run of this test's ``together`` marker (its error, if it raised)."""
     return _together_runs[request.node.get_closest_marker("together").args[0]].result()
+
+
+DEBIAN_PYTHON = Path("/usr/bin/python3.11")
+#: The cold start runs as a service account where it can (root, a system Python 3.11).
+AS_SERVICE = os.geteuid() == 0 and DEBIAN_PYTHON.exists()
+SERVICE_SCRATCH = Path(tempfile.gettempdir()) / "rollerwalk-numba-65534"
+#: A first run on an empty cache: a gait and its variational half cycle, then, per compiled
+#: function of the core and the generated kernels, how many signatures numba compiled.
+COLD_START = """
+import json, sys, numba
+from rollerwalk import ModelParameters, simulate, solve
+gait = solve(ModelParameters(), 1.35)
+simulate(gait.params, gait.initial_L, gait.initial_theta_dot, variational=True)
+copies = {}
+for name, module in list(sys.modules.items()):
+    if name.startswith("rollerwalk.core") or name.startswith("rollerwalk.generated"):
+        for attr, value in vars(module).items():
+            jitted = isinstance(value, numba.core.registry.CPUDispatcher)
+            if jitted and value.py_func.__module__ == name:
+                copies[attr] = len(value.signatures)
+print(json.dumps(dict(converged=gait.converged, copies=copies)))
+"""
+
+
+@run_together("cold-start")
+def _cold_start(folder):
+    """COLD_START once for two tests (a cold compile is minutes of a core): as uid 65534
+    with HOME=/nonexistent on a read-only copy of the package laid out as a wheel lays it
+    out (rollerwalk/ with generated/ inside), compiling into SERVICE_SCRATCH
+    (tests/test_numba_cache.py); else in a fresh interpreter with the empty cache ``folder``.
+    Either way, tests/test_compile_once.py counts the copies it compiled."""
+    if not AS_SERVICE:
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(folder))
+        args = [sys.executable, "-c", COLD_START]
+        return dict(args=args, capture_output=True, text=True, env=env, timeout=900)
+    import site
+
+    package = Path(rollerwalk.__file__).resolve().parent
+    # pytest's tmp_path lies under a root-only folder: the service account needs its own
+    top = Path(tempfile.mkdtemp(prefix="rollerwalk-ro-"))
+    top.chmod(0o755)
+    site_dir = top / "site"
+    shutil.copytree(package, site_dir / "rollerwalk", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(
+        ROOT / "generated",
+        site_dir / "rollerwalk" / "generated",
+        ignore=shutil.ignore_patterns("__pycache__"),
+    )
+    for path in [site_dir, *site_dir.rglob("*")]:
+        path.chmod(0o555 if path.is_dir() else 0o444)
+    dependencies = next(p for p in site.getsitepackages() if p.endswith("site-packages"))
+    shutil.rmtree(SERVICE_SCRATCH, ignore_errors=True)
+    env = {
+        "HOME": "/nonexistent",
+        "PATH": "/usr/bin:/bin",
+        "PYTHONPATH": f"{site_dir}:{dependencies}",
+    }
+    args = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", str(DEBIAN_PYTHON)]
+    args += ["-c", COLD_START]
+    return dict(
+        args=args,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+        cwd="/",
+        context=dict(top=top),
+    )

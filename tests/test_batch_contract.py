@@ -47,6 +47,30 @@ def _refused(done, fragment):
     assert fragment in done.stderr, done.stderr
 
 
+@pytest.fixture
+def fit_here(capsys, monkeypatch):
+    """``rollerwalk.fit``'s main in this process, for runs refused before any work (a
+    subprocess pays seconds of imports for each): returns what ``_fit`` does.  Its parser
+    sets the integrator's environment variable; monkeypatch puts it back."""
+    from rollerwalk.cli.fit import main
+    from rollerwalk.solve.integration import ENVIRONMENT
+
+    monkeypatch.setenv(ENVIRONMENT, os.environ.get(ENVIRONMENT, "dop853"))
+
+    def run(*args, cwd=None):
+        if cwd is not None:
+            monkeypatch.chdir(cwd)
+        capsys.readouterr()
+        try:
+            status = main(list(map(str, args)))
+        except SystemExit as done:
+            status = done.code
+        out, err = capsys.readouterr()
+        return subprocess.CompletedProcess(args, status, out, err)
+
+    return run
+
+
 def _averaged(path: Path, radius, stiffness, angle, height, body_mass=MASS):
     gait = solve(
         ModelParameters(radius=radius, stiffness=stiffness, angle=angle, height=height, mass=MASS),
@@ -157,7 +181,7 @@ def test_a_locked_table_is_refused_before_anything_is_read_or_cut(table, trials,
     ],
 )
 def test_a_resume_with_other_options_is_refused_untouched(
-    table, trials, tmp_path, change, fragment
+    table, trials, tmp_path, change, fragment, fit_here
 ):
     """Case 4: rows fitted under two sets of options must not mix in one table."""
     folder = trials
@@ -174,7 +198,7 @@ def test_a_resume_with_other_options_is_refused_untouched(
     lines = out.read_bytes().splitlines(keepends=True)
     out.write_bytes(b"".join(lines[:-1]) + lines[-1][:25])  # a torn last row: a kill
     before = _files(tmp_path)
-    _refused(_fit(folder, "--out", out, *QUICK, *change), fragment)
+    _refused(fit_here(folder, "--out", out, *QUICK, *change), fragment)
     assert _files(tmp_path) == before
 
 
@@ -194,16 +218,16 @@ def test_a_resume_with_other_options_is_refused_untouched(
     ],
 )
 def test_a_batch_checks_its_options_as_one_trial_does_before_any_write(
-    trials, tmp_path, option, fragment
+    trials, tmp_path, option, fragment, fit_here
 ):
     """Case 5: batch mode used to skip these checks (fitting every trial at 80 kg for
     --mass nan, writing a failed row per trial, or a traceback per worker); now the same
     function refuses the same line in both modes, and nothing is written."""
     out = tmp_path / "fits.csv"
-    batch_run = _fit(trials, "--out", out, "--no-progress", *option)
+    batch_run = fit_here(trials, "--out", out, "--no-progress", *option)
     _refused(batch_run, fragment)
     assert not any(tmp_path.iterdir())
-    single = _fit(trials / "a.csv", "--no-progress", *option, cwd=tmp_path)
+    single = fit_here(trials / "a.csv", "--no-progress", *option, cwd=tmp_path)
     _refused(single, fragment)
     assert single.stderr.split(": ", 1)[1] == batch_run.stderr.split(": ", 1)[1]
 

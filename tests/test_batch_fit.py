@@ -61,7 +61,9 @@ def trials(tmp_path_factory):
 
 def test_a_folder_fits_into_one_row_per_trial(trials, tmp_path):
     out = tmp_path / "results.csv"
-    done = _fit(trials, "--out", out, "--no-progress")
+    # 20 replicates, the fewest allowed: this checks the table, not the intervals' coverage
+    # (tests/test_fit_coverage.py and benchmarks/fit_coverage.py do)
+    done = _fit(trials, "--out", out, "--no-progress", "--bootstrap", 20)
     assert done.returncode == 0, done.stderr
     assert "5 trials fitted now, 0 already" in done.stdout
     table = pd.read_csv(out)

@@ -86,6 +86,8 @@ def test_cli_fits_the_c3d_trial_and_writes_figure(tmp_path):
         tmp_path / "fit.png",
         "--export-csv",
         tmp_path / "avg.csv",
+        "--bootstrap",  # the fewest replicates allowed: the fit, not its intervals, is checked
+        20,
     )
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)

@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from conftest import run_together
+from conftest import AS_SERVICE, SERVICE_SCRATCH
 from numba.core import config
 
 import rollerwalk
@@ -315,59 +315,15 @@ def test_unwritable_cache_home_falls_back_to_a_temporary_folder(
     assert [line for line in err if "not writable" in line] and len(err) == 2  # + first compile
 
 
-DEBIAN_PYTHON = Path("/usr/bin/python3.11")
-AS_SERVICE = os.geteuid() == 0 and DEBIAN_PYTHON.exists()
-SERVICE_SCRATCH = Path(tempfile.gettempdir()) / "rollerwalk-numba-65534"
-
-
-@run_together("service-account")
-def _as_service_account(folder):
-    """``rollerwalk.shoot --json`` of a read-only copy of the package (as a wheel lays it out:
-    rollerwalk/ with generated/ inside) as uid 65534 with HOME=/nonexistent."""
-    if not AS_SERVICE:
-        return None
-    import site
-
-    # pytest's tmp_path lies under a root-only folder: the service account needs its own
-    top = Path(tempfile.mkdtemp(prefix="rollerwalk-ro-"))
-    top.chmod(0o755)
-    site_dir = top / "site"
-    shutil.copytree(PACKAGE, site_dir / "rollerwalk", ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copytree(
-        ROOT / "generated",
-        site_dir / "rollerwalk" / "generated",
-        ignore=shutil.ignore_patterns("__pycache__"),
-    )
-    for path in [site_dir, *site_dir.rglob("*")]:
-        path.chmod(0o555 if path.is_dir() else 0o444)
-    dependencies = next(p for p in site.getsitepackages() if p.endswith("site-packages"))
-    shutil.rmtree(SERVICE_SCRATCH, ignore_errors=True)
-    env = {
-        "HOME": "/nonexistent",
-        "PATH": "/usr/bin:/bin",
-        "PYTHONPATH": f"{site_dir}:{dependencies}",
-    }
-    args = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", str(DEBIAN_PYTHON)]
-    args += ["-m", "rollerwalk.shoot", "--json"]
-    return dict(
-        args=args,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        env=env,
-        cwd="/",
-        context=dict(top=top),
-    )
-
-
 @pytest.mark.slow
 @pytest.mark.skipif(
     not AS_SERVICE, reason="needs root (to switch to uid 65534) and a system Python 3.11"
 )
-@pytest.mark.together("service-account")
+@pytest.mark.together("cold-start")
 def test_read_only_install_as_a_service_account_without_home(together):
-    """The package installed read-only, run as a service account without a home: the gait is
-    printed; the compiled kernels go to a per-user temporary folder, said in one line."""
+    """The package installed read-only, run as a service account without a home (the cold
+    start of tests/conftest.py): the gait is found; the compiled kernels go to a per-user
+    temporary folder, said in one line."""
     out, top = together.done, together.context["top"]
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["converged"] is True

@@ -312,11 +312,20 @@ def test_fit_grid_too_large_is_refused(tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("address", ["garbage", "http://127.0.0.1:8786", "tcp://127.0.0.1:9"])
 def test_bad_dask_scheduler_fails_within_5_s(tmp_path, address):
+    """The connection gives up after SCHEDULER_TIMEOUT_S (5 s): the command takes at most
+    that beyond twice its own start-up (the interpreter importing the sweep and distributed,
+    timed beside it, so that a loaded machine slows both)."""
     pytest.importorskip("distributed")
+    from rollerwalk.solve.sweep import SCHEDULER_TIMEOUT_S
+
+    start = time.time()
+    imports = "import distributed, rollerwalk.cli.sweep"
+    subprocess.run([sys.executable, "-c", imports], check=True, timeout=60)
+    start_up = time.time() - start
     start = time.time()
     out = _sweep("--out", str(tmp_path / "m.csv"), "--scheduler", address, timeout=60)
     assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
-    assert time.time() - start < 8  # 5 s for the scheduler plus the interpreter's start-up
+    assert time.time() - start < SCHEDULER_TIMEOUT_S + 2 * start_up
 
 
 def _free_port():
