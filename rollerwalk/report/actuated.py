@@ -38,6 +38,9 @@ from .studies import (
 #: Damping ratio of the study, and the actuators it solves in turn.
 ZETA = 0.1
 CHANNELS = ("hip-torque", "push-off")
+PASSIVE = "none (passive)"
+#: One colour per channel in every panel of the figure.
+CHANNEL_COLOURS = dict(zip((PASSIVE, *CHANNELS), ("tab:blue", "tab:orange", "tab:green")))
 #: Leg damping (N s/m^2) the stability sweeps follow, each channel solved: (start, stop, count).
 DAMPING_SERIES = (0.0, 10000.0, 41)
 
@@ -102,7 +105,7 @@ def actuation_study(out: Path) -> dict:
     ``actuation_sweep_CHANNEL.csv``); CSVs ``actuation_stance.csv`` and
     ``actuation_stability.csv``."""
     passive = _solve(0.0, None)
-    rows = [dict(channel="none (passive)", gait=passive, features=stance_features(passive))]
+    rows = [dict(channel=PASSIVE, gait=passive, features=stance_features(passive))]
     stance = stance_rows((0,), passive)
     for code, channel in enumerate(CHANNELS, start=1):
         gait = _solve(damping_for_ratio(channel), channel)
@@ -267,11 +270,13 @@ def actuation_figure(study: dict, out: Path) -> None:
             unit = "N m" if g.solved_for == "hip_torque" else "mm"
             value = value if g.solved_for == "hip_torque" else 1000 * value
             label += f" ({value:.3g} {unit}, zeta {g.damping_ratio:.2f})"
-        axes[0].plot(s["percent"], s["fx"] / bw, label=label)
-        axes[1].plot(s["percent"], s["fy"] / bw, label=label)
+        colour = CHANNEL_COLOURS[row["channel"]]
+        axes[0].plot(s["percent"], s["fx"] / bw, color=colour, label=label)
+        axes[1].plot(s["percent"], s["fy"] / bw, color=colour, label=label)
     series = np.array(study["series"])
     for k, channel in enumerate(CHANNELS, start=1):
-        axes[2].plot(series[:, 0], series[:, k], ".-", label=f"{channel} solved")
+        colour = CHANNEL_COLOURS[channel]
+        axes[2].plot(series[:, 0], series[:, k], ".-", color=colour, label=f"{channel} solved")
     axes[2].axhline(1.0, color="k", lw=0.8)
     axes[0].set(xlabel="% stance", ylabel="Fx (BW)")
     axes[1].set(xlabel="% stance", ylabel="Fy (BW)")
