@@ -19,9 +19,9 @@ run: $(STAMP)
 	$(PY) -m rollerwalk compile
 	$(PY) -m rollerwalk.shoot
 
-## the whole test suite (what CI runs), one pytest-xdist worker per core
+## the whole test suite (what CI runs), one pytest-xdist worker per core; the 25 slowest listed
 test: $(STAMP)
-	$(PY) -m pytest -n auto
+	$(PY) -m pytest -n auto --durations=25
 
 ## the suite without the tests marked slow (pipelines, cold compiles, long symbolic checks)
 test-fast: $(STAMP)
