@@ -23,6 +23,7 @@ import pytest
 import rollerwalk
 from rollerwalk import ModelParameters, solve
 from rollerwalk.model import paper
+from rollerwalk.solve.integration import ENVIRONMENT
 
 #: Table 1 simulated rows (rollerwalk.model.paper, Whittington & Thelen 2009), R = 0.3 m:
 #: (speed m/s, K N/m, Theta deg, step length m, cadence steps/s)
@@ -66,6 +67,19 @@ def pytest_collection_modifyitems(items):
         group = _xdist_group(item)
         if group:
             item.add_marker(pytest.mark.xdist_group(group))
+
+
+@pytest.fixture(autouse=True)
+def _integrator_environment():
+    """A command run in this process sets ROLLERWALK_INTEGRATOR for its workers
+    (cli/common.Parser): every test leaves the variable as it found it, so that no later test
+    in the worker runs on another integrator."""
+    before = os.environ.get(ENVIRONMENT)
+    yield
+    if before is None:
+        os.environ.pop(ENVIRONMENT, None)
+    else:
+        os.environ[ENVIRONMENT] = before
 
 
 @pytest.fixture(scope="session")

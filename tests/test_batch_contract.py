@@ -50,12 +50,8 @@ def _refused(done, fragment):
 @pytest.fixture
 def fit_here(capsys, monkeypatch):
     """``rollerwalk.fit``'s main in this process, for runs refused before any work (a
-    subprocess pays seconds of imports for each): returns what ``_fit`` does.  Its parser
-    sets the integrator's environment variable; monkeypatch puts it back."""
+    subprocess pays seconds of imports for each): returns what ``_fit`` does."""
     from rollerwalk.cli.fit import main
-    from rollerwalk.solve.integration import ENVIRONMENT
-
-    monkeypatch.setenv(ENVIRONMENT, os.environ.get(ENVIRONMENT, "dop853"))
 
     def run(*args, cwd=None):
         if cwd is not None:
