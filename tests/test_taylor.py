@@ -20,7 +20,7 @@ from derive.symbols import L0, slack_length_definition
 from rollerwalk import ModelParameters, solve
 from rollerwalk.core.actuation import add_rates
 from rollerwalk.core.phases import DS, FL, SS1
-from rollerwalk.core.taylor import taylor_integrate, taylor_order
+from rollerwalk.core.taylor import _cannot_vanish, taylor_integrate, taylor_order
 from rollerwalk.generated import layout as lay
 from rollerwalk.generated import taylor as generated_taylor
 from rollerwalk.generated.double_support import ds_events, ds_rhs
@@ -237,3 +237,24 @@ def test_guard_polynomials_are_the_guards_along_the_step(prefix, events, x0, t0)
             events(x, p, t0 + h, expected)
         along = [np.polyval(gw[e, order::-1], h) for e in range(n_guards)]
         np.testing.assert_allclose(along, expected, rtol=0, atol=1e-13)
+
+
+def test_a_guard_is_skipped_only_when_it_has_no_root_in_the_step():
+    """The no-root bound that lets a step skip a guard's bracketing (core/taylor.py
+    _cannot_vanish), on random polynomials of the step's order: every polynomial it skips keeps
+    its sign on 20001 points of [0, h] (numpy's polyval), and none with a root planted in
+    (0, h] is skipped."""
+    rng = np.random.default_rng(29)
+    order, h = 13, 0.05
+    skipped = 0
+    for trial in range(2000):
+        g = rng.normal(size=order + 1) * 10.0 ** rng.uniform(-3, 3, size=order + 1)
+        if trial % 2:  # plant a root at s: g(s) = 0
+            s = rng.uniform(0.0, h)
+            g[0] -= np.polyval(g[::-1], s)
+        values = np.polyval(g[::-1], np.linspace(0.0, h, 20001))
+        if _cannot_vanish(g, order, h):
+            skipped += 1
+            assert trial % 2 == 0, "a guard with a root in the step was skipped"
+            assert np.all(np.sign(values) == np.sign(g[0])), trial
+    assert skipped > 500  # the bound decides for most guards far from their root

@@ -13,8 +13,10 @@ N_j the largest |coefficient j| of the state and its tangents divided by
 max(1, |x|_inf, |Phi|_inf) (eps absolute for a small state, relative for a large one).  Its
 error per step is about eps; the dense output is the polynomial itself.
 
-Events are roots of the guards' polynomials: each armed guard and its slope are evaluated at
-``GUARD_SAMPLES`` equal fractions of the step, and a subinterval in which its derivative
+Events are roots of the guards' polynomials.  A guard whose value at the step's start exceeds
+the bound sum_k |g_k| h^k of its change over the step has no root in it and is skipped; each
+other armed guard and its slope are evaluated at ``GUARD_SAMPLES`` equal fractions of the
+step, and a subinterval in which its derivative
 changes sign is split at that extremum (so a guard that rises through zero and falls back
 within one subinterval, as the touchdown guard does at a symmetric run's take-off, is seen:
 flight's polynomials are exact and its step is the whole time left).  The first piece where
@@ -75,6 +77,9 @@ MAX_TAYLOR_STEPS = 100_000
 #: root (with the split at an extremum, a piece holds one crossing unless the guard turns twice
 #: in it).
 GUARD_SAMPLES = 4
+#: Relative margin of the no-root bound of a guard over a step (_cannot_vanish): well above
+#: the rounding of its order + 1 terms and of the bracketing's Horner sums.
+EXCLUSION_MARGIN = 1.0 + 1e-12
 #: Iterations of the event's Newton-bisection (it converges in ~5).
 MAX_ROOT_ITERATIONS = 60
 
@@ -223,13 +228,27 @@ def _crossing_in(g, slope, order, direction, a, b, ga, gb, sa, sb):
 
 
 @njit(cache=True, error_model="numpy")
+def _cannot_vanish(g, order, h):
+    """True when the polynomial g has no root in [0, h]: |g_0| exceeds the bound
+    sum_{k>=1} |g_k| h^k of |g(s) - g_0| there (with EXCLUSION_MARGIN for rounding), so every
+    sample and extremum of the bracketing would have g_0's sign.  Most steps of a phase end
+    here for every guard (measured: the bracketing was a third of a single-support step)."""
+    bound = 0.0
+    power = 1.0
+    for k in range(1, order + 1):
+        power *= h
+        bound += abs(g[k]) * power
+    return abs(g[0]) > bound * EXCLUSION_MARGIN
+
+
+@njit(cache=True, error_model="numpy")
 def _first_event(phase, gait, gw, slopes, order, h):
     """(guard, time along the step) of the earliest armed guard crossing in (0, h], or
     (-1, h).  ``slopes``: work space for the guards' derivatives."""
     first = -1
     s_first = h
     for e in range(N_EVENTS_MAX):
-        if not EVENT_ARMED[gait, phase, e]:
+        if not EVENT_ARMED[gait, phase, e] or _cannot_vanish(gw[e], order, h):
             continue
         for k in range(order):
             slopes[e, k] = (k + 1) * gw[e, k + 1]
