@@ -92,6 +92,17 @@ def _describe(values: dict, kind: str) -> str:
     )
 
 
+class _Page(pn.template.BootstrapTemplate):
+    """The page's template, attached to its session's document with one recomputation of the
+    document's models: Bokeh recomputes them after each root it adds (a dozen here), which took
+    0.5 s of a 1.9 s page build (measured), unless the document is frozen."""
+
+    def server_doc(self, doc=None, title=None, location=True):
+        doc = doc or pn.state.curdoc
+        with doc.models.freeze():
+            return super().server_doc(doc, title, location)
+
+
 class Explorer:
     """One session's page.  ``human``: a rollerwalk GaitData shown beside the model's
     walking forces; ``atlas``: an opened atlas whose planes the map shows where it has one."""
@@ -295,7 +306,7 @@ class Explorer:
         self.doc.on_session_destroyed(self._on_closed)
         pn.state.onload(self._write_url)  # the browser's URL: only the accepted values
         self._schedule()
-        return pn.template.BootstrapTemplate(
+        return _Page(
             title="rollerwalk explorer: the roller-foot spring-mass model",
             sidebar=[controls],
             main=[
