@@ -211,7 +211,8 @@ class _Builder:
             return self.rows[expr]
         if isinstance(expr, sp.Add):
             const = sp.Add(*(a for a in expr.args if self.is_constant(a)))
-            rows = [self.row(a) for a in expr.args if not self.is_constant(a)]
+            terms = [a for a in expr.args if not self.is_constant(a)]
+            rows = [self.row(a) for a in self._over_common_denominators(terms)]
             constants = () if const == 0 else (self.constant(const),)
             result = rows[0] if len(rows) == 1 and not constants else None
             if result is None:
@@ -230,6 +231,33 @@ class _Builder:
             raise NotImplementedError(f"no Taylor recurrence for {type(expr).__name__}: {expr}")
         self.rows[expr] = result
         return result
+
+    def _denominator(self, term: sp.Expr) -> sp.Expr:
+        """The state-dependent denominator of a sum's ``term`` (1 if it has none)."""
+        factors = term.args if isinstance(term, sp.Mul) else (term,)
+        below = [
+            base**-exponent
+            for base, exponent in (f.as_base_exp() for f in factors)
+            if exponent.is_Integer and exponent < 0 and not self.is_constant(base)
+        ]
+        return sp.Mul(*below)
+
+    def _over_common_denominators(self, terms: list[sp.Expr]) -> list[sp.Expr]:
+        """A sum's state-dependent ``terms`` with those over the same denominator b written as
+        one fraction (sum of numerators) / b: one quotient (a convolution, two in each
+        tangent) instead of one per term.  Double support's rates hold up to six terms over
+        L2 + R cos(theta2)."""
+        groups: dict[sp.Expr, list[sp.Expr]] = {}
+        for term in terms:
+            groups.setdefault(self._denominator(term), []).append(term)
+        merged = []
+        for below, group in groups.items():
+            if below == 1 or len(group) == 1:
+                merged.extend(group)
+            else:
+                above = sp.Add(*(sp.Mul(term, below) for term in group))
+                merged.append(sp.Mul(above, sp.Pow(below, -1), evaluate=False))
+        return merged
 
     def _product(self, expr: sp.Mul) -> int:
         const = sp.Mul(*(a for a in expr.args if self.is_constant(a)))
