@@ -12,6 +12,8 @@ differentiation of series: Jorba & Zou 2005, Exp. Math. 14, 99, Sect. 3):
     s = sin u        s_k = (1/k) sum_{j=1}^{k} j u_j c_{k-j}
     c = cos u        c_k = -(1/k) sum_{j=1}^{k} j u_j s_{k-j}
 
+(for u = a + b h, a guard's swing angle, the sums keep their j = 1 term: s_k = b c_{k-1} / k)
+
 and the state's own coefficients follow from x' = f(x): x_{k+1} = f_k / (k + 1).  Evaluated
 for k = 0, 1, ..., order - 1 in program order, this gives the solution's Taylor polynomial
 to ``order`` about the current state.
@@ -106,7 +108,7 @@ class Operation:
     pair) of the coefficient table from the rows ``operands`` and the named constants
     ``constants`` (an Add's or a scaled row's parameter-only part)."""
 
-    kind: str  # "sum", "scale", "product", "quotient", "reciprocal", "sin_cos"
+    kind: str  # "sum", "scale", "product", "quotient", "reciprocal", "sin_cos", "sin_cos_linear"
     target: int
     operands: tuple[int, ...]
     constants: tuple[str, ...] = ()
@@ -223,7 +225,8 @@ class _Builder:
             result = self._power(expr)
         elif isinstance(expr, (sp.sin, sp.cos)):
             (argument,) = expr.args
-            target = self._emit("sin_cos", [self.row(argument)], (), expr, pair=True)
+            kind = "sin_cos_linear" if self._linear_in_time(argument) else "sin_cos"
+            target = self._emit(kind, [self.row(argument)], (), expr, pair=True)
             self.rows[sp.sin(argument)] = target
             self.rows[sp.cos(argument)] = target + 1
             result = self.rows[expr]
@@ -231,6 +234,12 @@ class _Builder:
             raise NotImplementedError(f"no Taylor recurrence for {type(expr).__name__}: {expr}")
         self.rows[expr] = result
         return result
+
+    def _linear_in_time(self, expr: sp.Expr) -> bool:
+        """True for a guard program's a + b t (a swing angle Theta - omega t): its series
+        stops at h^1, so sin/cos of it take one term per coefficient, not a convolution."""
+        others = expr.free_symbols & (self.state - {time})
+        return time in expr.free_symbols and not others and sp.degree(expr, time) == 1
 
     def _denominator(self, term: sp.Expr) -> sp.Expr:
         """The state-dependent denominator of a sum's ``term`` (1 if it has none)."""

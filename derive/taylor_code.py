@@ -26,6 +26,7 @@ _LINES = {
     "quotient": "w[{t}, k] = _quotient(w, {a}, {b}, {t}, k)",
     "reciprocal": "w[{t}, k] = _reciprocal({c}, w, {a}, {t}, k)",
     "sin_cos": "_sin_cos(w, {a}, {t}, {s}, k)",
+    "sin_cos_linear": "_sin_cos_linear(w, {a}, {t}, {s}, k)",
 }
 #: The tangent of each kind along column c (d: the tangent of the constant, "0.0" when it
 #: depends on no sensitivity parameter).

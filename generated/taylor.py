@@ -81,6 +81,17 @@ def _sin_cos(w, u, s, c, k):
 
 
 @njit(cache=True, error_model="numpy", _nrt=False, inline="always")
+def _sin_cos_linear(w, u, s, c, k):
+    """Coefficient k of s = sin(u) and c = cos(u) for a u linear in h (u_j = 0, j > 1)."""
+    if k == 0:
+        w[s, 0] = sin(w[u, 0])
+        w[c, 0] = cos(w[u, 0])
+        return
+    w[s, k] = w[u, 1] * w[c, k - 1] / k
+    w[c, k] = -(w[u, 1] * w[s, k - 1]) / k
+
+
+@njit(cache=True, error_model="numpy", _nrt=False, inline="always")
 def _tangent_product(w, v, a, b, c, k):
     """Coefficient k of the tangent along column c of row a times row b."""
     acc = 0.0
@@ -1235,7 +1246,7 @@ def ss_taylor_guards(t0, p, order, w, gw):
         w[130, k] = _product(w, 1, 129, k)
         w[131, k] = c0 * w[127, k]  # -omega*t
         w[132, k] = w[131, k] + (Theta if k == 0 else 0.0)  # Theta - omega*t
-        _sin_cos(w, 132, 133, 134, k)  # cos(Theta - omega*t)
+        _sin_cos_linear(w, 132, 133, 134, k)  # cos(Theta - omega*t)
         w[135, k] = c1 * w[134, k]  # -L0*cos(Theta - omega*t)
         w[136, k] = w[130, k] + w[135, k]  # L*cos(theta) - L0*cos(Theta - omega*t)
         w[137, k] = w[1, k] + (c1 if k == 0 else 0.0)  # L - L0
@@ -1298,7 +1309,7 @@ def fl_taylor_guards(t0, p, order, w, gw):
     for k in range(order + 1):
         w[128, k] = c0 * w[127, k]  # -omega*t
         w[129, k] = w[128, k] + (Theta if k == 0 else 0.0)  # Theta - omega*t
-        _sin_cos(w, 129, 130, 131, k)  # cos(Theta - omega*t)
+        _sin_cos_linear(w, 129, 130, 131, k)  # cos(Theta - omega*t)
         w[132, k] = c1 * w[131, k]  # -L0*cos(Theta - omega*t)
         w[133, k] = w[1, k] + w[132, k] + (c2 if k == 0 else 0.0)  # -L0*cos(Theta - omega*t) - R + y
         w[134, k] = w[1, k] + (c2 if k == 0 else 0.0)  # -R + y

@@ -241,20 +241,37 @@ def test_guard_polynomials_are_the_guards_along_the_step(prefix, events, x0, t0)
 
 def test_a_guard_is_skipped_only_when_it_has_no_root_in_the_step():
     """The no-root bound that lets a step skip a guard's bracketing (core/taylor.py
-    _cannot_vanish), on random polynomials of the step's order: every polynomial it skips keeps
-    its sign on 20001 points of [0, h] (numpy's polyval), and none with a root planted in
-    (0, h] is skipped."""
+    _cannot_vanish), on random polynomials of the step's order, with coefficients of random
+    scale and with every term of order one on [0, h] (g_k ~ h^-k): every polynomial it skips
+    keeps its sign on 20001 points of [0, h] (numpy's polyval), none with a root planted in
+    (0, h] is skipped, nor one a hair inside its bound, nor a NaN or a zero start."""
     rng = np.random.default_rng(29)
     order, h = 13, 0.05
+    points = np.linspace(0.0, h, 20001)
     skipped = 0
-    for trial in range(2000):
-        g = rng.normal(size=order + 1) * 10.0 ** rng.uniform(-3, 3, size=order + 1)
-        if trial % 2:  # plant a root at s: g(s) = 0
-            s = rng.uniform(0.0, h)
-            g[0] -= np.polyval(g[::-1], s)
-        values = np.polyval(g[::-1], np.linspace(0.0, h, 20001))
+    for trial in range(4000):
+        if trial < 2000:
+            g = rng.normal(size=order + 1) * 10.0 ** rng.uniform(-3, 3, size=order + 1)
+        else:
+            g = rng.normal(size=order + 1) * h ** -np.arange(order + 1.0)
+            g[0] *= 20.0  # as often above its bound (~10) as below
+        if trial % 2:  # plant a root at s in (0, h]: g(s) = 0
+            g[0] -= np.polyval(g[::-1], h - rng.uniform(0.0, h))
         if _cannot_vanish(g, order, h):
             skipped += 1
-            assert trial % 2 == 0, "a guard with a root in the step was skipped"
-            assert np.all(np.sign(values) == np.sign(g[0])), trial
-    assert skipped > 500  # the bound decides for most guards far from their root
+            assert trial % 2 == 0, f"a guard with a root in the step was skipped ({trial})"
+            assert np.all(np.sign(np.polyval(g[::-1], points)) == np.sign(g[0])), trial
+    assert skipped > 1000  # the bound decides for most guards far from their root
+    for _ in range(200):  # terms of one sign, a root just inside the step: |g_0| a hair below
+        g = np.abs(rng.normal(size=order + 1)) * h ** -np.arange(order + 1.0)
+        g[0] = -np.polyval(g[:0:-1], h * (1 - 1e-9)) * h * (1 - 1e-9)
+        assert not _cannot_vanish(g, order, h)
+    bound = np.sum(np.abs(g[1:]) * h ** np.arange(1.0, order + 1))
+    for start, expected in ((bound * (1 + 1e-9), True), (bound * (1 - 1e-9), False)):
+        for sign in (1.0, -1.0):
+            g[0] = sign * start
+            assert _cannot_vanish(g, order, h) == expected, (sign, start)
+    g[0] = 0.0
+    assert not _cannot_vanish(g, order, h)
+    g[0], g[5] = 1e6, np.nan
+    assert not _cannot_vanish(g, order, h)

@@ -13,10 +13,10 @@ N_j the largest |coefficient j| of the state and its tangents divided by
 max(1, |x|_inf, |Phi|_inf) (eps absolute for a small state, relative for a large one).  Its
 error per step is about eps; the dense output is the polynomial itself.
 
-Events are roots of the guards' polynomials.  A guard whose value at the step's start exceeds
-the bound sum_k |g_k| h^k of its change over the step has no root in it and is skipped; each
-other armed guard and its slope are evaluated at ``GUARD_SAMPLES`` equal fractions of the
-step, and a subinterval in which its derivative
+Events are roots of the guards' polynomials.  A guard whose |value| at the step's start
+exceeds the bound sum_{k>=1} |g_k| h^k of its change over the step has no root in it and is
+skipped; each other armed guard and its slope are evaluated at ``GUARD_SAMPLES`` equal
+fractions of the step, and a subinterval in which its derivative
 changes sign is split at that extremum (so a guard that rises through zero and falls back
 within one subinterval, as the touchdown guard does at a symmetric run's take-off, is seen:
 flight's polynomials are exact and its step is the whole time left).  The first piece where
@@ -229,16 +229,15 @@ def _crossing_in(g, slope, order, direction, a, b, ga, gb, sa, sb):
 
 @njit(cache=True, error_model="numpy")
 def _cannot_vanish(g, order, h):
-    """True when the polynomial g has no root in [0, h]: |g_0| exceeds the bound
+    """True when the polynomial g has no root in [0, h] (h > 0): |g_0| exceeds the bound
     sum_{k>=1} |g_k| h^k of |g(s) - g_0| there (with EXCLUSION_MARGIN for rounding), so every
     sample and extremum of the bracketing would have g_0's sign.  Most steps of a phase end
-    here for every guard (measured: the bracketing was a third of a single-support step)."""
-    bound = 0.0
-    power = 1.0
-    for k in range(1, order + 1):
-        power *= h
-        bound += abs(g[k]) * power
-    return abs(g[0]) > bound * EXCLUSION_MARGIN
+    here for every guard (measured: the bracketing was a third of a single-support step).
+    A NaN anywhere is never skipped."""
+    bound = abs(g[order])
+    for k in range(order - 1, 0, -1):  # Horner, as the bracketing evaluates g
+        bound = bound * h + abs(g[k])
+    return abs(g[0]) > bound * h * EXCLUSION_MARGIN
 
 
 @njit(cache=True, error_model="numpy")
