@@ -3,8 +3,9 @@ the preferred gait's full half cycle, plain and with the shooter's 3 sensitivity
 the DOP853 at rtol 1e-9 .. 1e-11 and the Taylor series at tol 1e-8 .. 1e-12, each row with its
 error against the DOP853 at rtol 1e-13 (the largest of the event times', the step length's, the
 final state's and, with columns, Phi's absolute differences); times are the minimum of
-interleaved samples of 100 calls; then each integrator's time at the DOP853's error at rtol
-1e-10 (benchmarks/accuracy.py) and the 50 x 50 map on each.
+interleaved samples of 100 calls, with a matched Taylor row (the lowest order as accurate as
+the DOP853 at rtol 1e-10); then each integrator's time at the DOP853's error at rtol 1e-10
+(benchmarks/accuracy.py) and the 50 x 50 map on each.
 """
 
 from __future__ import annotations
@@ -34,6 +35,10 @@ ROWS = [("dop853", rtol) for rtol in (1e-9, 1e-10, 1e-11)] + [
 REFERENCE_RTOL = 1e-13
 REPEATS = 9
 CALLS = 100
+#: Orders tried for the matched Taylor row: the lowest whose half cycle is as accurate as the
+#: DOP853's at rtol 1e-10 (a Taylor step's size and error depend on the tolerance only through
+#: its order, so one tolerance per order is the whole search; exp(-2 (p - 1) + 0.5) has order p).
+MATCH_ORDERS = range(6, 14)
 
 
 def _call(x0, p, method, tol, ncol):
@@ -57,19 +62,33 @@ def _error(out, reference) -> float:
     return float(max(errors))
 
 
+def _matched_tolerance(x0, p, ncol, reference, target) -> float | None:
+    """The Taylor tolerance of the lowest order in MATCH_ORDERS whose half cycle is within
+    ``target`` of ``reference`` (None when none is)."""
+    for order in MATCH_ORDERS:
+        tol = float(np.exp(-2.0 * (order - 1) + 0.5))
+        if _error(_call(x0, p, "taylor", tol, ncol)[1], reference) <= target:
+            return tol
+    return None
+
+
 def half_cycle_rows(ncol: int) -> dict:
     params = ModelParameters(**paper.PREFERRED_PARAMETERS)
     gait = solve(params, paper.PREFERRED_SPEED)
     x0 = np.array([0.0, gait.initial_L, gait.initial_theta_dot, 0.0])
     p = params.to_array()
     _, reference = _call(x0, p, "dop853", REFERENCE_RTOL, ncol)
+    rows_made = [(method, tol, f"{method} {tol:.0e}") for method, tol in ROWS]
+    target = _error(_call(x0, p, "dop853", 1e-10, ncol)[1], reference)
+    matched = _matched_tolerance(x0, p, ncol, reference, target)
+    if matched is not None:
+        rows_made.append(("taylor", matched, f"taylor {matched:.1e} (matched)"))
     calls, outs = {}, {}
-    for method, tol in ROWS:
-        name = f"{method} {tol:.0e}"
+    for method, tol, name in rows_made:
         calls[name], outs[name] = _call(x0, p, method, tol, ncol)
     times = _interleaved(calls, repeats=REPEATS, calls=dict.fromkeys(calls, CALLS))
     rows = {}
-    for (method, tol), name in zip(ROWS, calls):
+    for method, tol, name in rows_made:
         rows[name] = dict(
             family=method,
             tolerance=tol,
