@@ -28,11 +28,13 @@ from rollerwalk.solve.sweep import Grid, run
 from .accuracy import equal_accuracy
 from .measure import MAP, _interleaved
 
-#: (integrator, tolerance) of each row; the DOP853 row at rtol 1e-10 is the reference.
+#: (integrator, tolerance) of each row; the DOP853 row at rtol 1e-10 is the reference
+#: (REFERENCE_ROW).
 ROWS = [("dop853", rtol) for rtol in (1e-9, 1e-10, 1e-11)] + [
     ("taylor", tol) for tol in (1e-8, 1e-10, 1e-12)
 ]
 REFERENCE_RTOL = 1e-13
+REFERENCE_ROW = "dop853 1e-10"
 REPEATS = 9
 CALLS = 100
 #: Orders tried for the matched Taylor row: the lowest whose half cycle is as accurate as the
@@ -79,13 +81,15 @@ def half_cycle_rows(ncol: int) -> dict:
     p = params.to_array()
     _, reference = _call(x0, p, "dop853", REFERENCE_RTOL, ncol)
     rows_made = [(method, tol, f"{method} {tol:.0e}") for method, tol in ROWS]
-    target = _error(_call(x0, p, "dop853", 1e-10, ncol)[1], reference)
-    matched = _matched_tolerance(x0, p, ncol, reference, target)
-    if matched is not None:
-        rows_made.append(("taylor", matched, f"taylor {matched:.1e} (matched)"))
     calls, outs = {}, {}
     for method, tol, name in rows_made:
         calls[name], outs[name] = _call(x0, p, method, tol, ncol)
+    target = _error(outs[REFERENCE_ROW], reference)
+    matched = _matched_tolerance(x0, p, ncol, reference, target)
+    if matched is not None:
+        name = f"taylor {matched:.1e} (matched)"
+        rows_made.append(("taylor", matched, name))
+        calls[name], outs[name] = _call(x0, p, "taylor", matched, ncol)
     times = _interleaved(calls, repeats=REPEATS, calls=dict.fromkeys(calls, CALLS))
     rows = {}
     for method, tol, name in rows_made:
@@ -97,7 +101,7 @@ def half_cycle_rows(ncol: int) -> dict:
             median_s=times[name]["median_s"],
             steps_or_rhs=int(outs[name].summary[lay.SUM_RHS_EVALUATIONS]),
         )
-    return dict(rows=rows, equal_accuracy=equal_accuracy(rows, "dop853 1e-10"))
+    return dict(rows=rows, equal_accuracy=equal_accuracy(rows, REFERENCE_ROW))
 
 
 def map_rates() -> dict:
